@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.20)
+project(libtendon VERSION 0.1.0 LANGUAGES CXX)
+
+# Tests only when libtendon is the top-level project (not inside a wheel build).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT SKBUILD)
+  set(_tendon_top ON)
+else()
+  set(_tendon_top OFF)
+endif()
+option(TENDON_BUILD_TESTS "Build the GoogleTest suite" ${_tendon_top})
+option(TENDON_BUILD_BENCHMARKS "Build the benchmarks" ${_tendon_top})
+option(TENDON_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(tendon_warnings INTERFACE)
+target_compile_options(tendon_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+configure_file(libtendon/src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h @ONLY)
+
+add_library(tendon SHARED
+  libtendon/src/common.cpp
+  libtendon/src/structure.cpp
+  libtendon/src/kinematics.cpp
+  libtendon/src/ellipsoid.cpp
+  libtendon/src/polytope.cpp
+)
+add_library(tendon::tendon ALIAS tendon)
+target_compile_features(tendon PRIVATE cxx_std_17)
+target_include_directories(tendon
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/libtendon/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated libtendon/src)
+target_link_libraries(tendon PRIVATE Eigen3::Eigen tendon_warnings)
+target_compile_definitions(tendon PRIVATE BUILDING_TENDON PUBLIC TENDON_SHARED)
+set_target_properties(tendon PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+if(NOT SKBUILD)
+  set_target_properties(tendon PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+
+if(TENDON_SANITIZE)
+  target_compile_options(tendon PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(tendon PUBLIC -fsanitize=address,undefined)
+endif()
+
+if(SKBUILD)
+  # Wheel: the shared library sits inside the Python package, found by ctypes.
+  install(TARGETS tendon LIBRARY DESTINATION tendon)
+else()
+  include(GNUInstallDirs)
+  install(TARGETS tendon EXPORT tendonTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY libtendon/include/tendon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT tendonTargets NAMESPACE tendon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tendon)
+endif()
+
+if(TENDON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

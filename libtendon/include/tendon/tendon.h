@@ -1,0 +1,279 @@
+/*
+ * libtendon: velocity dexterity of tendon-driven finger mechanisms.
+ *
+ * Plain C99 API. Every matrix is row-major (NumPy C order): an r x c matrix M
+ * is a pointer to r*c doubles with M[i*c + j] the entry of row i, column j.
+ * The caller owns every buffer; the library never allocates memory it hands
+ * back, never prints, never aborts and keeps no global mutable state, so every
+ * function is re-entrant and may be called from several threads at once
+ * (the Ipopt-based design functions serialise their solves internally).
+ *
+ * Every function returns a status (TENDON_OK == 0 or a negative
+ * tendon_status code) and, when `err` is not NULL, fills it with the code and
+ * a message naming the offending quantity, its index and value.
+ *
+ * Symbols follow the paper (Li, Zhang, Zhang, "Dexterity analysis on
+ * manipulating velocities of finger mechanisms"):
+ *   m    number of tendons, n number of joints (m >= n + 1),
+ *   A    m x n structure matrix, s_dot = A theta_dot            (eq. 1),
+ *   J    d x n fingertip velocity Jacobian, v = J theta_dot     (eq. 6),
+ *   s_min, s_max  tendon speed limits, s_min <= A theta_dot <= s_max.
+ * Units are the caller's: lengths in L, angles in rad, speeds in L/s.
+ */
+#ifndef TENDON_TENDON_H
+#define TENDON_TENDON_H
+
+#if defined(_WIN32) && defined(TENDON_SHARED)
+#  if defined(BUILDING_TENDON)
+#    define TENDON_API __declspec(dllexport)
+#  else
+#    define TENDON_API __declspec(dllimport)
+#  endif
+#elif defined(__GNUC__)
+#  define TENDON_API __attribute__((visibility("default")))
+#else
+#  define TENDON_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------------ */
+/* Status codes: stable values, never renumbered.                           */
+/*   -1xx invalid input, -2xx numerical limits, -3xx optimiser, -9xx system */
+/* ------------------------------------------------------------------------ */
+typedef enum tendon_status {
+    TENDON_OK = 0,
+    TENDON_E_NULL_ARGUMENT = -101,    /**< a required pointer is NULL */
+    TENDON_E_DIMENSION = -102,        /**< a size is out of range or shapes disagree */
+    TENDON_E_NOT_FINITE = -103,       /**< an input holds NaN or +-inf */
+    TENDON_E_LIMITS = -104,           /**< speed limits inconsistent (s_min >= s_max, 0 outside) */
+    TENDON_E_RANK_DEFICIENT = -105,   /**< A has rank < n */
+    TENDON_E_SINGULAR_SUBSET = -106,  /**< the chosen independent tendons are singular */
+    TENDON_E_INVALID_ARGUMENT = -107, /**< any other bad argument (index, tolerance, model) */
+    TENDON_E_BUFFER_TOO_SMALL = -108, /**< an output capacity is too small; counts say how much */
+    TENDON_E_NUMERICAL = -201,        /**< a decomposition failed to converge */
+    TENDON_E_TOO_LARGE = -202,        /**< combinatorial size above settings.max_combinations */
+    TENDON_E_OPTIMIZER = -301,        /**< an optimiser (NLopt, Ipopt) failed */
+    TENDON_E_OUT_OF_MEMORY = -901,
+    TENDON_E_INTERNAL = -902
+} tendon_status;
+
+#define TENDON_MESSAGE_SIZE 256
+
+/** Caller-owned error detail. */
+typedef struct tendon_error {
+    int code;                           /**< same value as the function's return */
+    char message[TENDON_MESSAGE_SIZE];  /**< NUL-terminated, empty on success */
+} tendon_error;
+
+/** Name of a status code; total over all ints ("unknown status" otherwise). */
+TENDON_API const char *tendon_status_string(int code);
+
+/** Library version "major.minor.patch" (static storage). */
+TENDON_API const char *tendon_version(void);
+
+/* ------------------------------------------------------------------------ */
+/* Settings                                                                 */
+/* ------------------------------------------------------------------------ */
+typedef struct tendon_settings {
+    double rank_tol;        /**< singular values below rank_tol * sigma_max count as 0 */
+    double vertex_tol;      /**< relative feasibility / coincidence tolerance of vertices */
+    double isotropy_tol;    /**< relative residual at or below which a finger is isotropic */
+    double max_combinations;/**< cap on enumerated subsets in vertex/facet enumeration */
+} tendon_settings;
+
+/** Fill every field of *s with its default. */
+TENDON_API void tendon_settings_default(tendon_settings *s);
+
+/* ------------------------------------------------------------------------ */
+/* Structure matrix (paper section 2)                                       */
+/* ------------------------------------------------------------------------ */
+
+/** Bits of tendon_structure_report.reasons: why A cannot fully control the finger. */
+#define TENDON_REASON_TOO_FEW_TENDONS 0x01u /**< m < n + 1 */
+#define TENDON_REASON_RANK_DEFICIENT  0x02u /**< rank(A) < n */
+#define TENDON_REASON_NO_POSITIVE_TENSION 0x04u /**< no t > 0 with A^T t = 0 */
+#define TENDON_REASON_NONCONTIGUOUS   0x08u /**< a tendon skips a joint between two it wraps */
+#define TENDON_REASON_ZERO_TENDON     0x10u /**< a tendon wraps no joint at all */
+
+typedef struct tendon_structure_report {
+    int rank;                 /**< numerical rank of A */
+    int has_tension_vector;   /**< 1 when a strictly positive t with A^T t = 0 exists */
+    double tension_margin;    /**< max over null vectors t of min(t)/mean(t), in (0,1]; 0 if none */
+    int contiguous;           /**< 1 when every row's non-zeros are over consecutive joints */
+    int pseudo_triangular;    /**< 1 when m == n+1 and rows can be ordered into eq. (3) */
+    int controllable;         /**< all of: m >= n+1, rank n, positive tension, contiguous */
+    unsigned reasons;         /**< TENDON_REASON_* bits, 0 when controllable */
+    char reason_text[512];    /**< one human-readable reason per line */
+} tendon_structure_report;
+
+/**
+ * Analyse the validity conditions of A (m x n, row-major).
+ * tension (optional, m doubles): the positive null-space tension vector of
+ * largest margin, scaled so its smallest entry is 1; all zeros when none exists.
+ * The vector maximises min(t) subject to A^T t = 0, sum(t) = 1, solved exactly
+ * by enumerating the vertices of that linear programme (right for any m).
+ */
+TENDON_API int tendon_structure_analyze(int m, int n, const double *A,
+                                        const tendon_settings *settings,
+                                        double *tension,
+                                        tendon_structure_report *report,
+                                        tendon_error *err);
+
+/**
+ * Coordination relation (eqs. 4-5): s_dep = B s_ind for n independent tendons.
+ * independent_in: n distinct tendon indices (0-based), or NULL to choose the
+ * best-conditioned set (largest sigma_min/sigma_max of A_I; first in
+ * lexicographic order among ties).
+ * independent_out (n ints), dependent_out (m-n ints, ascending) and
+ * B ((m-n) x n, row k for tendon dependent_out[k]) are written.
+ * Fails with TENDON_E_SINGULAR_SUBSET when the chosen rows are singular.
+ */
+TENDON_API int tendon_coordination(int m, int n, const double *A,
+                                   const int *independent_in,
+                                   const tendon_settings *settings,
+                                   int *independent_out, int *dependent_out,
+                                   double *B, tendon_error *err);
+
+/* ------------------------------------------------------------------------ */
+/* Kinematics                                                               */
+/* ------------------------------------------------------------------------ */
+typedef enum tendon_model {
+    TENDON_MODEL_PLANAR = 1,  /**< planar serial chain; params = n link lengths; d = 2 */
+    TENDON_MODEL_FINGER3 = 2, /**< the paper's 3-DOF finger (eq. 21); params = l1,l2,l3; d = 3 */
+    TENDON_MODEL_DH = 3       /**< revolute chain, standard DH rows (a, alpha, d, theta0); d = 3 */
+} tendon_model;
+
+typedef struct tendon_kinematics {
+    int model;             /**< a tendon_model value */
+    int n_joints;          /**< n */
+    const double *params;  /**< planar: n lengths; finger3: 3 lengths; DH: n x 4 row-major */
+} tendon_kinematics;
+
+/** Task-space dimension d of a model (2 planar, 3 otherwise). */
+TENDON_API int tendon_task_dim(const tendon_kinematics *kin, int *d, tendon_error *err);
+
+/** Fingertip velocity Jacobian J (d x n, row-major) at joint angles q [rad]. */
+TENDON_API int tendon_jacobian(const tendon_kinematics *kin, const double *q,
+                               double *J, tendon_error *err);
+
+/** Fingertip position p (d) at q [rad], in the base frame. */
+TENDON_API int tendon_tip_position(const tendon_kinematics *kin, const double *q,
+                                   double *p, tendon_error *err);
+
+/* ------------------------------------------------------------------------ */
+/* Velocity manipulability ellipsoid and isotropy (paper section 3)         */
+/* ------------------------------------------------------------------------ */
+typedef struct tendon_ellipsoid_summary {
+    int rank;          /**< number of non-zero semi-axes */
+    double volume;     /**< d-volume, 0 when flat */
+    double condition;  /**< largest / smallest semi-axis, +inf when flat */
+} tendon_ellipsoid_summary;
+
+/**
+ * Image of unit tendon-speed norm ||A theta_dot|| <= 1 under v = J theta_dot:
+ * { v : v^T S^+ v <= 1 }, S = J (A^T A)^-1 J^T (eq. 8 is v^T S^-1 v = 1).
+ * radii (d, descending), axes (d x d, column k = direction of radii[k]),
+ * shape (d x d, = S) are each optional (may be NULL).
+ */
+TENDON_API int tendon_velocity_ellipsoid(int m, int n, const double *A, int d,
+                                         const double *J,
+                                         const tendon_settings *settings,
+                                         double *radii, double *axes, double *shape,
+                                         tendon_ellipsoid_summary *summary,
+                                         tendon_error *err);
+
+typedef struct tendon_isotropy_result {
+    int isotropic;    /**< residual <= settings.isotropy_tol */
+    double c;         /**< best fingertip speed per unit tendon-speed norm */
+    double residual;  /**< relative residual, see tendon_isotropy */
+} tendon_isotropy_result;
+
+/**
+ * Isotropy condition c^2 A^T A = J^T J (eq. 10).
+ * Square J: c^2 = <A^T A, J^T J> / <A^T A, A^T A> (Frobenius least squares) and
+ * residual = ||c^2 A^T A - J^T J||_F / ||J^T J||_F.
+ * d < n (redundant finger): the ellipsoid is a sphere iff S = c^2 I_d with
+ * S as in tendon_velocity_ellipsoid; c^2 = trace(S)/d, residual = ||S - c^2 I||_F/||S||_F.
+ */
+TENDON_API int tendon_isotropy(int m, int n, const double *A, int d, const double *J,
+                               const tendon_settings *settings,
+                               tendon_isotropy_result *out, tendon_error *err);
+
+/* ------------------------------------------------------------------------ */
+/* Velocity polytopes (paper section 4)                                     */
+/* ------------------------------------------------------------------------ */
+
+/**
+ * A convex polytope in V- and H-representation, in caller-owned storage.
+ * Set the cap_* fields and pointers; on TENDON_E_BUFFER_TOO_SMALL the count
+ * fields hold the sizes needed, so a second call with that much succeeds.
+ * Facet f is { x : normals[f] . x = offsets[f] }, the polytope lies on the side
+ * normals[f] . x <= offsets[f] (outward unit normal); its vertices are
+ * facet_vertices[facet_start[f] .. facet_start[f+1]-1] (indices into vertices).
+ */
+typedef struct tendon_polytope {
+    int cap_vertices;     /**< capacity of vertices (rows of dim doubles) */
+    int cap_facets;       /**< capacity of normals (rows), offsets; facet_start holds cap_facets+1 */
+    int cap_incidences;   /**< capacity of facet_vertices */
+    double *vertices;     /**< n_vertices x dim */
+    double *normals;      /**< n_facets x dim */
+    double *offsets;      /**< n_facets; distance of facet plane from the origin */
+    int *facet_start;     /**< n_facets + 1 */
+    int *facet_vertices;  /**< n_incidences */
+
+    int dim;              /**< ambient dimension */
+    int n_vertices;
+    int n_facets;         /**< 0 when flat */
+    int n_incidences;
+    int affine_dim;       /**< dimension of the polytope's affine hull */
+    int flat;             /**< 1 when affine_dim < dim (singular configuration) */
+    double inscribed_radius; /**< v_a (eq. 17): largest origin-centred ball inside; 0 when flat */
+    double max_speed;     /**< v_max: largest vertex norm */
+} tendon_polytope;
+
+/**
+ * Tendon-velocity polytope S_s (figure 4) in the coordinates of n independent
+ * tendons: { s_I : s_min_I <= s_I <= s_max_I, s_min_D <= B s_I <= s_max_D }.
+ * s_min may be NULL (then s_min = -s_max). Every interval must contain 0 and
+ * have positive width. independent: as in tendon_coordination; the set used
+ * is written to independent_out (n ints, may be NULL).
+ */
+TENDON_API int tendon_tendon_polytope(int m, int n, const double *A,
+                                      const double *s_min, const double *s_max,
+                                      const int *independent,
+                                      const tendon_settings *settings,
+                                      int *independent_out,
+                                      tendon_polytope *out, tendon_error *err);
+
+/**
+ * Fingertip velocity polytope S_v = J P (figure 6, eq. 16), with
+ * P = { theta_dot : s_min <= A theta_dot <= s_max } (J is d x n, d <= n).
+ * Square invertible J: S_v = { v : s_min <= A J^-1 v <= s_max }. Otherwise the
+ * convex hull of the images of P's vertices. At a singular configuration S_v is
+ * flat: flat = 1, inscribed_radius = 0, no facets, vertices are the extreme
+ * points within its affine hull.
+ */
+TENDON_API int tendon_velocity_polytope(int m, int n, const double *A, int d,
+                                        const double *J,
+                                        const double *s_min, const double *s_max,
+                                        const tendon_settings *settings,
+                                        tendon_polytope *out, tendon_error *err);
+
+/**
+ * v_a alone, without vertices (fast path for maps). Square J: closed form
+ * min_i min(s_max_i, -s_min_i) / ||row_i(A J^-1)||, 0 when J is singular.
+ * d < n: through the full polytope. flat (optional) is set to 1 when S_v is flat.
+ */
+TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d,
+                                         const double *J,
+                                         const double *s_min, const double *s_max,
+                                         const tendon_settings *settings,
+                                         double *v_a, int *flat, tendon_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* TENDON_TENDON_H */

@@ -1,0 +1,169 @@
+// Status strings, version, settings, and the input checks of common.hpp.
+#include "common.hpp"
+
+#include "version.h"
+
+#include <cstdarg>
+#include <limits>
+
+namespace tendon {
+
+std::string format(const char *fmt, ...) {
+    char buf[TENDON_MESSAGE_SIZE];
+    va_list ap;
+    va_start(ap, fmt);
+    std::vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    return buf;
+}
+
+void fail(int code, const std::string &msg) { throw Error(code, msg); }
+
+int report(tendon_error *err, int code, const char *msg) {
+    if (err) {
+        err->code = code;
+        std::snprintf(err->message, sizeof err->message, "%s", msg ? msg : "");
+    }
+    return code;
+}
+
+void require_ptr(const void *p, const char *name) {
+    if (!p) fail(TENDON_E_NULL_ARGUMENT, format("%s is NULL", name));
+}
+
+// Sizes are capped so that m*n products and subset counts stay far from int
+// overflow; fingers have a handful of joints and tendons.
+static constexpr int kMaxSize = 64;
+
+void require_dims(int m, int n) {
+    if (n < 1 || n > kMaxSize)
+        fail(TENDON_E_DIMENSION, format("number of joints n = %d must be in 1..%d", n, kMaxSize));
+    if (m < 1 || m > kMaxSize)
+        fail(TENDON_E_DIMENSION, format("number of tendons m = %d must be in 1..%d", m, kMaxSize));
+}
+
+void require_task_dim(int d, int n) {
+    if (d < 1 || d > n)
+        fail(TENDON_E_DIMENSION,
+             format("Jacobian has %d rows but must have 1..n = %d rows (one per task direction)", d, n));
+}
+
+void require_finite(const double *x, int count, const char *name, int cols) {
+    for (int k = 0; k < count; ++k) {
+        if (!std::isfinite(x[k])) {
+            if (cols > 0)
+                fail(TENDON_E_NOT_FINITE, format("%s[%d][%d] = %g is not finite", name, k / cols,
+                                                 k % cols, x[k]));
+            fail(TENDON_E_NOT_FINITE, format("%s[%d] = %g is not finite", name, k, x[k]));
+        }
+    }
+}
+
+void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &hi) {
+    require_ptr(s_max, "s_max");
+    require_finite(s_max, m, "s_max");
+    if (s_min) require_finite(s_min, m, "s_min");
+    lo.resize(m);
+    hi.resize(m);
+    for (int i = 0; i < m; ++i) {
+        hi[i] = s_max[i];
+        lo[i] = s_min ? s_min[i] : -s_max[i];
+        if (!(lo[i] < hi[i]))
+            fail(TENDON_E_LIMITS,
+                 format("tendon speed limit s_min[%d] = %g must be < s_max[%d] = %g", i, lo[i], i, hi[i]));
+        // Standing still is always allowed: the limit interval contains 0.
+        if (lo[i] > 0.0 || hi[i] < 0.0)
+            fail(TENDON_E_LIMITS,
+                 format("tendon speed limits [%g, %g] of tendon %d must contain 0", lo[i], hi[i], i));
+    }
+}
+
+int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {
+    if (M.size() == 0) return 0;
+    Eigen::JacobiSVD<Mat> svd(M);
+    const Vec &s = svd.singularValues();
+    if (s.size() == 0 || !(s[0] > 0.0)) return 0;
+    int r = 0;
+    for (int i = 0; i < s.size(); ++i)
+        if (s[i] > rank_tol * s[0]) ++r;
+    return r;
+}
+
+void require_rank(const CMap &A, double rank_tol) {
+    int r = numerical_rank(A, rank_tol);
+    if (r < A.cols())
+        fail(TENDON_E_RANK_DEFICIENT,
+             format("structure matrix A (%dx%d) has rank %d < n = %d: some joint motions leave every "
+                    "tendon still",
+                    int(A.rows()), int(A.cols()), r, int(A.cols())));
+}
+
+bool next_combination(std::vector<int> &idx, int n) {
+    const int k = int(idx.size());
+    int i = k - 1;
+    while (i >= 0 && idx[i] == n - k + i) --i;
+    if (i < 0) return false;
+    ++idx[i];
+    for (int j = i + 1; j < k; ++j) idx[j] = idx[j - 1] + 1;
+    return true;
+}
+
+double binomial(int n, int k) {
+    if (k < 0 || k > n) return 0.0;
+    double r = 1.0;
+    for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+    return r;
+}
+
+tendon_settings settings_or_default(const tendon_settings *s) {
+    tendon_settings d;
+    tendon_settings_default(&d);
+    if (!s) return d;
+    auto positive = [](double v, const char *name) {
+        if (!(std::isfinite(v) && v > 0.0))
+            fail(TENDON_E_INVALID_ARGUMENT, format("settings.%s = %g must be finite and > 0", name, v));
+    };
+    positive(s->rank_tol, "rank_tol");
+    positive(s->vertex_tol, "vertex_tol");
+    positive(s->isotropy_tol, "isotropy_tol");
+    positive(s->max_combinations, "max_combinations");
+    return *s;
+}
+
+}  // namespace tendon
+
+using namespace tendon;
+
+extern "C" {
+
+TENDON_API const char *tendon_status_string(int code) {
+    switch (code) {
+        case TENDON_OK: return "ok";
+        case TENDON_E_NULL_ARGUMENT: return "null argument";
+        case TENDON_E_DIMENSION: return "dimension error";
+        case TENDON_E_NOT_FINITE: return "non-finite input";
+        case TENDON_E_LIMITS: return "invalid speed limits";
+        case TENDON_E_RANK_DEFICIENT: return "rank-deficient structure matrix";
+        case TENDON_E_SINGULAR_SUBSET: return "singular independent tendon set";
+        case TENDON_E_INVALID_ARGUMENT: return "invalid argument";
+        case TENDON_E_BUFFER_TOO_SMALL: return "buffer too small";
+        case TENDON_E_NUMERICAL: return "numerical failure";
+        case TENDON_E_TOO_LARGE: return "problem too large";
+        case TENDON_E_OPTIMIZER: return "optimiser failure";
+        case TENDON_E_OUT_OF_MEMORY: return "out of memory";
+        case TENDON_E_INTERNAL: return "internal error";
+        default: return "unknown status";
+    }
+}
+
+TENDON_API const char *tendon_version(void) { return TENDON_VERSION_STRING; }
+
+TENDON_API void tendon_settings_default(tendon_settings *s) {
+    if (!s) return;
+    s->rank_tol = 1e-13;
+    s->vertex_tol = 1e-9;
+    s->isotropy_tol = 1e-9;
+    s->max_combinations = 2e7;
+}
+
+}  // extern "C"

@@ -1,0 +1,410 @@
+// Velocity polytopes (paper section 4): the tendon-velocity polytope S_s
+// (figure 4), the fingertip velocity polytope S_v (figure 6, eq. 16), and the
+// dexterous manipulating velocity v_a (eq. 17).
+//
+// Everything reduces to one exact routine, `box_polytope`: the polytope
+// { x : lo <= M x <= hi } of a full-column-rank M. Its vertices are the
+// feasible solutions of n linearly independent tight rows (basic solutions),
+// so each is a true extreme point - never a point inside an edge or face - and
+// its facets are the inequalities whose tight vertices span n-1 dimensions.
+// When J is not square and invertible, S_v = J P is the convex hull of the
+// images of P's vertices, computed by `point_hull`.
+#include "polytope.hpp"
+
+#include "ellipsoid.hpp"
+#include "structure.hpp"
+
+#include <algorithm>
+
+namespace tendon {
+
+namespace {
+
+// Halfspace u . x <= b with |u| = 1 (a row of M scaled, one side of it).
+struct Halfspace {
+    Vec u;
+    double b;
+};
+
+bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, double tol) {
+    return (a - b).cwiseAbs().maxCoeff() <= tol;
+}
+
+// Affine dimension of a set of points (rows of V selected by idx).
+int affine_rank(const RowMat &V, const std::vector<int> &idx, double tol) {
+    if (idx.size() <= 1) return 0;
+    Mat D(idx.size() - 1, V.cols());
+    for (size_t k = 1; k < idx.size(); ++k) D.row(k - 1) = V.row(idx[k]) - V.row(idx[0]);
+    Eigen::FullPivLU<Mat> lu(D);
+    lu.setThreshold(tol);
+    return int(lu.rank());
+}
+
+// Facets of a full-dimensional polytope given its vertices and candidate
+// halfspaces (all valid): a halfspace is a facet when its tight vertices
+// have affine rank dim-1; duplicate hyperplanes collapse to one facet.
+void collect_facets(Polytope &P, const std::vector<Halfspace> &hs, double tol) {
+    const int dim = P.dim;
+    std::vector<std::vector<int>> seen;
+    std::vector<Vec> normals;
+    std::vector<double> offsets;
+    for (const Halfspace &h : hs) {
+        std::vector<int> tight;
+        for (int v = 0; v < P.vertices.rows(); ++v)
+            if (std::abs(P.vertices.row(v).dot(h.u) - h.b) <= tol) tight.push_back(v);
+        if (int(tight.size()) < dim) continue;
+        if (affine_rank(P.vertices, tight, tol) != dim - 1) continue;
+        if (std::find(seen.begin(), seen.end(), tight) != seen.end()) continue;
+        seen.push_back(tight);
+        normals.push_back(h.u);
+        offsets.push_back(h.b);
+    }
+    P.normals.resize(normals.size(), dim);
+    P.offsets.resize(offsets.size());
+    for (size_t f = 0; f < normals.size(); ++f) {
+        P.normals.row(f) = normals[f].transpose();
+        P.offsets[f] = offsets[f];
+    }
+    P.facets = std::move(seen);
+}
+
+void finish_measures(Polytope &P) {
+    P.max_speed = P.vertices.rows() ? P.vertices.rowwise().norm().maxCoeff() : 0.0;
+    if (P.flat || P.offsets.size() == 0) {
+        P.inscribed_radius = 0.0;
+    } else {
+        // The origin lies inside (0 is within every speed limit), so every
+        // offset is >= 0; tolerance noise below zero is clipped.
+        P.inscribed_radius = std::max(0.0, P.offsets.minCoeff());
+    }
+}
+
+}  // namespace
+
+Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
+                      const tendon_settings &st) {
+    const int m = int(M.rows()), n = int(M.cols());
+    // Scale each row to unit norm so tolerances mean distances. A zero row
+    // constrains nothing (0 is within its limits) and is dropped.
+    std::vector<Halfspace> hs;
+    std::vector<int> row_of;  // rows kept, for the basis enumeration
+    Mat U(m, n);
+    Vec blo(m), bhi(m);
+    int kept = 0;
+    double scale = 0.0;
+    for (int i = 0; i < m; ++i) {
+        const double rho = M.row(i).norm();
+        if (!(rho > 0.0)) continue;
+        U.row(kept) = M.row(i) / rho;
+        blo[kept] = lo[i] / rho;
+        bhi[kept] = hi[i] / rho;
+        scale = std::max({scale, std::abs(blo[kept]), std::abs(bhi[kept])});
+        ++kept;
+    }
+    if (kept < n)
+        fail(TENDON_E_RANK_DEFICIENT,
+             format("only %d non-zero constraint rows for %d dimensions: the polytope is unbounded",
+                    kept, n));
+    if (binomial(kept, n) * std::ldexp(1.0, n) > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE,
+             format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
+                    kept, n, n, st.max_combinations));
+    const double tol = st.vertex_tol * std::max(scale, 1e-300);
+
+    Polytope P;
+    P.dim = n;
+    P.affine_dim = n;
+    std::vector<Vec> verts;
+    std::vector<int> idx(n);
+    for (int i = 0; i < n; ++i) idx[i] = i;
+    Mat B(n, n);
+    Vec rhs(n), x(n), slack(kept);
+    do {
+        for (int a = 0; a < n; ++a) B.row(a) = U.row(idx[a]);
+        Eigen::PartialPivLU<Mat> lu(B);
+        // A nearly singular basis gives no vertex: its rows are (nearly) parallel.
+        if (!(lu.rcond() > st.rank_tol)) continue;
+        for (unsigned sides = 0; sides < (1u << n); ++sides) {
+            for (int a = 0; a < n; ++a) rhs[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
+            x = lu.solve(rhs);
+            slack.noalias() = U.topRows(kept) * x;
+            bool feasible = true;
+            for (int i = 0; i < kept && feasible; ++i)
+                feasible = slack[i] <= bhi[i] + tol && slack[i] >= blo[i] - tol;
+            if (!feasible) continue;
+            bool dup = false;
+            for (const Vec &v : verts)
+                if (same_point(v, x, tol)) {
+                    dup = true;
+                    break;
+                }
+            if (!dup) verts.push_back(x);
+        }
+    } while (next_combination(idx, kept));
+
+    P.vertices.resize(verts.size(), n);
+    for (size_t v = 0; v < verts.size(); ++v) P.vertices.row(v) = verts[v].transpose();
+    hs.reserve(2 * kept);
+    for (int i = 0; i < kept; ++i) {
+        hs.push_back({U.row(i).transpose(), bhi[i]});
+        hs.push_back({-U.row(i).transpose(), -blo[i]});
+    }
+    collect_facets(P, hs, tol);
+    finish_measures(P);
+    return P;
+}
+
+// Convex hull of points (rows of W) that span all `dim` dimensions.
+// Facets by enumerating dim-subsets of points: each affinely independent
+// subset spans a hyperplane; it is a facet plane when every point lies on one
+// side. A point is a vertex when the facets through it have normals spanning
+// the space. Exact for any dim; the cost C(k, dim) is capped by settings.
+Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
+    const int dim = int(W_in.cols());
+    double scale = 0.0;
+    for (int i = 0; i < W_in.rows(); ++i) scale = std::max(scale, W_in.row(i).norm());
+    const double tol = st.vertex_tol * std::max(scale, 1e-300);
+
+    std::vector<Vec> pts;
+    for (int i = 0; i < W_in.rows(); ++i) {
+        Vec p = W_in.row(i).transpose();
+        bool dup = false;
+        for (const Vec &q : pts)
+            if (same_point(p, q, tol)) {
+                dup = true;
+                break;
+            }
+        if (!dup) pts.push_back(p);
+    }
+    const int k = int(pts.size());
+    RowMat W(k, dim);
+    for (int i = 0; i < k; ++i) W.row(i) = pts[i].transpose();
+
+    Polytope P;
+    P.dim = dim;
+    P.affine_dim = dim;
+    if (binomial(k, dim) * k > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE,
+             format("convex hull of %d points in %d dimensions exceeds settings.max_combinations = %g",
+                    k, dim, st.max_combinations));
+
+    std::vector<Halfspace> hs;
+    if (dim == 1) {
+        // An interval: its two end points are the facets.
+        hs.push_back({Vec::Ones(1), W.col(0).maxCoeff()});
+        hs.push_back({-Vec::Ones(1), -W.col(0).minCoeff()});
+    } else {
+        std::vector<int> idx(dim);
+        for (int i = 0; i < dim; ++i) idx[i] = i;
+        Mat D(dim - 1, dim);
+        do {
+            for (int a = 1; a < dim; ++a) D.row(a - 1) = W.row(idx[a]) - W.row(idx[0]);
+            Eigen::FullPivLU<Mat> lu(D);
+            lu.setThreshold(st.vertex_tol);
+            if (lu.rank() != dim - 1) continue;  // affinely dependent points
+            Vec u = lu.kernel().col(0);
+            u.normalize();
+            const double b = u.dot(W.row(idx[0]));
+            const Vec proj = W * u;
+            if (proj.maxCoeff() - b <= tol)
+                hs.push_back({u, b});
+            else if (proj.minCoeff() - b >= -tol)
+                hs.push_back({-u, -b});
+        } while (next_combination(idx, k));
+    }
+
+    // Facets on all points, then keep only extreme points and re-index.
+    P.vertices = W;
+    collect_facets(P, hs, tol);
+    std::vector<int> keep, new_index(k, -1);
+    for (int v = 0; v < k; ++v) {
+        std::vector<int> on;
+        for (size_t f = 0; f < P.facets.size(); ++f)
+            if (std::find(P.facets[f].begin(), P.facets[f].end(), v) != P.facets[f].end())
+                on.push_back(int(f));
+        Mat Nv(on.size(), dim);
+        for (size_t a = 0; a < on.size(); ++a) Nv.row(a) = P.normals.row(on[a]);
+        if (on.size() >= size_t(dim) && Eigen::FullPivLU<Mat>(Nv).rank() == dim) {
+            new_index[v] = int(keep.size());
+            keep.push_back(v);
+        }
+    }
+    RowMat V(keep.size(), dim);
+    for (size_t a = 0; a < keep.size(); ++a) V.row(a) = W.row(keep[a]);
+    P.vertices = V;
+    for (auto &f : P.facets) {
+        std::vector<int> g;
+        for (int v : f)
+            if (new_index[v] >= 0) g.push_back(new_index[v]);
+        f = g;
+    }
+    finish_measures(P);
+    return P;
+}
+
+Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                           const tendon_settings &st) {
+    const int n = int(A.cols()), d = int(J.rows());
+    if (d == n) {
+        Eigen::PartialPivLU<Mat> lu{Mat(J)};
+        if (lu.rcond() > st.rank_tol) {
+            // S_v = { v : lo <= A J^-1 v <= hi }, with (A J^-1)^T = J^-T A^T.
+            const Mat M = Mat(A) * lu.inverse();
+            return box_polytope(M, lo, hi, st);
+        }
+    }
+    // Projection (d < n) or singular J: hull of J times the vertices of P.
+    const Polytope joint = box_polytope(Mat(A), lo, hi, st);
+    const RowMat W = joint.vertices * J.transpose();
+    Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
+    const Vec &sv = svd.singularValues();
+    int r = 0;
+    for (int i = 0; i < sv.size(); ++i)
+        if (sv[0] > 0.0 && sv[i] > st.rank_tol * sv[0]) ++r;
+    if (r == d) return point_hull(W, st);
+
+    // Flat: hull inside the r-dimensional range of J, then back to task space.
+    Polytope P;
+    P.dim = d;
+    P.affine_dim = r;
+    P.flat = true;
+    if (r == 0) {
+        P.vertices = RowMat::Zero(1, d);
+    } else {
+        const Mat Ur = svd.matrixU().leftCols(r);
+        const Polytope inner = point_hull(W * Ur, st);
+        P.vertices = inner.vertices * Ur.transpose();
+    }
+    finish_measures(P);
+    return P;
+}
+
+Polytope tendon_space_polytope(const CMap &A, const Vec &lo, const Vec &hi, const int *independent,
+                               const tendon_settings &st, std::vector<int> &used) {
+    const Coordination c = coordination(A, independent, st);
+    used = c.independent;
+    // In coordinates s_I, every tendon speed is row i of A A_I^-1 times s_I.
+    const Mat M = Mat(A) * c.AI_inv;
+    return box_polytope(M, lo, hi, st);
+}
+
+double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                          const tendon_settings &st, bool *flat) {
+    const int n = int(A.cols()), d = int(J.rows());
+    if (d != n) {
+        Polytope P = velocity_polytope(A, J, lo, hi, st);
+        if (flat) *flat = P.flat;
+        return P.inscribed_radius;
+    }
+    Eigen::PartialPivLU<Mat> lu{Mat(J)};
+    if (!(lu.rcond() > st.rank_tol)) {
+        if (flat) *flat = true;
+        return 0.0;
+    }
+    if (flat) *flat = false;
+    const Mat M = Mat(A) * lu.inverse();
+    double va = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < M.rows(); ++i) {
+        const double rho = M.row(i).norm();
+        if (rho > 0.0) va = std::min(va, std::min(hi[i], -lo[i]) / rho);
+    }
+    return va;
+}
+
+void write_polytope(const Polytope &P, tendon_polytope *out) {
+    int inc = 0;
+    for (const auto &f : P.facets) inc += int(f.size());
+    out->dim = P.dim;
+    out->n_vertices = int(P.vertices.rows());
+    out->n_facets = int(P.facets.size());
+    out->n_incidences = inc;
+    out->affine_dim = P.affine_dim;
+    out->flat = P.flat;
+    out->inscribed_radius = P.inscribed_radius;
+    out->max_speed = P.max_speed;
+    if (out->cap_vertices < out->n_vertices || out->cap_facets < out->n_facets ||
+        out->cap_incidences < inc)
+        fail(TENDON_E_BUFFER_TOO_SMALL,
+             format("polytope needs %d vertices, %d facets, %d incidences; capacities are %d, %d, %d",
+                    out->n_vertices, out->n_facets, inc, out->cap_vertices, out->cap_facets,
+                    out->cap_incidences));
+    if (out->n_vertices) require_ptr(out->vertices, "polytope.vertices");
+    if (out->n_facets) {
+        require_ptr(out->normals, "polytope.normals");
+        require_ptr(out->offsets, "polytope.offsets");
+        require_ptr(out->facet_vertices, "polytope.facet_vertices");
+    }
+    require_ptr(out->facet_start, "polytope.facet_start");
+    if (out->n_vertices) MMap(out->vertices, out->n_vertices, P.dim) = P.vertices;
+    int pos = 0;
+    for (int f = 0; f < out->n_facets; ++f) {
+        for (int k = 0; k < P.dim; ++k) out->normals[f * P.dim + k] = P.normals(f, k);
+        out->offsets[f] = P.offsets[f];
+        out->facet_start[f] = pos;
+        for (int v : P.facets[f]) out->facet_vertices[pos++] = v;
+    }
+    out->facet_start[out->n_facets] = pos;
+}
+
+}  // namespace tendon
+
+using namespace tendon;
+
+extern "C" {
+
+TENDON_API int tendon_tendon_polytope(int m, int n, const double *A, const double *s_min,
+                                      const double *s_max, const int *independent,
+                                      const tendon_settings *settings, int *independent_out,
+                                      tendon_polytope *out, tendon_error *err) {
+    return guard(err, [&] {
+        require_dims(m, n);
+        require_ptr(A, "A");
+        require_ptr(out, "out");
+        require_finite(A, m * n, "A", n);
+        const tendon_settings st = settings_or_default(settings);
+        Vec lo, hi;
+        read_limits(m, s_min, s_max, lo, hi);
+        CMap Am(A, m, n);
+        require_rank(Am, st.rank_tol);
+        std::vector<int> used;
+        const Polytope P = tendon_space_polytope(Am, lo, hi, independent, st, used);
+        if (independent_out) std::copy(used.begin(), used.end(), independent_out);
+        write_polytope(P, out);
+    });
+}
+
+TENDON_API int tendon_velocity_polytope(int m, int n, const double *A, int d, const double *J,
+                                        const double *s_min, const double *s_max,
+                                        const tendon_settings *settings, tendon_polytope *out,
+                                        tendon_error *err) {
+    return guard(err, [&] {
+        check_A_J(m, n, A, d, J);
+        require_ptr(out, "out");
+        const tendon_settings st = settings_or_default(settings);
+        Vec lo, hi;
+        read_limits(m, s_min, s_max, lo, hi);
+        CMap Am(A, m, n), Jm(J, d, n);
+        require_rank(Am, st.rank_tol);
+        write_polytope(velocity_polytope(Am, Jm, lo, hi, st), out);
+    });
+}
+
+TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d, const double *J,
+                                         const double *s_min, const double *s_max,
+                                         const tendon_settings *settings, double *v_a, int *flat,
+                                         tendon_error *err) {
+    return guard(err, [&] {
+        check_A_J(m, n, A, d, J);
+        require_ptr(v_a, "v_a");
+        const tendon_settings st = settings_or_default(settings);
+        Vec lo, hi;
+        read_limits(m, s_min, s_max, lo, hi);
+        CMap Am(A, m, n), Jm(J, d, n);
+        require_rank(Am, st.rank_tol);
+        bool f = false;
+        *v_a = dexterous_velocity(Am, Jm, lo, hi, st, &f);
+        if (flat) *flat = f;
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,29 @@
+// Polytope computations shared with the batch maps and the design code.
+#pragma once
+
+#include "common.hpp"
+
+namespace tendon {
+
+struct Polytope {
+    int dim = 0, affine_dim = 0;
+    bool flat = false;
+    RowMat vertices;                        // k x dim
+    RowMat normals;                         // f x dim, outward unit normals
+    Vec offsets;                            // f
+    std::vector<std::vector<int>> facets;   // vertex indices per facet
+    double inscribed_radius = 0.0, max_speed = 0.0;
+};
+
+// { x : lo <= M x <= hi }, M of full column rank, 0 in [lo, hi].
+Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
+                      const tendon_settings &st);
+// Convex hull of full-dimensional points (rows).
+Polytope point_hull(const RowMat &W, const tendon_settings &st);
+Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                           const tendon_settings &st);
+// v_a without vertices; *flat set when S_v is flat.
+double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                          const tendon_settings &st, bool *flat);
+
+}  // namespace tendon
