@@ -1,0 +1,33 @@
+"""libtendon: velocity dexterity of tendon-driven fingers.
+
+Implements Li, Zhang & Zhang, "Dexterity analysis on manipulating velocities of
+finger mechanisms": validity of the structure matrix A, the coordination
+relation, the velocity manipulability ellipsoid and isotropy, and the exact
+tendon- and fingertip-velocity polytopes with the dexterous manipulating
+velocity v_a. Every function raises :class:`TendonError` on bad input.
+"""
+
+from . import _ffi
+from .ellipsoid import Ellipsoid, Isotropy, isotropy, velocity_ellipsoid
+from .errors import TendonError
+from .kinematics import (
+    Model,
+    dh_jacobian,
+    finger3_jacobian,
+    jacobian,
+    planar_jacobian,
+    tip_position,
+)
+from .polytope import Polytope, dexterous_velocity, tendon_polytope, velocity_polytope
+from .structure import CoordinationMatrix, StructureReport, coordination, structure_report
+
+__version__: str = _ffi.lib.tendon_version().decode()
+
+__all__ = [
+    "TendonError",
+    "StructureReport", "structure_report", "CoordinationMatrix", "coordination",
+    "Model", "planar_jacobian", "finger3_jacobian", "dh_jacobian", "jacobian", "tip_position",
+    "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
+    "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",
+    "__version__",
+]

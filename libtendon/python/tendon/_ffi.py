@@ -1,0 +1,208 @@
+"""ctypes binding of libtendon's C API: loads the library, declares every
+argtype/restype once, converts arrays, and turns status codes into TendonError.
+
+Only this module touches ctypes; the other modules call `call()` with numpy
+arrays made by `matrix()` / `vector()`.
+"""
+
+from __future__ import annotations
+
+import ctypes as C
+import os
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from .errors import TendonError
+
+_dbl_p = np.ctypeslib.ndpointer(np.float64, flags="C_CONTIGUOUS")
+_int_p = np.ctypeslib.ndpointer(np.int32, flags="C_CONTIGUOUS")
+_opt_dbl = C.c_void_p  # optional double* (None or an address)
+_opt_int = C.c_void_p
+
+
+class Error(C.Structure):
+    _fields_ = [("code", C.c_int), ("message", C.c_char * 256)]
+
+
+class Settings(C.Structure):
+    _fields_ = [
+        ("rank_tol", C.c_double),
+        ("vertex_tol", C.c_double),
+        ("isotropy_tol", C.c_double),
+        ("max_combinations", C.c_double),
+    ]
+
+
+class StructureReport(C.Structure):
+    _fields_ = [
+        ("rank", C.c_int),
+        ("has_tension_vector", C.c_int),
+        ("tension_margin", C.c_double),
+        ("contiguous", C.c_int),
+        ("pseudo_triangular", C.c_int),
+        ("controllable", C.c_int),
+        ("reasons", C.c_uint),
+        ("reason_text", C.c_char * 512),
+    ]
+
+
+class Kinematics(C.Structure):
+    _fields_ = [("model", C.c_int), ("n_joints", C.c_int), ("params", C.c_void_p)]
+
+
+class EllipsoidSummary(C.Structure):
+    _fields_ = [("rank", C.c_int), ("volume", C.c_double), ("condition", C.c_double)]
+
+
+class IsotropyResult(C.Structure):
+    _fields_ = [("isotropic", C.c_int), ("c", C.c_double), ("residual", C.c_double)]
+
+
+class Polytope(C.Structure):
+    _fields_ = [
+        ("cap_vertices", C.c_int),
+        ("cap_facets", C.c_int),
+        ("cap_incidences", C.c_int),
+        ("vertices", C.c_void_p),
+        ("normals", C.c_void_p),
+        ("offsets", C.c_void_p),
+        ("facet_start", C.c_void_p),
+        ("facet_vertices", C.c_void_p),
+        ("dim", C.c_int),
+        ("n_vertices", C.c_int),
+        ("n_facets", C.c_int),
+        ("n_incidences", C.c_int),
+        ("affine_dim", C.c_int),
+        ("flat", C.c_int),
+        ("inscribed_radius", C.c_double),
+        ("max_speed", C.c_double),
+    ]
+
+
+MODEL_PLANAR, MODEL_FINGER3, MODEL_DH = 1, 2, 3
+E_BUFFER_TOO_SMALL = -108
+
+_ERR = C.POINTER(Error)
+_SET = C.c_void_p  # const tendon_settings* (None = defaults)
+
+# name: (restype, argtypes). The single declaration of the C API's signatures.
+SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
+    "tendon_status_string": (C.c_char_p, [C.c_int]),
+    "tendon_version": (C.c_char_p, []),
+    "tendon_settings_default": (None, [C.POINTER(Settings)]),
+    "tendon_structure_analyze": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, _SET, _dbl_p, C.POINTER(StructureReport), _ERR]),
+    "tendon_coordination": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, _opt_int, _SET, _int_p, _int_p, _dbl_p, _ERR]),
+    "tendon_task_dim": (C.c_int, [C.POINTER(Kinematics), C.POINTER(C.c_int), _ERR]),
+    "tendon_jacobian": (C.c_int, [C.POINTER(Kinematics), _dbl_p, _dbl_p, _ERR]),
+    "tendon_tip_position": (C.c_int, [C.POINTER(Kinematics), _dbl_p, _dbl_p, _ERR]),
+    "tendon_velocity_ellipsoid": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _SET, _dbl_p, _dbl_p, _dbl_p,
+                  C.POINTER(EllipsoidSummary), _ERR]),
+    "tendon_isotropy": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _SET, C.POINTER(IsotropyResult), _ERR]),
+    "tendon_tendon_polytope": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _opt_int, _SET, _int_p,
+                  C.POINTER(Polytope), _ERR]),
+    "tendon_velocity_polytope": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
+                  C.POINTER(Polytope), _ERR]),
+    "tendon_dexterous_velocity": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
+                  C.POINTER(C.c_double), C.POINTER(C.c_int), _ERR]),
+}
+
+
+def _candidates() -> list[Path]:
+    """Where the shared library may be: $TENDON_LIBRARY first, then each
+    directory of the package's __path__ (editable installs have several)."""
+    out = []
+    env = os.environ.get("TENDON_LIBRARY")
+    if env:
+        out.append(Path(env))
+    from . import __path__ as pkg_path  # type: ignore[attr-defined]
+
+    for d in pkg_path:
+        out.append(Path(d) / "libtendon.so")
+    return out
+
+
+def _load() -> C.CDLL:
+    tried = []
+    for path in _candidates():
+        if path.is_file():
+            lib = C.CDLL(str(path))
+            for name, (res, args) in SIGNATURES.items():
+                fn = getattr(lib, name)
+                fn.restype = res
+                fn.argtypes = args
+            return lib
+        tried.append(str(path))
+    raise ImportError("libtendon shared library not found; looked in: " + ", ".join(tried))
+
+
+lib = _load()
+
+
+def status_string(code: int) -> str:
+    return lib.tendon_status_string(code).decode()
+
+
+def call(name: str, *args: Any) -> int:
+    """Call a C function whose last argument is tendon_error*; raise on failure
+    (except a buffer-too-small status, returned for the caller to retry)."""
+    err = Error()
+    rc = getattr(lib, name)(*args, C.byref(err))
+    if rc != 0 and rc != E_BUFFER_TOO_SMALL:
+        raise TendonError(err.message.decode(errors="replace"), rc, status_string(rc))
+    return rc
+
+
+def matrix(x: Any, name: str, cols: int | None = None) -> np.ndarray:
+    """A C-contiguous float64 2-D array, or TendonError naming `name`."""
+    try:
+        a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
+    except (TypeError, ValueError) as exc:
+        raise TendonError(f"{name} must be a matrix of numbers: {exc}") from None
+    if a.ndim != 2:
+        raise TendonError(f"{name} must be a 2-D matrix, got an array of shape {a.shape}")
+    if a.size == 0:
+        raise TendonError(f"{name} is empty (shape {a.shape})")
+    if cols is not None and a.shape[1] != cols:
+        raise TendonError(f"{name} is {a.shape[0]}x{a.shape[1]} but must have {cols} columns (one per joint)")
+    return a
+
+
+def vector(x: Any, name: str, length: int | None = None) -> np.ndarray:
+    """A C-contiguous float64 1-D array, or TendonError naming `name`."""
+    try:
+        a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
+    except (TypeError, ValueError) as exc:
+        raise TendonError(f"{name} must be a vector of numbers: {exc}") from None
+    if a.ndim == 0:
+        a = a.reshape(1)
+    if a.ndim != 1:
+        raise TendonError(f"{name} must be a 1-D vector, got an array of shape {a.shape}")
+    if length is not None and a.shape[0] != length:
+        raise TendonError(f"{name} has {a.shape[0]} entries but {length} are expected")
+    return a
+
+
+def indices(x: Sequence[int] | None, name: str, length: int) -> np.ndarray | None:
+    if x is None:
+        return None
+    try:
+        raw = np.asarray(x)
+        a = np.ascontiguousarray(raw, dtype=np.int32)
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise TendonError(f"{name} must be a list of tendon indices: {exc}") from None
+    if raw.dtype.kind not in "iu" or a.ndim != 1 or a.shape[0] != length:
+        raise TendonError(f"{name} must be {length} integer tendon indices, got {list(np.ravel(raw))}")
+    return a
+
+
+def address(a: np.ndarray | None) -> int | None:
+    return None if a is None else a.ctypes.data

@@ -1,0 +1,131 @@
+"""The whole analysis of one design, as one JSON-ready dict: what
+`tendon analyze` prints and what the reports tabulate."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from .design_file import Design
+from .ellipsoid import isotropy, velocity_ellipsoid
+from .errors import TendonError
+from .kinematics import Model
+from .polytope import Polytope, tendon_polytope, velocity_polytope
+from .structure import coordination, structure_report
+
+
+def _num(x: float) -> float | str:
+    """JSON has no infinity: +inf becomes the string "inf"."""
+    return "inf" if math.isinf(x) else float(x)
+
+
+def polytope_dict(P: Polytope) -> dict[str, Any]:
+    return {
+        "vertices": P.vertices.tolist(),
+        "facets": [{"normal": P.normals[f].tolist(), "offset": float(P.offsets[f]),
+                    "vertices": [int(i) for i in P.facet_vertices[f]]}
+                   for f in range(len(P.offsets))],
+        "flat": P.flat,
+        "affine_dim": P.affine_dim,
+        "v_a": P.inscribed_radius,
+        "v_max": P.max_speed,
+    }
+
+
+def analyze(design: Design) -> dict[str, Any]:
+    """Every quantity of the paper's sections 2-4 for `design`. A design that is
+    not controllable still gets its structure verdict with the reasons; the
+    quantities that need rank(A) = n are then left out, with a note."""
+    model = Model(design.kinematics)
+    J = model.jacobian(design.q)
+    rep = structure_report(design.A)
+    out: dict[str, Any] = {
+        "name": design.name,
+        "source": design.source,
+        "units": {"length": design.length_unit, "time": design.time_unit, "angle": "rad"},
+        "m": int(design.A.shape[0]),
+        "n": int(design.A.shape[1]),
+        "q": design.q.tolist(),
+        "tip": model.tip(design.q).tolist(),
+        "jacobian": J.tolist(),
+        "structure": {
+            "rank": rep.rank,
+            "controllable": rep.controllable,
+            "pseudo_triangular": rep.pseudo_triangular,
+            "contiguous": rep.contiguous,
+            "tension_vector": None if rep.tension_vector is None else rep.tension_vector.tolist(),
+            "tension_margin": rep.tension_margin,
+            "reasons": list(rep.reasons),
+        },
+    }
+    if rep.rank < design.A.shape[1]:
+        out["skipped"] = "rank(A) < n: no coordination relation, ellipsoid or polytopes exist"
+        return out
+    B = coordination(design.A, design.independent)
+    ell = velocity_ellipsoid(design.A, J)
+    iso = isotropy(design.A, J)
+    Ss = tendon_polytope(design.A, design.s_max, design.s_min, design.independent)
+    Sv = velocity_polytope(design.A, J, design.s_max, design.s_min)
+    out["coordination"] = {"independent": list(B.independent), "dependent": list(B.dependent),
+                           "B": np.asarray(B).tolist()}
+    out["ellipsoid"] = {"radii": ell.radii.tolist(), "axes": ell.axes.tolist(),
+                        "volume": ell.volume, "condition": _num(ell.condition), "rank": ell.rank}
+    out["isotropy"] = {"isotropic": iso.isotropic, "c": iso.c, "residual": iso.residual,
+                       "tol": iso.tol}
+    out["tendon_polytope"] = dict(polytope_dict(Ss), independent=list(Ss.independent))
+    out["velocity_polytope"] = polytope_dict(Sv)
+    return out
+
+
+def _fmt_vec(v: Any, prec: int = 4) -> str:
+    return "(" + ", ".join(f"{x: .{prec}f}" for x in v) + ")"
+
+
+def format_text(r: dict[str, Any]) -> str:
+    """Human-readable rendering of analyze()'s dict."""
+    u = r["units"]
+    speed = f"{u['length']}/{u['time']}"
+    s = r["structure"]
+    lines = [f"{r['name']}  ({r['source']})",
+             f"  {r['n']} joints, {r['m']} tendons; q = {_fmt_vec(r['q'])} rad",
+             "",
+             "Structure matrix (paper section 2)",
+             f"  rank {s['rank']}, contiguous routing: {'yes' if s['contiguous'] else 'no'}, "
+             f"pseudo-triangular: {'yes' if s['pseudo_triangular'] else 'no'}"]
+    if s["tension_vector"] is not None:
+        lines.append(f"  tension vector t = {_fmt_vec(s['tension_vector'])}  (margin min/mean = "
+                     f"{s['tension_margin']:.4f})")
+    lines.append(f"  controllable: {'YES' if s['controllable'] else 'NO'}")
+    lines += [f"    - {why}" for why in s["reasons"]]
+    if "skipped" in r:
+        lines += ["", f"  {r['skipped']}"]
+        return "\n".join(lines)
+    c = r["coordination"]
+    lines += ["", f"Coordination relation (eq. 5), independent tendons {c['independent']}"]
+    for k, row in zip(c["dependent"], c["B"]):
+        terms = " ".join(f"{b:+.4f}*s{i}" for b, i in zip(row, c["independent"]))
+        lines.append(f"  s{k} = {terms}")
+    e, iso = r["ellipsoid"], r["isotropy"]
+    cond = e["condition"] if isinstance(e["condition"], str) else f"{e['condition']:.4f}"
+    lines += ["", "Velocity manipulability ellipsoid (eq. 8), per unit tendon-speed norm",
+              f"  semi-axes {_fmt_vec(e['radii'])} {speed}, volume {e['volume']:.4f}, "
+              f"condition {cond}",
+              f"  isotropic (eq. 10): {'YES' if iso['isotropic'] else 'no'}; c = {iso['c']:.6f}, "
+              f"relative residual {iso['residual']:.2e} (tol {iso['tol']:.0e})"]
+    for title, key in (("Tendon-velocity polytope S_s (figure 4), coordinates "
+                        f"s{r['tendon_polytope']['independent']}", "tendon_polytope"),
+                       ("Fingertip velocity polytope S_v (figure 6)", "velocity_polytope")):
+        P = r[key]
+        lines += ["", f"{title}: {len(P['vertices'])} vertices, {len(P['facets'])} facets"
+                  + (" - FLAT (singular configuration)" if P["flat"] else "")]
+        for i, v in enumerate(P["vertices"]):
+            lines.append(f"  p{i + 1:<3d}{_fmt_vec(v)}")
+    v = r["velocity_polytope"]
+    lines += ["", f"Dexterous manipulating velocity v_a (eq. 17) = {v['v_a']:.6f} {speed}",
+              f"Largest fingertip speed v_max            = {v['v_max']:.6f} {speed}"]
+    return "\n".join(lines)
+
+
+__all__ = ["analyze", "format_text", "polytope_dict", "TendonError"]

@@ -1,0 +1,92 @@
+"""The `tendon` command line.
+
+    tendon analyze DESIGN [--json]
+
+DESIGN is a YAML/JSON design file, or the name of a design shipped with the
+package (see `tendon designs`). Errors print one line and exit with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from importlib import resources
+from pathlib import Path
+from typing import Callable, Sequence
+
+from .errors import TendonError
+
+#: subcommand name -> function(subparsers) registering it; other modules add theirs.
+COMMANDS: dict[str, Callable[[argparse._SubParsersAction], None]] = {}
+
+
+def builtin_designs() -> dict[str, Path]:
+    root = resources.files("tendon") / "designs"
+    return {Path(str(p)).stem: Path(str(p)) for p in root.iterdir() if str(p).endswith(".yaml")}
+
+
+def resolve_design(arg: str) -> Path:
+    """A path, or the name of a shipped design."""
+    p = Path(arg)
+    if p.exists() or p.suffix:
+        return p
+    shipped = builtin_designs()
+    if arg in shipped:
+        return shipped[arg]
+    raise TendonError(f"{arg}: no such design file, and no shipped design of that name "
+                      f"(shipped: {', '.join(sorted(shipped))})")
+
+
+def _analyze(args: argparse.Namespace) -> int:
+    from .analysis import analyze, format_text
+    from .design_file import load_design
+
+    result = analyze(load_design(resolve_design(args.design)))
+    print(json.dumps(result, indent=2) if args.json else format_text(result))
+    return 0
+
+
+def _designs(args: argparse.Namespace) -> int:
+    for name, path in sorted(builtin_designs().items()):
+        print(f"{name:24s} {path}")
+    return 0
+
+
+def _register_core(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("analyze", help="print the whole analysis of a design file")
+    p.add_argument("design", help="design file (YAML or JSON) or shipped design name")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(func=_analyze)
+    p = sub.add_parser("designs", help="list the designs shipped with the package")
+    p.set_defaults(func=_designs)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from . import __version__
+
+    parser = argparse.ArgumentParser(prog="tendon", description="Velocity dexterity of "
+                                     "tendon-driven fingers (libtendon).")
+    parser.add_argument("--version", action="version", version=f"tendon {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+    _register_core(sub)
+    for register in COMMANDS.values():
+        register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except TendonError as exc:
+        print(f"tendon: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("tendon: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,230 @@
+"""Finger design files (YAML or JSON): kinematics, configuration with explicit
+units, structure matrix, tendon speed limits.
+
+Numbers may be written as expressions such as ``10/sqrt(2)`` or ``3*sqrt(6)/4``
+(arithmetic, ``sqrt``, ``sin``, ``cos``, ``tan``, ``pi``), so the paper's exact
+values can be typed as printed. Every problem raises TendonError with one line
+naming the file, the key and what is wrong.
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import math
+import operator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from .errors import TendonError
+from .kinematics import KinematicsSpec
+
+_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
+_FUNCS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan}
+_CONSTS = {"pi": math.pi}
+_OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
+        ast.Div: operator.truediv, ast.Pow: operator.pow}
+
+TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
+            "limits", "independent", "joint_limits"}
+
+
+@dataclass(frozen=True)
+class Design:
+    """A parsed design file. Angles are stored in radians."""
+
+    name: str
+    kinematics: KinematicsSpec  #: ("planar"|"finger3"|"dh", params), DH angles in rad
+    q: np.ndarray  #: working configuration [rad]
+    A: np.ndarray  #: m x n structure matrix
+    s_max: np.ndarray
+    s_min: np.ndarray | None
+    independent: tuple[int, ...] | None
+    q_min: np.ndarray | None  #: joint limits [rad], if given
+    q_max: np.ndarray | None
+    length_unit: str
+    time_unit: str
+    source: str
+    raw: dict
+
+    @property
+    def speed_unit(self) -> str:
+        return f"{self.length_unit}/{self.time_unit}"
+
+
+class _Reader:
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, key: str, problem: str) -> TendonError:
+        return TendonError(f"{self.source}: key '{key}': {problem}")
+
+    def number(self, x: Any, key: str) -> float:
+        if isinstance(x, bool):
+            raise self.fail(key, f"expected a number, got {x!r}")
+        if isinstance(x, (int, float)):
+            v = float(x)
+        elif isinstance(x, str):
+            v = self.expression(x, key)
+        else:
+            raise self.fail(key, f"expected a number, got {x!r}")
+        if not math.isfinite(v):
+            raise self.fail(key, f"{x!r} is not a finite number")
+        return v
+
+    def expression(self, text: str, key: str) -> float:
+        try:
+            tree = ast.parse(text, mode="eval")
+        except SyntaxError:
+            raise self.fail(key, f"{text!r} is not a number or arithmetic expression") from None
+
+        def ev(node: ast.AST) -> float:
+            if isinstance(node, ast.Expression):
+                return ev(node.body)
+            if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) \
+                    and not isinstance(node.value, bool):
+                return float(node.value)
+            if isinstance(node, ast.BinOp) and type(node.op) in _OPS:
+                return _OPS[type(node.op)](ev(node.left), ev(node.right))
+            if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+                v = ev(node.operand)
+                return -v if isinstance(node.op, ast.USub) else v
+            if isinstance(node, ast.Name) and node.id in _CONSTS:
+                return _CONSTS[node.id]
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+                    and node.func.id in _FUNCS and len(node.args) == 1 and not node.keywords):
+                return _FUNCS[node.func.id](ev(node.args[0]))
+            raise self.fail(key, f"{text!r} uses something other than numbers, + - * / **, "
+                                 f"sqrt, sin, cos, tan and pi")
+
+        try:
+            return ev(tree)
+        except (ZeroDivisionError, ValueError, OverflowError) as exc:
+            raise self.fail(key, f"{text!r} cannot be evaluated: {exc}") from None
+
+    def vector(self, x: Any, key: str, length: int | None = None) -> np.ndarray:
+        if not isinstance(x, list) or not x:
+            raise self.fail(key, f"expected a non-empty list of numbers, got {x!r}")
+        if length is not None and len(x) != length:
+            raise self.fail(key, f"expected {length} numbers, got {len(x)}")
+        return np.array([self.number(v, f"{key}[{i}]") for i, v in enumerate(x)])
+
+    def matrix(self, x: Any, key: str, cols: int | None = None) -> np.ndarray:
+        if not isinstance(x, list) or not x:
+            raise self.fail(key, f"expected a non-empty list of rows, got {x!r}")
+        rows = [self.vector(r, f"{key}[{i}]") for i, r in enumerate(x)]
+        width = cols if cols is not None else len(rows[0])
+        for i, r in enumerate(rows):
+            if len(r) != width:
+                raise self.fail(f"{key}[{i}]", f"row has {len(r)} entries but {width} are expected")
+        return np.array(rows)
+
+    def mapping(self, x: Any, key: str, required: set[str], optional: set[str]) -> dict:
+        if not isinstance(x, dict):
+            raise self.fail(key, f"expected a mapping, got {x!r}")
+        for k in required:
+            if k not in x:
+                raise self.fail(f"{key}.{k}" if key else k, "is missing")
+        for k in x:
+            if k not in required | optional:
+                allowed = ", ".join(sorted(required | optional))
+                raise self.fail(f"{key}.{k}" if key else str(k), f"unknown key (allowed: {allowed})")
+        return x
+
+    def unit(self, x: Any, key: str) -> float:
+        if x not in _UNITS:
+            raise self.fail(key, f"angle unit must be 'deg' or 'rad', got {x!r}")
+        return _UNITS[x]
+
+
+def parse_design(data: Any, source: str = "<design>") -> Design:
+    """Validate a design given as a dict (as loaded from YAML/JSON)."""
+    r = _Reader(source)
+    d = r.mapping(data, "", {"kinematics", "configuration", "structure_matrix", "limits"},
+                  TOP_KEYS - {"kinematics", "configuration", "structure_matrix", "limits"})
+
+    kin = r.mapping(d["kinematics"], "kinematics", {"model"}, {"lengths", "table", "angle_unit"})
+    model = kin["model"]
+    if model in ("planar", "finger3"):
+        if "lengths" not in kin:
+            raise r.fail("kinematics.lengths", f"is missing (model {model} needs link lengths)")
+        lengths = r.vector(kin["lengths"], "kinematics.lengths", 3 if model == "finger3" else None)
+        spec: KinematicsSpec = (model, lengths)
+        n = len(lengths)
+    elif model == "dh":
+        if "table" not in kin:
+            raise r.fail("kinematics.table", "is missing (model dh needs rows [a, alpha, d, theta0])")
+        if "angle_unit" not in kin:
+            raise r.fail("kinematics.angle_unit", "is missing: say 'deg' or 'rad' for alpha and theta0")
+        scale = r.unit(kin["angle_unit"], "kinematics.angle_unit")
+        table = r.matrix(kin["table"], "kinematics.table", 4)
+        table[:, 1] *= scale
+        table[:, 3] *= scale
+        spec = ("dh", table)
+        n = table.shape[0]
+    else:
+        raise r.fail("kinematics.model", f"must be 'planar', 'finger3' or 'dh', got {model!r}")
+
+    conf = r.mapping(d["configuration"], "configuration", {"unit", "q"}, set())
+    q = r.vector(conf["q"], "configuration.q", n) * r.unit(conf["unit"], "configuration.unit")
+
+    A = r.matrix(d["structure_matrix"], "structure_matrix", n)
+    m = A.shape[0]
+
+    lim = r.mapping(d["limits"], "limits", {"s_max"}, {"s_min"})
+    s_max = r.vector(lim["s_max"], "limits.s_max", m)
+    s_min = r.vector(lim["s_min"], "limits.s_min", m) if "s_min" in lim else None
+
+    independent = None
+    if "independent" in d:
+        ind = d["independent"]
+        if not (isinstance(ind, list) and all(isinstance(i, int) and not isinstance(i, bool) for i in ind)):
+            raise r.fail("independent", f"expected a list of {n} tendon indices, got {ind!r}")
+        independent = tuple(ind)
+
+    q_min = q_max = None
+    if "joint_limits" in d:
+        jl = r.mapping(d["joint_limits"], "joint_limits", {"unit", "lower", "upper"}, set())
+        s = r.unit(jl["unit"], "joint_limits.unit")
+        q_min = r.vector(jl["lower"], "joint_limits.lower", n) * s
+        q_max = r.vector(jl["upper"], "joint_limits.upper", n) * s
+        bad = np.nonzero(q_min >= q_max)[0]
+        if bad.size:
+            i = int(bad[0])
+            raise r.fail(f"joint_limits.lower[{i}]", f"must be below joint_limits.upper[{i}]")
+
+    units = r.mapping(d.get("units", {}), "units", set(), {"length", "time"})
+    name = d.get("name", Path(source).stem)
+    if not isinstance(name, str):
+        raise r.fail("name", f"expected text, got {name!r}")
+    return Design(name=name, kinematics=spec, q=q, A=A, s_max=s_max, s_min=s_min,
+                  independent=independent, q_min=q_min, q_max=q_max,
+                  length_unit=str(units.get("length", "L")), time_unit=str(units.get("time", "s")),
+                  source=source, raw=d)
+
+
+def load_design(path: str | Path) -> Design:
+    """Read and validate a YAML (.yaml/.yml) or JSON (.json) design file."""
+    p = Path(path)
+    source = str(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise TendonError(f"{source}: cannot read design file: {exc.strerror}") from None
+    try:
+        data = json.loads(text) if p.suffix.lower() == ".json" else yaml.safe_load(text)
+    except (json.JSONDecodeError, yaml.YAMLError) as exc:
+        where = ""
+        mark = getattr(exc, "problem_mark", None)
+        if mark is not None:
+            where = f" at line {mark.line + 1}, column {mark.column + 1}"
+        elif isinstance(exc, json.JSONDecodeError):
+            where = f" at line {exc.lineno}, column {exc.colno}"
+        raise TendonError(f"{source}: not valid {'JSON' if p.suffix.lower() == '.json' else 'YAML'}{where}") from None
+    if data is None:
+        raise TendonError(f"{source}: the design file is empty")
+    return parse_design(data, source)
