@@ -9,16 +9,17 @@ package (see `tendon designs`). Errors print one line and exit with status 2.
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 from importlib import resources
 from pathlib import Path
-from typing import Callable, Sequence
+from typing import Sequence
 
 from .errors import TendonError
 
-#: subcommand name -> function(subparsers) registering it; other modules add theirs.
-COMMANDS: dict[str, Callable[[argparse._SubParsersAction], None]] = {}
+#: Modules that add subcommands: each defines register(subparsers).
+COMMAND_MODULES: tuple[str, ...] = ()
 
 
 def builtin_designs() -> dict[str, Path]:
@@ -70,8 +71,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"tendon {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     _register_core(sub)
-    for register in COMMANDS.values():
-        register(sub)
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).register(sub)
     return parser
 
 

@@ -1,0 +1,33 @@
+# The project's commands. Each target first runs the idempotent set-up
+# (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
+# machine `make report` and `make test` are all there is to type.
+.PHONY: setup report test test-cpp test-python bench clean
+
+BUILD ?= build
+PY := .venv/bin/python
+
+setup:
+	@bash libtendon/scripts/setup.sh
+
+# The main job: the analysis of the paper's Example 2.
+report: setup
+	@.venv/bin/tendon analyze paper_example2
+
+$(BUILD)/build.ninja: CMakeLists.txt tests/CMakeLists.txt
+	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+test-cpp: setup $(BUILD)/build.ninja
+	@cmake --build $(BUILD) >/dev/null
+	@cd $(BUILD) && ctest --output-on-failure
+
+test-python: setup
+	@$(PY) -m pytest -q
+
+test: test-cpp test-python
+
+bench: setup $(BUILD)/build.ninja
+	@cmake --build $(BUILD) >/dev/null
+	@$(PY) benchmarks/bench_polytope.py
+
+clean:
+	rm -rf $(BUILD) reports/out
