@@ -27,7 +27,7 @@ test: test-cpp test-python
 
 bench: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) >/dev/null
-	@$(PY) benchmarks/bench_polytope.py
+	@$(PY) tests/bench/bench_polytope.py
 
 clean:
 	rm -rf $(BUILD) reports/out
