@@ -60,3 +60,7 @@ if(TENDON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(TENDON_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()

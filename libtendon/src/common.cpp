@@ -90,7 +90,11 @@ int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {
 }
 
 void require_rank(const CMap &A, double rank_tol) {
-    int r = numerical_rank(A, rank_tol);
+    // Rank-revealing QR: a third of an SVD's cost, and this check runs on
+    // every polytope and map evaluation.
+    Eigen::ColPivHouseholderQR<Mat> qr{Mat(A)};
+    qr.setThreshold(rank_tol);
+    const int r = int(qr.rank());
     if (r < A.cols())
         fail(TENDON_E_RANK_DEFICIENT,
              format("structure matrix A (%dx%d) has rank %d < n = %d: some joint motions leave every "

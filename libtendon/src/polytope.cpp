@@ -20,50 +20,82 @@ namespace tendon {
 
 namespace {
 
-// Halfspace u . x <= b with |u| = 1 (a row of M scaled, one side of it).
-struct Halfspace {
-    Vec u;
-    double b;
+// Candidate halfspaces normals.row(h) . x <= offsets[h], unit normals, all
+// valid for the polytope (a row of M scaled, one side of it).
+struct Halfspaces {
+    RowMat normals;
+    Vec offsets;
 };
+
+// Matrix 1-norm (largest absolute column sum), allocation-free.
+double norm1(const Mat &B) {
+    double best = 0.0;
+    for (int j = 0; j < B.cols(); ++j) {
+        double col = 0.0;
+        for (int i = 0; i < B.rows(); ++i) col += std::abs(B(i, j));
+        best = std::max(best, col);
+    }
+    return best;
+}
+
+// Inverse of a square matrix, or false when it is numerically singular
+// (reciprocal 1-norm condition number at or below rank_tol). The exact
+// condition number comes from the inverse itself, which is cheaper for these
+// small matrices than Eigen's rcond estimate.
+bool invert(const Mat &B, Eigen::PartialPivLU<Mat> &lu, const Mat &I, Mat &Binv, double rank_tol) {
+    lu.compute(B);
+    Binv.noalias() = lu.solve(I);
+    const double cond = norm1(B) * norm1(Binv);
+    return std::isfinite(cond) && 1.0 / cond > rank_tol;
+}
 
 bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, double tol) {
     return (a - b).cwiseAbs().maxCoeff() <= tol;
 }
 
-// Affine dimension of a set of points (rows of V selected by idx).
-int affine_rank(const RowMat &V, const std::vector<int> &idx, double tol) {
-    if (idx.size() <= 1) return 0;
-    Mat D(idx.size() - 1, V.cols());
-    for (size_t k = 1; k < idx.size(); ++k) D.row(k - 1) = V.row(idx[k]) - V.row(idx[0]);
-    Eigen::FullPivLU<Mat> lu(D);
-    lu.setThreshold(tol);
-    return int(lu.rank());
+// Affine dimension of the points V.row(idx[k]) by modified Gram-Schmidt on
+// their differences, in a caller-provided buffer (no allocation per call:
+// this runs once per candidate facet, the polytope's hot loop).
+int affine_rank(const RowMat &V, const std::vector<int> &idx, double tol, RowMat &basis) {
+    int r = 0;
+    const int dim = int(V.cols());
+    for (size_t k = 1; k < idx.size() && r < dim; ++k) {
+        basis.row(r) = V.row(idx[k]) - V.row(idx[0]);
+        for (int j = 0; j < r; ++j) basis.row(r) -= basis.row(r).dot(basis.row(j)) * basis.row(j);
+        const double nrm = basis.row(r).norm();
+        if (nrm > tol) {
+            basis.row(r) /= nrm;
+            ++r;
+        }
+    }
+    return r;
 }
 
 // Facets of a full-dimensional polytope given its vertices and candidate
-// halfspaces (all valid): a halfspace is a facet when its tight vertices
-// have affine rank dim-1; duplicate hyperplanes collapse to one facet.
-void collect_facets(Polytope &P, const std::vector<Halfspace> &hs, double tol) {
+// halfspaces: a halfspace is a facet when its tight vertices have affine
+// rank dim-1; duplicate hyperplanes collapse to one facet.
+void collect_facets(Polytope &P, const Halfspaces &hs, double tol) {
     const int dim = P.dim;
     std::vector<std::vector<int>> seen;
-    std::vector<Vec> normals;
-    std::vector<double> offsets;
-    for (const Halfspace &h : hs) {
-        std::vector<int> tight;
+    std::vector<int> chosen, tight;
+    tight.reserve(P.vertices.rows());
+    RowMat basis(dim, dim);
+    const Mat dots = hs.normals * P.vertices.transpose();  // h x k, one product
+    for (int h = 0; h < hs.normals.rows(); ++h) {
+        tight.clear();
         for (int v = 0; v < P.vertices.rows(); ++v)
-            if (std::abs(P.vertices.row(v).dot(h.u) - h.b) <= tol) tight.push_back(v);
+            if (std::abs(dots(h, v) - hs.offsets[h]) <= tol) tight.push_back(v);
         if (int(tight.size()) < dim) continue;
-        if (affine_rank(P.vertices, tight, tol) != dim - 1) continue;
+        if (affine_rank(P.vertices, tight, tol, basis) != dim - 1) continue;
         if (std::find(seen.begin(), seen.end(), tight) != seen.end()) continue;
         seen.push_back(tight);
-        normals.push_back(h.u);
-        offsets.push_back(h.b);
+        chosen.push_back(h);
     }
-    P.normals.resize(normals.size(), dim);
-    P.offsets.resize(offsets.size());
-    for (size_t f = 0; f < normals.size(); ++f) {
-        P.normals.row(f) = normals[f].transpose();
-        P.offsets[f] = offsets[f];
+    P.normals.resize(chosen.size(), dim);
+    P.offsets.resize(chosen.size());
+    for (size_t f = 0; f < chosen.size(); ++f) {
+        P.normals.row(f) = hs.normals.row(chosen[f]);
+        P.offsets[f] = hs.offsets[chosen[f]];
     }
     P.facets = std::move(seen);
 }
@@ -86,9 +118,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     const int m = int(M.rows()), n = int(M.cols());
     // Scale each row to unit norm so tolerances mean distances. A zero row
     // constrains nothing (0 is within its limits) and is dropped.
-    std::vector<Halfspace> hs;
-    std::vector<int> row_of;  // rows kept, for the basis enumeration
-    Mat U(m, n);
+    RowMat U(m, n);
     Vec blo(m), bhi(m);
     int kept = 0;
     double scale = 0.0;
@@ -105,7 +135,8 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         fail(TENDON_E_RANK_DEFICIENT,
              format("only %d non-zero constraint rows for %d dimensions: the polytope is unbounded",
                     kept, n));
-    if (binomial(kept, n) * std::ldexp(1.0, n) > st.max_combinations)
+    const double bases = binomial(kept, n) * std::ldexp(1.0, n);
+    if (bases > st.max_combinations)
         fail(TENDON_E_TOO_LARGE,
              format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
                     kept, n, n, st.max_combinations));
@@ -114,40 +145,61 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     Polytope P;
     P.dim = n;
     P.affine_dim = n;
-    std::vector<Vec> verts;
+    RowMat V(int(std::min(bases, 4096.0)), n);  // grows by doubling if needed
+    int nv = 0;
     std::vector<int> idx(n);
     for (int i = 0; i < n; ++i) idx[i] = i;
-    Mat B(n, n);
-    Vec rhs(n), x(n), slack(kept);
+    Mat B(n, n), Binv(n, n), G(kept, n);
+    const Mat I = Mat::Identity(n, n);
+    Vec x(n), slack(kept), delta(n);
+    Eigen::PartialPivLU<Mat> lu(n);
+    const RowMat Uk = U.topRows(kept);
     do {
         for (int a = 0; a < n; ++a) B.row(a) = U.row(idx[a]);
-        Eigen::PartialPivLU<Mat> lu(B);
-        // A nearly singular basis gives no vertex: its rows are (nearly) parallel.
-        if (!(lu.rcond() > st.rank_tol)) continue;
-        for (unsigned sides = 0; sides < (1u << n); ++sides) {
-            for (int a = 0; a < n; ++a) rhs[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
-            x = lu.solve(rhs);
-            slack.noalias() = U.topRows(kept) * x;
+        // A (nearly) singular basis has (nearly) parallel rows: no vertex.
+        if (!invert(B, lu, I, Binv, st.rank_tol)) continue;
+        // The 2^n vertices of this basis, visited in Gray-code order: each step
+        // moves one tight row from its upper to its lower limit or back, so x
+        // and the row values U x change by one column of B^-1 and of U B^-1.
+        G.noalias() = Uk * Binv;
+        for (int a = 0; a < n; ++a) delta[a] = blo[idx[a]] - bhi[idx[a]];
+        x.setZero();
+        for (int a = 0; a < n; ++a) x += Binv.col(a) * bhi[idx[a]];
+        slack.noalias() = Uk * x;
+        unsigned gray = 0;
+        for (unsigned step = 0; step < (1u << n); ++step) {
+            if (step) {
+                const int a = __builtin_ctz(step);  // the bit that flips
+                const double sgn = (gray >> a & 1u) ? -1.0 : 1.0;
+                gray ^= 1u << a;
+                x += (sgn * delta[a]) * Binv.col(a);
+                slack += (sgn * delta[a]) * G.col(a);
+            }
+            // Raw loops: these run 2^n C(m,n) times per polytope.
+            const double *sl = slack.data(), *up = bhi.data(), *dn = blo.data();
             bool feasible = true;
             for (int i = 0; i < kept && feasible; ++i)
-                feasible = slack[i] <= bhi[i] + tol && slack[i] >= blo[i] - tol;
+                feasible = sl[i] <= up[i] + tol && sl[i] >= dn[i] - tol;
             if (!feasible) continue;
             bool dup = false;
-            for (const Vec &v : verts)
-                if (same_point(v, x, tol)) {
-                    dup = true;
-                    break;
-                }
-            if (!dup) verts.push_back(x);
+            for (int v = 0; v < nv && !dup; ++v) {
+                const double *row = V.data() + std::ptrdiff_t(v) * n;
+                dup = true;
+                for (int c = 0; c < n && dup; ++c) dup = std::abs(row[c] - x[c]) <= tol;
+            }
+            if (dup) continue;
+            if (nv == V.rows()) V.conservativeResize(2 * nv, n);
+            V.row(nv++) = x.transpose();
         }
     } while (next_combination(idx, kept));
 
-    P.vertices.resize(verts.size(), n);
-    for (size_t v = 0; v < verts.size(); ++v) P.vertices.row(v) = verts[v].transpose();
-    hs.reserve(2 * kept);
+    P.vertices = V.topRows(nv);
+    Halfspaces hs{RowMat(2 * kept, n), Vec(2 * kept)};
     for (int i = 0; i < kept; ++i) {
-        hs.push_back({U.row(i).transpose(), bhi[i]});
-        hs.push_back({-U.row(i).transpose(), -blo[i]});
+        hs.normals.row(2 * i) = U.row(i);
+        hs.offsets[2 * i] = bhi[i];
+        hs.normals.row(2 * i + 1) = -U.row(i);
+        hs.offsets[2 * i + 1] = -blo[i];
     }
     collect_facets(P, hs, tol);
     finish_measures(P);
@@ -188,11 +240,14 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
              format("convex hull of %d points in %d dimensions exceeds settings.max_combinations = %g",
                     k, dim, st.max_combinations));
 
-    std::vector<Halfspace> hs;
+    std::vector<Vec> hn;
+    std::vector<double> hb;
     if (dim == 1) {
         // An interval: its two end points are the facets.
-        hs.push_back({Vec::Ones(1), W.col(0).maxCoeff()});
-        hs.push_back({-Vec::Ones(1), -W.col(0).minCoeff()});
+        hn.push_back(Vec::Ones(1));
+        hb.push_back(W.col(0).maxCoeff());
+        hn.push_back(-Vec::Ones(1));
+        hb.push_back(-W.col(0).minCoeff());
     } else {
         std::vector<int> idx(dim);
         for (int i = 0; i < dim; ++i) idx[i] = i;
@@ -206,11 +261,19 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
             u.normalize();
             const double b = u.dot(W.row(idx[0]));
             const Vec proj = W * u;
-            if (proj.maxCoeff() - b <= tol)
-                hs.push_back({u, b});
-            else if (proj.minCoeff() - b >= -tol)
-                hs.push_back({-u, -b});
+            if (proj.maxCoeff() - b <= tol) {
+                hn.push_back(u);
+                hb.push_back(b);
+            } else if (proj.minCoeff() - b >= -tol) {
+                hn.push_back(-u);
+                hb.push_back(-b);
+            }
         } while (next_combination(idx, k));
+    }
+    Halfspaces hs{RowMat(hn.size(), dim), Vec(hn.size())};
+    for (size_t h = 0; h < hn.size(); ++h) {
+        hs.normals.row(h) = hn[h].transpose();
+        hs.offsets[h] = hb[h];
     }
 
     // Facets on all points, then keep only extreme points and re-index.
@@ -246,11 +309,11 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
                            const tendon_settings &st) {
     const int n = int(A.cols()), d = int(J.rows());
     if (d == n) {
-        Eigen::PartialPivLU<Mat> lu{Mat(J)};
-        if (lu.rcond() > st.rank_tol) {
-            // S_v = { v : lo <= A J^-1 v <= hi }, with (A J^-1)^T = J^-T A^T.
-            const Mat M = Mat(A) * lu.inverse();
-            return box_polytope(M, lo, hi, st);
+        Mat Jinv(n, n);
+        Eigen::PartialPivLU<Mat> lu(n);
+        if (invert(Mat(J), lu, Mat::Identity(n, n), Jinv, st.rank_tol)) {
+            // S_v = { v : lo <= A J^-1 v <= hi }
+            return box_polytope(Mat(A) * Jinv, lo, hi, st);
         }
     }
     // Projection (d < n) or singular J: hull of J times the vertices of P.
@@ -296,13 +359,14 @@ double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec
         if (flat) *flat = P.flat;
         return P.inscribed_radius;
     }
-    Eigen::PartialPivLU<Mat> lu{Mat(J)};
-    if (!(lu.rcond() > st.rank_tol)) {
+    Mat Jinv(n, n);
+    Eigen::PartialPivLU<Mat> lu(n);
+    if (!invert(Mat(J), lu, Mat::Identity(n, n), Jinv, st.rank_tol)) {
         if (flat) *flat = true;
         return 0.0;
     }
     if (flat) *flat = false;
-    const Mat M = Mat(A) * lu.inverse();
+    const Mat M = Mat(A) * Jinv;
     double va = std::numeric_limits<double>::infinity();
     for (int i = 0; i < M.rows(); ++i) {
         const double rho = M.row(i).norm();

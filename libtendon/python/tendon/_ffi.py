@@ -151,11 +151,14 @@ def status_string(code: int) -> str:
     return lib.tendon_status_string(code).decode()
 
 
+_FUNCS: dict[str, Any] = {name: getattr(lib, name) for name in SIGNATURES}
+
+
 def call(name: str, *args: Any) -> int:
     """Call a C function whose last argument is tendon_error*; raise on failure
     (except a buffer-too-small status, returned for the caller to retry)."""
     err = Error()
-    rc = getattr(lib, name)(*args, C.byref(err))
+    rc = _FUNCS[name](*args, C.byref(err))
     if rc != 0 and rc != E_BUFFER_TOO_SMALL:
         raise TendonError(err.message.decode(errors="replace"), rc, status_string(rc))
     return rc

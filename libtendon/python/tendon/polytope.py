@@ -60,25 +60,33 @@ class Polytope:
 
 
 class _Buffers:
+    """Output storage for one C call: one float and one int block, carved into
+    the polytope's arrays (two allocations and two address look-ups per call,
+    which is most of the Python overhead for a small polytope)."""
+
     def __init__(self, dim: int, nv: int, nf: int, ni: int) -> None:
-        self.V = np.empty((max(nv, 1), dim))
-        self.N = np.empty((max(nf, 1), dim))
-        self.b = np.empty(max(nf, 1))
-        self.start = np.empty(max(nf, 1) + 1, dtype=np.int32)
-        self.inc = np.empty(max(ni, 1), dtype=np.int32)
-        self.c = _ffi.Polytope(
-            nv, nf, ni, self.V.ctypes.data, self.N.ctypes.data, self.b.ctypes.data,
-            self.start.ctypes.data, self.inc.ctypes.data)
+        nv, nf, ni = max(nv, 1), max(nf, 1), max(ni, 1)
+        f = np.empty(nv * dim + nf * dim + nf)
+        i = np.empty(nf + 1 + ni, dtype=np.int32)
+        self.V = f[: nv * dim].reshape(nv, dim)
+        self.N = f[nv * dim: (nv + nf) * dim].reshape(nf, dim)
+        self.b = f[(nv + nf) * dim:]
+        self.start = i[: nf + 1]
+        self.inc = i[nf + 1:]
+        fa, ia = f.ctypes.data, i.ctypes.data
+        self.c = _ffi.Polytope(nv, nf, ni, fa, fa + 8 * nv * dim, fa + 8 * (nv + nf) * dim,
+                               ia, ia + 4 * (nf + 1))
 
     def result(self, independent: tuple[int, ...] = ()) -> Polytope:
         c = self.c
-        start = self.start[: c.n_facets + 1]
-        inc = self.inc[: c.n_incidences]
-        facets = tuple(inc[start[f]: start[f + 1]].astype(np.intp) for f in range(c.n_facets))
+        # Views into blocks owned by this result alone: no copies needed.
+        bounds = self.start[: c.n_facets + 1].tolist()
+        inc = self.inc[: c.n_incidences].astype(np.intp)
+        facets = tuple(inc[a:b] for a, b in zip(bounds[:-1], bounds[1:]))
         return Polytope(
-            vertices=self.V[: c.n_vertices].copy(),
-            normals=self.N[: c.n_facets].copy(),
-            offsets=self.b[: c.n_facets].copy(),
+            vertices=self.V[: c.n_vertices],
+            normals=self.N[: c.n_facets],
+            offsets=self.b[: c.n_facets],
             facet_vertices=facets,
             inscribed_radius=c.inscribed_radius,
             max_speed=c.max_speed,

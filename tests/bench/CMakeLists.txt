@@ -1,0 +1,3 @@
+add_executable(bench_polytope bench_polytope.cpp)
+target_compile_features(bench_polytope PRIVATE cxx_std_17)
+target_link_libraries(bench_polytope PRIVATE tendon::tendon)

@@ -1,0 +1,68 @@
+"""Benchmark: Example 2's fingertip velocity polytope through the C API, the
+Python package, and pycapacity (the closest peer library), in one run.
+
+    make bench            # or: .venv/bin/python tests/bench/bench_polytope.py [BUILD_DIR]
+
+Prints a table; the C numbers come from the bench_polytope executable.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import timeit
+from pathlib import Path
+
+import numpy as np
+
+import tendon
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def best_us(fn, number: int) -> float:
+    return min(timeit.repeat(fn, number=number, repeat=5)) / number * 1e6
+
+
+def main() -> int:
+    build = Path(sys.argv[1]) if len(sys.argv) > 1 else REPO / "build"
+    exe = build / "tests" / "bench" / "bench_polytope"
+    c = dict(line.split()[:2] for line in subprocess.run([str(exe)], check=True, capture_output=True,
+                                                         text=True).stdout.splitlines())
+    s2, s3, s6 = np.sqrt(2), np.sqrt(3), np.sqrt(6)
+    A = np.array([[3 * s6 / 4, 0, 0], [-s6 / 4, s3, 0], [-s6 / 4, -s3 / 2, 1.5], [-s6 / 4, -s3 / 2, -1.5]])
+    J = tendon.finger3_jacobian([10 / s2, 10, 10 / s2], np.radians([90, 45, 135]))
+    s = np.array([2.0, 2, 2, 4])
+
+    py = best_us(lambda: tendon.velocity_polytope(A, J, s), 2000)
+    py_va = best_us(lambda: tendon.dexterous_velocity(A, J, s), 5000)
+    P = tendon.velocity_polytope(A, J, s)
+
+    import pycapacity.human as pch
+
+    pc = best_us(lambda: pch.velocity_polytope(J, N=-A.T, dl_min=-s, dl_max=s), 20)
+    Q = pch.velocity_polytope(J, N=-A.T, dl_min=-s, dl_max=s)
+    qv = np.asarray(Q.vertices).T
+    qv = np.unique(np.round(qv, 6), axis=0)
+    dist = np.abs(qv[:, None, :] - P.vertices[None]).max(axis=2).min(axis=1)
+    matched = dist < 1e-4 * P.v_max
+
+    rows = [
+        ("C API  tendon_velocity_polytope", float(c["velocity_polytope_ns"]) / 1e3, "target <= 5 us"),
+        ("C API  tendon_dexterous_velocity (v_a only)", float(c["dexterous_velocity_ns"]) / 1e3, ""),
+        ("Python tendon.velocity_polytope", py, ""),
+        ("Python tendon.dexterous_velocity", py_va, ""),
+        ("pycapacity.human.velocity_polytope 2.1.9", pc, ""),
+    ]
+    print(f"Example 2 velocity polytope (12 vertices, 8 facets, v_a = {P.v_a:.6f})")
+    print(f"{'what':48s} {'time per call':>14s}")
+    for name, us, note in rows:
+        print(f"{name:48s} {us:11.2f} us  {note}")
+    print(f"speed-up of tendon.velocity_polytope over pycapacity: {pc / py:.0f}x (target >= 100x)")
+    print(f"pycapacity returns {len(qv)} distinct points: {matched.sum()} are libtendon's vertices "
+          f"(max difference {dist[matched].max():.1e}), {(~matched).sum()} are not extreme points")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
