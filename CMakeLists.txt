@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(libtendon VERSION 0.1.0 LANGUAGES CXX)
+project(libtendon VERSION 0.1.0 LANGUAGES C CXX)
 
 # Tests only when libtendon is the top-level project (not inside a wheel build).
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT SKBUILD)
@@ -59,6 +59,15 @@ endif()
 if(TENDON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TENDON_BUILD_TESTS)
+  # The C example, run as a smoke test (its Python twin runs under pytest).
+  add_executable(example_01_velocity_polytope libtendon/examples/01_velocity_polytope.c)
+  target_link_libraries(example_01_velocity_polytope PRIVATE tendon::tendon m)
+  add_test(NAME example_01_velocity_polytope COMMAND example_01_velocity_polytope)
+  set_tests_properties(example_01_velocity_polytope PROPERTIES
+    PASS_REGULAR_EXPRESSION "12 vertices, 8 facets, v_a = 7.698004, v_max = 16.329932")
 endif()
 
 if(TENDON_BUILD_BENCHMARKS)
