@@ -10,6 +10,7 @@ endif()
 option(TENDON_BUILD_TESTS "Build the GoogleTest suite" ${_tendon_top})
 option(TENDON_BUILD_BENCHMARKS "Build the benchmarks" ${_tendon_top})
 option(TENDON_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(TENDON_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -46,6 +47,17 @@ if(TENDON_SANITIZE)
   target_link_options(tendon PUBLIC -fsanitize=address,undefined)
 endif()
 
+if(TENDON_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TENDON_BUILD_FUZZERS needs clang (CC=clang CXX=clang++)")
+  endif()
+  # The library gets coverage instrumentation and the sanitizers; the fuzz
+  # targets add libFuzzer's main.
+  target_compile_options(tendon PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  target_link_options(tendon PUBLIC -fsanitize=address,undefined)
+endif()
+
 if(SKBUILD)
   # Wheel: the shared library sits inside the Python package, found by ctypes.
   install(TARGETS tendon LIBRARY DESTINATION tendon)
@@ -59,4 +71,7 @@ endif()
 if(TENDON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TENDON_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

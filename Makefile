@@ -1,7 +1,8 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report test test-cpp test-python bench clean
+.PHONY: setup report test test-cpp test-python bench clean \
+        test-asan test-valgrind fuzz test-hardening
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -29,5 +30,31 @@ bench: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) >/dev/null
 	@$(PY) tests/bench/bench_polytope.py
 
+# --- Hardening (issue 5) ---------------------------------------------------
+# The C/C++ suite under ASan + UBSan (GCC, TENDON_SANITIZE=ON, own build tree).
+ASAN_BUILD ?= build-asan
+test-asan: setup
+	@[ -f $(ASAN_BUILD)/build.ninja ] || cmake -S . -B $(ASAN_BUILD) -G Ninja \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTENDON_SANITIZE=ON -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
+	@cmake --build $(ASAN_BUILD) -j2 --target tendon_tests >/dev/null
+	@ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  $(ASAN_BUILD)/tests/tendon_tests --gtest_brief=1
+
+# The same suite (the Release build of test-cpp) under valgrind memcheck; any
+# error or definite/indirect leak fails.
+test-valgrind: setup $(BUILD)/build.ninja
+	@cmake --build $(BUILD) --target tendon_tests >/dev/null
+	@valgrind --quiet --error-exitcode=1 --leak-check=full \
+	  --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect \
+	  $(BUILD)/tests/tendon_tests --gtest_brief=1
+
+# Bounded libFuzzer run of every target (clang; build-fuzz/), FUZZ_SECONDS each.
+FUZZ_SECONDS ?= 45
+fuzz: setup
+	@tests/fuzz/run.sh $(FUZZ_SECONDS)
+
+test-hardening: test-asan test-valgrind fuzz
+
 clean:
-	rm -rf $(BUILD) reports/out
+	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz reports/out

@@ -123,9 +123,23 @@ tendon_settings settings_or_default(const tendon_settings *s) {
         if (!(std::isfinite(v) && v > 0.0))
             fail(TENDON_E_INVALID_ARGUMENT, format("settings.%s = %g must be finite and > 0", name, v));
     };
-    positive(s->rank_tol, "rank_tol");
-    positive(s->vertex_tol, "vertex_tol");
-    positive(s->isotropy_tol, "isotropy_tol");
+    // rank_tol and vertex_tol are relative: below machine epsilon they cannot
+    // be resolved (a denormal rank_tol let a rank-1 A through and the
+    // ellipsoid/isotropy came back NaN), and at 1 or more every matrix has
+    // rank 0 (any vector passed as a "tension vector" with A^T t != 0).
+    auto relative = [](double v, const char *name) {
+        const double eps = std::numeric_limits<double>::epsilon();
+        if (!(std::isfinite(v) && v >= eps && v < 1.0))
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("settings.%s = %g must be a relative tolerance in [%g, 1)", name, v, eps));
+    };
+    relative(s->rank_tol, "rank_tol");
+    relative(s->vertex_tol, "vertex_tol");
+    // The isotropy residual lies in [0, 1] (c = 0 already gives 1), so a
+    // tolerance of 1 or more would call every finger isotropic.
+    if (!(std::isfinite(s->isotropy_tol) && s->isotropy_tol > 0.0 && s->isotropy_tol < 1.0))
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("settings.isotropy_tol = %g must be in (0, 1)", s->isotropy_tol));
     positive(s->max_combinations, "max_combinations");
     return *s;
 }

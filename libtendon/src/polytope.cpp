@@ -31,19 +31,22 @@ bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, 
 }
 
 // Affine dimension of a set of points (rows of V selected by idx).
-int affine_rank(const RowMat &V, const std::vector<int> &idx, double tol) {
+// rel_tol is relative to the largest pivot (Eigen's setThreshold is relative;
+// passing it an absolute length made the rank depend on the polytope's size).
+int affine_rank(const RowMat &V, const std::vector<int> &idx, double rel_tol) {
     if (idx.size() <= 1) return 0;
     Mat D(idx.size() - 1, V.cols());
     for (size_t k = 1; k < idx.size(); ++k) D.row(k - 1) = V.row(idx[k]) - V.row(idx[0]);
     Eigen::FullPivLU<Mat> lu(D);
-    lu.setThreshold(tol);
+    lu.setThreshold(rel_tol);
     return int(lu.rank());
 }
 
 // Facets of a full-dimensional polytope given its vertices and candidate
 // halfspaces (all valid): a halfspace is a facet when its tight vertices
 // have affine rank dim-1; duplicate hyperplanes collapse to one facet.
-void collect_facets(Polytope &P, const std::vector<Halfspace> &hs, double tol) {
+// tol is an absolute distance, rel_tol the relative rank threshold.
+void collect_facets(Polytope &P, const std::vector<Halfspace> &hs, double tol, double rel_tol) {
     const int dim = P.dim;
     std::vector<std::vector<int>> seen;
     std::vector<Vec> normals;
@@ -53,7 +56,7 @@ void collect_facets(Polytope &P, const std::vector<Halfspace> &hs, double tol) {
         for (int v = 0; v < P.vertices.rows(); ++v)
             if (std::abs(P.vertices.row(v).dot(h.u) - h.b) <= tol) tight.push_back(v);
         if (int(tight.size()) < dim) continue;
-        if (affine_rank(P.vertices, tight, tol) != dim - 1) continue;
+        if (affine_rank(P.vertices, tight, rel_tol) != dim - 1) continue;
         if (std::find(seen.begin(), seen.end(), tight) != seen.end()) continue;
         seen.push_back(tight);
         normals.push_back(h.u);
@@ -69,7 +72,9 @@ void collect_facets(Polytope &P, const std::vector<Halfspace> &hs, double tol) {
 }
 
 void finish_measures(Polytope &P) {
-    P.max_speed = P.vertices.rows() ? P.vertices.rowwise().norm().maxCoeff() : 0.0;
+    // stableNorm: vertices of ~1e200 (huge J) are finite but their plain
+    // norm() overflowed to v_max = inf.
+    P.max_speed = P.vertices.rows() ? P.vertices.rowwise().stableNorm().maxCoeff() : 0.0;
     if (P.flat || P.offsets.size() == 0) {
         P.inscribed_radius = 0.0;
     } else {
@@ -93,11 +98,17 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     int kept = 0;
     double scale = 0.0;
     for (int i = 0; i < m; ++i) {
-        const double rho = M.row(i).norm();
-        if (!(rho > 0.0)) continue;
-        U.row(kept) = M.row(i) / rho;
-        blo[kept] = lo[i] / rho;
-        bhi[kept] = hi[i] / rho;
+        // Norm of the row pre-scaled by its largest entry: a plain norm()
+        // overflows to inf for entries above ~1e154 (the row then became 0 and
+        // its limits 0, a false constraint) and underflows to 0 for denormal
+        // rows (silently dropping a real constraint).
+        const double big = M.row(i).cwiseAbs().maxCoeff();
+        if (!(big > 0.0)) continue;
+        const Vec r = M.row(i).transpose() / big;
+        const double rho = r.norm();  // in [1, sqrt(n)]
+        U.row(kept) = r.transpose() / rho;
+        blo[kept] = lo[i] / big / rho;
+        bhi[kept] = hi[i] / big / rho;
         scale = std::max({scale, std::abs(blo[kept]), std::abs(bhi[kept])});
         ++kept;
     }
@@ -109,7 +120,13 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         fail(TENDON_E_TOO_LARGE,
              format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
                     kept, n, n, st.max_combinations));
-    const double tol = st.vertex_tol * std::max(scale, 1e-300);
+    // Tolerances are relative to the larger of the facet distances and the
+    // candidate's own size: the rounding error of U x grows with |x|, and a
+    // long thin polytope (J nearly singular) has vertices far beyond its
+    // facet distances. With a tolerance from the distances alone, its
+    // vertices all failed the tightness test and S_v came back with no
+    // facets and v_a = 0 although it is full-dimensional.
+    const double base_tol = st.vertex_tol * std::max(scale, 1e-300);
 
     Polytope P;
     P.dim = n;
@@ -127,6 +144,8 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         for (unsigned sides = 0; sides < (1u << n); ++sides) {
             for (int a = 0; a < n; ++a) rhs[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
             x = lu.solve(rhs);
+            if (!x.allFinite()) continue;
+            const double tol = std::max(base_tol, st.vertex_tol * x.cwiseAbs().maxCoeff());
             slack.noalias() = U.topRows(kept) * x;
             bool feasible = true;
             for (int i = 0; i < kept && feasible; ++i)
@@ -144,12 +163,28 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
 
     P.vertices.resize(verts.size(), n);
     for (size_t v = 0; v < verts.size(); ++v) P.vertices.row(v) = verts[v].transpose();
+    // Thinner than the tolerance in some direction (e.g. a limit interval of
+    // width 1e-304 next to widths of 1): within vertex_tol the polytope is
+    // flat, so report it as flat (as for a singular J) instead of returning a
+    // "full-dimensional" polytope with fewer than n+1 facets.
+    {
+        std::vector<int> all(verts.size());
+        for (size_t v = 0; v < verts.size(); ++v) all[v] = int(v);
+        const int r = affine_rank(P.vertices, all, st.vertex_tol);
+        if (r < n) {
+            P.flat = true;
+            P.affine_dim = r;
+            finish_measures(P);
+            return P;
+        }
+    }
     hs.reserve(2 * kept);
     for (int i = 0; i < kept; ++i) {
         hs.push_back({U.row(i).transpose(), bhi[i]});
         hs.push_back({-U.row(i).transpose(), -blo[i]});
     }
-    collect_facets(P, hs, tol);
+    const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
+    collect_facets(P, hs, std::max(base_tol, st.vertex_tol * size), st.vertex_tol);
     finish_measures(P);
     return P;
 }
@@ -215,7 +250,7 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
 
     // Facets on all points, then keep only extreme points and re-index.
     P.vertices = W;
-    collect_facets(P, hs, tol);
+    collect_facets(P, hs, tol, st.vertex_tol);
     std::vector<int> keep, new_index(k, -1);
     for (int v = 0; v < k; ++v) {
         std::vector<int> on;

@@ -220,9 +220,16 @@ Coordination coordination(const CMap &A, const int *independent, const tendon_se
                     independent ? "choose tendons whose rows of A are linearly independent"
                                 : "A has rank < n"));
     }
-    c.AI_inv = c.AI.inverse();
-    c.B.resize(m - n, n);
-    for (int k = 0; k < m - n; ++k) c.B.row(k) = A.row(c.dependent[k]) * c.AI_inv;
+    Eigen::PartialPivLU<Mat> lu(c.AI);
+    c.AI_inv = lu.inverse();
+    // B = A_D A_I^-1 by solving A_I^T B^T = A_D^T: backward stable, so
+    // B A_I reproduces A_D to rounding in |B| |A_I| even for a nearly
+    // singular A_I (multiplying by the explicit inverse left errors of
+    // cond(A_I) * eps * |A_D|, 1e-4 relative, found by fuzz_structure).
+    Mat AD(m - n, n);
+    for (int k = 0; k < m - n; ++k) AD.row(k) = A.row(c.dependent[k]);
+    Eigen::PartialPivLU<Mat> lut(Mat(c.AI.transpose()));
+    c.B = m > n ? Mat(lut.solve(Mat(AD.transpose())).transpose()) : Mat(0, n);
     return c;
 }
 

@@ -78,13 +78,14 @@ TENDON_API const char *tendon_version(void);
 /* Settings                                                                 */
 /* ------------------------------------------------------------------------ */
 typedef struct tendon_settings {
-    double rank_tol;        /**< singular values below rank_tol * sigma_max count as 0 */
-    double vertex_tol;      /**< relative feasibility / coincidence tolerance of vertices */
-    double isotropy_tol;    /**< relative residual at or below which a finger is isotropic */
+    double rank_tol;        /**< singular values below rank_tol * sigma_max count as 0; in [DBL_EPSILON, 1) */
+    double vertex_tol;      /**< relative feasibility / coincidence tolerance of vertices; in [DBL_EPSILON, 1) */
+    double isotropy_tol;    /**< relative residual at or below which a finger is isotropic; in (0, 1) */
     double max_combinations;/**< cap on enumerated subsets in vertex/facet enumeration */
 } tendon_settings;
 
-/** Fill every field of *s with its default. */
+/** Fill every field of *s with its default. Functions given settings outside
+ *  the documented ranges (or NaN/inf) fail with TENDON_E_INVALID_ARGUMENT. */
 TENDON_API void tendon_settings_default(tendon_settings *s);
 
 /* ------------------------------------------------------------------------ */

@@ -1,0 +1,189 @@
+// Regression tests for the bugs the fuzzers found (tests/fuzz, issue 5). Each
+// test names the fuzz finding it pins; the crashing inputs themselves are in
+// tests/fuzz/corpus/<target>/regress_*.
+#include "helpers.hpp"
+#include "paper.hpp"
+
+#include <cmath>
+
+namespace {
+
+// fuzz_polytope: a nearly singular J (row 2 = 2 row 1 + 1.5e-8) gives a long,
+// thin but full-dimensional S_v. The tightness tolerance came from the facet
+// distances (~3e-9) alone while vertices lie ~1e8 away, so no vertex was on
+// any facet: 0 facets, v_a = 0, flat = 0, whereas the closed form gave 2.9e-9.
+TEST(Hardening, ThinPolytopeKeepsItsFacets) {
+    const double J[4] = {1, 2, 2.0000000149011612, 4};
+    const double smax[3] = {1, 1, 1};
+    PolyBuf b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(3, 2, paper::A_k1.data(), 2, J, nullptr, smax, nullptr, &b.p, &e),
+              TENDON_OK) << e.message;
+    EXPECT_EQ(b.p.flat, 0);
+    EXPECT_GE(b.p.n_facets, 3);
+    double va = -1;
+    ASSERT_EQ(tendon_dexterous_velocity(3, 2, paper::A_k1.data(), 2, J, nullptr, smax, nullptr, &va,
+                                        nullptr, &e), TENDON_OK);
+    EXPECT_GT(va, 0.0);
+    EXPECT_NEAR(b.p.inscribed_radius, va, 1e-6 * va);
+}
+
+// fuzz_ellipsoid: entries of 1e300 made J^T J (or A^T A) overflow, and
+// isotropy returned c = residual = NaN. Scaling A and J by powers of two
+// first makes both scale-covariant: c(a A, j J) = (j / a) c(A, J).
+TEST(Hardening, IsotropyAndEllipsoidSurviveExtremeScales) {
+    std::vector<double> J(4);
+    tendon_kinematics kin{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()};
+    ASSERT_EQ(tendon_jacobian(&kin, paper::ex1_q.data(), J.data(), nullptr), TENDON_OK);
+    for (double s : {1e160, 1e-160, 1e300}) {
+        std::vector<double> A = paper::A_k1, Js = J;
+        for (double &x : A) x *= s;
+        for (double &x : Js) x *= s;
+        tendon_isotropy_result iso{};
+        tendon_error e{};
+        ASSERT_EQ(tendon_isotropy(3, 2, A.data(), 2, Js.data(), nullptr, &iso, &e), TENDON_OK) << e.message;
+        EXPECT_EQ(iso.isotropic, 1) << "scale " << s;
+        EXPECT_NEAR(iso.c, 2.5, 1e-12) << "scale " << s;
+        EXPECT_LE(iso.residual, 1e-12);
+        double radii[2];
+        tendon_ellipsoid_summary sum{};
+        ASSERT_EQ(tendon_velocity_ellipsoid(3, 2, A.data(), 2, Js.data(), nullptr, radii, nullptr, nullptr,
+                                            &sum, &e), TENDON_OK);
+        EXPECT_NEAR(radii[0], 2.5, 1e-12);
+        EXPECT_NEAR(radii[1], 2.5, 1e-12);
+        EXPECT_EQ(sum.rank, 2);
+    }
+    // A tiny A and a huge J: c = 2.5e300 is representable and must come out.
+    std::vector<double> A = paper::A_k1, Js = J;
+    for (double &x : A) x *= 1e-150;
+    for (double &x : Js) x *= 1e150;
+    tendon_isotropy_result iso{};
+    ASSERT_EQ(tendon_isotropy(3, 2, A.data(), 2, Js.data(), nullptr, &iso, nullptr), TENDON_OK);
+    EXPECT_NEAR(iso.c / 2.5e300, 1.0, 1e-12);
+}
+
+// Row normalisation: a plain norm() of a denormal row underflowed to 0 and
+// the constraint was dropped; entries above ~1e154 overflowed it to inf and the
+// row became a false 0 <= 0 constraint. Here the extra tendon
+// |1e-310 * thetadot_1| <= 1e-310 (i.e. |thetadot_1| <= 1) must cut S_v; and
+// A and the limits scaled together by 1e-300 or 1e200 give the same S_v.
+TEST(Hardening, ExtremeRowsAreConstraintsLikeAnyOther) {
+    const double J[4] = {1, 0, 0, 1};
+    for (double s : {1e-310}) {
+        std::vector<double> A = paper::A_k1;
+        A.push_back(s);
+        A.push_back(0.0);
+        const double smax[4] = {10, 10, 10, s};
+        PolyBuf b;
+        tendon_error e{};
+        ASSERT_EQ(tendon_velocity_polytope(4, 2, A.data(), 2, J, nullptr, smax, nullptr, &b.p, &e), TENDON_OK)
+            << e.message;
+        double xmax = 0;
+        for (int v = 0; v < b.p.n_vertices; ++v) xmax = std::max(xmax, std::abs(b.v(v, 0)));
+        EXPECT_NEAR(xmax, 1.0, 1e-9) << "scale " << s;
+        EXPECT_NEAR(b.p.inscribed_radius, 1.0, 1e-9) << "scale " << s;
+    }
+    const double smax1[3] = {1, 1, 1};
+    PolyBuf ref;
+    ASSERT_EQ(tendon_velocity_polytope(3, 2, paper::A_k1.data(), 2, J, nullptr, smax1, nullptr, &ref.p, nullptr),
+              TENDON_OK);
+    for (double s : {1e-300, 1e200}) {
+        std::vector<double> A = paper::A_k1;
+        for (double &x : A) x *= s;
+        const double smax[3] = {s, s, s};
+        PolyBuf b;
+        tendon_error e{};
+        ASSERT_EQ(tendon_velocity_polytope(3, 2, A.data(), 2, J, nullptr, smax, nullptr, &b.p, &e), TENDON_OK)
+            << "scale " << s << ": " << e.message;
+        ASSERT_EQ(b.p.n_vertices, ref.p.n_vertices);
+        ASSERT_EQ(b.p.n_facets, ref.p.n_facets);
+        for (int v = 0; v < b.p.n_vertices * 2; ++v) EXPECT_NEAR(b.p.vertices[v], ref.p.vertices[v], 1e-12);
+        EXPECT_NEAR(b.p.inscribed_radius, ref.p.inscribed_radius, 1e-12);
+    }
+}
+
+}  // namespace
+
+namespace {
+
+// fuzz_structure / fuzz_ellipsoid: rank_tol = 1e300 made every A rank 0, so
+// any vector passed as a tension vector (A = [-16], t = [1], A^T t = -16); a
+// denormal rank_tol let a rank-1 A through and isotropy returned NaN.
+TEST(Hardening, RelativeTolerancesMustBeInEpsToOne) {
+    const double A[3] = {1, -1, 0.5};
+    tendon_structure_report rep;
+    for (double bad : {1e300, 1.0, 1.27465e-313, 1e-17}) {
+        tendon_settings st;
+        tendon_settings_default(&st);
+        st.rank_tol = bad;
+        EXPECT_STATUS(tendon_structure_analyze(3, 1, A, &st, nullptr, &rep, err), TENDON_E_INVALID_ARGUMENT,
+                      "settings.rank_tol");
+        tendon_settings_default(&st);
+        st.vertex_tol = bad;
+        EXPECT_STATUS(tendon_structure_analyze(3, 1, A, &st, nullptr, &rep, err), TENDON_E_INVALID_ARGUMENT,
+                      "settings.vertex_tol");
+    }
+}
+
+// fuzz_polytope: a limit interval of width 7e-304 beside widths of 2 gave a
+// "full-dimensional" S_s with 1 facet. Within vertex_tol it is flat, and is
+// now reported flat (affine_dim 1, v_a = 0, no facets).
+TEST(Hardening, SlabThinnerThanToleranceIsFlat) {
+    const double smax[3] = {1, 1, 3.6455610097781987e-304};
+    const int ind[2] = {0, 1};
+    PolyBuf b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_tendon_polytope(3, 2, paper::A_k1.data(), nullptr, smax, ind, nullptr, nullptr, &b.p, &e),
+              TENDON_OK) << e.message;
+    EXPECT_EQ(b.p.flat, 1);
+    EXPECT_EQ(b.p.affine_dim, 1);
+    EXPECT_EQ(b.p.n_facets, 0);
+    EXPECT_EQ(b.p.inscribed_radius, 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+// fuzz_structure: B was A_D times the explicit inverse of a nearly singular
+// A_I, leaving B A_I - A_D at cond(A_I) * eps * |A_D| (1e-4 relative). Solved
+// by LU it is backward stable: the residual is rounding in |B| |A_I|.
+TEST(Hardening, CoordinationResidualIsBackwardStable) {
+    const double d = 1e-11;
+    const double A[6] = {1, 1, 1, 1 + d, 2, 3};  // rows 0,1 nearly parallel
+    const int ind[2] = {0, 1};
+    int io[2], dep[1];
+    double B[2];
+    tendon_error e{};
+    ASSERT_EQ(tendon_coordination(3, 2, A, ind, nullptr, io, dep, B, &e), TENDON_OK) << e.message;
+    const double scale = (std::abs(B[0]) + std::abs(B[1])) * (1 + d) + 3;
+    EXPECT_NEAR(B[0] * A[0] + B[1] * A[2], 2.0, 1e-14 * scale);
+    EXPECT_NEAR(B[0] * A[1] + B[1] * A[3], 3.0, 1e-14 * scale);
+}
+
+// fuzz_polytope: vertices of ~1e200 (huge J) are finite, but v_max came out
+// inf from an overflowing norm.
+TEST(Hardening, HugeVerticesHaveFiniteMaxSpeed) {
+    const double J[4] = {1e200, 0, 0, 1e200};
+    const double smax[3] = {1, 1, 1};
+    PolyBuf b;
+    ASSERT_EQ(tendon_velocity_polytope(3, 2, paper::A_k1.data(), 2, J, nullptr, smax, nullptr, &b.p, nullptr),
+              TENDON_OK);
+    EXPECT_TRUE(std::isfinite(b.p.max_speed));
+    EXPECT_GT(b.p.max_speed, 1e199);
+}
+
+// fuzz_ellipsoid: isotropy_tol = 1e300 would call every finger isotropic
+// (the residual is at most 1), and the zero-Jacobian branch then disagreed
+// with the header's "isotropic = residual <= isotropy_tol".
+TEST(Hardening, IsotropyTolMustBeBelowOne) {
+    const double J[4] = {1, 0, 0, 1};
+    tendon_settings st;
+    tendon_settings_default(&st);
+    st.isotropy_tol = 1e300;
+    tendon_isotropy_result r;
+    EXPECT_STATUS(tendon_isotropy(3, 2, paper::A_k1.data(), 2, J, &st, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "settings.isotropy_tol = 1e+300 must be in (0, 1)");
+}
+
+}  // namespace

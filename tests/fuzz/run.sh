@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Bounded libFuzzer run of every target in tests/fuzz (CI and by hand).
+#
+#   tests/fuzz/run.sh [SECONDS_PER_TARGET] [TARGET...]    (default 45 s, all targets)
+#
+# Builds build-fuzz/ with clang (TENDON_BUILD_FUZZERS=ON) if needed, copies the
+# committed seed corpus into build-fuzz/corpus/<target> (so new inputs never
+# dirty the checkout), runs each target for the given time and prints one
+# summary line per target: executions, coverage (cov) and features (ft).
+# A crash, sanitizer report, invariant violation, leak or 10 s timeout fails
+# the run; the reproducer is left in build-fuzz/artifacts/<target>/.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+SECONDS_PER_TARGET=${1:-45}
+shift || true
+BUILD=${FUZZ_BUILD:-build-fuzz}
+TARGETS=("$@")
+if [ ${#TARGETS[@]} -eq 0 ]; then
+  TARGETS=($(sed -n 's/^set(TENDON_FUZZ_TARGETS \(.*\))$/\1/p' tests/fuzz/CMakeLists.txt))
+fi
+
+if [ ! -f "$BUILD/build.ninja" ]; then
+  CC=clang CXX=clang++ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTENDON_BUILD_FUZZERS=ON -DTENDON_BUILD_TESTS=OFF -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+cmake --build "$BUILD" -j "${JOBS:-2}" >/dev/null
+
+status=0
+for t in "${TARGETS[@]}"; do
+  corpus="$BUILD/corpus/$t" art="$BUILD/artifacts/$t"
+  mkdir -p "$corpus" "$art"
+  cp -n tests/fuzz/corpus/"$t"/* "$corpus"/ 2>/dev/null || true
+  log="$BUILD/fuzz-$t.log"
+  if "$BUILD/tests/fuzz/fuzz_$t" "$corpus" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
+       -rss_limit_mb=2048 -max_len=1024 -print_final_stats=1 -artifact_prefix="$art/" >"$log" 2>&1; then
+    res=ok
+  else
+    res=FAILED; status=1
+  fi
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  last=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -oE 'cov: [0-9]+ ft: [0-9]+' || true)
+  echo "fuzz_$t: $res, ${execs:-?} executions in ${SECONDS_PER_TARGET}s, ${last:-cov ?}, corpus $(ls "$corpus" | wc -l)"
+  if [ "$res" = FAILED ]; then
+    grep -E 'INVARIANT|ERROR|runtime error|SUMMARY|Test unit written' "$log" | head -20
+  fi
+done
+exit $status
