@@ -59,14 +59,17 @@ bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, 
 // relative to the longest difference, so the rank does not depend on the
 // polytope's size.
 int affine_rank(const RowMat &V, const std::vector<int> &idx, double rel_tol, RowMat &basis) {
+    // Differences are divided by their largest coordinate, so neither 1e200
+    // nor 1e-300 sized polytopes overflow or underflow the norms below.
     double longest = 0.0;
     for (size_t k = 1; k < idx.size(); ++k)
-        longest = std::max(longest, (V.row(idx[k]) - V.row(idx[0])).stableNorm());
-    const double tol = rel_tol * longest;
+        longest = std::max(longest, (V.row(idx[k]) - V.row(idx[0])).cwiseAbs().maxCoeff());
+    if (!(longest > 0.0)) return 0;
+    const double tol = rel_tol;
     int r = 0;
     const int dim = int(V.cols());
     for (size_t k = 1; k < idx.size() && r < dim; ++k) {
-        basis.row(r) = V.row(idx[k]) - V.row(idx[0]);
+        basis.row(r) = (V.row(idx[k]) - V.row(idx[0])) / longest;
         for (int j = 0; j < r; ++j) basis.row(r) -= basis.row(r).dot(basis.row(j)) * basis.row(j);
         const double nrm = basis.row(r).norm();
         if (nrm > tol && nrm > 0.0) {
@@ -108,9 +111,13 @@ void collect_facets(Polytope &P, const Halfspaces &hs, double tol, double rel_to
 }
 
 void finish_measures(Polytope &P) {
-    // stableNorm: vertices of ~1e200 (huge J) are finite but their plain
+    // Scaled norms: vertices of ~1e200 (huge J) are finite but their plain
     // norm() overflowed to v_max = inf.
-    P.max_speed = P.vertices.rows() ? P.vertices.rowwise().stableNorm().maxCoeff() : 0.0;
+    P.max_speed = 0.0;
+    for (int v = 0; v < P.vertices.rows(); ++v) {
+        const double big = P.vertices.row(v).cwiseAbs().maxCoeff();
+        if (big > 0.0) P.max_speed = std::max(P.max_speed, big * (P.vertices.row(v) / big).norm());
+    }
     if (P.flat || P.offsets.size() == 0) {
         P.inscribed_radius = 0.0;
     } else {
