@@ -1,0 +1,27 @@
+"""Reports: parametrised notebooks (``notebooks/*.py``) rendered to HTML and
+PDF by ``tendon report``. The notebooks hold the prose; the figures, tables
+and the rendering pipeline live here so no notebook copies them.
+
+- :mod:`.figures`: matplotlib figures embedded as inline SVG with captions,
+  and the v_a map over configurations;
+- :mod:`.tables`: HTML tables and number formatting (paper labels, 1-based);
+- :mod:`.golden`: the nightly suite and its comparison with golden values;
+- :mod:`.render`: papermill -> nbconvert HTML -> chromium PDF, atomically;
+- :mod:`.command`: the ``tendon report`` subcommand.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..design_file import Design, load_design
+
+
+def design(name_or_path: str | Path) -> Design:
+    """Load a design file, or a design shipped with the package by name."""
+    from ..cli import resolve_design
+
+    return load_design(resolve_design(str(name_or_path)))
+
+
+__all__ = ["design"]

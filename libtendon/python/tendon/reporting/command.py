@@ -1,0 +1,149 @@
+"""``tendon report``: render the paper, design-review and nightly reports.
+
+    tendon report paper [--out DIR] [-p KEY=VALUE ...] [--params FILE] [--no-pdf]
+    tendon report review DESIGN [--out DIR] [-p ...]
+    tendon report nightly [--out DIR] [-p ...] [--update-golden]
+    tendon report params {paper,review,nightly}
+
+Exit status: 0 done (nightly: no regression), 1 nightly regression, 2 error
+(bad design file, failing notebook cell, missing tool), 143 terminated.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from ..errors import TendonError
+
+REPORTS = ("paper", "review", "nightly")
+
+
+class Terminated(BaseException):
+    """SIGTERM arrived: unwind (the temporary folder is removed, the previous
+    report stays)."""
+
+
+def _on_sigterm(signum: int, frame: object) -> None:
+    raise Terminated()
+
+
+def _say(text: str) -> None:
+    print(f"tendon report: {text}", file=sys.stderr, flush=True)
+
+
+def _size(p: Path) -> str:
+    n = p.stat().st_size
+    return f"{n / 1e6:.1f} MB" if n >= 1e6 else f"{n / 1e3:.0f} kB"
+
+
+def _params(args: argparse.Namespace) -> dict[str, Any]:
+    from .render import parse_assignment
+
+    return dict(parse_assignment(p) for p in args.param or [])
+
+
+def _run(args: argparse.Namespace) -> int:
+    from . import render as R
+
+    root = R.find_repo_root()
+    out = Path(args.out) if args.out else root / "reports" / "out"
+    params = _params(args)
+    output_name = args.report
+    extra: tuple[str, ...] = ()
+    if args.report == "review":
+        from ..cli import resolve_design
+        from ..design_file import load_design
+
+        path = resolve_design(args.design).resolve()
+        load_design(path)  # a broken design fails here, in one line, before any output
+        params["design"] = str(path)
+        output_name = f"review-{path.stem}"
+    if args.report == "nightly":
+        from . import golden as G
+
+        gpath = Path(params.get("golden", root / "reports" / "golden" / "nightly.json"))
+        if not gpath.is_absolute():
+            gpath = root / gpath
+        params["golden"] = str(gpath)
+        if args.update_golden:
+            suite = params.get("suite") or list(G.SUITE)
+            G.write_golden(gpath, suite)
+            _say(f"golden values of {len(suite)} designs rewritten in {gpath}; review them "
+                 "with git diff before committing")
+        extra = ("nightly.json",)
+
+    old = signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        t0 = time.perf_counter()
+        res = R.render(args.report, out, params, param_file=Path(args.params) if args.params else None,
+                       root=root, pdf=not args.no_pdf, extra_outputs=extra, progress=_say,
+                       output_name=output_name, progress_bar=sys.stderr.isatty())
+        wall = time.perf_counter() - t0
+    except Terminated:
+        _say(f"terminated; nothing in {out} was replaced")
+        return 143
+    finally:
+        signal.signal(signal.SIGTERM, old)
+    for kind, p in res.files.items():
+        print(f"{kind:12s} {p}  ({_size(p)})")
+    steps = ", ".join(f"{k} {v:.1f} s" for k, v in res.seconds.items())
+    print(f"render time {wall:.1f} s ({steps})")
+    if args.report == "nightly":
+        summary = json.loads(res.files["nightly.json"].read_text())
+        if not summary["passed"]:
+            for r in summary["failed"]:
+                print(f"REGRESSION {r['design']} {r['quantity']}: golden {r['golden']}, computed "
+                      f"{r['computed']}, difference {r['difference']:.3g} > tol {r['tol']:g}")
+            print(f"nightly: {len(summary['failed'])} of {summary['checked']} checks regressed")
+            return 1
+        print(f"nightly: all {summary['checked']} checks passed")
+    return 0
+
+
+def _show_params(args: argparse.Namespace) -> int:
+    from .render import find_repo_root, load_params, notebook_parameters
+
+    root = find_repo_root()
+    src = root / "notebooks" / f"{args.which}.py"
+    yaml_params = load_params(root / "reports" / "params" / f"{args.which}.yaml")
+    for key, decl in notebook_parameters(src).items():
+        override = f"   [reports/params/{args.which}.yaml: {yaml_params[key]!r}]" if key in yaml_params else ""
+        print(f"{key}: {decl}{override}")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("report", help="render the paper / design-review / nightly report to HTML and PDF",
+                       description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    rs = p.add_subparsers(dest="report", required=True)
+
+    def common(q: argparse.ArgumentParser) -> None:
+        q.add_argument("--out", metavar="DIR", help="output folder (default: REPO/reports/out)")
+        q.add_argument("-p", "--param", action="append", metavar="KEY=VALUE",
+                       help="set a notebook parameter (value read as YAML); repeatable")
+        q.add_argument("--params", metavar="FILE",
+                       help="YAML file of parameters (applied after reports/params/NAME.yaml)")
+        q.add_argument("--no-pdf", action="store_true", help="HTML only")
+        q.set_defaults(func=_run)
+
+    common(rs.add_parser("paper", help="regenerate the paper's figures, tables and vertices"))
+    q = rs.add_parser("review", help="design-review report of one design file")
+    q.add_argument("design", help="design file (YAML/JSON) or shipped design name")
+    common(q)
+    q = rs.add_parser("nightly", help="regression suite against reports/golden/nightly.json")
+    q.add_argument("--update-golden", action="store_true",
+                   help="first rewrite the golden values from the current library (on purpose)")
+    common(q)
+    q = rs.add_parser("params", help="list a report's parameters and defaults")
+    q.add_argument("which", choices=REPORTS)
+    q.set_defaults(func=_show_params, report="params")
+    p.set_defaults(update_golden=False)
+
+
+__all__ = ["register", "REPORTS", "TendonError"]

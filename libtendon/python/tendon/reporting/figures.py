@@ -1,0 +1,349 @@
+"""Figures for the reports (matplotlib).
+
+Figures are embedded as inline SVG inside an HTML ``<figure>`` with its
+caption, so the HTML stays self-contained, the PDF gets vector graphics, and
+caption and figure never part across a page break. Colours are the Okabe-Ito
+set (colour-blind safe) and every curve also differs by line style, so the
+figures read in greyscale print too.
+"""
+
+from __future__ import annotations
+
+import io
+import itertools
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from IPython.display import HTML  # noqa: E402
+from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
+
+from ..ellipsoid import Ellipsoid  # noqa: E402
+from ..polytope import Polytope  # noqa: E402
+
+COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"]
+STYLES = ["-", "--", "-.", ":"]
+
+
+def setup() -> None:
+    """Matplotlib settings shared by every report figure."""
+    plt.rcParams.update({
+        "font.size": 9, "axes.titlesize": 10, "axes.labelsize": 9, "legend.fontsize": 8,
+        "xtick.labelsize": 8, "ytick.labelsize": 8, "figure.dpi": 100,
+        "svg.fonttype": "path", "axes.grid": True, "grid.alpha": 0.3,
+        "axes.prop_cycle": matplotlib.cycler(color=COLORS),
+    })
+
+
+_figure_counter = itertools.count(1)
+
+
+def show(fig: plt.Figure, caption: str, label: str | None = None) -> HTML:
+    """The figure as inline SVG in a ``<figure>`` with its caption; closes it.
+    ``label`` (e.g. "Figure R3") starts the caption in bold."""
+    n = next(_figure_counter)
+    with plt.rc_context({"svg.hashsalt": f"fig{n}"}):  # unique ids across inline SVGs
+        buf = io.StringIO()
+        fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
+    plt.close(fig)
+    svg = buf.getvalue()
+    svg = svg[svg.index("<svg"):]
+    head = f"<b>{label}.</b> " if label else ""
+    return HTML(f'<figure class="tendon-figure">{svg}<figcaption>{head}{caption}</figcaption></figure>')
+
+
+# ---------------------------------------------------------------- 2-D pieces
+
+def ellipse_points(E: Ellipsoid, k: int = 361) -> np.ndarray:
+    """Boundary of a 2-D ellipse, k x 2."""
+    t = np.linspace(0, 2 * np.pi, k)
+    return (E.axes @ np.diag(E.radii) @ np.vstack([np.cos(t), np.sin(t)])).T
+
+
+def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Figure:
+    """Velocity ellipses (eq. 8) of several structures on one set of axes."""
+    fig, ax = plt.subplots(figsize=(4.2, 4.0))
+    for i, (name, E) in enumerate(items):
+        P = ellipse_points(E)
+        ax.plot(P[:, 0], P[:, 1], color=COLORS[i], ls=STYLES[i % 4], lw=1.6,
+                label=f"{name}: semi-axes {E.radii[0]:.3f}, {E.radii[-1]:.3f}")
+        for r, a in zip(E.radii, E.axes.T) if E.condition > 1 + 1e-6 else ():
+            ax.plot([-r * a[0], r * a[0]], [-r * a[1], r * a[1]], color=COLORS[i], lw=0.7,
+                    ls=STYLES[i % 4], alpha=0.7)
+    ax.set_aspect("equal")
+    ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
+    ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, frameon=False)
+    return fig
+
+
+def tendon_speed_figure(cases: Sequence[tuple[str, np.ndarray, np.ndarray]], unit: str,
+                        k: int = 721) -> plt.Figure:
+    """Paper figure 3: tendon velocities s = A J^-1 v while the fingertip
+    velocity v runs once round the unit circle, one panel per structure, the
+    largest tendon speed marked."""
+    phi = np.linspace(0.0, 360.0, k)
+    V = np.vstack([np.cos(np.radians(phi)), np.sin(np.radians(phi))])
+    fig, axes = plt.subplots(1, len(cases), figsize=(3.4 * len(cases), 3.0), sharey=True,
+                             squeeze=False)
+    peak = max(np.abs(A @ np.linalg.solve(J, V)).max() for _, A, J in cases)
+    for ax, (title, A, J) in zip(axes[0], cases):
+        S = A @ np.linalg.solve(J, V)
+        for i, s in enumerate(S):
+            ax.plot(phi, s, color=COLORS[i], ls=STYLES[i % 4], lw=1.4, label=f"$\\dot s_{i + 1}$")
+        smax = np.abs(S).max()
+        i, j = np.unravel_index(np.argmax(np.abs(S)), S.shape)
+        ax.axhline(smax, color="0.3", lw=0.8, ls=(0, (4, 2)))
+        ax.axhline(-smax, color="0.3", lw=0.8, ls=(0, (4, 2)))
+        ax.plot(phi[j], S[i, j], "o", color="k", ms=5, zorder=5)
+        ax.annotate(f"max $|\\dot s|$ = {smax:.4f}", (phi[j], S[i, j]),
+                    xytext=(0.5, 0.97), textcoords="axes fraction", ha="center", va="top",
+                    fontsize=8, arrowprops=dict(arrowstyle="->", lw=0.6, color="0.2"))
+        ax.set_title(title)
+        ax.set_xlabel("direction of $v$, $\\varphi$ [deg]")
+        ax.set_xticks(np.arange(0, 361, 90))
+        ax.set_xlim(0, 360)
+        ax.set_ylim(-1.3 * peak, 1.3 * peak)
+    axes[0][0].set_ylabel(f"tendon velocity $\\dot s_i$ [{unit}]")
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    handles, labs = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labs, loc="lower center", ncol=len(labs), frameon=False)
+    return fig
+
+
+def facet_polygons(P: Polytope) -> list[np.ndarray]:
+    """Each facet's vertices in cyclic order (3-D polytopes)."""
+    polys = []
+    for f, idx in enumerate(P.facet_vertices):
+        pts = P.vertices[idx]
+        c = pts.mean(axis=0)
+        nrm = P.normals[f]
+        u = pts[0] - c
+        u = u - nrm * (nrm @ u)
+        u /= np.linalg.norm(u)
+        w = np.cross(nrm, u)
+        ang = np.arctan2((pts - c) @ w, (pts - c) @ u)
+        polys.append(pts[np.argsort(ang)])
+    return polys
+
+
+def polygon_2d(ax: plt.Axes, P: Polytope, color: str, label: str | None = None,
+               vertex_labels: Sequence[str] | None = None) -> None:
+    """A 2-D polytope: filled polygon, vertices marked (and labelled)."""
+    V = P.vertices
+    c = V.mean(axis=0)
+    order = np.argsort(np.arctan2(V[:, 1] - c[1], V[:, 0] - c[0]))
+    ring = V[np.r_[order, order[0]]]
+    ax.fill(ring[:, 0], ring[:, 1], color=color, alpha=0.18, label=label)
+    ax.plot(ring[:, 0], ring[:, 1], color=color, lw=1.3)
+    ax.plot(V[:, 0], V[:, 1], "o", color=color, ms=4)
+    if vertex_labels:
+        span = np.ptp(V, axis=0).max()
+        for lab, v in zip(vertex_labels, V):
+            d = v - c
+            d = d / (np.linalg.norm(d) or 1.0)
+            ax.annotate(lab, v + 0.05 * span * d, ha="center", va="center", fontsize=7)
+    ax.set_aspect("equal")
+
+
+def circle_2d(ax: plt.Axes, r: float, label: str, color: str = "k", ls: str = "--") -> None:
+    t = np.linspace(0, 2 * np.pi, 361)
+    ax.plot(r * np.cos(t), r * np.sin(t), color=color, ls=ls, lw=1.0, label=label)
+
+
+# ---------------------------------------------------------------- 3-D pieces
+
+def axes3d(fig: plt.Figure, pos: int | tuple, labels: Sequence[str], title: str,
+           view: tuple[float, float] = (22, -58)) -> plt.Axes:
+    ax = fig.add_subplot(*pos, projection="3d") if isinstance(pos, tuple) else \
+        fig.add_subplot(pos, projection="3d")
+    ax.set_xlabel(labels[0], labelpad=2)
+    ax.set_ylabel(labels[1], labelpad=2)
+    ax.set_zlabel(labels[2], labelpad=2)
+    ax.set_title(title, pad=0)
+    ax.view_init(*view)
+    ax.tick_params(pad=0)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(matplotlib.ticker.MaxNLocator(5))
+    return ax
+
+
+def polytope_3d(ax: plt.Axes, P: Polytope, color: str, alpha: float = 0.22,
+                vertex_labels: Sequence[str] | None = None, marker: str = "o") -> None:
+    """Facets shaded, edges drawn, vertices marked and optionally labelled."""
+    polys = facet_polygons(P)
+    ax.add_collection3d(Poly3DCollection(polys, facecolor=color, alpha=alpha, edgecolor="none"))
+    edges = [np.vstack([p[i], p[(i + 1) % len(p)]]) for p in polys for i in range(len(p))]
+    ax.add_collection3d(Line3DCollection(edges, colors=color, linewidths=0.9))
+    V = P.vertices
+    ax.scatter(V[:, 0], V[:, 1], V[:, 2], color="k", s=9, marker=marker, depthshade=False)
+    if vertex_labels:
+        c = V.mean(axis=0)
+        span = np.ptp(V, axis=0).max()
+        for lab, v in zip(vertex_labels, V):
+            d = v - c
+            d = d / (np.linalg.norm(d) or 1.0)
+            p = v + 0.07 * span * d
+            ax.text(p[0], p[1], p[2], lab, fontsize=7, ha="center", va="center")
+    equal_3d(ax, V)
+
+
+def equal_3d(ax: plt.Axes, pts: np.ndarray, pad: float = 0.08) -> None:
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    c, r = (lo + hi) / 2, (hi - lo).max() / 2 * (1 + pad)
+    ax.set_xlim(c[0] - r, c[0] + r)
+    ax.set_ylim(c[1] - r, c[1] + r)
+    ax.set_zlim(c[2] - r, c[2] + r)
+    ax.set_box_aspect((1, 1, 1))
+
+
+def sphere_3d(ax: plt.Axes, radius: float, color: str = "#D55E00", alpha: float = 0.35,
+              shape: np.ndarray | None = None) -> None:
+    """A ball of the given radius, or the ellipsoid x = shape @ unit sphere."""
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
+    X = np.stack([np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v)])
+    M = radius * np.eye(3) if shape is None else shape
+    X = np.einsum("ij,jkl->ikl", M, X)
+    ax.plot_surface(X[0], X[1], X[2], color=color, alpha=alpha, linewidth=0, shade=True)
+    ax.plot_wireframe(X[0], X[1], X[2], color=color, linewidth=0.25, alpha=0.6,
+                      rstride=3, cstride=3)
+
+
+def box_edges(lo: np.ndarray, hi: np.ndarray) -> list[np.ndarray]:
+    corners = np.array(list(itertools.product(*zip(lo, hi))))
+    out = []
+    for a, b in itertools.combinations(range(8), 2):
+        if np.count_nonzero(corners[a] != corners[b]) == 1:
+            out.append(corners[[a, b]])
+    return out
+
+
+def plane_in_box(normal: np.ndarray, offset: float, lo: np.ndarray, hi: np.ndarray) -> np.ndarray | None:
+    """The polygon where the plane normal . x = offset cuts the box [lo, hi]."""
+    pts = []
+    for e in box_edges(lo, hi):
+        a, b = e
+        fa, fb = normal @ a - offset, normal @ b - offset
+        if fa * fb < 0 or (fa == 0):
+            t = fa / (fa - fb) if fa != fb else 0.0
+            pts.append(a + t * (b - a))
+    if len(pts) < 3:
+        return None
+    P = np.unique(np.round(np.array(pts), 12), axis=0)
+    c = P.mean(axis=0)
+    u = P[0] - c
+    u /= np.linalg.norm(u)
+    w = np.cross(normal / np.linalg.norm(normal), u)
+    return P[np.argsort(np.arctan2((P - c) @ w, (P - c) @ u))]
+
+
+def box_and_planes_3d(ax: plt.Axes, lo: np.ndarray, hi: np.ndarray,
+                      planes: Sequence[tuple[np.ndarray, float]], grow: float = 1.3) -> None:
+    """Figure 4's construction: the speed-limit box (dashed) and the cutting
+    planes of the coordination relation (translucent sheets, drawn ``grow``
+    times beyond the box so they stand out from the facets they make)."""
+    ax.add_collection3d(Line3DCollection(box_edges(lo, hi), colors="0.35", linewidths=0.8,
+                                         linestyles="dashed"))
+    c = (lo + hi) / 2
+    big_lo, big_hi = c + grow * (lo - c), c + grow * (hi - c)
+    for i, (nrm, off) in enumerate(planes):
+        poly = plane_in_box(np.asarray(nrm, float), off, big_lo, big_hi)
+        if poly is not None:
+            ax.add_collection3d(Poly3DCollection([poly], facecolor=COLORS[4], alpha=0.35,
+                                                 edgecolor=COLORS[1], linewidths=1.0))
+
+
+# ---------------------------------------------------------------- v_a map
+
+@dataclass
+class VaMap:
+    """v_a sampled over configuration grids. For 2 joints one full grid; for
+    3+ joints one slice per adjacent joint pair through the working
+    configuration (the other joints held there)."""
+
+    pairs: list[tuple[int, int]]  #: joint indices (0-based) of each slice
+    grids: list[tuple[np.ndarray, np.ndarray]]  #: joint values [rad] along each axis
+    values: list[np.ndarray]  #: v_a, shape (len(g0), len(g1)) per slice
+    q_work: np.ndarray
+    best_q: np.ndarray  #: best sampled configuration [rad]
+    best_va: float
+    work_va: float
+    ranges: tuple[np.ndarray, np.ndarray]  #: lower/upper joint value sampled [rad]
+    from_limits: bool  #: ranges are the design's joint limits
+
+
+def va_map(design: object, points: int = 41, span_deg: float = 60.0,
+           evaluate: Callable[[np.ndarray], float] | None = None) -> VaMap:
+    """Sample v_a over the joint ranges of ``design`` (its joint limits, or
+    the working configuration +- ``span_deg`` when it has none).
+
+    One plain loop over :func:`tendon.dexterous_velocity`; this is the single
+    place a batch map API can replace.
+    """
+    from ..kinematics import Model
+    from ..polytope import dexterous_velocity
+
+    model = Model(design.kinematics)
+    if evaluate is None:
+        def evaluate(q: np.ndarray) -> float:
+            return dexterous_velocity(design.A, model.jacobian(q), design.s_max, design.s_min)
+
+    q0 = np.asarray(design.q, dtype=float)
+    n = len(q0)
+    from_limits = design.q_min is not None
+    lo = np.asarray(design.q_min) if from_limits else q0 - np.radians(span_deg)
+    hi = np.asarray(design.q_max) if from_limits else q0 + np.radians(span_deg)
+    pairs = [(0, 1)] if n == 2 else [(i, i + 1) for i in range(n - 1)]
+    grids, values = [], []
+    best_va, best_q = -np.inf, q0.copy()
+    for i, j in pairs:
+        gi, gj = np.linspace(lo[i], hi[i], points), np.linspace(lo[j], hi[j], points)
+        Z = np.empty((points, points))
+        for a, x in enumerate(gi):
+            for b, y in enumerate(gj):
+                q = q0.copy()
+                q[i], q[j] = x, y
+                Z[a, b] = evaluate(q)
+                if Z[a, b] > best_va:
+                    best_va, best_q = Z[a, b], q
+        grids.append((gi, gj))
+        values.append(Z)
+    return VaMap(pairs, grids, values, q0, best_q, float(best_va), float(evaluate(q0)),
+                 (lo, hi), from_limits)
+
+
+def va_map_figure(M: VaMap, unit: str) -> plt.Figure:
+    """Heat map(s) of v_a with the best sampled point (star) and the working
+    configuration (circle) marked."""
+    k = len(M.pairs)
+    fig, axes = plt.subplots(1, k, figsize=(min(3.3 * k, 10.0), 3.6), squeeze=False,
+                             layout="constrained")
+    vmax = max(float(np.max(Z)) for Z in M.values)
+    im = None
+    for ax, (i, j), (gi, gj), Z in zip(axes[0], M.pairs, M.grids, M.values):
+        im = ax.pcolormesh(np.degrees(gi), np.degrees(gj), Z.T, shading="nearest",
+                           cmap="viridis", vmin=0, vmax=vmax)
+        ax.contour(np.degrees(gi), np.degrees(gj), Z.T, levels=6, colors="w", linewidths=0.4,
+                   alpha=0.7)
+        a, b = np.unravel_index(np.argmax(Z), Z.shape)
+        ax.plot(np.degrees(gi[a]), np.degrees(gj[b]), "*", ms=12, mfc="#E69F00", mec="k",
+                mew=0.8, label=f"best in slice: {Z[a, b]:.3f}")
+        ax.plot(np.degrees(M.q_work[i]), np.degrees(M.q_work[j]), "o", ms=6, mfc="w", mec="k",
+                label=f"working q: {M.work_va:.3f}")
+        ax.set_xlabel(f"joint angle $q_{i + 1}$ [deg]")
+        ax.set_ylabel(f"joint angle $q_{j + 1}$ [deg]")
+        ax.grid(False)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False, fontsize=7)
+    cb = fig.colorbar(im, ax=axes[0].tolist(), shrink=0.9, pad=0.01)
+    cb.set_label(f"$v_a$ [{unit}]")
+    return fig
+
+
+__all__ = ["setup", "show", "ellipse_figure", "tendon_speed_figure", "facet_polygons",
+           "polygon_2d", "circle_2d", "axes3d", "polytope_3d", "equal_3d", "sphere_3d",
+           "box_edges", "plane_in_box", "box_and_planes_3d", "VaMap", "va_map", "va_map_figure",
+           "COLORS", "STYLES"]

@@ -1,0 +1,146 @@
+"""The nightly regression suite: key quantities of a fixed set of designs,
+compared with golden values committed in ``reports/golden/nightly.json``.
+
+A quantity passes when ``max |computed - golden| / max(1, max |golden|) <= tol``
+(relative for large values, absolute below 1), with ``tol`` from the golden
+file's ``tolerances``. Vertex sets compare by count and by the Hausdorff
+distance between the two sets (vertex order does not matter); booleans and
+counts must be equal. ``tendon report nightly --update-golden`` rewrites the
+values from the current library and keeps the tolerances.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+#: Designs of the nightly suite (shipped design names).
+SUITE: tuple[str, ...] = ("paper_example1_k1", "paper_example1_k2", "paper_example2", "finger4",
+                          "uncontrollable")
+
+#: Tolerances written into a new golden file (per quantity).
+DEFAULT_TOLERANCES: dict[str, float] = {
+    "controllable": 0, "rank": 0, "tension_vector": 1e-9, "coordination": 1e-9,
+    "ellipsoid_radii": 1e-9, "c": 1e-9, "isotropic": 0, "v_a": 1e-9, "v_max": 1e-9,
+    "Ss_vertices": 1e-9, "Sv_vertices": 1e-9, "Sv_facets": 0,
+}
+
+
+def quantities(name: str) -> dict[str, Any]:
+    """The compared quantities of one design (JSON-ready)."""
+    from .. import (coordination, isotropy, jacobian, structure_report, tendon_polytope,
+                    velocity_ellipsoid, velocity_polytope)
+    from . import design
+
+    d = design(name)
+    J = jacobian(d.kinematics, d.q)
+    rep = structure_report(d.A)
+    q: dict[str, Any] = {
+        "controllable": rep.controllable, "rank": rep.rank,
+        "tension_vector": None if rep.tension_vector is None else rep.tension_vector.tolist(),
+    }
+    if rep.rank < d.A.shape[1]:
+        return q
+    Ss = tendon_polytope(d.A, d.s_max, d.s_min, d.independent)
+    Sv = velocity_polytope(d.A, J, d.s_max, d.s_min)
+    iso = isotropy(d.A, J)
+    q.update({
+        "coordination": np.asarray(coordination(d.A, d.independent)).tolist(),
+        "ellipsoid_radii": velocity_ellipsoid(d.A, J).radii.tolist(),
+        "c": iso.c, "isotropic": iso.isotropic,
+        "v_a": Sv.v_a, "v_max": Sv.v_max,
+        "Ss_vertices": Ss.vertices.tolist(), "Sv_vertices": Sv.vertices.tolist(),
+        "Sv_facets": len(Sv.offsets),
+    })
+    return q
+
+
+@dataclass(frozen=True)
+class Check:
+    design: str
+    quantity: str
+    golden: str  #: short text of the golden value
+    computed: str
+    difference: float
+    tol: float
+    passed: bool
+
+
+def _short(x: Any) -> str:
+    if x is None:
+        return "none"
+    if isinstance(x, bool):
+        return "yes" if x else "no"
+    if isinstance(x, (int, float)):
+        return f"{x:.6g}" if isinstance(x, float) else str(x)
+    a = np.asarray(x, dtype=float)
+    if a.ndim == 2 and a.shape[0] > 2:
+        return f"{a.shape[0]} vertices" if a.shape[1] <= 3 or a.shape[0] > 4 else f"{a.shape} matrix"
+    return "(" + ", ".join(f"{v:.4g}" for v in a.ravel()) + ")"
+
+
+def difference(quantity: str, computed: Any, golden: Any) -> float:
+    """The compared difference (see the module docstring); inf when the
+    shapes or kinds differ."""
+    if computed is None or golden is None:
+        return 0.0 if computed is None and golden is None else np.inf
+    if isinstance(golden, (bool, int)):
+        return 0.0 if computed == golden else 1.0
+    c, g = np.asarray(computed, dtype=float), np.asarray(golden, dtype=float)
+    scale = max(1.0, float(np.max(np.abs(g))) if g.size else 1.0)
+    if quantity.endswith("_vertices"):
+        if c.shape != g.shape:
+            return np.inf
+        D = np.linalg.norm(c[:, None, :] - g[None, :, :], axis=2)
+        return float(max(D.min(axis=0).max(), D.min(axis=1).max())) / scale
+    if c.shape != g.shape:
+        return np.inf
+    return float(np.max(np.abs(c - g))) / scale if c.size else 0.0
+
+
+def compare(golden: dict[str, Any], suite: tuple[str, ...] | list[str]) -> list[Check]:
+    """Every quantity of every suite design against the golden file."""
+    tols = {**DEFAULT_TOLERANCES, **golden.get("tolerances", {})}
+    out = []
+    for name in suite:
+        g = golden.get("designs", {}).get(name)
+        computed = quantities(name)
+        if g is None:
+            out.append(Check(name, "(golden values)", "missing", "-", np.inf, 0, False))
+            continue
+        keys = set(g) | set(computed)
+        for key in [k for k in DEFAULT_TOLERANCES if k in keys] + sorted(keys - set(DEFAULT_TOLERANCES)):
+            cv, gv = computed.get(key), g.get(key)
+            if key in g and key not in computed:
+                cv = "(not computed)"
+            diff = np.inf if isinstance(cv, str) else difference(key, cv, gv)
+            tol = float(tols.get(key, 1e-9))
+            out.append(Check(name, key, _short(gv), cv if isinstance(cv, str) else _short(cv),
+                             diff, tol, bool(diff <= tol)))
+    return out
+
+
+def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, Any]:
+    """Recompute the golden values of ``suite`` and write them to ``path``,
+    keeping the tolerances of an existing file."""
+    from .. import __version__
+
+    old = json.loads(path.read_text()) if path.exists() else {}
+    data = {
+        "about": "Golden values for `tendon report nightly`; refresh on purpose with "
+                 "`tendon report nightly --update-golden` and review the diff.",
+        "libtendon": __version__,
+        "tolerances": {**DEFAULT_TOLERANCES, **old.get("tolerances", {})},
+        "designs": {name: quantities(name) for name in suite},
+    }
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+    return data
+
+
+__all__ = ["SUITE", "DEFAULT_TOLERANCES", "quantities", "Check", "difference", "compare",
+           "write_golden"]

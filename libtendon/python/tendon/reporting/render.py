@@ -1,0 +1,273 @@
+"""Render a report notebook to HTML and PDF, atomically.
+
+Pipeline: ``notebooks/NAME.py`` (jupytext percent format) -> papermill executes
+it with parameters (notebook defaults < ``reports/params/NAME.yaml`` <
+``--params FILE`` < ``-p key=value``) -> nbconvert HTML without code (template
+``reports/templates/tendon.html.j2``, maths by the local Debian MathJax) ->
+headless chromium prints the HTML to PDF.
+
+Everything is written into a temporary folder inside the output folder and
+moved into place only when every step succeeded, so a failed or killed run
+never replaces a good report. A failed run keeps its executed notebook in
+``OUT/failed/NAME.ipynb`` and the error names the failing cell.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import yaml
+
+from ..errors import TendonError
+
+#: Environment variable naming the repository root (the folder holding
+#: notebooks/ and reports/); otherwise it is searched upward from the cwd,
+#: then from this package's location (editable installs).
+ROOT_ENV = "TENDON_REPO"
+MATHJAX = Path("/usr/share/javascript/mathjax/MathJax.js")
+MATHJAX_URL = f"file://{MATHJAX}?config=TeX-AMS_CHTML-full,Safe"
+CHROMIUM_CANDIDATES = ("chromium", "chromium-browser", "google-chrome")
+
+
+class ReportError(TendonError):
+    """A report could not be rendered; the message says which step failed."""
+
+
+def _is_root(p: Path) -> bool:
+    return (p / "notebooks").is_dir() and (p / "reports" / "params").is_dir()
+
+
+def find_repo_root(start: Path | None = None) -> Path:
+    """The repository root: $TENDON_REPO, else the first folder upward of
+    ``start`` (default: cwd) or of this file holding notebooks/ and
+    reports/params/."""
+    env = os.environ.get(ROOT_ENV)
+    if env:
+        p = Path(env).expanduser().resolve()
+        if not _is_root(p):
+            raise ReportError(f"{ROOT_ENV}={env}: no notebooks/ and reports/params/ there")
+        return p
+    for base in (Path(start or Path.cwd()).resolve(), Path(__file__).resolve()):
+        for p in (base, *base.parents):
+            if _is_root(p):
+                return p
+    raise ReportError("cannot find the libtendon repository (a folder with notebooks/ and "
+                      f"reports/params/) above {Path.cwd()}; run from inside the clone or set "
+                      f"{ROOT_ENV}=/path/to/clone")
+
+
+def parse_assignment(text: str) -> tuple[str, Any]:
+    """``key=value`` with the value read as YAML (numbers, lists, true/false)."""
+    if "=" not in text:
+        raise ReportError(f"parameter {text!r} must be written key=value")
+    key, value = text.split("=", 1)
+    key = key.strip()
+    if not key.isidentifier():
+        raise ReportError(f"parameter name {key!r} is not a valid name")
+    try:
+        return key, yaml.safe_load(value) if value.strip() else ""
+    except yaml.YAMLError:
+        return key, value
+
+
+def load_params(path: Path) -> dict[str, Any]:
+    if not path.exists():
+        return {}
+    data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    if not isinstance(data, dict):
+        raise ReportError(f"{path}: expected a mapping of parameter names to values")
+    return data
+
+
+def notebook_parameters(nb_path: Path) -> dict[str, str]:
+    """Names and comment-documented defaults of the ``parameters`` cell."""
+    import jupytext
+
+    nb = jupytext.read(nb_path)
+    for cell in nb.cells:
+        if "parameters" in cell.get("metadata", {}).get("tags", []):
+            out = {}
+            for line in cell.source.splitlines():
+                if ":" in line and not line.startswith(("#", " ")):
+                    out[line.split(":", 1)[0].strip()] = line.split(":", 1)[1].strip()
+            return out
+    return {}
+
+
+def find_chromium() -> str:
+    for name in CHROMIUM_CANDIDATES:
+        p = shutil.which(name)
+        if p:
+            return p
+    raise ReportError("no chromium found for the PDF (apt-get install chromium; "
+                      "make setup does it)")
+
+
+@dataclass
+class Rendered:
+    name: str
+    files: dict[str, Path]  #: kind ("html", "pdf", "ipynb", ...) -> final path
+    seconds: dict[str, float] = field(default_factory=dict)  #: step -> wall time
+
+    @property
+    def total(self) -> float:
+        return sum(self.seconds.values())
+
+
+def _cell_error(exc: Exception, nb_path: Path) -> str:
+    """'cell 7 ("fig = ...")' for a papermill execution error."""
+    idx = getattr(exc, "cell_index", None)
+    where = "a cell"
+    if idx is not None:
+        first = ""
+        try:
+            import nbformat
+
+            nb = nbformat.read(nb_path, as_version=4)
+            first = next((ln for ln in nb.cells[idx].source.splitlines() if ln.strip()), "")
+        except Exception:  # the message must not fail because the notebook is odd
+            pass
+        where = f"cell {idx}" + (f' ("{first[:60]}")' if first else "")
+    ename, evalue = getattr(exc, "ename", type(exc).__name__), getattr(exc, "evalue", str(exc))
+    return f"{where} raised {ename}: {evalue}"
+
+
+def html_export(executed: Path, root: Path) -> str:
+    import nbformat
+    from nbconvert import HTMLExporter
+
+    exporter = HTMLExporter(template_name="lab",
+                            extra_template_paths=[str(root / "reports" / "templates")],
+                            exclude_input=True, exclude_input_prompt=True,
+                            exclude_output_prompt=True)
+    exporter.template_file = "tendon.html.j2"
+    exporter.mathjax_url = MATHJAX_URL
+    body, _ = exporter.from_notebook_node(nbformat.read(executed, as_version=4))
+    return body
+
+
+def print_pdf(html_path: Path, pdf_path: Path, budget_ms: int = 15000) -> None:
+    """Headless chromium prints the HTML (maths typeset by MathJax first)."""
+    profile = html_path.parent / ".chromium-profile"
+    cmd = [find_chromium(), "--headless", "--disable-gpu", "--no-pdf-header-footer",
+           "--disable-background-networking", "--disable-component-update", "--disable-sync",
+           "--no-first-run", "--no-default-browser-check", "--disable-extensions",
+           "--run-all-compositor-stages-before-draw", f"--user-data-dir={profile}",
+           f"--virtual-time-budget={budget_ms}", f"--print-to-pdf={pdf_path}",
+           html_path.resolve().as_uri()]
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        cmd.insert(2, "--no-sandbox")
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    finally:
+        shutil.rmtree(profile, ignore_errors=True)
+    if proc.returncode != 0 or not pdf_path.exists() or pdf_path.stat().st_size == 0:
+        tail = (proc.stderr.strip().splitlines() or ["(no output)"])[-1]
+        raise ReportError(f"chromium could not print {html_path.name} to PDF: {tail}")
+
+
+def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *,
+           param_file: Path | None = None, root: Path | None = None, pdf: bool = True,
+           extra_outputs: tuple[str, ...] = (), progress: Callable[[str], None] | None = None,
+           progress_bar: bool = False, output_name: str | None = None) -> Rendered:
+    """Execute ``notebooks/NAME.py`` and write OUT.html, OUT.pdf and the
+    executed OUT.ipynb into ``out_dir`` (OUT = ``output_name`` or NAME),
+    atomically.
+
+    The notebook gets an extra parameter ``output_dir`` (the temporary folder)
+    for side files; those named in ``extra_outputs`` are moved along.
+    """
+    import jupytext
+    import papermill as pm
+    from papermill.exceptions import PapermillExecutionError
+
+    say = progress or (lambda s: None)
+    root = root or find_repo_root()
+    src = root / "notebooks" / f"{name}.py"
+    if not src.exists():
+        raise ReportError(f"no notebook {src}")
+    params = load_params(root / "reports" / "params" / f"{name}.yaml")
+    if param_file is not None:
+        if not param_file.exists():
+            raise ReportError(f"{param_file}: no such parameter file")
+        params.update(load_params(param_file))
+    params.update(parameters or {})
+    known = notebook_parameters(src)
+    unknown = sorted(set(params) - set(known))
+    if unknown:
+        raise ReportError(f"{name}: unknown parameter {unknown[0]!r} "
+                          f"(parameters: {', '.join(sorted(known))})")
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    base = output_name or name
+    tmp = Path(tempfile.mkdtemp(prefix=f".{base}-", dir=out_dir))
+    result = Rendered(base, {})
+    try:
+        source_nb = tmp / f"{base}.source.ipynb"
+        executed = tmp / f"{base}.ipynb"
+        jupytext.write(jupytext.read(src), source_nb)
+        params = dict(params, output_dir=str(tmp)) if "output_dir" in known else params
+        say(f"[1/3] executing {src.relative_to(root)}")
+        t0 = time.perf_counter()
+        try:
+            pm.execute_notebook(str(source_nb), str(executed), parameters=params,
+                                cwd=str(root), kernel_name="python3", language="python",
+                                progress_bar=progress_bar, log_output=False)
+        except PapermillExecutionError as exc:
+            failed = out_dir / "failed"
+            failed.mkdir(exist_ok=True)
+            kept = failed / f"{base}.ipynb"
+            if executed.exists():
+                os.replace(executed, kept)
+            raise ReportError(f"{name} report failed: {_cell_error(exc, kept)}; the executed "
+                              f"notebook is in {kept}; the previous report (if any) is "
+                              f"unchanged") from None
+        result.seconds["execute"] = time.perf_counter() - t0
+
+        say("[2/3] exporting HTML")
+        t0 = time.perf_counter()
+        html_path = tmp / f"{base}.html"
+        html_path.write_text(html_export(executed, root), encoding="utf-8")
+        result.seconds["html"] = time.perf_counter() - t0
+
+        staged = {"html": html_path, "ipynb": executed}
+        if pdf:
+            say("[3/3] printing PDF (chromium)")
+            t0 = time.perf_counter()
+            pdf_path = tmp / f"{base}.pdf"
+            print_pdf(html_path, pdf_path)
+            result.seconds["pdf"] = time.perf_counter() - t0
+            staged["pdf"] = pdf_path
+        for extra in extra_outputs:
+            p = tmp / extra
+            if not p.exists():
+                raise ReportError(f"{name}: the notebook did not write {extra}")
+            staged[extra] = p
+        source_nb.unlink()
+        # Everything succeeded: move into place (each os.replace is atomic).
+        for kind, p in staged.items():
+            final = out_dir / p.name
+            os.replace(p, final)
+            result.files[kind] = final
+        stale = out_dir / "failed" / f"{base}.ipynb"
+        if stale.exists():
+            stale.unlink()
+            try:
+                stale.parent.rmdir()
+            except OSError:
+                pass
+        return result
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+__all__ = ["ROOT_ENV", "ReportError", "find_repo_root", "parse_assignment", "load_params",
+           "notebook_parameters", "render", "Rendered", "html_export", "print_pdf"]

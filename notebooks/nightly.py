@@ -1,0 +1,63 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% tags=["parameters"]
+golden: str = "reports/golden/nightly.json"  # committed golden values (and tolerances)
+suite: list = ["paper_example1_k1", "paper_example1_k2", "paper_example2", "finger4",
+               "uncontrollable"]  # shipped design names checked every night
+output_dir: str = ""  # set by `tendon report`: where nightly.json (the machine summary) goes
+
+# %%
+import json
+from pathlib import Path
+
+import numpy as np
+
+import tendon
+from tendon.reporting import golden as G
+from tendon.reporting import tables as T
+
+gold = json.loads(Path(golden).read_text())
+checks = G.compare(gold, suite)
+failed = [c for c in checks if not c.passed]
+tols = {**G.DEFAULT_TOLERANCES, **gold.get("tolerances", {})}
+if output_dir:
+    Path(output_dir, "nightly.json").write_text(json.dumps({
+        "passed": not failed, "checked": len(checks),
+        "failed": [{**c.__dict__, "difference": float(min(c.difference, 1e300))} for c in failed],
+    }, indent=1))
+
+# %%
+T.md(f"""# Nightly regression report
+
+libtendon {tendon.__version__} against the golden values in `{golden}` (written by libtendon
+{gold.get('libtendon', '?')}). {len(suite)} designs, {len(checks)} checks.
+
+<div class='verdict{' bad' if failed else ''}'><b>{'REGRESSION: ' + str(len(failed)) + ' of ' + str(len(checks)) + ' checks failed' if failed else 'PASS: all ' + str(len(checks)) + ' checks agree with the golden values'}</b></div>
+
+A quantity passes when max |computed − golden| / max(1, max |golden|) ≤ tol: relative for values
+above 1, absolute below. Vertex sets compare by count and by the Hausdorff distance between the
+sets (the order of the vertices does not matter); verdicts and counts must be equal. Refresh the
+golden values on purpose with `tendon report nightly --update-golden` and review the diff.""")
+
+# %%
+T.table(["quantity", "tolerance"], [[k, f"{v:g}"] for k, v in tols.items()],
+        caption="Table 1. Stated tolerances (from the golden file).")
+
+# %%
+T.table(["design", "quantity", "golden", "computed", "difference", "tol", "result"],
+        [[c.design, c.quantity, c.golden, c.computed,
+          "inf" if not np.isfinite(c.difference) else f"{c.difference:.2e}", f"{c.tol:g}",
+          T.verdict_badge(c.passed)] for c in checks],
+        caption="Table 2. Every check, pass or fail, with its difference.",
+        row_classes=["" if c.passed else "fail" for c in checks])

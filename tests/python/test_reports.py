@@ -1,0 +1,279 @@
+"""The reports: each notebook rendered through `tendon report`, on its defaults
+and on a second design, and its content checked (not only that it ran).
+
+Renders are shared between assertions through module-scoped fixtures."""
+
+from __future__ import annotations
+
+import html as htmllib
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import tendon
+from tendon.reporting import design as load_design
+
+ROOT = Path(__file__).resolve().parents[2]
+PRINTED = json.loads((ROOT / "reports" / "reference" / "paper_examples.json").read_text())["example2"]
+ENV = dict(os.environ, TENDON_REPO=str(ROOT))
+
+
+def tendon_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
+    proc = subprocess.run([sys.executable, "-m", "tendon.cli", *args], cwd=ROOT, env=ENV,
+                          capture_output=True, text=True, timeout=300)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"tendon {' '.join(args)} exited {proc.returncode}:\n{proc.stderr}")
+    return proc
+
+
+def table_rows(html: str, css: str) -> list[list[str]]:
+    """Cell texts of the rows of the table with class ``css``."""
+    m = re.search(rf'<table class="tendon-table {css}">(.*?)</table>', html, re.S)
+    assert m, f"no table {css}"
+    body = m.group(1).split("<tbody>", 1)[1]
+    rows = re.findall(r"<tr[^>]*>(.*?)</tr>", body, re.S)
+    return [[htmllib.unescape(re.sub("<[^>]+>", "", c)).strip()
+             for c in re.findall(r"<td>(.*?)</td>", r, re.S)] for r in rows]
+
+
+@pytest.fixture(scope="module")
+def paper(tmp_path_factory):
+    out = tmp_path_factory.mktemp("paper")
+    proc = tendon_cli("report", "paper", "--out", str(out))
+    return out, proc
+
+
+@pytest.fixture(scope="module")
+def paper_text(paper):
+    out, _ = paper
+    return subprocess.run(["pdftotext", "-layout", str(out / "paper.pdf"), "-"],
+                          capture_output=True, text=True, check=True).stdout
+
+
+def test_paper_command_says_where_and_how_long(paper):
+    out, proc = paper
+    for name in ("paper.html", "paper.pdf", "paper.ipynb"):
+        assert (out / name).stat().st_size > 0
+        assert str(out / name) in proc.stdout
+    m = re.search(r"render time (\d+\.\d) s \(execute [\d.]+ s, html [\d.]+ s, pdf [\d.]+ s\)", proc.stdout)
+    assert m, proc.stdout
+    assert "[1/3] executing" in proc.stderr and "[3/3] printing PDF" in proc.stderr
+    assert not list(out.glob(".paper-*")), "temporary folder left behind"
+
+
+def test_paper_html_has_all_twelve_vertices_matching_the_printed_ones(paper):
+    html = (paper[0] / "paper.html").read_text()
+    rows = table_rows(html, "comparison")
+    assert [r[0] for r in rows] == [f"p{k}" for k in range(1, 13)]
+    printed = np.array(PRINTED["printed_vertices_p1_to_p12"])
+    computed = np.array([[float(x) for x in r[1:4]] for r in rows])
+    shown_printed = np.array([[float(x) for x in r[4:7]] for r in rows])
+    np.testing.assert_allclose(shown_printed, printed, atol=1e-12)
+    np.testing.assert_allclose(computed, printed, atol=1e-3)
+    # ... and they are the library's vertices, not copies of the printed ones
+    d = load_design("paper_example2")
+    Sv = tendon.velocity_polytope(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max)
+    for v in computed:
+        assert np.min(np.linalg.norm(Sv.vertices - v, axis=1)) < 1e-4
+
+
+def test_paper_html_states_va_and_vmax(paper):
+    html = (paper[0] / "paper.html").read_text()
+    va = re.search(r"Dexterous manipulating velocity v<sub>a</sub> = ([\d.]+) mm/s computed, ([\d.]+) printed", html)
+    vm = re.search(r"Largest fingertip speed v<sub>max</sub> = ([\d.]+) mm/s computed, ([\d.]+) printed", html)
+    assert va and vm
+    assert abs(float(va.group(1)) - PRINTED["exact_v_a"]) < 1e-6
+    assert abs(float(va.group(1)) - float(va.group(2))) < 1e-3
+    assert abs(float(vm.group(1)) - PRINTED["exact_v_max"]) < 1e-6
+    assert abs(float(vm.group(1)) - float(vm.group(2))) < 1e-3
+    assert "AᵀA" in html or "A_k^TA_k" in html  # the isotropy of Example 2 section
+    assert "4.5000\\,I" in html
+
+
+def test_paper_html_is_self_contained(paper):
+    html = (paper[0] / "paper.html").read_text()
+    assert not re.search(r"""<(script|link|img)[^>]+(src|href)=["']https?:""", html)
+    assert "file:///usr/share/javascript/mathjax/MathJax.js" in html
+    assert html.count('<figure class="tendon-figure"><svg') == 5
+    for k in (1, 2, 3, 4, 5):
+        assert f"Figure R{k}." in html
+    for paper_fig in ("paper figure 3", "paper figure 4", "paper figure 6"):
+        assert f"Regenerates {paper_fig}" in html
+
+
+def test_paper_pdf_has_the_same_vertex_table(paper_text):
+    printed = PRINTED["printed_vertices_p1_to_p12"]
+    for k, p in enumerate(printed, start=1):
+        line = next((ln for ln in paper_text.splitlines() if re.match(rf"\s*p{k}\s+-?\d", ln)
+                     and "ok" in ln), None)
+        assert line, f"no row p{k} in the PDF's vertex table"
+        nums = [float(x) for x in re.findall(r"-?\d+\.\d+(?:e-?\d+)?", line)]
+        np.testing.assert_allclose(nums[0:3], p, atol=1e-3)
+        np.testing.assert_allclose(nums[3:6], p, atol=1e-12)
+    assert re.search(r"v\s*a\s*=\s*7\.698004 mm/s computed, 7\.6976 printed", paper_text)
+    assert re.search(r"v\s*max\s*=\s*16\.329932 mm/s computed, 16\.329 printed", paper_text)
+    assert "\\begin" not in paper_text and "$$" not in paper_text, "raw TeX in the PDF"
+
+
+def test_paper_on_a_second_design_reports_the_mismatch(tmp_path):
+    """Example 2 with doubled speed limits: the report still renders and marks
+    every vertex as differing from the printed one."""
+    src = (ROOT / "libtendon/python/tendon/designs/paper_example2.yaml").read_text()
+    f = tmp_path / "doubled.yaml"
+    f.write_text(src.replace("s_max: [2, 2, 2, 4]", "s_max: [4, 4, 4, 8]"))
+    out = tmp_path / "out"
+    tendon_cli("report", "paper", "--out", str(out), "--no-pdf", "-p", f"example2={f}")
+    html = (out / "paper.html").read_text()
+    rows = table_rows(html, "comparison")
+    assert len(rows) == 12 and all(r[-1] == "differs" for r in rows)
+    assert re.search(r"v<sub>a</sub> = 15\.396007 mm/s computed", html)
+
+
+@pytest.fixture(scope="module")
+def reviews(tmp_path_factory):
+    out = tmp_path_factory.mktemp("review")
+    procs = {"paper_example2": tendon_cli("report", "review", "paper_example2", "--out", str(out))}
+    for name in ("finger4", "uncontrollable", "paper_example1_k2"):
+        procs[name] = tendon_cli("report", "review", name, "--out", str(out), "--no-pdf",
+                                 "-p", "map_points=9")
+    return out, procs
+
+
+def test_review_default_design(reviews):
+    out, _ = reviews
+    html = (out / "review-paper_example2.html").read_text()
+    assert (out / "review-paper_example2.pdf").stat().st_size > 0
+    assert "Verdict: the structure matrix is valid" in html
+    assert re.search(r"v<sub>a</sub> = 7\.698004 mm/s", html)
+    assert re.search(r"v<sub>max</sub> = 16\.329932 mm/s", html)
+    assert html.count('class="tendon-table vertices"') == 2  # S_s and S_v
+    assert len(table_rows(html, "vertices")) == 12
+    assert len(table_rows(html, "facets")) == 8
+    assert "Best sampled configuration" in html and "Figure 3." in html
+
+
+def test_review_of_the_four_joint_finger(reviews):
+    out, _ = reviews
+    html = (out / "review-finger4.html").read_text()
+    d = load_design("finger4")
+    va = tendon.dexterous_velocity(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
+    assert f"v<sub>a</sub> = {va:.6f} mm/s" in html
+    assert "over the joint limits of the design file" in html
+    assert html.count('<figure class="tendon-figure">') == 3
+    assert "4-dimensional" in html
+    assert len(table_rows(html, "facets")) == 14
+
+
+def test_review_of_an_uncontrollable_design_says_why(reviews):
+    out, procs = reviews
+    html = (out / "review-uncontrollable.html").read_text()
+    assert "Verdict: NOT controllable." in html
+    assert "no strictly positive tension vector" in html
+    assert "kinematic only" in html
+    assert "the design file has no joint limits" in html
+
+
+def test_review_of_a_planar_design(reviews):
+    html = (reviews[0] / "review-paper_example1_k2.html").read_text()
+    assert "does not hold" in html  # A_k2 is not isotropic
+    assert "a full grid" in html
+
+
+def test_design_file_error_is_one_line_naming_the_key(tmp_path):
+    src = (ROOT / "libtendon/python/tendon/designs/paper_example2.yaml").read_text()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(src.replace("[-sqrt(6)/4, sqrt(3), 0]", "[-sqrt(6)/4, sqrt(3)]"))
+    out = tmp_path / "out"
+    proc = tendon_cli("report", "review", str(bad), "--out", str(out), check=False)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "structure_matrix[1]" in lines[0], proc.stderr
+    assert not out.exists() or not any(out.rglob("*"))
+
+
+@pytest.fixture(scope="module")
+def nightly(tmp_path_factory):
+    out = tmp_path_factory.mktemp("nightly")
+    return out, tendon_cli("report", "nightly", "--out", str(out), check=False)
+
+
+def test_nightly_passes_on_the_golden_suite(nightly):
+    out, proc = nightly
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    summary = json.loads((out / "nightly.json").read_text())
+    assert summary["passed"] and summary["checked"] >= 50
+    html = (out / "nightly.html").read_text()
+    assert "PASS: all" in html and (out / "nightly.pdf").exists()
+
+
+def test_nightly_fails_when_a_golden_value_is_perturbed(tmp_path):
+    gold = json.loads((ROOT / "reports/golden/nightly.json").read_text())
+    gold["designs"]["paper_example2"]["v_a"] += 1e-6
+    gold["designs"]["finger4"]["Sv_vertices"][3][1] += 1e-3
+    f = tmp_path / "golden.json"
+    f.write_text(json.dumps(gold))
+    out = tmp_path / "out"
+    proc = tendon_cli("report", "nightly", "--out", str(out), "--no-pdf", "-p", f"golden={f}",
+                      check=False)
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert "REGRESSION paper_example2 v_a" in proc.stdout
+    assert "REGRESSION finger4 Sv_vertices" in proc.stdout
+    assert "2 of" in proc.stdout
+    html = (out / "nightly.html").read_text()
+    assert "REGRESSION: 2 of" in html
+
+
+def test_update_golden_rewrites_on_purpose(tmp_path):
+    gold = json.loads((ROOT / "reports/golden/nightly.json").read_text())
+    gold["designs"]["paper_example2"]["v_a"] = 1.0
+    gold["tolerances"]["v_a"] = 1e-8
+    f = tmp_path / "golden.json"
+    f.write_text(json.dumps(gold))
+    proc = tendon_cli("report", "nightly", "--out", str(tmp_path / "out"), "--no-pdf",
+                      "-p", f"golden={f}", "-p", "suite=[paper_example2]", "--update-golden")
+    new = json.loads(f.read_text())
+    assert abs(new["designs"]["paper_example2"]["v_a"] - PRINTED["exact_v_a"]) < 1e-12
+    assert new["tolerances"]["v_a"] == 1e-8  # tolerances are kept
+    assert "nightly: all" in proc.stdout
+
+
+def test_failing_cell_keeps_the_notebook_and_the_previous_report(nightly, tmp_path):
+    out = tmp_path / "out"
+    shutil.copytree(nightly[0], out)
+    before = (out / "nightly.html").read_bytes()
+    proc = tendon_cli("report", "nightly", "--out", str(out), "-p", "golden=/nonexistent.json",
+                      check=False)
+    assert proc.returncode == 2
+    msg = proc.stderr.strip().splitlines()[-1]
+    assert re.search(r"nightly report failed: cell \d+ \(.*\) raised FileNotFoundError", msg), msg
+    assert (out / "failed" / "nightly.ipynb").exists()
+    assert (out / "nightly.html").read_bytes() == before
+    assert not list(out.glob(".nightly-*"))
+
+
+def test_sigterm_leaves_the_previous_report_intact(nightly, tmp_path):
+    out = tmp_path / "out"
+    shutil.copytree(nightly[0], out)
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    proc = subprocess.Popen([sys.executable, "-m", "tendon.cli", "report", "nightly", "--out", str(out)],
+                            cwd=ROOT, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    while not list(out.glob(".nightly-*/nightly.source.ipynb")) and time.time() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.5)  # inside execution
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 143, err
+    assert "nothing in" in err
+    after = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    assert after == before
+    assert not list(out.glob(".nightly-*"))
