@@ -31,6 +31,8 @@ gold = json.loads(Path(golden).read_text())
 checks = G.compare(gold, suite)
 failed = [c for c in checks if not c.passed]
 tols = {**G.DEFAULT_TOLERANCES, **gold.get("tolerances", {})}
+shown = Path(golden).resolve()
+shown = shown.relative_to(Path.cwd()) if shown.is_relative_to(Path.cwd()) else shown
 if output_dir:
     Path(output_dir, "nightly.json").write_text(json.dumps({
         "passed": not failed, "checked": len(checks),
@@ -40,7 +42,7 @@ if output_dir:
 # %%
 T.md(f"""# Nightly regression report
 
-libtendon {tendon.__version__} against the golden values in `{golden}` (written by libtendon
+libtendon {tendon.__version__} against the golden values in `{shown}` (written by libtendon
 {gold.get('libtendon', '?')}). {len(suite)} designs, {len(checks)} checks.
 
 <div class='verdict{' bad' if failed else ''}'><b>{'REGRESSION: ' + str(len(failed)) + ' of ' + str(len(checks)) + ' checks failed' if failed else 'PASS: all ' + str(len(checks)) + ' checks agree with the golden values'}</b></div>

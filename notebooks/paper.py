@@ -148,13 +148,13 @@ parallel planes that cut corners off the box $|\\dot s_i| \\le {d2.s_max[0]:g}$:
 {len(Ss.vertices)} vertices and {len(Ss.offsets)} facets.""")
 
 # %%
-fig = F.plt.figure(figsize=(6.2, 5.4))
+fig = F.plt.figure(figsize=(5.0, 4.5))
 ax = F.axes3d(fig, 111, [f"tendon velocity $\\dot s_{i + 1}$ [{unit2}]" for i in Ss.independent],
-              "$S_s$: box $|\\dot s_i| \\leq s_{i0}$ cut by $|\\dot s_4| \\leq s_{40}$")
+              "$S_s$: box $|\\dot s_i| \\leq s_{i0}$ cut by $|\\dot s_4| \\leq s_{40}$", view=(16, -32))
 lo, hi = -np.asarray(d2.s_max)[list(Ss.independent)], np.asarray(d2.s_max)[list(Ss.independent)]
 F.box_and_planes_3d(ax, lo, hi, [(B[0], d2.s_max[B.dependent[0]]), (B[0], -d2.s_max[B.dependent[0]])])
 F.polytope_3d(ax, Ss, F.COLORS[0], alpha=0.10, vertex_labels=Ss_labels)
-F.equal_3d(ax, 1.3 * np.vstack([lo, hi]))
+F.equal_3d(ax, 1.2 * np.vstack([lo, hi]))
 F.show(fig, "Regenerates paper figure 4: the tendon-velocity polytope S_s of Example 2 in the "
        "coordinates (ṡ1, ṡ2, ṡ3). Dashed: the box of the speed limits |ṡi| ≤ 2; orange: the two "
        f"cutting planes ṡ1 + ṡ2 + ṡ3 = ±{d2.s_max[3]:g} of the coordination relation; blue: S_s, its "
@@ -170,7 +170,7 @@ T.vertex_table(Ss.vertices[order], s_names, labels=[Ss_labels[i] for i in order]
 # ## 4. The fingertip velocity polytope $S_v$ and $v_a$ (paper figure 6)
 
 # %%
-fig = F.plt.figure(figsize=(10.2, 5.0))
+fig = F.plt.figure(figsize=(8.4, 4.4))
 ax1 = F.axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{unit2}]" for i in Ss.independent],
                "tendon velocities $S_s$")
 F.polytope_3d(ax1, Ss, F.COLORS[0], vertex_labels=Ss_labels)

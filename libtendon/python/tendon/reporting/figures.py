@@ -146,7 +146,8 @@ def polygon_2d(ax: plt.Axes, P: Polytope, color: str, label: str | None = None,
         for lab, v in zip(vertex_labels, V):
             d = v - c
             d = d / (np.linalg.norm(d) or 1.0)
-            ax.annotate(lab, v + 0.05 * span * d, ha="center", va="center", fontsize=7)
+            ax.annotate(lab, v + 0.06 * span * d, ha="center", va="center", fontsize=7)
+    ax.margins(0.12)
     ax.set_aspect("equal")
 
 
@@ -242,7 +243,7 @@ def plane_in_box(normal: np.ndarray, offset: float, lo: np.ndarray, hi: np.ndarr
 
 
 def box_and_planes_3d(ax: plt.Axes, lo: np.ndarray, hi: np.ndarray,
-                      planes: Sequence[tuple[np.ndarray, float]], grow: float = 1.3) -> None:
+                      planes: Sequence[tuple[np.ndarray, float]], grow: float = 1.2) -> None:
     """Figure 4's construction: the speed-limit box (dashed) and the cutting
     planes of the coordination relation (translucent sheets, drawn ``grow``
     times beyond the box so they stand out from the facets they make)."""
@@ -253,7 +254,7 @@ def box_and_planes_3d(ax: plt.Axes, lo: np.ndarray, hi: np.ndarray,
     for i, (nrm, off) in enumerate(planes):
         poly = plane_in_box(np.asarray(nrm, float), off, big_lo, big_hi)
         if poly is not None:
-            ax.add_collection3d(Poly3DCollection([poly], facecolor=COLORS[4], alpha=0.35,
+            ax.add_collection3d(Poly3DCollection([poly], facecolor=COLORS[4], alpha=0.25,
                                                  edgecolor=COLORS[1], linewidths=1.0))
 
 

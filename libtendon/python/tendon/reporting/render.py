@@ -220,7 +220,8 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
         try:
             pm.execute_notebook(str(source_nb), str(executed), parameters=params,
                                 cwd=str(root), kernel_name="python3", language="python",
-                                progress_bar=progress_bar, log_output=False)
+                                progress_bar=progress_bar, log_output=False,
+                                extra_arguments=["--IPKernelApp.log_level=ERROR"])
         except PapermillExecutionError as exc:
             failed = out_dir / "failed"
             failed.mkdir(exist_ok=True)
