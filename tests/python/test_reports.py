@@ -103,6 +103,7 @@ def test_paper_html_is_self_contained(paper):
     html = (paper[0] / "paper.html").read_text()
     assert not re.search(r"""<(script|link|img)[^>]+(src|href)=["']https?:""", html)
     assert "file:///usr/share/javascript/mathjax/MathJax.js" in html
+    assert "import tendon" not in html and "F.show(" not in html  # readers see no code
     assert html.count('<figure class="tendon-figure"><svg') == 5
     for k in (1, 2, 3, 4, 5):
         assert f"Figure R{k}." in html
