@@ -278,3 +278,17 @@ def test_sigterm_leaves_the_previous_report_intact(nightly, tmp_path):
     after = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
     assert after == before
     assert not list(out.glob(".nightly-*"))
+
+
+def test_review_of_a_rank_deficient_design_stops_after_the_structure(tmp_path):
+    f = tmp_path / "rank1.yaml"
+    f.write_text("kinematics: {model: planar, lengths: [10, 7]}\n"
+                 "configuration: {unit: deg, q: [30, 60]}\n"
+                 "structure_matrix: [[1, 1], [-1, -1], [2, 2]]\n"
+                 "limits: {s_max: [1, 1, 1]}\n")
+    out = tmp_path / "out"
+    tendon_cli("report", "review", str(f), "--out", str(out), "--no-pdf")
+    html = (out / "review-rank1.html").read_text()
+    assert "Verdict: NOT controllable." in html and "rank(A) = 1 &lt; n = 2" in html
+    assert "the report stops after the structure section" in html
+    assert '<figure class="tendon-figure">' not in html
