@@ -173,9 +173,9 @@ elif full_rank and dim == 3:
                   f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:.4g}")
     F.sphere_3d(a2, Sv.v_a)
     F.polytope_3d(a2, Sv, F.COLORS[2], alpha=0.12, vertex_labels=[f"p{i + 1}" for i in range(len(Sv.vertices))])
-    out = F.show(fig, ("Tendon-velocity polytope S_s (left, figure 4) and " if three else
-                       f"S_s is {n}-dimensional and is given by its vertex table only. ")
-                 + f"Fingertip velocity polytope S_v (figure 6) with the inscribed ball of radius v_a = "
+    out = F.show(fig, ("Tendon-velocity polytope S_s (left, figure 4) and fingertip velocity polytope S_v " if three else
+                       f"S_s is {n}-dimensional and is given by its vertex table only. Fingertip velocity polytope S_v ")
+                 + f"(figure 6) with the inscribed ball of radius v_a = "
                    f"{Sv.v_a:.4g} {u}; vertices labelled as in Tables 3 and 4.", "Figure 2")
 out
 
