@@ -94,7 +94,8 @@ T.table(["structure", "isotropic (eq. 10)", "c computed", "c printed", "relative
          ["A_k2", "yes" if iso_k2.isotropic else "no", T.num(iso_k2.c, 6), "- (not isotropic)",
           f"{iso_k2.residual:.1e}", T.vec(ell_k2.radii)]],
         caption="Table R1. Isotropy condition c²AᵀA = JᵀJ (eq. 10) at θ = (30°, 135°). "
-                "For A_k2, c is the least-squares fit and the residual shows the condition fails.")
+                "For A_k2, c is the least-squares fit and the residual shows the condition fails.",
+        css="wrap")
 
 # %%
 F.show(F.ellipse_figure([("A_k1", ell_k1), ("A_k2", ell_k2)], unit1),
