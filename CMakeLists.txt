@@ -28,15 +28,19 @@ add_library(tendon SHARED
   libtendon/src/kinematics.cpp
   libtendon/src/ellipsoid.cpp
   libtendon/src/polytope.cpp
+  libtendon/src/workspace.cpp
 )
 add_library(tendon::tendon ALIAS tendon)
 target_compile_features(tendon PRIVATE cxx_std_17)
 target_include_directories(tendon
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/libtendon/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated libtendon/src)
-target_link_libraries(tendon PRIVATE Eigen3::Eigen tendon_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(tendon PRIVATE Eigen3::Eigen tendon_warnings Threads::Threads)
 target_compile_definitions(tendon PRIVATE BUILDING_TENDON PUBLIC TENDON_SHARED)
 set_target_properties(tendon PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# libtendon never reads errno: sqrt and friends may then be inlined.
+target_compile_options(tendon PRIVATE -fno-math-errno)
 if(NOT SKBUILD)
   set_target_properties(tendon PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 endif()
@@ -59,4 +63,10 @@ endif()
 if(TENDON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TENDON_BUILD_BENCHMARKS)
+  add_executable(bench_map tests/bench/bench_map.cpp)
+  target_compile_features(bench_map PRIVATE cxx_std_17)
+  target_link_libraries(bench_map PRIVATE tendon::tendon tendon_warnings Threads::Threads)
 endif()

@@ -95,7 +95,7 @@ void dh(const tendon_kinematics &kin, const double *q, double *p, double *J) {
     const int n = kin.n_joints;
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
     Eigen::Vector3d o = Eigen::Vector3d::Zero();
-    std::vector<Eigen::Vector3d> z(n), org(n);
+    Eigen::Vector3d z[64], org[64];  // n <= 64 (check_kinematics); no heap use in maps
     for (int i = 0; i < n; ++i) {
         z[i] = R.col(2);
         org[i] = o;

@@ -13,6 +13,7 @@
 
 #include "ellipsoid.hpp"
 #include "structure.hpp"
+#include "workspace.hpp"
 
 #include <algorithm>
 
@@ -296,19 +297,10 @@ double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec
         if (flat) *flat = P.flat;
         return P.inscribed_radius;
     }
-    Eigen::PartialPivLU<Mat> lu{Mat(J)};
-    if (!(lu.rcond() > st.rank_tol)) {
-        if (flat) *flat = true;
-        return 0.0;
-    }
-    if (flat) *flat = false;
-    const Mat M = Mat(A) * lu.inverse();
-    double va = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < M.rows(); ++i) {
-        const double rho = M.row(i).norm();
-        if (rho > 0.0) va = std::min(va, std::min(hi[i], -lo[i]) / rho);
-    }
-    return va;
+    // The allocation-free kernel shared with the workspace maps (workspace.cpp).
+    std::vector<double> work(square_va_work_size(n));
+    return square_dexterous_velocity(int(A.rows()), n, A.data(), J.data(), lo.data(), hi.data(),
+                                     st.rank_tol, work.data(), flat);
 }
 
 void write_polytope(const Polytope &P, tendon_polytope *out) {

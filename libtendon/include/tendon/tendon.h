@@ -273,6 +273,34 @@ TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d,
                                          const tendon_settings *settings,
                                          double *v_a, int *flat, tendon_error *err);
 
+/* ------------------------------------------------------------------------ */
+/* Workspace maps (design tools)                                            */
+/* ------------------------------------------------------------------------ */
+
+/**
+ * Dexterity measures over k configurations in one call:
+ *   v_a[i]               = tendon_dexterous_velocity at q_i          [L/s]
+ *   volume[i], condition[i] = tendon_velocity_ellipsoid summary at q_i
+ *                          (condition = largest/smallest semi-axis, +inf when flat)
+ *   isotropy_residual[i] = tendon_isotropy(...).residual at q_i      (relative)
+ * with J = tendon_jacobian(kin, q_i). Every value equals the corresponding
+ * per-configuration call bit for bit (the same routines compute both).
+ * kin: any model; A: m x n row-major; s_min/s_max: m limits (s_min may be
+ * NULL = -s_max; s_max is needed only when v_a is requested); Q: k x n
+ * row-major joint angles [rad]; each output (k doubles) may be NULL to skip
+ * that measure. threads: 1 = the calling thread only, t > 1 = t std::threads
+ * on contiguous chunks, 0 = one per hardware core. Inputs are checked once;
+ * the v_a loop then allocates nothing per configuration (for square J; d < n
+ * goes through the exact polytope). The ellipsoid measures use the SVD of the
+ * per-configuration routine, which allocates Eigen temporaries.
+ */
+TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const double *A,
+                                    const double *s_min, const double *s_max, int k,
+                                    const double *Q, int threads,
+                                    const tendon_settings *settings, double *v_a,
+                                    double *volume, double *condition,
+                                    double *isotropy_residual, tendon_error *err);
+
 #ifdef __cplusplus
 }
 #endif

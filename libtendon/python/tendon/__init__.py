@@ -18,6 +18,7 @@ from .kinematics import (
     planar_jacobian,
     tip_position,
 )
+from .maps import DexterityMap, dexterity_map
 from .polytope import Polytope, dexterous_velocity, tendon_polytope, velocity_polytope
 from .structure import CoordinationMatrix, StructureReport, coordination, structure_report
 
@@ -29,5 +30,6 @@ __all__ = [
     "Model", "planar_jacobian", "finger3_jacobian", "dh_jacobian", "jacobian", "tip_position",
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
     "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",
+    "DexterityMap", "dexterity_map",
     "__version__",
 ]

@@ -113,6 +113,9 @@ SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "tendon_dexterous_velocity": (
         C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
                   C.POINTER(C.c_double), C.POINTER(C.c_int), _ERR]),
+    "tendon_dexterity_map": (
+        C.c_int, [C.POINTER(Kinematics), C.c_int, _dbl_p, _opt_dbl, _opt_dbl, C.c_int, _opt_dbl,
+                  C.c_int, _SET, _opt_dbl, _opt_dbl, _opt_dbl, _opt_dbl, _ERR]),
 }
 
 

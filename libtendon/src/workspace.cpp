@@ -1,0 +1,272 @@
+// Workspace maps (issue 4): v_a, ellipsoid volume and condition number and the
+// isotropy residual over k configurations in one call, optionally on several
+// threads. Each thread owns its scratch buffers, allocated once before its
+// loop; the v_a path then allocates nothing per configuration.
+//
+// Exactness: every per-configuration quantity is computed by the very routine
+// behind the per-configuration C call (square_dexterous_velocity below is the
+// square-J path of tendon_dexterous_velocity; velocity_ellipsoid and isotropy
+// are those of ellipsoid.cpp), so a map equals those calls bit for bit.
+#include "workspace.hpp"
+
+#include "ellipsoid.hpp"
+#include "kinematics.hpp"
+#include "polytope.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <limits>
+#include <thread>
+
+namespace tendon {
+
+namespace {
+
+// J^-1 (n x n, row-major) into inv; returns false when J is exactly singular.
+// n = 2, 3 by the adjugate (the fingers of the paper); larger n by
+// Gauss-Jordan elimination with partial pivoting in `lu` (n x n scratch).
+inline bool invert(int n, const double *J, double *inv, double *lu) {
+    if (n == 1) {
+        if (J[0] == 0.0) return false;
+        inv[0] = 1.0 / J[0];
+        return true;
+    }
+    if (n == 2) {
+        const double det = J[0] * J[3] - J[1] * J[2];
+        if (det == 0.0) return false;
+        const double r = 1.0 / det;
+        inv[0] = J[3] * r;
+        inv[1] = -J[1] * r;
+        inv[2] = -J[2] * r;
+        inv[3] = J[0] * r;
+        return true;
+    }
+    if (n == 3) {
+        const double c00 = J[4] * J[8] - J[5] * J[7];
+        const double c01 = J[5] * J[6] - J[3] * J[8];
+        const double c02 = J[3] * J[7] - J[4] * J[6];
+        const double det = J[0] * c00 + J[1] * c01 + J[2] * c02;
+        if (det == 0.0) return false;
+        const double r = 1.0 / det;
+        inv[0] = c00 * r;
+        inv[1] = (J[2] * J[7] - J[1] * J[8]) * r;
+        inv[2] = (J[1] * J[5] - J[2] * J[4]) * r;
+        inv[3] = c01 * r;
+        inv[4] = (J[0] * J[8] - J[2] * J[6]) * r;
+        inv[5] = (J[2] * J[3] - J[0] * J[5]) * r;
+        inv[6] = c02 * r;
+        inv[7] = (J[1] * J[6] - J[0] * J[7]) * r;
+        inv[8] = (J[0] * J[4] - J[1] * J[3]) * r;
+        return true;
+    }
+    std::copy(J, J + n * n, lu);
+    for (int i = 0; i < n * n; ++i) inv[i] = 0.0;
+    for (int i = 0; i < n; ++i) inv[i * n + i] = 1.0;
+    for (int c = 0; c < n; ++c) {
+        int p = c;
+        for (int r = c + 1; r < n; ++r)
+            if (std::abs(lu[r * n + c]) > std::abs(lu[p * n + c])) p = r;
+        if (lu[p * n + c] == 0.0) return false;
+        if (p != c)
+            for (int j = 0; j < n; ++j) {
+                std::swap(lu[p * n + j], lu[c * n + j]);
+                std::swap(inv[p * n + j], inv[c * n + j]);
+            }
+        const double r = 1.0 / lu[c * n + c];
+        for (int j = 0; j < n; ++j) {
+            lu[c * n + j] *= r;
+            inv[c * n + j] *= r;
+        }
+        for (int i = 0; i < n; ++i) {
+            if (i == c) continue;
+            const double f = lu[i * n + c];
+            if (f == 0.0) continue;
+            for (int j = 0; j < n; ++j) {
+                lu[i * n + j] -= f * lu[c * n + j];
+                inv[i * n + j] -= f * inv[c * n + j];
+            }
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+namespace {
+
+// Rows of A J^-1 and their norms: the shared tail of the closed form.
+// NN > 0 fixes n at compile time (unrolled loops for the paper's fingers).
+template <int NN>
+inline double closed_form(int m, int n_rt, const double *A, const double *J, const double *inv,
+                          const double *lo, const double *hi, double rank_tol, bool *flat,
+                          double *row) {
+    const int n = NN > 0 ? NN : n_rt;
+    // rcond = 1 / (||J||_1 ||J^-1||_1); the NaN/inf of a near-singular inverse fails the test too.
+    double nj = 0.0, ni = 0.0;
+    for (int j = 0; j < n; ++j) {
+        double sj = 0.0, si = 0.0;
+        for (int i = 0; i < n; ++i) {
+            sj += std::abs(J[i * n + j]);
+            si += std::abs(inv[i * n + j]);
+        }
+        nj = std::max(nj, sj);
+        ni = std::max(ni, si);
+    }
+    if (!(1.0 / (nj * ni) > rank_tol)) {
+        if (flat) *flat = true;
+        return 0.0;
+    }
+    if (flat) *flat = false;
+    double va = std::numeric_limits<double>::infinity();
+    // A local row for fixed n keeps it in registers (no aliasing with A or inv).
+    double local[NN > 0 ? NN : 1];
+    if (NN > 0) row = local;
+    for (int i = 0; i < m; ++i) {
+        const double *a = A + i * n;
+        for (int j = 0; j < n; ++j) row[j] = 0.0;
+        for (int l = 0; l < n; ++l) {
+            const double al = a[l];
+            const double *il = inv + l * n;
+            for (int j = 0; j < n; ++j) row[j] += al * il[j];
+        }
+        double rr = 0.0;
+        for (int j = 0; j < n; ++j) rr += row[j] * row[j];
+        if (rr > 0.0) va = std::min(va, std::min(hi[i], -lo[i]) / std::sqrt(rr));
+    }
+    return va;
+}
+
+}  // namespace
+
+namespace {
+
+template <int NN>
+double square_va(int m, int n, const double *A, const double *J, const double *lo,
+                 const double *hi, double rank_tol, double *work, bool *flat) {
+    double *inv = work, *lu = work + n * n, *row = work + 2 * n * n;
+    if (!invert(NN > 0 ? NN : n, J, inv, lu)) {
+        if (flat) *flat = true;
+        return 0.0;
+    }
+    return closed_form<NN>(m, n, A, J, inv, lo, hi, rank_tol, flat, row);
+}
+
+}  // namespace
+
+double square_dexterous_velocity(int m, int n, const double *A, const double *J, const double *lo,
+                                 const double *hi, double rank_tol, double *work, bool *flat) {
+    switch (n) {
+        case 1: return square_va<1>(m, n, A, J, lo, hi, rank_tol, work, flat);
+        case 2: return square_va<2>(m, n, A, J, lo, hi, rank_tol, work, flat);
+        case 3: return square_va<3>(m, n, A, J, lo, hi, rank_tol, work, flat);
+        case 4: return square_va<4>(m, n, A, J, lo, hi, rank_tol, work, flat);
+        default: return square_va<0>(m, n, A, J, lo, hi, rank_tol, work, flat);
+    }
+}
+
+namespace {
+
+struct MapJob {
+    const tendon_kinematics *kin;
+    int m, n, d;
+    const double *A;
+    const Vec *lo, *hi;
+    const double *Q;
+    tendon_settings st;
+    double *v_a, *volume, *condition, *residual;
+};
+
+// Configurations [begin, end) of the job; scratch allocated once, here.
+void run_range(const MapJob &job, long begin, long end) {
+    const int m = job.m, n = job.n, d = job.d;
+    std::vector<double> J(d * n), work(square_va_work_size(n));
+    const CMap Am(job.A, m, n);
+    const CMap Jm(J.data(), d, n);
+    for (long k = begin; k < end; ++k) {
+        const double *q = job.Q + k * n;
+        evaluate_kinematics(*job.kin, q, nullptr, J.data());
+        if (job.v_a) {
+            if (d == n)
+                job.v_a[k] = square_dexterous_velocity(m, n, job.A, J.data(), job.lo->data(),
+                                                       job.hi->data(), job.st.rank_tol, work.data(),
+                                                       nullptr);
+            else
+                job.v_a[k] = dexterous_velocity(Am, Jm, *job.lo, *job.hi, job.st, nullptr);
+        }
+        if (job.volume || job.condition) {
+            const EllipsoidResult e = velocity_ellipsoid(Am, Jm, job.st);
+            if (job.volume) job.volume[k] = e.volume;
+            if (job.condition) job.condition[k] = e.condition;
+        }
+        if (job.residual) job.residual[k] = isotropy(Am, Jm, job.st).residual;
+    }
+}
+
+}  // namespace
+
+}  // namespace tendon
+
+using namespace tendon;
+
+extern "C" {
+
+TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const double *A,
+                                    const double *s_min, const double *s_max, int k,
+                                    const double *Q, int threads, const tendon_settings *settings,
+                                    double *v_a, double *volume, double *condition,
+                                    double *isotropy_residual, tendon_error *err) {
+    return guard(err, [&] {
+        check_kinematics(kin);
+        const int n = kin->n_joints, d = task_dim(*kin);
+        require_dims(m, n);
+        require_ptr(A, "A");
+        require_finite(A, m * n, "A", n);
+        if (k < 0) fail(TENDON_E_DIMENSION, format("number of configurations k = %d must be >= 0", k));
+        if (threads < 0 || threads > 256)
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("threads = %d must be in 0..256 (0 = one per hardware core)", threads));
+        if (k > std::numeric_limits<int>::max() / n)
+            fail(TENDON_E_DIMENSION, format("k = %d configurations of %d joints exceed the int range", k, n));
+        if (k > 0) require_ptr(Q, "Q");
+        if (k > 0) require_finite(Q, k * n, "Q", n);
+        const tendon_settings st = settings_or_default(settings);
+        CMap Am(A, m, n);
+        require_rank(Am, st.rank_tol);
+        Vec lo, hi;
+        if (v_a) read_limits(m, s_min, s_max, lo, hi);
+        if (k == 0) return;
+
+        MapJob job{kin, m, n, d, A, &lo, &hi, Q, st, v_a, volume, condition, isotropy_residual};
+        int nt = threads == 0 ? int(std::max(1u, std::thread::hardware_concurrency())) : threads;
+        nt = int(std::min<long>(nt, k));
+        if (nt <= 1) {
+            run_range(job, 0, k);
+            return;
+        }
+        // Contiguous chunks; each thread catches its own failure, reported after the join.
+        std::vector<std::exception_ptr> failure(nt);
+        std::vector<std::thread> pool;
+        pool.reserve(nt);
+        try {
+            for (int t = 0; t < nt; ++t) {
+                const long b = long(k) * t / nt, e = long(k) * (t + 1) / nt;
+                pool.emplace_back([&job, &failure, t, b, e] {
+                    try {
+                        run_range(job, b, e);
+                    } catch (...) {
+                        failure[t] = std::current_exception();
+                    }
+                });
+            }
+        } catch (...) {
+            // A thread could not be started: join the running ones before reporting.
+            for (auto &th : pool) th.join();
+            throw;
+        }
+        for (auto &th : pool) th.join();
+        for (auto &f : failure)
+            if (f) std::rethrow_exception(f);
+    });
+}
+
+}  // extern "C"

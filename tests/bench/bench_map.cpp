@@ -1,0 +1,123 @@
+// Workspace-map benchmark (issue 4): throughput of tendon_dexterity_map
+// against a minimal hand-written loop computing the same v_a for the paper's
+// Example 2 finger, the scaling over k = 1e3 .. 1e7, and 1 vs 2 threads.
+// Not a test: it prints a table. Usage: bench_map [max_k] (default 1e7).
+#include <tendon/tendon.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+namespace {
+
+const double s2 = std::sqrt(2.0), s3 = std::sqrt(3.0), s6 = std::sqrt(6.0);
+const double L[3] = {10 / s2, 10.0, 10 / s2};
+const double A[12] = {3 * s6 / 4, 0, 0, -s6 / 4, s3, 0, -s6 / 4, -s3 / 2, 1.5, -s6 / 4, -s3 / 2, -1.5};
+const double SMAX[4] = {2, 2, 2, 4};
+
+// The baseline: eq. (21) Jacobian, 3x3 inverse by cofactors, rows of A J^-1,
+// v_a = min_i s_i0 / ||row_i||. Everything the map does for this finger, and nothing else.
+void hand_loop(const double *Q, long k, double *out) {
+    for (long c = 0; c < k; ++c) {
+        const double *q = Q + 3 * c;
+        const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
+        const double c2 = std::cos(q[1]), s2_ = std::sin(q[1]);
+        const double c23 = std::cos(q[1] + q[2]), s23 = std::sin(q[1] + q[2]);
+        const double r = L[0] + L[1] * c2 + L[2] * c23, h = L[1] * s2_ + L[2] * s23;
+        const double J[9] = {-r * s1, -h * c1, -L[2] * s23 * c1, r * c1, -h * s1, -L[2] * s1 * s23,
+                             0.0, L[1] * c2 + L[2] * c23, L[2] * c23};
+        const double c00 = J[4] * J[8] - J[5] * J[7], c01 = J[5] * J[6] - J[3] * J[8],
+                     c02 = J[3] * J[7] - J[4] * J[6];
+        const double det = J[0] * c00 + J[1] * c01 + J[2] * c02;
+        if (det == 0.0) {
+            out[c] = 0.0;
+            continue;
+        }
+        const double id = 1.0 / det;
+        const double I[9] = {c00 * id, (J[2] * J[7] - J[1] * J[8]) * id, (J[1] * J[5] - J[2] * J[4]) * id,
+                             c01 * id, (J[0] * J[8] - J[2] * J[6]) * id, (J[2] * J[3] - J[0] * J[5]) * id,
+                             c02 * id, (J[1] * J[6] - J[0] * J[7]) * id, (J[0] * J[4] - J[1] * J[3]) * id};
+        double va = INFINITY;
+        for (int i = 0; i < 4; ++i) {
+            const double *a = A + 3 * i;
+            const double x = a[0] * I[0] + a[1] * I[3] + a[2] * I[6];
+            const double y = a[0] * I[1] + a[1] * I[4] + a[2] * I[7];
+            const double z = a[0] * I[2] + a[1] * I[5] + a[2] * I[8];
+            va = std::min(va, SMAX[i] / std::sqrt(x * x + y * y + z * z));
+        }
+        out[c] = va;
+    }
+}
+
+double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Best-of-repeats nanoseconds per configuration, repeating to >= 0.3 s in total.
+template <class F>
+double time_ns(long k, F &&f) {
+    double best = 1e300, spent = 0.0;
+    int reps = 0;
+    while (reps < 3 || (spent < 0.3 && reps < 1000)) {
+        const double t0 = now();
+        f();
+        const double dt = now() - t0;
+        best = std::min(best, dt);
+        spent += dt;
+        ++reps;
+    }
+    return best / double(k) * 1e9;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    const long max_k = argc > 1 ? std::atol(argv[1]) : 10000000L;
+    std::mt19937_64 rng(20261214);  // fixed seed
+    std::uniform_real_distribution<double> u0(-1.0, 1.0), u1(0.0, 1.6), u2(0.0, 2.4);
+    std::vector<double> Q(3 * max_k);
+    for (long c = 0; c < max_k; ++c) {
+        Q[3 * c] = u0(rng);
+        Q[3 * c + 1] = u1(rng);
+        Q[3 * c + 2] = u2(rng);
+    }
+    std::vector<double> hand(max_k), map(max_k);
+    tendon_kinematics kin{TENDON_MODEL_FINGER3, 3, L};
+    tendon_error err{};
+    auto run_map = [&](long k, int threads, double *va, double *vol, double *cond, double *res) {
+        if (tendon_dexterity_map(&kin, 4, A, nullptr, SMAX, int(k), Q.data(), threads, nullptr, va,
+                                 vol, cond, res, &err) != 0) {
+            std::fprintf(stderr, "tendon_dexterity_map failed: %s\n", err.message);
+            std::exit(1);
+        }
+    };
+
+    std::printf("v_a map of the paper's Example 2 finger (finger3, m = 4), one call per k\n");
+    std::printf("configurations uniform in [-1,1]x[0,1.6]x[0,2.4] rad, seed 20261214; ns per configuration,\n");
+    std::printf("best of >= 3 repeats. ratio = map(1 thread) / hand loop; speed-up = 1 thread / 2 threads\n\n");
+    std::printf("%10s | %10s | %12s | %6s | %13s | %8s | %s\n", "k", "hand loop", "map 1 thread",
+                "ratio", "map 2 threads", "speed-up", "max |map-hand|/hand");
+    std::printf("-----------+------------+--------------+--------+---------------+----------+--------------------\n");
+    for (long k = 1000; k <= max_k; k *= 10) {
+        const double th = time_ns(k, [&] { hand_loop(Q.data(), k, hand.data()); });
+        const double t1 = time_ns(k, [&] { run_map(k, 1, map.data(), nullptr, nullptr, nullptr); });
+        const double t2 = time_ns(k, [&] { run_map(k, 2, map.data(), nullptr, nullptr, nullptr); });
+        double dev = 0.0;
+        for (long c = 0; c < k; ++c) dev = std::max(dev, std::abs(map[c] - hand[c]) / hand[c]);
+        std::printf("%10ld | %10.1f | %12.1f | %6.2f | %13.1f | %8.2f | %.1e\n", k, th, t1, t1 / th, t2,
+                    t1 / t2, dev);
+        std::fflush(stdout);
+    }
+
+    const long kf = std::min(max_k, 100000L);
+    std::vector<double> vol(kf), cond(kf), res(kf);
+    const double f1 = time_ns(kf, [&] { run_map(kf, 1, map.data(), vol.data(), cond.data(), res.data()); });
+    const double f2 = time_ns(kf, [&] { run_map(kf, 2, map.data(), vol.data(), cond.data(), res.data()); });
+    std::printf("\nall four measures (v_a, volume, condition, isotropy residual), k = %ld:\n", kf);
+    std::printf("  1 thread %.1f ns/config, 2 threads %.1f ns/config\n", f1, f2);
+    return 0;
+}

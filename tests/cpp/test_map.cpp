@@ -1,0 +1,133 @@
+// tendon_dexterity_map: equals the per-configuration calls bit for bit, on
+// every model and on 1 or 2 threads; bad inputs come back as statuses.
+#include "helpers.hpp"
+#include "paper.hpp"
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+struct Case {
+    tendon_kinematics kin;
+    int m, d;
+    std::vector<double> A, smax;
+};
+
+void expect_map_equals_calls(const Case &c, int threads) {
+    const int n = c.kin.n_joints, k = 257;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    std::vector<double> Q(k * n);
+    for (double &x : Q) x = u(rng);
+    for (int j = 0; j < n; ++j) Q[j] = 0.0;  // configuration 0: straight (singular for planar)
+    std::vector<double> va(k), vol(k), cond(k), res(k);
+    tendon_error err{};
+    ASSERT_EQ(tendon_dexterity_map(&c.kin, c.m, c.A.data(), nullptr, c.smax.data(), k, Q.data(),
+                                   threads, nullptr, va.data(), vol.data(), cond.data(), res.data(),
+                                   &err),
+              TENDON_OK)
+        << err.message;
+    std::vector<double> J(c.d * n);
+    for (int i = 0; i < k; ++i) {
+        ASSERT_EQ(tendon_jacobian(&c.kin, &Q[i * n], J.data(), nullptr), TENDON_OK);
+        double v = -1;
+        ASSERT_EQ(tendon_dexterous_velocity(c.m, n, c.A.data(), c.d, J.data(), nullptr, c.smax.data(),
+                                            nullptr, &v, nullptr, nullptr),
+                  TENDON_OK);
+        tendon_ellipsoid_summary s{};
+        ASSERT_EQ(tendon_velocity_ellipsoid(c.m, n, c.A.data(), c.d, J.data(), nullptr, nullptr,
+                                            nullptr, nullptr, &s, nullptr),
+                  TENDON_OK);
+        tendon_isotropy_result iso{};
+        ASSERT_EQ(tendon_isotropy(c.m, n, c.A.data(), c.d, J.data(), nullptr, &iso, nullptr), TENDON_OK);
+        // Exact equality, not a tolerance: the same routines compute both.
+        EXPECT_EQ(va[i], v) << "configuration " << i;
+        EXPECT_EQ(vol[i], s.volume) << "configuration " << i;
+        EXPECT_EQ(cond[i], s.condition) << "configuration " << i;
+        EXPECT_EQ(res[i], iso.residual) << "configuration " << i;
+    }
+}
+
+Case example1() {
+    return {{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()}, 3, 2, paper::A_k1, {1, 1, 1}};
+}
+Case example2() {
+    return {{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()}, 4, 3, paper::A_k, paper::ex2_smax};
+}
+// A 4-joint DH chain (d = 3 < n = 4) and a 4-joint planar chain (d = 2 < n).
+const std::vector<double> dh4 = {0, M_PI / 2, 0, 0, 5, 0, 0, 0, 4, 0, 0, 0, 3, 0, 0, 0};
+const std::vector<double> planar4 = {4, 3, 2, 1};
+const std::vector<double> A5 = {1, 0, 0, 0, -1, 1, 0, 0, -1, -1, 1, 0, -1, -1, -1, 1, 1, -1, -1, -1};
+
+}  // namespace
+
+TEST(DexterityMap, EqualsPerConfigurationCallsPlanar) {
+    expect_map_equals_calls(example1(), 1);
+    expect_map_equals_calls(example1(), 2);
+}
+
+TEST(DexterityMap, EqualsPerConfigurationCallsFinger3) {
+    expect_map_equals_calls(example2(), 1);
+    expect_map_equals_calls(example2(), 2);
+    expect_map_equals_calls(example2(), 0);
+}
+
+TEST(DexterityMap, EqualsPerConfigurationCallsRedundantChains) {
+    expect_map_equals_calls({{TENDON_MODEL_DH, 4, dh4.data()}, 5, 3, A5, {1, 2, 1, 2, 1}}, 2);
+    expect_map_equals_calls({{TENDON_MODEL_PLANAR, 4, planar4.data()}, 5, 2, A5, {1, 2, 1, 2, 1}}, 1);
+}
+
+TEST(DexterityMap, PaperConfigurationValue) {
+    Case c = example2();
+    double va = 0, cond = 0;
+    ASSERT_EQ(tendon_dexterity_map(&c.kin, 4, c.A.data(), nullptr, c.smax.data(), 1,
+                                   paper::ex2_q.data(), 1, nullptr, &va, nullptr, &cond, nullptr,
+                                   nullptr),
+              TENDON_OK);
+    EXPECT_NEAR(va, paper::exact_va(), 1e-9 * paper::exact_va());
+}
+
+TEST(DexterityMap, SingularConfigurationIsFlat) {
+    Case c = example1();
+    const double q[2] = {0.3, 0.0};  // straight arm
+    double va = -1, vol = -1, cond = -1;
+    ASSERT_EQ(tendon_dexterity_map(&c.kin, 3, c.A.data(), nullptr, c.smax.data(), 1, q, 1, nullptr,
+                                   &va, &vol, &cond, nullptr, nullptr),
+              TENDON_OK);
+    EXPECT_EQ(va, 0.0);
+    EXPECT_EQ(vol, 0.0);
+    EXPECT_TRUE(std::isinf(cond));
+}
+
+TEST(DexterityMap, ZeroConfigurationsIsFine) {
+    Case c = example2();
+    EXPECT_EQ(tendon_dexterity_map(&c.kin, 4, c.A.data(), nullptr, c.smax.data(), 0, nullptr, 1,
+                                   nullptr, nullptr, nullptr, nullptr, nullptr, nullptr),
+              TENDON_OK);
+}
+
+TEST(DexterityMap, BadInputs) {
+    Case c = example2();
+    std::vector<double> Q = {0.1, 0.2, 0.3, NAN, 0.2, 0.3};
+    double out[2];
+    EXPECT_STATUS(tendon_dexterity_map(&c.kin, 4, c.A.data(), nullptr, c.smax.data(), 2, Q.data(), 1,
+                                       nullptr, out, nullptr, nullptr, nullptr, err),
+                  TENDON_E_NOT_FINITE, "Q[1][0]");
+    EXPECT_STATUS(tendon_dexterity_map(&c.kin, 4, c.A.data(), nullptr, c.smax.data(), 1, nullptr, 1,
+                                       nullptr, out, nullptr, nullptr, nullptr, err),
+                  TENDON_E_NULL_ARGUMENT, "Q");
+    EXPECT_STATUS(tendon_dexterity_map(&c.kin, 4, c.A.data(), nullptr, c.smax.data(), 1, Q.data(), -2,
+                                       nullptr, out, nullptr, nullptr, nullptr, err),
+                  TENDON_E_INVALID_ARGUMENT, "threads");
+    EXPECT_STATUS(tendon_dexterity_map(&c.kin, 4, c.A.data(), nullptr, nullptr, 1, Q.data(), 1,
+                                       nullptr, out, nullptr, nullptr, nullptr, err),
+                  TENDON_E_NULL_ARGUMENT, "s_max");
+    EXPECT_STATUS(tendon_dexterity_map(nullptr, 4, c.A.data(), nullptr, c.smax.data(), 1, Q.data(), 1,
+                                       nullptr, out, nullptr, nullptr, nullptr, err),
+                  TENDON_E_NULL_ARGUMENT, "kinematics");
+    const std::vector<double> flatA = {1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0};
+    EXPECT_STATUS(tendon_dexterity_map(&c.kin, 4, flatA.data(), nullptr, c.smax.data(), 1, Q.data(), 1,
+                                       nullptr, out, nullptr, nullptr, nullptr, err),
+                  TENDON_E_RANK_DEFICIENT, "rank");
+}
