@@ -29,6 +29,8 @@ add_library(tendon SHARED
   libtendon/src/ellipsoid.cpp
   libtendon/src/polytope.cpp
   libtendon/src/workspace.cpp
+  libtendon/src/design.cpp
+  libtendon/src/optimize.cpp
 )
 add_library(tendon::tendon ALIAS tendon)
 target_compile_features(tendon PRIVATE cxx_std_17)
@@ -36,7 +38,11 @@ target_include_directories(tendon
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/libtendon/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated libtendon/src)
 find_package(Threads REQUIRED)
-target_link_libraries(tendon PRIVATE Eigen3::Eigen tendon_warnings Threads::Threads)
+find_package(NLopt 2.7 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+target_link_libraries(tendon PRIVATE Eigen3::Eigen tendon_warnings Threads::Threads NLopt::nlopt
+                                     PkgConfig::IPOPT)
 target_compile_definitions(tendon PRIVATE BUILDING_TENDON PUBLIC TENDON_SHARED)
 set_target_properties(tendon PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # libtendon never reads errno: sqrt and friends may then be inlined.

@@ -6,7 +6,8 @@
  * The caller owns every buffer; the library never allocates memory it hands
  * back, never prints, never aborts and keeps no global mutable state, so every
  * function is re-entrant and may be called from several threads at once
- * (the Ipopt-based design functions serialise their solves internally).
+ * (the Ipopt-based design functions serialise their solves internally on one
+ * mutex, the only global state: Ipopt 3.11 with MUMPS is not thread-safe).
  *
  * Every function returns a status (TENDON_OK == 0 or a negative
  * tendon_status code) and, when `err` is not NULL, fills it with the code and
@@ -300,6 +301,74 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
                                     const tendon_settings *settings, double *v_a,
                                     double *volume, double *condition,
                                     double *isotropy_residual, tendon_error *err);
+
+/* ------------------------------------------------------------------------ */
+/* Isotropic radius synthesis (Ipopt)                                       */
+/* ------------------------------------------------------------------------ */
+
+#define TENDON_ISO_NOMINAL 0        /**< minimise sum_p ((r_p - r_nominal_p) / r_nominal_p)^2 */
+#define TENDON_ISO_MIN_MAX_RADIUS 1 /**< minimise the largest radius max_p r_p */
+
+typedef struct tendon_isotropic_options {
+    int objective;          /**< TENDON_ISO_NOMINAL (default) or TENDON_ISO_MIN_MAX_RADIUS */
+    double tension_margin;  /**< required min(t)/mean(t) of a tension vector, in (0,1); default 0.05 */
+    int n_starts;           /**< Ipopt starts: start 0 at the nominal point, others random; default 8 */
+    unsigned seed;          /**< start s draws its point from std::mt19937_64(seed + s); default 0 */
+    int max_iter;           /**< Ipopt iterations per start; default 500 */
+    double residual_tol;    /**< a set is isotropic when tendon_isotropy's residual <= this; default 1e-8 */
+} tendon_isotropic_options;
+
+/** Fill every field of *o with its default. */
+TENDON_API void tendon_isotropic_options_default(tendon_isotropic_options *o);
+
+typedef struct tendon_isotropic_result {
+    int feasible;           /**< 1: the returned set passed the independent check; 0: none found */
+    double c;               /**< fingertip speed per unit tendon-speed norm of the returned set */
+    double residual;        /**< tendon_isotropy residual of the returned set (smallest found if infeasible) */
+    double tension_margin;  /**< tendon_structure_analyze's margin min(t)/mean(t) of the returned A */
+    double objective;       /**< objective value of the returned set (radii in L) */
+    int best_start;         /**< start that produced it (-1: none usable) */
+    int n_starts;           /**< starts run */
+    unsigned seed;          /**< seed used */
+    int solver_status;      /**< Ipopt ApplicationReturnStatus of that start (0 = Solve_Succeeded) */
+    int iterations;         /**< Ipopt iterations over all starts */
+    char message[TENDON_MESSAGE_SIZE]; /**< what happened, e.g. "no isotropic radius set in these bounds ..." */
+} tendon_isotropic_result;
+
+/**
+ * Pulley radii r (in [r_min, r_max]) for a fixed routing such that
+ * c^2 A^T A = J^T J (eq. 10) for some c > 0 and some tension vector t > 0 with
+ * A^T t = 0 has min(t)/mean(t) >= options.tension_margin.
+ *   pattern: m x n ints (row-major) of +1/-1/0, the signs of A (zeros stay zero).
+ *   share: NULL (each non-zero entry its own radius, numbered row-major; then
+ *     n_radii must equal the number of non-zeros) or m x n radius indices
+ *     0..n_radii-1 (entries sharing a pulley share an index; ignored at zeros).
+ *   J: n x n row-major Jacobian, used when kin is NULL. Otherwise J = J(kin, q)
+ *     (task dimension must equal n), and when length_min/length_max are given
+ *     (3 for finger3, n for planar; not DH) the link lengths are unknowns too,
+ *     started from kin->params.
+ *   r_min, r_max, r_nominal: n_radii each [L]; r_nominal NULL = midpoints.
+ * Outputs (each optional): A_out (m x n), radii_out (n_radii), lengths_out
+ * (the link lengths used), tension_out (m, tendon_structure_analyze's vector,
+ * smallest entry 1). When no set is feasible they hold the start of smallest
+ * residual and result->feasible = 0: "none in these bounds" is an outcome, not
+ * an error. Every returned set is verified independently (tendon_isotropy,
+ * positive tension analysis) before feasible is set. Ipopt failures (invalid
+ * problem, callback errors) return TENDON_E_OPTIMIZER with Ipopt's status.
+ * Ipopt 3.11 with MUMPS is not thread-safe: solves are serialised by one
+ * internal mutex (the library's only global state), so concurrent calls are
+ * safe but do not run in parallel.
+ */
+TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const int *share,
+                                      int n_radii, const double *J,
+                                      const tendon_kinematics *kin, const double *q,
+                                      const double *length_min, const double *length_max,
+                                      const double *r_min, const double *r_max,
+                                      const double *r_nominal,
+                                      const tendon_isotropic_options *options, double *A_out,
+                                      double *radii_out, double *lengths_out,
+                                      double *tension_out, tendon_isotropic_result *result,
+                                      tendon_error *err);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,2 @@
+// NLopt design tools (placeholder until written).
+#include "common.hpp"
