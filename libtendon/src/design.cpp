@@ -483,7 +483,8 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
         }
         if (p.R.n * (p.R.n + 1) / 2 + p.R.n + 1 > p.nvar)
             fail(TENDON_E_INVALID_ARGUMENT,
-                 format("%d equality constraints but only %d unknowns: share fewer radii",
+                 format("%d equality constraints (isotropy, A^T t = 0, sum t = m) but only %d unknowns: "
+                        "Ipopt needs at least as many unknowns; share fewer radii",
                         p.R.n * (p.R.n + 1) / 2 + p.R.n + 1, p.nvar));
 
         // Multi-start: start 0 from the nominal radii (and lengths), the others
@@ -521,6 +522,11 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
                 app->Options()->SetStringValue("hessian_approximation", "limited-memory");
                 app->Options()->SetNumericValue("tol", 1e-10);
                 app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
+                // "Acceptable" must not mean a loose isotropy residual.
+                app->Options()->SetNumericValue("acceptable_tol", 1e-9);
+                // Radii exactly within their bounds: no relaxation that clamping would undo.
+                app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+                app->Options()->SetNumericValue("acceptable_constr_viol_tol", 1e-12);
                 app->Options()->SetIntegerValue("max_iter", opt.max_iter);
                 std::istringstream no_options_file;  // never read ./ipopt.opt
                 status = int(app->Initialize(no_options_file));

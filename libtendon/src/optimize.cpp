@@ -1,2 +1,435 @@
-// NLopt design tools (placeholder until written).
-#include "common.hpp"
+// Dexterous configurations and radii (issue 4, parts 2 and 3), with NLopt.
+// v_a is a minimum over facets, so not smooth: a global derivative-free search
+// (GN_DIRECT_L by default) followed by a local derivative-free polish
+// (LN_SBPLX by default; LN_COBYLA when isotropy is imposed as a constraint).
+//
+// Callbacks follow NLopt's trampoline pattern: no exception leaves a callback;
+// it records the reason, calls nlopt_force_stop and the error is reported after
+// the solve returns. NLopt's random generator is process-global (this build has
+// no thread-local state), so the stochastic algorithms (CRS2, ISRES) seed it
+// and run under nlopt_rng_mutex; DIRECT-L and the local polish are deterministic.
+#include "design.hpp"
+#include "ellipsoid.hpp"
+#include "kinematics.hpp"
+#include "polytope.hpp"
+#include "structure.hpp"
+#include "workspace.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <mutex>
+
+namespace tendon {
+
+namespace {
+
+std::mutex nlopt_rng_mutex;
+
+nlopt_algorithm global_algorithm(int a) {
+    switch (a) {
+        case TENDON_GLOBAL_DIRECT_L: return NLOPT_GN_DIRECT_L;
+        case TENDON_GLOBAL_CRS2: return NLOPT_GN_CRS2_LM;
+        case TENDON_GLOBAL_ISRES: return NLOPT_GN_ISRES;
+        default:
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("options.global_algorithm = %d is not a TENDON_GLOBAL_* value (0..2)", a));
+    }
+}
+
+nlopt_algorithm local_algorithm(int a) {
+    switch (a) {
+        case TENDON_LOCAL_SBPLX: return NLOPT_LN_SBPLX;
+        case TENDON_LOCAL_NELDERMEAD: return NLOPT_LN_NELDERMEAD;
+        case TENDON_LOCAL_BOBYQA: return NLOPT_LN_BOBYQA;
+        case TENDON_LOCAL_NONE: return NLOPT_NUM_ALGORITHMS;
+        default:
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("options.local_algorithm = %d is not a TENDON_LOCAL_* value (0..3)", a));
+    }
+}
+
+const char *nlopt_status_name(nlopt_result r) {
+    switch (r) {
+        case NLOPT_FAILURE: return "NLOPT_FAILURE";
+        case NLOPT_INVALID_ARGS: return "NLOPT_INVALID_ARGS";
+        case NLOPT_OUT_OF_MEMORY: return "NLOPT_OUT_OF_MEMORY";
+        case NLOPT_ROUNDOFF_LIMITED: return "NLOPT_ROUNDOFF_LIMITED";
+        case NLOPT_FORCED_STOP: return "NLOPT_FORCED_STOP";
+        case NLOPT_SUCCESS: return "NLOPT_SUCCESS";
+        case NLOPT_STOPVAL_REACHED: return "NLOPT_STOPVAL_REACHED";
+        case NLOPT_FTOL_REACHED: return "NLOPT_FTOL_REACHED";
+        case NLOPT_XTOL_REACHED: return "NLOPT_XTOL_REACHED";
+        case NLOPT_MAXEVAL_REACHED: return "NLOPT_MAXEVAL_REACHED";
+        case NLOPT_MAXTIME_REACHED: return "NLOPT_MAXTIME_REACHED";
+        default: return "unknown NLopt status";
+    }
+}
+
+const char *short_name(nlopt_algorithm a) {
+    switch (a) {
+        case NLOPT_GN_DIRECT_L: return "GN_DIRECT_L";
+        case NLOPT_GN_CRS2_LM: return "GN_CRS2_LM";
+        case NLOPT_GN_ISRES: return "GN_ISRES";
+        case NLOPT_LN_SBPLX: return "LN_SBPLX";
+        case NLOPT_LN_NELDERMEAD: return "LN_NELDERMEAD";
+        case NLOPT_LN_BOBYQA: return "LN_BOBYQA";
+        case NLOPT_LN_COBYLA: return "LN_COBYLA";
+        default: return "none";
+    }
+}
+
+// One objective to maximise over a box, with the trampoline state.
+struct Objective {
+    std::function<double(const double *)> f;  // value to maximise
+    int evaluations = 0;
+    std::string error;
+    nlopt_opt current = nullptr;
+};
+
+double trampoline(unsigned n, const double *x, double *grad, void *data) {
+    auto *o = static_cast<Objective *>(data);
+    (void)n;
+    if (grad) return 0.0;  // derivative-free algorithms only
+    try {
+        ++o->evaluations;
+        return -o->f(x);  // NLopt minimises
+    } catch (const std::exception &e) {
+        o->error = e.what();
+    } catch (...) {
+        o->error = "unknown exception";
+    }
+    nlopt_force_stop(o->current);
+    return std::numeric_limits<double>::infinity();
+}
+
+struct Constraint {
+    std::function<double(const double *)> h;  // h(x) = 0 (equality) or <= 0
+    Objective *owner;
+};
+
+double constraint_trampoline(unsigned, const double *x, double *grad, void *data) {
+    auto *c = static_cast<Constraint *>(data);
+    if (grad) return 0.0;
+    try {
+        return c->h(x);
+    } catch (const std::exception &e) {
+        c->owner->error = e.what();
+    } catch (...) {
+        c->owner->error = "unknown exception";
+    }
+    nlopt_force_stop(c->owner->current);
+    return 0.0;
+}
+
+struct OptResult {
+    std::vector<double> x;
+    double value = -std::numeric_limits<double>::infinity();
+    int evaluations = 0, global_evaluations = 0;
+    nlopt_result global_status = NLOPT_SUCCESS, local_status = NLOPT_SUCCESS;
+};
+
+// RAII for nlopt_opt so that every exit path destroys it.
+struct Opt {
+    nlopt_opt o;
+    Opt(nlopt_algorithm a, unsigned n) : o(nlopt_create(a, n)) {
+        if (!o) fail(TENDON_E_OUT_OF_MEMORY, "nlopt_create failed");
+    }
+    ~Opt() { nlopt_destroy(o); }
+    Opt(const Opt &) = delete;
+    Opt &operator=(const Opt &) = delete;
+};
+
+void check_status(nlopt_result r, const Objective &obj, const char *phase, const char *algo) {
+    if (!obj.error.empty())
+        fail(TENDON_E_OPTIMIZER, format("NLopt %s (%s) stopped with %s: the objective failed: %s", phase,
+                                        algo, nlopt_status_name(r), obj.error.c_str()));
+    if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED)
+        fail(TENDON_E_OPTIMIZER, format("NLopt %s (%s) failed with status %d (%s)", phase, algo, int(r),
+                                        nlopt_status_name(r)));
+}
+
+// Global search over [lo, hi], then a local polish from its best point. The
+// polish may add inequality constraints h(x) <= 0: then LN_COBYLA is used.
+OptResult maximise(Objective &obj, const std::vector<double> &lo, const std::vector<double> &hi,
+                   const tendon_optimize_options &opt, const std::vector<Constraint *> &ineq) {
+    const unsigned n = unsigned(lo.size());
+    const nlopt_algorithm ga = global_algorithm(opt.global_algorithm);
+    const nlopt_algorithm la = !ineq.empty() ? NLOPT_LN_COBYLA : local_algorithm(opt.local_algorithm);
+    OptResult out;
+    std::vector<double> x(n);
+    for (unsigned i = 0; i < n; ++i) x[i] = 0.5 * (lo[i] + hi[i]);
+    double fmin = 0.0;
+    {
+        Opt g(ga, n);
+        obj.current = g.o;
+        nlopt_set_lower_bounds(g.o, lo.data());
+        nlopt_set_upper_bounds(g.o, hi.data());
+        nlopt_set_min_objective(g.o, trampoline, &obj);
+        nlopt_set_maxeval(g.o, opt.global_evaluations);
+        if (ga == NLOPT_GN_DIRECT_L) {
+            out.global_status = nlopt_optimize(g.o, x.data(), &fmin);
+        } else {
+            std::lock_guard<std::mutex> lock(nlopt_rng_mutex);
+            nlopt_srand(opt.seed);
+            out.global_status = nlopt_optimize(g.o, x.data(), &fmin);
+        }
+        check_status(out.global_status, obj, "global search", short_name(ga));
+    }
+    out.global_evaluations = obj.evaluations;
+    out.x = x;
+    out.value = -fmin;
+    if (la != NLOPT_NUM_ALGORITHMS && opt.local_evaluations > 0) {
+        Opt l(la, n);
+        obj.current = l.o;
+        nlopt_set_lower_bounds(l.o, lo.data());
+        nlopt_set_upper_bounds(l.o, hi.data());
+        nlopt_set_min_objective(l.o, trampoline, &obj);
+        nlopt_set_maxeval(l.o, opt.local_evaluations);
+        nlopt_set_xtol_rel(l.o, opt.xtol_rel);
+        for (Constraint *c : ineq) nlopt_add_inequality_constraint(l.o, constraint_trampoline, c, 0.0);
+        std::vector<double> y = x;
+        double f2 = 0.0;
+        out.local_status = nlopt_optimize(l.o, y.data(), &f2);
+        check_status(out.local_status, obj, "local polish", short_name(la));
+        // Keep the polish only when it improved (constrained: always, it enforces the constraint).
+        if (!ineq.empty() || -f2 >= out.value) {
+            out.x = y;
+            out.value = -f2;
+        }
+    }
+    out.evaluations = obj.evaluations;
+    return out;
+}
+
+void write_result(tendon_optimum *r, const OptResult &o, const tendon_optimize_options &opt,
+                  bool constrained) {
+    r->evaluations = o.evaluations;
+    r->global_evaluations = o.global_evaluations;
+    r->global_status = int(o.global_status);
+    r->local_status = int(o.local_status);
+    r->seed = opt.seed;
+    std::snprintf(r->global_algorithm, sizeof r->global_algorithm, "%s",
+                  short_name(global_algorithm(opt.global_algorithm)));
+    const nlopt_algorithm la = constrained ? NLOPT_LN_COBYLA : local_algorithm(opt.local_algorithm);
+    std::snprintf(r->local_algorithm, sizeof r->local_algorithm, "%s",
+                  short_name(la));
+}
+
+tendon_optimize_options read_options(const tendon_optimize_options *options) {
+    tendon_optimize_options opt;
+    tendon_optimize_options_default(&opt);
+    if (options) opt = *options;
+    global_algorithm(opt.global_algorithm);
+    local_algorithm(opt.local_algorithm);
+    if (opt.global_evaluations < 1)
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("options.global_evaluations = %d must be >= 1", opt.global_evaluations));
+    if (opt.local_evaluations < 0)
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("options.local_evaluations = %d must be >= 0", opt.local_evaluations));
+    if (!(opt.xtol_rel > 0.0 && opt.xtol_rel < 1.0))
+        fail(TENDON_E_INVALID_ARGUMENT, format("options.xtol_rel = %g must be in (0, 1)", opt.xtol_rel));
+    return opt;
+}
+
+void read_box(int n, const double *lo, const double *hi, const char *lo_name, const char *hi_name,
+              std::vector<double> &l, std::vector<double> &h) {
+    require_ptr(lo, lo_name);
+    require_ptr(hi, hi_name);
+    require_finite(lo, n, lo_name);
+    require_finite(hi, n, hi_name);
+    l.assign(lo, lo + n);
+    h.assign(hi, hi + n);
+    for (int i = 0; i < n; ++i)
+        if (!(l[i] < h[i]))
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("%s[%d] = %g must be < %s[%d] = %g", lo_name, i, l[i], hi_name, i, h[i]));
+}
+
+// v_a at q for (A, kin): the per-configuration routine of the maps.
+struct VaEvaluator {
+    const tendon_kinematics *kin;
+    int m, n, d;
+    Vec lo, hi;
+    tendon_settings st;
+    std::vector<double> J, work;
+    VaEvaluator(const tendon_kinematics *k, int m_, const Vec &lo_, const Vec &hi_,
+                const tendon_settings &s)
+        : kin(k), m(m_), n(k->n_joints), d(task_dim(*k)), lo(lo_), hi(hi_), st(s),
+          J(d * n), work(square_va_work_size(n)) {}
+    double operator()(const double *A, const double *q) {
+        evaluate_kinematics(*kin, q, nullptr, J.data());
+        if (d == n)
+            return square_dexterous_velocity(m, n, A, J.data(), lo.data(), hi.data(), st.rank_tol,
+                                             work.data(), nullptr);
+        return dexterous_velocity(CMap(A, m, n), CMap(J.data(), d, n), lo, hi, st, nullptr);
+    }
+};
+
+}  // namespace
+
+}  // namespace tendon
+
+using namespace tendon;
+
+extern "C" {
+
+TENDON_API void tendon_optimize_options_default(tendon_optimize_options *o) {
+    if (!o) return;
+    o->global_algorithm = TENDON_GLOBAL_DIRECT_L;
+    o->local_algorithm = TENDON_LOCAL_SBPLX;
+    o->global_evaluations = 3000;
+    o->local_evaluations = 2000;
+    o->xtol_rel = 1e-10;
+    o->seed = 0;
+}
+
+TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, const double *A,
+                                         const double *s_min, const double *s_max,
+                                         const double *q_min, const double *q_max,
+                                         const tendon_optimize_options *options, double *q_out,
+                                         tendon_optimum *result, tendon_error *err) {
+    if (result) *result = tendon_optimum{};
+    return guard(err, [&] {
+        check_kinematics(kin);
+        const int n = kin->n_joints;
+        require_dims(m, n);
+        require_ptr(A, "A");
+        require_ptr(q_out, "q_out");
+        require_ptr(result, "result");
+        require_finite(A, m * n, "A", n);
+        const tendon_settings st = settings_or_default(nullptr);
+        require_rank(CMap(A, m, n), st.rank_tol);
+        Vec lo, hi;
+        read_limits(m, s_min, s_max, lo, hi);
+        std::vector<double> ql, qh;
+        read_box(n, q_min, q_max, "q_min", "q_max", ql, qh);
+        const tendon_optimize_options opt = read_options(options);
+        VaEvaluator va(kin, m, lo, hi, st);
+        Objective obj;
+        obj.f = [&](const double *q) { return va(A, q); };
+        const OptResult o = maximise(obj, ql, qh, opt, {});
+        std::copy(o.x.begin(), o.x.end(), q_out);
+        write_result(result, o, opt, false);
+        // Re-evaluate at the returned point: the reported v_a is exactly v_a(q_out).
+        result->v_a = va(A, q_out);
+        std::snprintf(result->message, sizeof result->message,
+                      "best configuration: v_a = %.10g after %d evaluations (%s %d, then %s: %s)",
+                      result->v_a, o.evaluations, result->global_algorithm, o.global_evaluations,
+                      result->local_algorithm, nlopt_status_name(o.local_status));
+    });
+}
+
+TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int *pattern,
+                                 const int *share, int n_radii, const double *r_min,
+                                 const double *r_max, const double *s_min, const double *s_max,
+                                 int k, const double *Q, int aggregate, double tension_margin,
+                                 int isotropic_at, const tendon_optimize_options *options,
+                                 double *radii_out, double *A_out, tendon_optimum *result,
+                                 tendon_error *err) {
+    if (result) *result = tendon_optimum{};
+    return guard(err, [&] {
+        check_kinematics(kin);
+        const int n = kin->n_joints;
+        const Routing R = make_routing(m, n, pattern, share, n_radii);
+        const int P = R.n_radii;
+        require_ptr(radii_out, "radii_out");
+        require_ptr(result, "result");
+        const tendon_settings st = settings_or_default(nullptr);
+        Vec lo, hi;
+        read_limits(m, s_min, s_max, lo, hi);
+        std::vector<double> rl, rh;
+        read_box(P, r_min, r_max, "r_min", "r_max", rl, rh);
+        for (int p = 0; p < P; ++p)
+            if (!(rl[p] > 0.0))
+                fail(TENDON_E_INVALID_ARGUMENT, format("r_min[%d] = %g must be > 0", p, rl[p]));
+        if (k < 1) fail(TENDON_E_DIMENSION, format("k = %d configurations: at least one needed", k));
+        if (k > std::numeric_limits<int>::max() / n)
+            fail(TENDON_E_DIMENSION, format("k = %d configurations exceed the int range", k));
+        require_ptr(Q, "Q");
+        require_finite(Q, k * n, "Q", n);
+        if (aggregate != TENDON_AGGREGATE_MIN && aggregate != TENDON_AGGREGATE_MEAN)
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("aggregate = %d must be TENDON_AGGREGATE_MIN (0) or TENDON_AGGREGATE_MEAN (1)",
+                        aggregate));
+        if (!(tension_margin > 0.0 && tension_margin < 1.0))
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("tension_margin = %g must be in (0, 1): min(t)/mean(t)", tension_margin));
+        if (isotropic_at < -1 || isotropic_at >= k)
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("isotropic_at = %d must be -1 (no isotropy) or a configuration index 0..%d",
+                        isotropic_at, k - 1));
+        if (isotropic_at >= 0 && task_dim(*kin) != n)
+            fail(TENDON_E_DIMENSION, "isotropy at a configuration needs a square Jacobian (d = n)");
+        const tendon_optimize_options opt = read_options(options);
+
+        VaEvaluator va(kin, m, lo, hi, st);
+        RowMat A(m, n);
+        RowMat Jiso;
+        if (isotropic_at >= 0) {
+            Jiso.resize(n, n);
+            evaluate_kinematics(*kin, Q + isotropic_at * n, nullptr, Jiso.data());
+        }
+        // The design value: the aggregate of v_a over the configurations.
+        auto value = [&](const double *r) {
+            R.build(r, A.data());
+            double agg = aggregate == TENDON_AGGREGATE_MIN ? std::numeric_limits<double>::infinity() : 0.0;
+            for (int c = 0; c < k; ++c) {
+                const double v = va(A.data(), Q + c * n);
+                agg = aggregate == TENDON_AGGREGATE_MIN ? std::min(agg, v) : agg + v / k;
+            }
+            return agg;
+        };
+        // Controllability: margin of the best positive tension vector (0 when none).
+        auto margin = [&](const double *r) {
+            R.build(r, A.data());
+            const CMap Am(A.data(), m, n);
+            if (numerical_rank(Mat(A), st.rank_tol) < n) return 0.0;
+            const TensionResult t = positive_tension(Am, st);
+            return t.exists ? t.margin : 0.0;
+        };
+        auto iso_residual = [&](const double *r) {
+            R.build(r, A.data());
+            return isotropy(CMap(A.data(), m, n), CMap(Jiso.data(), n, n), st).residual;
+        };
+        // Global phase: infeasible radii score below every feasible design.
+        const double scale = value(rh.data()) + 1.0;
+        Objective obj;
+        obj.f = [&](const double *r) {
+            const double mg = margin(r);
+            double f = mg >= tension_margin ? value(r) : -scale * (1.0 + tension_margin - mg);
+            if (isotropic_at >= 0) f -= scale * 10.0 * iso_residual(r);
+            return f;
+        };
+        // With isotropy imposed, the polish is LN_COBYLA under residual <= 1e-9
+        // and margin >= tension_margin.
+        Constraint iso_c{[&](const double *r) { return iso_residual(r) - 1e-9; }, &obj};
+        Constraint tension_c{[&](const double *r) { return tension_margin - margin(r); }, &obj};
+        const bool constrained = isotropic_at >= 0;
+        OptResult o = maximise(obj, rl, rh, opt,
+                               constrained ? std::vector<Constraint *>{&iso_c, &tension_c}
+                                           : std::vector<Constraint *>{});
+        for (int p = 0; p < P; ++p) o.x[p] = std::min(std::max(o.x[p], rl[p]), rh[p]);
+        std::copy(o.x.begin(), o.x.end(), radii_out);
+        R.build(radii_out, A.data());
+        if (A_out) std::copy(A.data(), A.data() + m * n, A_out);
+        write_result(result, o, opt, constrained);
+        result->v_a = value(radii_out);
+        result->tension_margin = margin(radii_out);
+        result->isotropy_residual = isotropic_at >= 0 ? iso_residual(radii_out) : -1.0;
+        result->feasible = result->tension_margin >= tension_margin * (1.0 - 1e-9) &&
+                           (isotropic_at < 0 || result->isotropy_residual <= 1e-8);
+        std::snprintf(result->message, sizeof result->message,
+                      "%s radii: %s v_a = %.10g, tension margin %.3g%s after %d evaluations (%s, %s)",
+                      result->feasible ? "best" : "no feasible",
+                      aggregate == TENDON_AGGREGATE_MIN ? "worst-case" : "mean", result->v_a,
+                      result->tension_margin,
+                      isotropic_at >= 0 ? format(", isotropy residual %.2e", result->isotropy_residual).c_str() : "",
+                      o.evaluations, result->global_algorithm, result->local_algorithm);
+    });
+}
+
+}  // extern "C"

@@ -370,6 +370,78 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
                                       double *tension_out, tendon_isotropic_result *result,
                                       tendon_error *err);
 
+/* ------------------------------------------------------------------------ */
+/* Best configuration and best radii (NLopt)                                */
+/* ------------------------------------------------------------------------ */
+
+#define TENDON_GLOBAL_DIRECT_L 0  /**< NLOPT_GN_DIRECT_L: deterministic (default) */
+#define TENDON_GLOBAL_CRS2 1      /**< NLOPT_GN_CRS2_LM: stochastic, seeded */
+#define TENDON_GLOBAL_ISRES 2     /**< NLOPT_GN_ISRES: stochastic, seeded */
+#define TENDON_LOCAL_SBPLX 0      /**< NLOPT_LN_SBPLX (default) */
+#define TENDON_LOCAL_NELDERMEAD 1 /**< NLOPT_LN_NELDERMEAD */
+#define TENDON_LOCAL_BOBYQA 2     /**< NLOPT_LN_BOBYQA */
+#define TENDON_LOCAL_NONE 3       /**< no polish */
+
+typedef struct tendon_optimize_options {
+    int global_algorithm;   /**< TENDON_GLOBAL_*; default DIRECT_L */
+    int local_algorithm;    /**< TENDON_LOCAL_*; default SBPLX (LN_COBYLA when constraints apply) */
+    int global_evaluations; /**< evaluation budget of the global search; default 3000 */
+    int local_evaluations;  /**< evaluation budget of the polish; default 2000 */
+    double xtol_rel;        /**< relative x tolerance of the polish; default 1e-10 */
+    unsigned seed;          /**< nlopt_srand seed for the stochastic algorithms; default 0 */
+} tendon_optimize_options;
+
+/** Fill every field of *o with its default. */
+TENDON_API void tendon_optimize_options_default(tendon_optimize_options *o);
+
+typedef struct tendon_optimum {
+    double v_a;                 /**< value at the returned point (re-evaluated there) [L/s] */
+    int evaluations;            /**< objective evaluations, global + polish */
+    int global_evaluations;     /**< of which in the global search */
+    int global_status;          /**< nlopt_result of the global search (> 0 success) */
+    int local_status;           /**< nlopt_result of the polish */
+    unsigned seed;              /**< seed used */
+    char global_algorithm[64];  /**< NLopt name without prefix, e.g. "GN_DIRECT_L" */
+    char local_algorithm[64];   /**< e.g. "LN_SBPLX", or "none" */
+    int feasible;               /**< best radii: constraints hold at the returned radii */
+    double tension_margin;      /**< best radii: min(t)/mean(t) of the returned A */
+    double isotropy_residual;   /**< best radii: residual at the isotropy configuration, -1 if none */
+    char message[TENDON_MESSAGE_SIZE];
+} tendon_optimum;
+
+/**
+ * The configuration q in the box [q_min, q_max] (n each, rad) maximising v_a
+ * (tendon_dexterous_velocity with J = J(kin, q)): a global derivative-free
+ * search then a local polish (kept only if it improves). q_out: n doubles.
+ * Solver failures return TENDON_E_OPTIMIZER with NLopt's status; hitting the
+ * evaluation budget is a normal outcome (status fields of *result).
+ */
+TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, const double *A,
+                                         const double *s_min, const double *s_max,
+                                         const double *q_min, const double *q_max,
+                                         const tendon_optimize_options *options, double *q_out,
+                                         tendon_optimum *result, tendon_error *err);
+
+#define TENDON_AGGREGATE_MIN 0  /**< worst-case v_a over the configurations */
+#define TENDON_AGGREGATE_MEAN 1 /**< mean v_a over the configurations */
+
+/**
+ * Radii (routing pattern/share as in tendon_isotropic_radii, bounds r_min,
+ * r_max: n_radii each [L]) maximising the worst-case or mean v_a over the k
+ * configurations Q (k x n row-major, rad), keeping a positive tension vector
+ * with min(t)/mean(t) >= tension_margin and, when isotropic_at >= 0, isotropy
+ * at configuration Q[isotropic_at] (residual <= 1e-8; the polish is then
+ * LN_COBYLA with both as constraints). radii_out: n_radii; A_out (m x n) optional.
+ * result->feasible tells whether the constraints hold at the returned radii.
+ */
+TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int *pattern,
+                                 const int *share, int n_radii, const double *r_min,
+                                 const double *r_max, const double *s_min, const double *s_max,
+                                 int k, const double *Q, int aggregate, double tension_margin,
+                                 int isotropic_at, const tendon_optimize_options *options,
+                                 double *radii_out, double *A_out, tendon_optimum *result,
+                                 tendon_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -8,6 +8,14 @@ velocity v_a. Every function raises :class:`TendonError` on bad input.
 """
 
 from . import _ffi
+from .design import (
+    BestConfiguration,
+    BestRadii,
+    IsotropicRadii,
+    best_configuration,
+    best_radii,
+    isotropic_radii,
+)
 from .ellipsoid import Ellipsoid, Isotropy, isotropy, velocity_ellipsoid
 from .errors import TendonError
 from .kinematics import (
@@ -31,5 +39,7 @@ __all__ = [
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
     "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",
     "DexterityMap", "dexterity_map",
+    "IsotropicRadii", "isotropic_radii", "BestConfiguration", "best_configuration",
+    "BestRadii", "best_radii",
     "__version__",
 ]

@@ -81,6 +81,61 @@ class Polytope(C.Structure):
     ]
 
 
+class IsotropicOptions(C.Structure):
+    _fields_ = [
+        ("objective", C.c_int),
+        ("tension_margin", C.c_double),
+        ("n_starts", C.c_int),
+        ("seed", C.c_uint),
+        ("max_iter", C.c_int),
+        ("residual_tol", C.c_double),
+    ]
+
+
+class IsotropicResult(C.Structure):
+    _fields_ = [
+        ("feasible", C.c_int),
+        ("c", C.c_double),
+        ("residual", C.c_double),
+        ("tension_margin", C.c_double),
+        ("objective", C.c_double),
+        ("best_start", C.c_int),
+        ("n_starts", C.c_int),
+        ("seed", C.c_uint),
+        ("solver_status", C.c_int),
+        ("iterations", C.c_int),
+        ("message", C.c_char * 256),
+    ]
+
+
+class OptimizeOptions(C.Structure):
+    _fields_ = [
+        ("global_algorithm", C.c_int),
+        ("local_algorithm", C.c_int),
+        ("global_evaluations", C.c_int),
+        ("local_evaluations", C.c_int),
+        ("xtol_rel", C.c_double),
+        ("seed", C.c_uint),
+    ]
+
+
+class Optimum(C.Structure):
+    _fields_ = [
+        ("v_a", C.c_double),
+        ("evaluations", C.c_int),
+        ("global_evaluations", C.c_int),
+        ("global_status", C.c_int),
+        ("local_status", C.c_int),
+        ("seed", C.c_uint),
+        ("global_algorithm", C.c_char * 64),
+        ("local_algorithm", C.c_char * 64),
+        ("feasible", C.c_int),
+        ("tension_margin", C.c_double),
+        ("isotropy_residual", C.c_double),
+        ("message", C.c_char * 256),
+    ]
+
+
 MODEL_PLANAR, MODEL_FINGER3, MODEL_DH = 1, 2, 3
 E_BUFFER_TOO_SMALL = -108
 
@@ -113,6 +168,19 @@ SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "tendon_dexterous_velocity": (
         C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
                   C.POINTER(C.c_double), C.POINTER(C.c_int), _ERR]),
+    "tendon_isotropic_options_default": (None, [C.POINTER(IsotropicOptions)]),
+    "tendon_isotropic_radii": (
+        C.c_int, [C.c_int, C.c_int, _int_p, _opt_int, C.c_int, _opt_dbl, C.c_void_p, _opt_dbl,
+                  _opt_dbl, _opt_dbl, _dbl_p, _dbl_p, _opt_dbl, C.POINTER(IsotropicOptions),
+                  _dbl_p, _dbl_p, _opt_dbl, _dbl_p, C.POINTER(IsotropicResult), _ERR]),
+    "tendon_optimize_options_default": (None, [C.POINTER(OptimizeOptions)]),
+    "tendon_best_configuration": (
+        C.c_int, [C.POINTER(Kinematics), C.c_int, _dbl_p, _opt_dbl, _dbl_p, _dbl_p, _dbl_p,
+                  C.POINTER(OptimizeOptions), _dbl_p, C.POINTER(Optimum), _ERR]),
+    "tendon_best_radii": (
+        C.c_int, [C.POINTER(Kinematics), C.c_int, _int_p, _opt_int, C.c_int, _dbl_p, _dbl_p,
+                  _opt_dbl, _dbl_p, C.c_int, _dbl_p, C.c_int, C.c_double, C.c_int,
+                  C.POINTER(OptimizeOptions), _dbl_p, _dbl_p, C.POINTER(Optimum), _ERR]),
     "tendon_dexterity_map": (
         C.c_int, [C.POINTER(Kinematics), C.c_int, _dbl_p, _opt_dbl, _opt_dbl, C.c_int, _opt_dbl,
                   C.c_int, _SET, _opt_dbl, _opt_dbl, _opt_dbl, _opt_dbl, _ERR]),
