@@ -6,7 +6,8 @@ add_executable(tendon_tests
   cpp/test_ellipsoid.cpp
   cpp/test_polytope.cpp
   cpp/test_errors.cpp
-  cpp/test_map.cpp)
+  cpp/test_map.cpp
+  cpp/test_design.cpp)
 target_compile_features(tendon_tests PRIVATE cxx_std_17)
 target_link_libraries(tendon_tests PRIVATE tendon::tendon GTest::gtest_main tendon_warnings)
 gtest_discover_tests(tendon_tests DISCOVERY_TIMEOUT 30)

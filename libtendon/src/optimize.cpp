@@ -373,9 +373,20 @@ TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int 
             Jiso.resize(n, n);
             evaluate_kinematics(*kin, Q + isotropic_at * n, nullptr, Jiso.data());
         }
+        // v_a(alpha r) = v_a(r) / alpha while isotropy and the tension margin are
+        // scale-free: every candidate is first scaled down until one radius
+        // meets its lower bound (alpha = min_p r_p / r_min_p >= 1 inside the box).
+        std::vector<double> scaled(P);
+        auto rescale = [&](const double *r) {
+            double alpha = std::numeric_limits<double>::infinity();
+            for (int p = 0; p < P; ++p) alpha = std::min(alpha, r[p] / rl[p]);
+            if (!(alpha >= 1.0)) alpha = 1.0;
+            for (int p = 0; p < P; ++p) scaled[p] = r[p] / alpha;
+            return scaled.data();
+        };
         // The design value: the aggregate of v_a over the configurations.
         auto value = [&](const double *r) {
-            R.build(r, A.data());
+            R.build(rescale(r), A.data());
             double agg = aggregate == TENDON_AGGREGATE_MIN ? std::numeric_limits<double>::infinity() : 0.0;
             for (int c = 0; c < k; ++c) {
                 const double v = va(A.data(), Q + c * n);
@@ -413,7 +424,8 @@ TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int 
                                constrained ? std::vector<Constraint *>{&iso_c, &tension_c}
                                            : std::vector<Constraint *>{});
         for (int p = 0; p < P; ++p) o.x[p] = std::min(std::max(o.x[p], rl[p]), rh[p]);
-        std::copy(o.x.begin(), o.x.end(), radii_out);
+        const double *best = rescale(o.x.data());
+        std::copy(best, best + P, radii_out);
         R.build(radii_out, A.data());
         if (A_out) std::copy(A.data(), A.data() + m * n, A_out);
         write_result(result, o, opt, constrained);

@@ -433,6 +433,9 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
  * at configuration Q[isotropic_at] (residual <= 1e-8; the polish is then
  * LN_COBYLA with both as constraints). radii_out: n_radii; A_out (m x n) optional.
  * result->feasible tells whether the constraints hold at the returned radii.
+ * v_a scales as 1/r while isotropy and the tension margin do not depend on the
+ * scale of r, so every candidate is scaled down until a radius meets its
+ * lower bound: the optimiser searches over radius ratios.
  */
 TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int *pattern,
                                  const int *share, int n_radii, const double *r_min,

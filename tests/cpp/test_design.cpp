@@ -1,0 +1,344 @@
+// Design tools through the C API: isotropic radius sets found by Ipopt pass the
+// independent check, too-tight bounds are reported infeasible, NLopt optima are
+// no worse than a dense grid, bad inputs come back as statuses.
+#include "helpers.hpp"
+#include "paper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+namespace {
+
+const int pattern1[6] = {1, 0, -1, 1, -1, -1};  // sign pattern of A_k1
+const int pattern2[12] = {1, 0, 0, -1, 1, 0, -1, -1, 1, -1, -1, -1};  // of Example 2's A_k
+
+struct IsoRun {
+    int rc;
+    tendon_error err{};
+    tendon_isotropic_result res{};
+    std::vector<double> A, radii, t;
+};
+
+IsoRun run_iso(int m, int n, const int *pattern, const double *J, double lo, double hi,
+               const tendon_isotropic_options *opt = nullptr) {
+    int nnz = 0;
+    for (int e = 0; e < m * n; ++e) nnz += pattern[e] != 0;
+    IsoRun r;
+    r.A.resize(m * n);
+    r.radii.resize(nnz);
+    r.t.resize(m);
+    std::vector<double> rmin(nnz, lo), rmax(nnz, hi);
+    r.rc = tendon_isotropic_radii(m, n, pattern, nullptr, nnz, J, nullptr, nullptr, nullptr, nullptr,
+                                  rmin.data(), rmax.data(), nullptr, opt, r.A.data(), r.radii.data(),
+                                  nullptr, r.t.data(), &r.res, &r.err);
+    return r;
+}
+
+// The independent check: tendon_isotropy and tendon_structure_analyze on the returned A.
+void expect_isotropic(const IsoRun &r, int m, int n, const int *pattern, const double *J,
+                      double lo, double hi) {
+    ASSERT_EQ(r.rc, TENDON_OK) << r.err.message;
+    ASSERT_EQ(r.res.feasible, 1) << r.res.message;
+    for (int e = 0; e < m * n; ++e) {
+        if (pattern[e] == 0) {
+            EXPECT_EQ(r.A[e], 0.0);
+        } else {
+            EXPECT_EQ(r.A[e] > 0, pattern[e] > 0) << "entry " << e;
+            EXPECT_GE(std::abs(r.A[e]), lo);
+            EXPECT_LE(std::abs(r.A[e]), hi);
+        }
+    }
+    tendon_isotropy_result iso{};
+    ASSERT_EQ(tendon_isotropy(m, n, r.A.data(), n, J, nullptr, &iso, nullptr), TENDON_OK);
+    EXPECT_LE(iso.residual, 1e-8);
+    EXPECT_NEAR(iso.c, r.res.c, 1e-12 * iso.c);
+    tendon_structure_report rep{};
+    std::vector<double> t(m);
+    ASSERT_EQ(tendon_structure_analyze(m, n, r.A.data(), nullptr, t.data(), &rep, nullptr), TENDON_OK);
+    EXPECT_EQ(rep.has_tension_vector, 1);
+    EXPECT_GE(rep.tension_margin, 0.05 - 1e-12);
+    for (int i = 0; i < m; ++i) EXPECT_NEAR(t[i], r.t[i], 1e-9);
+}
+
+std::vector<double> jacobian(const tendon_kinematics &kin, const std::vector<double> &q, int d) {
+    std::vector<double> J(d * kin.n_joints);
+    EXPECT_EQ(tendon_jacobian(&kin, q.data(), J.data(), nullptr), TENDON_OK);
+    return J;
+}
+
+}  // namespace
+
+TEST(IsotropicRadii, OptionsDefaultSetsEveryField) {
+    tendon_isotropic_options o;
+    std::memset(&o, 0xDE, sizeof o);
+    tendon_isotropic_options_default(&o);
+    tendon_isotropic_options s;
+    std::memset(&s, 0xDE, sizeof s);
+    EXPECT_NE(o.objective, s.objective);
+    EXPECT_NE(o.n_starts, s.n_starts);
+    EXPECT_NE(o.seed, s.seed);
+    EXPECT_NE(o.max_iter, s.max_iter);
+    EXPECT_EQ(o.tension_margin, 0.05);
+    EXPECT_EQ(o.residual_tol, 1e-8);
+}
+
+TEST(IsotropicRadii, Example1RoutingAt30And135) {
+    tendon_kinematics kin{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()};
+    const auto J = jacobian(kin, paper::ex1_q, 2);
+    // A_k1 itself is one isotropic set of this routing: it passes the same check.
+    tendon_isotropy_result k1{};
+    ASSERT_EQ(tendon_isotropy(3, 2, paper::A_k1.data(), 2, J.data(), nullptr, &k1, nullptr), TENDON_OK);
+    EXPECT_LE(k1.residual, 1e-12);
+    for (int objective : {TENDON_ISO_NOMINAL, TENDON_ISO_MIN_MAX_RADIUS}) {
+        tendon_isotropic_options o;
+        tendon_isotropic_options_default(&o);
+        o.objective = objective;
+        IsoRun r = run_iso(3, 2, pattern1, J.data(), 0.5, 5.0, &o);
+        expect_isotropic(r, 3, 2, pattern1, J.data(), 0.5, 5.0);
+        EXPECT_EQ(r.res.seed, 0u);
+        EXPECT_EQ(r.res.n_starts, 8);
+    }
+}
+
+TEST(IsotropicRadii, Example2RoutingAtItsConfiguration) {
+    tendon_kinematics kin{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()};
+    const auto J = jacobian(kin, paper::ex2_q, 3);
+    IsoRun r = run_iso(4, 3, pattern2, J.data(), 0.5, 5.0);
+    expect_isotropic(r, 4, 3, pattern2, J.data(), 0.5, 5.0);
+}
+
+TEST(IsotropicRadii, TooTightBoundsAreInfeasibleNotBogus) {
+    tendon_kinematics kin{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()};
+    const auto J = jacobian(kin, paper::ex1_q, 2);
+    IsoRun r = run_iso(3, 2, pattern1, J.data(), 1.0, 1.1);
+    ASSERT_EQ(r.rc, TENDON_OK) << r.err.message;
+    EXPECT_EQ(r.res.feasible, 0);
+    EXPECT_GT(r.res.residual, 1e-3);
+    EXPECT_NE(std::string(r.res.message).find("no isotropic radius set in these bounds"),
+              std::string::npos)
+        << r.res.message;
+    // What comes back is the start of smallest residual, and its residual is true.
+    tendon_isotropy_result iso{};
+    ASSERT_EQ(tendon_isotropy(3, 2, r.A.data(), 2, J.data(), nullptr, &iso, nullptr), TENDON_OK);
+    EXPECT_EQ(iso.residual, r.res.residual);
+}
+
+TEST(IsotropicRadii, SharedRadiiAndFreeLinkLengths) {
+    // One pulley per joint: A = [[+r0, 0], [-r0, +r1], [-r0, -r1]].
+    const int share[6] = {0, 0, 0, 1, 0, 1};
+    const double rmin[2] = {0.5, 0.5}, rmax[2] = {5, 5};
+    tendon_kinematics kin{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()};
+    const auto J = jacobian(kin, paper::ex1_q, 2);
+    std::vector<double> A(6), radii(2), t(3);
+    tendon_isotropic_result res{};
+    tendon_error err{};
+    ASSERT_EQ(tendon_isotropic_radii(3, 2, pattern1, share, 2, J.data(), nullptr, nullptr, nullptr,
+                                     nullptr, rmin, rmax, nullptr, nullptr, A.data(), radii.data(),
+                                     nullptr, t.data(), &res, &err),
+              TENDON_OK)
+        << err.message;
+    ASSERT_EQ(res.feasible, 1) << res.message;
+    EXPECT_EQ(A[0], radii[0]);
+    EXPECT_EQ(A[2], -radii[0]);
+    EXPECT_EQ(A[3], radii[1]);
+    // Free lengths at a configuration (30, 100 deg) where the paper's lengths are not isotropic.
+    const std::vector<double> q = {paper::deg(30), paper::deg(100)};
+    const double lmin[2] = {5, 5}, lmax[2] = {15, 15};
+    std::vector<double> radii5(5), lengths(2);
+    const double r5min[5] = {0.5, 0.5, 0.5, 0.5, 0.5}, r5max[5] = {5, 5, 5, 5, 5};
+    ASSERT_EQ(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, nullptr, &kin, q.data(), lmin, lmax,
+                                     r5min, r5max, nullptr, nullptr, A.data(), radii5.data(),
+                                     lengths.data(), t.data(), &res, &err),
+              TENDON_OK)
+        << err.message;
+    ASSERT_EQ(res.feasible, 1) << res.message;
+    tendon_kinematics kin2{TENDON_MODEL_PLANAR, 2, lengths.data()};
+    const auto J2 = jacobian(kin2, q, 2);
+    tendon_isotropy_result iso{};
+    ASSERT_EQ(tendon_isotropy(3, 2, A.data(), 2, J2.data(), nullptr, &iso, nullptr), TENDON_OK);
+    EXPECT_LE(iso.residual, 1e-8);
+    for (int l = 0; l < 2; ++l) {
+        EXPECT_GE(lengths[l], 5.0);
+        EXPECT_LE(lengths[l], 15.0);
+    }
+}
+
+TEST(IsotropicRadii, ConcurrentCallsMatchSerial) {
+    tendon_kinematics kin{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()};
+    const auto J = jacobian(kin, paper::ex2_q, 3);
+    const IsoRun serial = run_iso(4, 3, pattern2, J.data(), 0.5, 5.0);
+    std::vector<IsoRun> par(4);
+    std::vector<std::thread> th;
+    for (int i = 0; i < 4; ++i) th.emplace_back([&, i] { par[i] = run_iso(4, 3, pattern2, J.data(), 0.5, 5.0); });
+    for (auto &t : th) t.join();
+    for (const IsoRun &r : par) {
+        EXPECT_EQ(r.rc, TENDON_OK);
+        EXPECT_EQ(r.A, serial.A);
+    }
+}
+
+TEST(IsotropicRadii, BadInputs) {
+    const double J[4] = {1, 0, 0, 1}, lo[5] = {1, 1, 1, 1, 1}, hi[5] = {2, 2, 2, 2, 2};
+    double A[6], r[5], t[3];
+    tendon_isotropic_result res{};
+    const int bad[6] = {1, 0, 2, 1, -1, -1};
+    EXPECT_STATUS(tendon_isotropic_radii(3, 2, bad, nullptr, 5, J, nullptr, nullptr, nullptr, nullptr,
+                                         lo, hi, nullptr, nullptr, A, r, nullptr, t, &res, err),
+                  TENDON_E_INVALID_ARGUMENT, "pattern[1][0] = 2");
+    const double hi_bad[5] = {2, 0.5, 2, 2, 2};
+    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, J, nullptr, nullptr, nullptr,
+                                         nullptr, lo, hi_bad, nullptr, nullptr, A, r, nullptr, t, &res,
+                                         err),
+                  TENDON_E_INVALID_ARGUMENT, "r_max[1] = 0.5");
+    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 4, J, nullptr, nullptr, nullptr,
+                                         nullptr, lo, hi, nullptr, nullptr, A, r, nullptr, t, &res, err),
+                  TENDON_E_DIMENSION, "n_radii = 4");
+    const int share[6] = {0, 0, 0, 7, 0, 1};
+    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, share, 2, J, nullptr, nullptr, nullptr,
+                                         nullptr, lo, hi, nullptr, nullptr, A, r, nullptr, t, &res, err),
+                  TENDON_E_INVALID_ARGUMENT, "share[1][1] = 7");
+    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, nullptr, nullptr, nullptr,
+                                         nullptr, nullptr, lo, hi, nullptr, nullptr, A, r, nullptr, t,
+                                         &res, err),
+                  TENDON_E_NULL_ARGUMENT, "J");
+    tendon_isotropic_options o;
+    tendon_isotropic_options_default(&o);
+    o.tension_margin = 1.5;
+    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, J, nullptr, nullptr, nullptr,
+                                         nullptr, lo, hi, nullptr, &o, A, r, nullptr, t, &res, err),
+                  TENDON_E_INVALID_ARGUMENT, "tension_margin");
+    // Three radii for 3 + 2 + 1 equality constraints: too few unknowns for Ipopt.
+    const int share1[6] = {0, 0, 0, 0, 0, 0};
+    const double one[1] = {1}, two[1] = {2};
+    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, share1, 1, J, nullptr, nullptr, nullptr,
+                                         nullptr, one, two, nullptr, nullptr, A, r, nullptr, t, &res,
+                                         err),
+                  TENDON_E_INVALID_ARGUMENT, "unknowns");
+}
+
+// ---------------------------------------------------------------- NLopt --
+
+namespace {
+
+// Best v_a over a dense grid of the box, through the batch map.
+double grid_best(const tendon_kinematics &kin, int m, const double *A, const double *smax,
+                 const std::vector<double> &lo, const std::vector<double> &hi, int per_axis) {
+    const int n = kin.n_joints;
+    long k = 1;
+    for (int j = 0; j < n; ++j) k *= per_axis;
+    std::vector<double> Q(k * n), va(k);
+    for (long c = 0; c < k; ++c) {
+        long rest = c;
+        for (int j = 0; j < n; ++j) {
+            const int i = int(rest % per_axis);
+            rest /= per_axis;
+            Q[c * n + j] = lo[j] + (hi[j] - lo[j]) * i / (per_axis - 1);
+        }
+    }
+    EXPECT_EQ(tendon_dexterity_map(&kin, m, A, nullptr, smax, int(k), Q.data(), 2, nullptr, va.data(),
+                                   nullptr, nullptr, nullptr, nullptr),
+              TENDON_OK);
+    return *std::max_element(va.begin(), va.end());
+}
+
+}  // namespace
+
+TEST(BestConfiguration, Example2NoWorseThanDenseGrid) {
+    tendon_kinematics kin{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()};
+    const std::vector<double> lo = {-1.0, 0.0, 0.2}, hi = {1.0, 1.5, 2.6};
+    double q[3];
+    tendon_optimum r{};
+    tendon_error err{};
+    ASSERT_EQ(tendon_best_configuration(&kin, 4, paper::A_k.data(), nullptr, paper::ex2_smax.data(),
+                                        lo.data(), hi.data(), nullptr, q, &r, &err),
+              TENDON_OK)
+        << err.message;
+    const double grid = grid_best(kin, 4, paper::A_k.data(), paper::ex2_smax.data(), lo, hi, 61);
+    // Tolerance: within 1e-6 relative of the 61^3 grid's best, or better.
+    EXPECT_GE(r.v_a, grid * (1 - 1e-6)) << r.message;
+    EXPECT_GE(r.v_a, paper::exact_va());  // the paper's configuration is inside the box
+    for (int j = 0; j < 3; ++j) {
+        EXPECT_GE(q[j], lo[j]);
+        EXPECT_LE(q[j], hi[j]);
+    }
+    EXPECT_STREQ(r.global_algorithm, "GN_DIRECT_L");
+    EXPECT_STREQ(r.local_algorithm, "LN_SBPLX");
+    EXPECT_GT(r.evaluations, r.global_evaluations);
+    // The reported v_a is v_a at the returned q.
+    double J[9], v = 0;
+    ASSERT_EQ(tendon_jacobian(&kin, q, J, nullptr), TENDON_OK);
+    ASSERT_EQ(tendon_dexterous_velocity(4, 3, paper::A_k.data(), 3, J, nullptr, paper::ex2_smax.data(),
+                                        nullptr, &v, nullptr, nullptr),
+              TENDON_OK);
+    EXPECT_EQ(v, r.v_a);
+}
+
+TEST(BestConfiguration, Example1EveryGlobalAlgorithmBeatsGrid) {
+    tendon_kinematics kin{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()};
+    const std::vector<double> lo = {-1.5, 0.1}, hi = {1.5, 2.8}, smax = {1, 1, 1};
+    const double grid = grid_best(kin, 3, paper::A_k1.data(), smax.data(), lo, hi, 401);
+    for (int g : {TENDON_GLOBAL_DIRECT_L, TENDON_GLOBAL_CRS2, TENDON_GLOBAL_ISRES}) {
+        tendon_optimize_options o;
+        tendon_optimize_options_default(&o);
+        o.global_algorithm = g;
+        o.seed = 42;
+        double q[2];
+        tendon_optimum r{};
+        tendon_error err{};
+        ASSERT_EQ(tendon_best_configuration(&kin, 3, paper::A_k1.data(), nullptr, smax.data(), lo.data(),
+                                            hi.data(), &o, q, &r, &err),
+                  TENDON_OK)
+            << err.message;
+        EXPECT_GE(r.v_a, grid * (1 - 1e-6)) << r.global_algorithm;
+        EXPECT_EQ(r.seed, 42u);
+    }
+}
+
+TEST(BestConfiguration, BadInputs) {
+    tendon_kinematics kin{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()};
+    const double lo[3] = {0, 0, 0}, hi[3] = {1, -1, 1};
+    double q[3];
+    tendon_optimum r{};
+    EXPECT_STATUS(tendon_best_configuration(&kin, 4, paper::A_k.data(), nullptr, paper::ex2_smax.data(),
+                                            lo, hi, nullptr, q, &r, err),
+                  TENDON_E_INVALID_ARGUMENT, "q_min[1] = 0 must be < q_max[1] = -1");
+    tendon_optimize_options o;
+    tendon_optimize_options_default(&o);
+    o.global_algorithm = 9;
+    const double hi2[3] = {1, 1, 1};
+    EXPECT_STATUS(tendon_best_configuration(&kin, 4, paper::A_k.data(), nullptr, paper::ex2_smax.data(),
+                                            lo, hi2, &o, q, &r, err),
+                  TENDON_E_INVALID_ARGUMENT, "global_algorithm = 9");
+}
+
+TEST(BestRadii, Example2BeatsThePaperRadiiAndKeepsConstraints) {
+    tendon_kinematics kin{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()};
+    const double lo[9] = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
+    const double hi[9] = {3, 3, 3, 3, 3, 3, 3, 3, 3};
+    double radii[9], A[12];
+    tendon_optimum r{};
+    tendon_error err{};
+    // A_k's radii lie in the box, with tension margin 1 and isotropy at ex2_q.
+    for (int iso : {-1, 0}) {
+        ASSERT_EQ(tendon_best_radii(&kin, 4, pattern2, nullptr, 9, lo, hi, nullptr,
+                                    paper::ex2_smax.data(), 1, paper::ex2_q.data(),
+                                    TENDON_AGGREGATE_MIN, 0.2, iso, nullptr, radii, A, &r, &err),
+                  TENDON_OK)
+            << err.message;
+        EXPECT_EQ(r.feasible, 1) << r.message;
+        EXPECT_GE(r.v_a, paper::exact_va()) << r.message;
+        tendon_structure_report rep{};
+        ASSERT_EQ(tendon_structure_analyze(4, 3, A, nullptr, nullptr, &rep, nullptr), TENDON_OK);
+        EXPECT_GE(rep.tension_margin, 0.2 - 1e-12);
+        if (iso == 0) {
+            double J[9];
+            tendon_isotropy_result ir{};
+            ASSERT_EQ(tendon_jacobian(&kin, paper::ex2_q.data(), J, nullptr), TENDON_OK);
+            ASSERT_EQ(tendon_isotropy(4, 3, A, 3, J, nullptr, &ir, nullptr), TENDON_OK);
+            EXPECT_LE(ir.residual, 1e-8);
+            EXPECT_STREQ(r.local_algorithm, "LN_COBYLA");
+        }
+    }
+}
