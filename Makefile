@@ -1,7 +1,7 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report test test-cpp test-python bench clean
+.PHONY: setup report test test-cpp test-python bench bench-map clean
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -28,6 +28,13 @@ test: test-cpp test-python
 bench: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) >/dev/null
 	@$(PY) tests/bench/bench_polytope.py
+
+# Workspace-map throughput vs a hand-written loop, k = 1e3..1e7, 1 vs 2 threads
+# (BENCH_MAX_K=1000000 for a quicker run). Build type Release, as $(BUILD).
+BENCH_MAX_K ?= 10000000
+bench-map: $(BUILD)/build.ninja
+	@cmake --build $(BUILD) --target bench_map -j2 >/dev/null
+	@$(BUILD)/bench_map $(BENCH_MAX_K)
 
 clean:
 	rm -rf $(BUILD) reports/out

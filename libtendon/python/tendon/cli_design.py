@@ -1,0 +1,174 @@
+"""`tendon design ...`: the design tools on a design file.
+
+    tendon design isotropic DESIGN [--r-min R] [--r-max R] [--share entry|joint]
+                                   [--objective nominal|min-max] [--margin M]
+                                   [--starts N] [--seed S] [--json]
+    tendon design best-config DESIGN [--seed S] [--global ALG] [--local ALG] [--json]
+    tendon design best-radii DESIGN [--r-min R] [--r-max R] [--aggregate min|mean]
+                                    [--grid N] [--margin M] [--isotropic] [--json]
+
+The routing is the sign pattern of the design's structure matrix, the nominal
+radii its entries; joint limits come from the design's `joint_limits`.
+Progress goes to stderr, results to stdout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from typing import Any
+
+import numpy as np
+
+from .errors import TendonError
+
+
+def _progress(msg: str) -> None:
+    print(f"tendon design: {msg}", file=sys.stderr, flush=True)
+
+
+def _load(arg: str):
+    from .cli import resolve_design
+    from .design_file import load_design
+
+    return load_design(resolve_design(arg))
+
+
+def _bounds(args: argparse.Namespace, d) -> tuple[float, float]:
+    nz = np.abs(d.A[d.A != 0])
+    lo = args.r_min if args.r_min is not None else 0.5 * nz.min()
+    hi = args.r_max if args.r_max is not None else 2.0 * nz.max()
+    return float(lo), float(hi)
+
+
+def _emit(result: dict[str, Any], as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(result, indent=2))
+        return
+    for key, value in result.items():
+        if isinstance(value, list):
+            value = np.array2string(np.asarray(value), precision=6, separator=", ")
+        print(f"{key:18s} {value}")
+
+
+def _isotropic(args: argparse.Namespace) -> int:
+    from .design import isotropic_radii
+    from .kinematics import jacobian
+
+    d = _load(args.design)
+    J = jacobian(d.kinematics, d.q)
+    if J.shape[0] != J.shape[1]:
+        raise TendonError(f"{d.name}: isotropy synthesis needs a square Jacobian, this finger's is "
+                          f"{J.shape[0]}x{J.shape[1]}")
+    pattern = np.sign(d.A).astype(int)
+    lo, hi = _bounds(args, d)
+    share = None if args.share == "entry" else "joint"
+    nominal = None
+    if share is None:
+        nominal = np.clip(np.abs(d.A[d.A != 0]), lo, hi)
+    _progress(f"Ipopt multi-start: {args.starts} starts, seed {args.seed}, radii in [{lo:g}, {hi:g}]")
+    t0 = time.perf_counter()
+    r = isotropic_radii(J, pattern, lo, hi, share=share, r_nominal=nominal,
+                        objective=args.objective, tension_margin=args.margin,
+                        n_starts=args.starts, seed=args.seed)
+    _progress(f"done in {time.perf_counter() - t0:.2f} s ({r.iterations} Ipopt iterations)")
+    _emit({"design": d.name, "feasible": r.feasible, "message": r.message, "A": r.A.tolist(),
+           "radii": r.radii.tolist(), "c": r.c, "residual": r.residual,
+           "tension_vector": r.tension_vector.tolist(), "tension_margin": r.tension_margin,
+           "seed": r.seed, "n_starts": r.n_starts, "solver_status": r.solver_status_name,
+           "seconds": round(time.perf_counter() - t0, 3)}, args.json)
+    return 0 if r.feasible else 1
+
+
+def _limits(d) -> tuple[np.ndarray, np.ndarray]:
+    if d.q_min is None or d.q_max is None:
+        raise TendonError(f"{d.name}: the design file has no joint_limits (needed for the search box)")
+    return d.q_min, d.q_max
+
+
+def _best_config(args: argparse.Namespace) -> int:
+    from .design import best_configuration
+
+    d = _load(args.design)
+    lo, hi = _limits(d)
+    _progress(f"NLopt {args.global_algorithm} then {args.local}, seed {args.seed}")
+    t0 = time.perf_counter()
+    b = best_configuration(d.kinematics, d.A, d.s_max, lo, hi, s_min=d.s_min, seed=args.seed,
+                           global_algorithm=args.global_algorithm, local_algorithm=args.local)
+    _progress(f"done in {time.perf_counter() - t0:.3f} s ({b.evaluations} evaluations)")
+    _emit({"design": d.name, "q_deg": np.degrees(b.q).tolist(), "q_rad": b.q.tolist(),
+           "v_a": b.v_a, "speed_unit": d.speed_unit, "evaluations": b.evaluations,
+           "algorithm": b.algorithm, "seed": b.seed, "message": b.message}, args.json)
+    return 0
+
+
+def _best_radii(args: argparse.Namespace) -> int:
+    from .design import best_radii
+
+    d = _load(args.design)
+    pattern = np.sign(d.A).astype(int)
+    lo, hi = _bounds(args, d)
+    if args.grid > 0:
+        ql, qh = _limits(d)
+        axes = [np.linspace(a, b, args.grid) for a, b in zip(ql, qh)]
+        Q = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(ql))
+        Q = np.vstack([d.q, Q])  # the working configuration first (index 0)
+    else:
+        Q = d.q[None, :]
+    _progress(f"NLopt over {len(Q)} configuration(s), {args.aggregate} v_a, radii in [{lo:g}, {hi:g}]")
+    t0 = time.perf_counter()
+    r = best_radii(d.kinematics, pattern, lo, hi, d.s_max, Q, s_min=d.s_min, aggregate=args.aggregate,
+                   tension_margin=args.margin, isotropic_at=0 if args.isotropic else None,
+                   seed=args.seed)
+    _progress(f"done in {time.perf_counter() - t0:.2f} s ({r.evaluations} evaluations)")
+    _emit({"design": d.name, "feasible": r.feasible, "A": r.A.tolist(), "radii": r.radii.tolist(),
+           "v_a": r.v_a, "aggregate": args.aggregate, "configurations": len(Q),
+           "tension_margin": r.tension_margin, "isotropy_residual": r.isotropy_residual,
+           "evaluations": r.evaluations, "algorithm": r.algorithm, "seed": r.seed,
+           "message": r.message}, args.json)
+    return 0 if r.feasible else 1
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("design", help="design tools: isotropic radii, best configuration, best radii")
+    dsub = p.add_subparsers(dest="design_command", required=True)
+
+    def common(q: argparse.ArgumentParser) -> None:
+        q.add_argument("design", help="design file (YAML or JSON) or shipped design name")
+        q.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+        q.add_argument("--json", action="store_true", help="machine-readable output")
+
+    q = dsub.add_parser("isotropic", help="radii making the finger isotropic at its configuration")
+    common(q)
+    q.add_argument("--r-min", type=float, help="smallest radius (default half the smallest |A_ij|)")
+    q.add_argument("--r-max", type=float, help="largest radius (default twice the largest |A_ij|)")
+    q.add_argument("--share", choices=["entry", "joint"], default="entry",
+                   help="one radius per entry of A (default) or one pulley per joint")
+    q.add_argument("--objective", choices=["nominal", "min-max"], default="nominal",
+                   help="closest to the design's radii (default) or smallest largest radius")
+    q.add_argument("--margin", type=float, default=0.05, help="tension margin min(t)/mean(t)")
+    q.add_argument("--starts", type=int, default=8, help="Ipopt starts (default 8)")
+    q.set_defaults(func=_isotropic)
+
+    q = dsub.add_parser("best-config", help="configuration of largest v_a within the joint limits")
+    common(q)
+    q.add_argument("--global", dest="global_algorithm", choices=["DIRECT_L", "CRS2", "ISRES"],
+                   default="DIRECT_L")
+    q.add_argument("--local", choices=["SBPLX", "NELDERMEAD", "BOBYQA", "none"], default="SBPLX")
+    q.set_defaults(func=_best_config)
+
+    q = dsub.add_parser("best-radii", help="radii of largest v_a at the configuration or a region")
+    common(q)
+    q.add_argument("--r-min", type=float, help="smallest radius (default half the smallest |A_ij|)")
+    q.add_argument("--r-max", type=float, help="largest radius (default twice the largest |A_ij|)")
+    q.add_argument("--aggregate", choices=["min", "mean"], default="min",
+                   help="worst-case (default) or mean v_a over the configurations")
+    q.add_argument("--grid", type=int, default=0,
+                   help="also N points per joint over the joint limits (default 0: the working "
+                        "configuration only)")
+    q.add_argument("--margin", type=float, default=0.05, help="tension margin min(t)/mean(t)")
+    q.add_argument("--isotropic", action="store_true",
+                   help="keep the finger isotropic at its working configuration")
+    q.set_defaults(func=_best_radii)

@@ -1,0 +1,52 @@
+"""`tendon design ...` on the shipped designs: JSON agrees with the API's checks."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+
+import tendon
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "tendon.cli", "design", *args],
+                          capture_output=True, text=True)
+
+
+def test_isotropic_json_passes_check(ex1):
+    r = run("isotropic", "paper_example1_k2", "--json")
+    assert r.returncode == 0, r.stderr
+    assert "Ipopt multi-start" in r.stderr  # progress on stderr, not stdout
+    out = json.loads(r.stdout)
+    assert out["feasible"] is True and out["seed"] == 0
+    J = tendon.planar_jacobian(ex1["lengths"], ex1["q"])
+    assert tendon.isotropy(np.array(out["A"]), J).residual <= 1e-8
+
+
+def test_isotropic_infeasible_exit_status():
+    r = run("isotropic", "paper_example1_k1", "--r-min", "1", "--r-max", "1.1", "--json")
+    assert r.returncode == 1
+    out = json.loads(r.stdout)
+    assert out["feasible"] is False and "no isotropic radius set in these bounds" in out["message"]
+
+
+def test_best_config_and_best_radii_json(ex2):
+    r = run("best-config", "paper_example2", "--json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["v_a"] >= 40 / (3 * np.sqrt(3)) - 1e-12
+    assert out["algorithm"] == "GN_DIRECT_L + LN_SBPLX"
+    r = run("best-radii", "paper_example2", "--isotropic", "--json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["feasible"] and out["isotropy_residual"] <= 1e-8
+
+
+def test_errors_are_one_line():
+    r = run("best-config", "no_such_design")
+    assert r.returncode == 2 and r.stderr.startswith("tendon: error:")
+    r = run("isotropic", "finger4")
+    assert r.returncode == 2 and "square Jacobian" in r.stderr
