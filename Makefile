@@ -1,7 +1,7 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report test test-cpp test-python bench bench-map clean
+.PHONY: setup report test test-cpp test-python bench bench-map bench-design clean
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -35,6 +35,10 @@ BENCH_MAX_K ?= 10000000
 bench-map: $(BUILD)/build.ninja
 	@cmake --build $(BUILD) --target bench_map -j2 >/dev/null
 	@$(BUILD)/bench_map $(BENCH_MAX_K)
+
+# Solve times of the Ipopt / NLopt design tools on the paper's examples.
+bench-design: setup
+	@$(PY) tests/bench/bench_design.py
 
 clean:
 	rm -rf $(BUILD) reports/out

@@ -20,16 +20,24 @@ const double A[12] = {3 * s6 / 4, 0, 0, -s6 / 4, s3, 0, -s6 / 4, -s3 / 2, 1.5, -
 const double SMAX[4] = {2, 2, 2, 4};
 
 // The baseline: eq. (21) Jacobian, 3x3 inverse by cofactors, rows of A J^-1,
-// v_a = min_i s_i0 / ||row_i||. Everything the map does for this finger, and nothing else.
-void hand_loop(const double *Q, long k, double *out) {
+// v_a = min_i s_i0 / ||row_i||. Everything the map does for this finger, and
+// nothing else (no singularity test beyond det == 0). Two variants: with the
+// finger's data as compile-time constants (the compiler folds A's zeros), and
+// with L, A, s_max read through pointers at run time, as a loop over a design
+// loaded from a file would.
+const double *volatile g_L = L, *volatile g_A = A, *volatile g_S = SMAX;
+
+template <bool Folded>
+void hand_loop_impl(const double *Q, long k, double *out) {
+    const double *L_ = Folded ? L : g_L, *A_ = Folded ? A : g_A, *S_ = Folded ? SMAX : g_S;
     for (long c = 0; c < k; ++c) {
         const double *q = Q + 3 * c;
         const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
         const double c2 = std::cos(q[1]), s2_ = std::sin(q[1]);
         const double c23 = std::cos(q[1] + q[2]), s23 = std::sin(q[1] + q[2]);
-        const double r = L[0] + L[1] * c2 + L[2] * c23, h = L[1] * s2_ + L[2] * s23;
-        const double J[9] = {-r * s1, -h * c1, -L[2] * s23 * c1, r * c1, -h * s1, -L[2] * s1 * s23,
-                             0.0, L[1] * c2 + L[2] * c23, L[2] * c23};
+        const double r = L_[0] + L_[1] * c2 + L_[2] * c23, h = L_[1] * s2_ + L_[2] * s23;
+        const double J[9] = {-r * s1, -h * c1, -L_[2] * s23 * c1, r * c1, -h * s1, -L_[2] * s1 * s23,
+                             0.0, L_[1] * c2 + L_[2] * c23, L_[2] * c23};
         const double c00 = J[4] * J[8] - J[5] * J[7], c01 = J[5] * J[6] - J[3] * J[8],
                      c02 = J[3] * J[7] - J[4] * J[6];
         const double det = J[0] * c00 + J[1] * c01 + J[2] * c02;
@@ -43,15 +51,18 @@ void hand_loop(const double *Q, long k, double *out) {
                              c02 * id, (J[1] * J[6] - J[0] * J[7]) * id, (J[0] * J[4] - J[1] * J[3]) * id};
         double va = INFINITY;
         for (int i = 0; i < 4; ++i) {
-            const double *a = A + 3 * i;
+            const double *a = A_ + 3 * i;
             const double x = a[0] * I[0] + a[1] * I[3] + a[2] * I[6];
             const double y = a[0] * I[1] + a[1] * I[4] + a[2] * I[7];
             const double z = a[0] * I[2] + a[1] * I[5] + a[2] * I[8];
-            va = std::min(va, SMAX[i] / std::sqrt(x * x + y * y + z * z));
+            va = std::min(va, S_[i] / std::sqrt(x * x + y * y + z * z));
         }
         out[c] = va;
     }
 }
+
+void hand_loop(const double *Q, long k, double *out) { hand_loop_impl<true>(Q, k, out); }
+void hand_loop_runtime(const double *Q, long k, double *out) { hand_loop_impl<false>(Q, k, out); }
 
 double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -98,18 +109,21 @@ int main(int argc, char **argv) {
 
     std::printf("v_a map of the paper's Example 2 finger (finger3, m = 4), one call per k\n");
     std::printf("configurations uniform in [-1,1]x[0,1.6]x[0,2.4] rad, seed 20261214; ns per configuration,\n");
-    std::printf("best of >= 3 repeats. ratio = map(1 thread) / hand loop; speed-up = 1 thread / 2 threads\n\n");
-    std::printf("%10s | %10s | %12s | %6s | %13s | %8s | %s\n", "k", "hand loop", "map 1 thread",
-                "ratio", "map 2 threads", "speed-up", "max |map-hand|/hand");
-    std::printf("-----------+------------+--------------+--------+---------------+----------+--------------------\n");
+    std::printf("best of >= 3 repeats. hand = hand loop with the finger as compile-time constants,\n");
+    std::printf("hand rt = the same loop reading L, A, s_max at run time; ratio = map(1 thread) / hand;\n");
+    std::printf("speed-up = map 1 thread / map 2 threads; dev = max |map - hand| / hand\n\n");
+    std::printf("%10s | %7s | %7s | %7s | %6s | %7s | %7s | %8s | %s\n", "k", "hand", "hand rt",
+                "map 1t", "ratio", "rt ratio", "map 2t", "speed-up", "dev");
+    std::printf("-----------+---------+---------+---------+--------+----------+---------+----------+--------\n");
     for (long k = 1000; k <= max_k; k *= 10) {
         const double th = time_ns(k, [&] { hand_loop(Q.data(), k, hand.data()); });
+        const double tr = time_ns(k, [&] { hand_loop_runtime(Q.data(), k, hand.data()); });
         const double t1 = time_ns(k, [&] { run_map(k, 1, map.data(), nullptr, nullptr, nullptr); });
         const double t2 = time_ns(k, [&] { run_map(k, 2, map.data(), nullptr, nullptr, nullptr); });
         double dev = 0.0;
         for (long c = 0; c < k; ++c) dev = std::max(dev, std::abs(map[c] - hand[c]) / hand[c]);
-        std::printf("%10ld | %10.1f | %12.1f | %6.2f | %13.1f | %8.2f | %.1e\n", k, th, t1, t1 / th, t2,
-                    t1 / t2, dev);
+        std::printf("%10ld | %7.1f | %7.1f | %7.1f | %6.2f | %8.2f | %7.1f | %8.2f | %.0e\n", k, th, tr,
+                    t1, t1 / th, t1 / tr, t2, t1 / t2, dev);
         std::fflush(stdout);
     }
 
