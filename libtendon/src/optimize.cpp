@@ -131,11 +131,29 @@ struct OptResult {
     nlopt_result global_status = NLOPT_SUCCESS, local_status = NLOPT_SUCCESS;
 };
 
-// RAII for nlopt_opt so that every exit path destroys it.
+void check_setter(nlopt_result r, const char *what) {
+    if (r != NLOPT_SUCCESS)
+        fail(TENDON_E_OPTIMIZER, format("NLopt rejected %s (%s)", what, nlopt_status_name(r)));
+}
+
+// RAII for nlopt_opt so that every exit path destroys it; set up to maximise
+// obj over [lo, hi] with an evaluation budget.
 struct Opt {
     nlopt_opt o;
-    Opt(nlopt_algorithm a, unsigned n) : o(nlopt_create(a, n)) {
+    Opt(nlopt_algorithm a, const std::vector<double> &lo, const std::vector<double> &hi,
+        Objective &obj, int maxeval)
+        : o(nlopt_create(a, unsigned(lo.size()))) {
         if (!o) fail(TENDON_E_OUT_OF_MEMORY, "nlopt_create failed");
+        obj.current = o;
+        try {
+            check_setter(nlopt_set_lower_bounds(o, lo.data()), "the lower bounds");
+            check_setter(nlopt_set_upper_bounds(o, hi.data()), "the upper bounds");
+            check_setter(nlopt_set_min_objective(o, trampoline, &obj), "the objective");
+            check_setter(nlopt_set_maxeval(o, maxeval), "the evaluation budget");
+        } catch (...) {
+            nlopt_destroy(o);
+            throw;
+        }
     }
     ~Opt() { nlopt_destroy(o); }
     Opt(const Opt &) = delete;
@@ -163,12 +181,7 @@ OptResult maximise(Objective &obj, const std::vector<double> &lo, const std::vec
     for (unsigned i = 0; i < n; ++i) x[i] = 0.5 * (lo[i] + hi[i]);
     double fmin = 0.0;
     {
-        Opt g(ga, n);
-        obj.current = g.o;
-        nlopt_set_lower_bounds(g.o, lo.data());
-        nlopt_set_upper_bounds(g.o, hi.data());
-        nlopt_set_min_objective(g.o, trampoline, &obj);
-        nlopt_set_maxeval(g.o, opt.global_evaluations);
+        Opt g(ga, lo, hi, obj, opt.global_evaluations);
         if (ga == NLOPT_GN_DIRECT_L) {
             out.global_status = nlopt_optimize(g.o, x.data(), &fmin);
         } else {
@@ -182,14 +195,11 @@ OptResult maximise(Objective &obj, const std::vector<double> &lo, const std::vec
     out.x = x;
     out.value = -fmin;
     if (la != NLOPT_NUM_ALGORITHMS && opt.local_evaluations > 0) {
-        Opt l(la, n);
-        obj.current = l.o;
-        nlopt_set_lower_bounds(l.o, lo.data());
-        nlopt_set_upper_bounds(l.o, hi.data());
-        nlopt_set_min_objective(l.o, trampoline, &obj);
-        nlopt_set_maxeval(l.o, opt.local_evaluations);
-        nlopt_set_xtol_rel(l.o, opt.xtol_rel);
-        for (Constraint *c : ineq) nlopt_add_inequality_constraint(l.o, constraint_trampoline, c, 0.0);
+        Opt l(la, lo, hi, obj, opt.local_evaluations);
+        check_setter(nlopt_set_xtol_rel(l.o, opt.xtol_rel), "xtol_rel");
+        for (Constraint *c : ineq)
+            check_setter(nlopt_add_inequality_constraint(l.o, constraint_trampoline, c, 0.0),
+                         "an inequality constraint");
         std::vector<double> y = x;
         double f2 = 0.0;
         out.local_status = nlopt_optimize(l.o, y.data(), &f2);

@@ -135,40 +135,41 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("design", help="design tools: isotropic radii, best configuration, best radii")
     dsub = p.add_subparsers(dest="design_command", required=True)
 
-    def common(q: argparse.ArgumentParser) -> None:
+    def common(q: argparse.ArgumentParser, radii: bool) -> None:
         q.add_argument("design", help="design file (YAML or JSON) or shipped design name")
         q.add_argument("--seed", type=int, default=0, help="seed (default 0)")
         q.add_argument("--json", action="store_true", help="machine-readable output")
+        if radii:
+            q.add_argument("--r-min", type=float,
+                           help="smallest radius (default half the smallest |A_ij|)")
+            q.add_argument("--r-max", type=float,
+                           help="largest radius (default twice the largest |A_ij|)")
+            q.add_argument("--margin", type=float, default=0.05,
+                           help="tension margin min(t)/mean(t) (default 0.05)")
 
     q = dsub.add_parser("isotropic", help="radii making the finger isotropic at its configuration")
-    common(q)
-    q.add_argument("--r-min", type=float, help="smallest radius (default half the smallest |A_ij|)")
-    q.add_argument("--r-max", type=float, help="largest radius (default twice the largest |A_ij|)")
+    common(q, radii=True)
     q.add_argument("--share", choices=["entry", "joint"], default="entry",
                    help="one radius per entry of A (default) or one pulley per joint")
     q.add_argument("--objective", choices=["nominal", "min-max"], default="nominal",
                    help="closest to the design's radii (default) or smallest largest radius")
-    q.add_argument("--margin", type=float, default=0.05, help="tension margin min(t)/mean(t)")
     q.add_argument("--starts", type=int, default=8, help="Ipopt starts (default 8)")
     q.set_defaults(func=_isotropic)
 
     q = dsub.add_parser("best-config", help="configuration of largest v_a within the joint limits")
-    common(q)
+    common(q, radii=False)
     q.add_argument("--global", dest="global_algorithm", choices=["DIRECT_L", "CRS2", "ISRES"],
                    default="DIRECT_L")
     q.add_argument("--local", choices=["SBPLX", "NELDERMEAD", "BOBYQA", "none"], default="SBPLX")
     q.set_defaults(func=_best_config)
 
     q = dsub.add_parser("best-radii", help="radii of largest v_a at the configuration or a region")
-    common(q)
-    q.add_argument("--r-min", type=float, help="smallest radius (default half the smallest |A_ij|)")
-    q.add_argument("--r-max", type=float, help="largest radius (default twice the largest |A_ij|)")
+    common(q, radii=True)
     q.add_argument("--aggregate", choices=["min", "mean"], default="min",
                    help="worst-case (default) or mean v_a over the configurations")
     q.add_argument("--grid", type=int, default=0,
                    help="also N points per joint over the joint limits (default 0: the working "
                         "configuration only)")
-    q.add_argument("--margin", type=float, default=0.05, help="tension margin min(t)/mean(t)")
     q.add_argument("--isotropic", action="store_true",
                    help="keep the finger isotropic at its working configuration")
     q.set_defaults(func=_best_radii)
