@@ -481,12 +481,9 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
             if (!(p.gscale > 0.0))
                 fail(TENDON_E_INVALID_ARGUMENT, "J^T J is zero: the fingertip cannot move, no c > 0 exists");
         }
-        if (p.R.n * (p.R.n + 1) / 2 + p.R.n + 1 > p.nvar)
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("%d equality constraints (isotropy, A^T t = 0, sum t = m) but only %d unknowns: "
-                        "Ipopt needs at least as many unknowns; share fewer radii",
-                        p.R.n * (p.R.n + 1) / 2 + p.R.n + 1, p.nvar));
-
+        // Too few unknowns for the equality constraints is left to Ipopt, whose
+        // Not_Enough_Degrees_Of_Freedom comes back as TENDON_E_OPTIMIZER (with a hint).
+        const int n_eq = p.R.n * (p.R.n + 1) / 2 + p.R.n + 1;
         // Multi-start: start 0 from the nominal radii (and lengths), the others
         // from points drawn by std::mt19937_64 seeded with seed + start.
         Candidate best, closest;
@@ -542,6 +539,9 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
             if (status <= -10) {
                 last_error = format("Ipopt failed with status %d (%s) at start %d", status,
                                     ipopt_status_name(status), s);
+                if (status == int(Ipopt::Not_Enough_Degrees_Of_Freedom))
+                    last_error += format(": %d equality constraints (isotropy, A^T t = 0, sum t = m) "
+                                         "for %d unknowns; share fewer radii", n_eq, p.nvar);
                 continue;
             }
             ++ok_solves;

@@ -209,13 +209,13 @@ TEST(IsotropicRadii, BadInputs) {
     EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, J, nullptr, nullptr, nullptr,
                                          nullptr, lo, hi, nullptr, &o, A, r, nullptr, t, &res, err),
                   TENDON_E_INVALID_ARGUMENT, "tension_margin");
-    // Three radii for 3 + 2 + 1 equality constraints: too few unknowns for Ipopt.
+    // One radius for 3 + 2 + 1 equality constraints: Ipopt's own status comes back.
     const int share1[6] = {0, 0, 0, 0, 0, 0};
     const double one[1] = {1}, two[1] = {2};
     EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, share1, 1, J, nullptr, nullptr, nullptr,
                                          nullptr, one, two, nullptr, nullptr, A, r, nullptr, t, &res,
                                          err),
-                  TENDON_E_INVALID_ARGUMENT, "unknowns");
+                  TENDON_E_OPTIMIZER, "Not_Enough_Degrees_Of_Freedom");
 }
 
 // ---------------------------------------------------------------- NLopt --

@@ -174,8 +174,8 @@ def test_concurrent_threads_match_serial(ex1, ex2):
     (lambda J: tendon.isotropic_radii(J, PATTERN1, 0.5, 5, share="tendon"), "share"),
     (lambda J: tendon.isotropic_radii(None, PATTERN1, 0.5, 5), "kinematics and q"),
     (lambda J: tendon.isotropic_radii(J, PATTERN1, 0.5, 5, tension_margin=0), "tension_margin"),
-    (lambda J: tendon.isotropic_radii(J, PATTERN1, 0.5, 5, share=[[0, 0], [0, 0], [0, 0]]),
-     "unknowns"),
+    (lambda J: tendon.isotropic_radii(J, PATTERN1, 0.5, 5, share=[[0, 0], [0, 0], [0, 0]]),  # Ipopt
+     "Not_Enough_Degrees_Of_Freedom"),
     (lambda J: tendon.best_configuration(("planar", [10, 7]), [[1, 0], [-1, 1], [-1, -1]],
                                          [1, 1, 1], [0, 1], [1, 0.5]), "q_min[1] = 1"),
     (lambda J: tendon.best_configuration(("planar", [10, 7]), [[1, 0], [-1, 1], [-1, -1]],
@@ -189,6 +189,18 @@ def test_concurrent_threads_match_serial(ex1, ex2):
                                  aggregate="max"), "aggregate"),
 ])
 def test_bad_inputs_raise_tendon_error(ex1, call, message):
+    """Input errors name the problem; Ipopt's failures carry its status name."""
     J = tendon.planar_jacobian(ex1["lengths"], ex1["q"])
     with pytest.raises(tendon.TendonError, match=message.replace("[", r"\[").replace("]", r"\]")):
         call(J)
+
+
+def test_objective_failure_inside_nlopt_comes_back_as_tendon_error():
+    """The trampoline: an error inside the objective stops NLopt and is reported after."""
+    dh = [[1, 0, 0, 0]] * 8  # 8 joints, 3-D task: v_a through the exact polytope
+    A = np.random.default_rng(0).normal(size=(20, 8))  # C(20,8)*2^8 bases: above the cap
+    with pytest.raises(tendon.TendonError, match="NLOPT_FORCED_STOP: the objective failed: "
+                                                 "vertex enumeration") as info:
+        tendon.best_configuration(("dh", dh), A, np.ones(20), -np.ones(8), np.ones(8))
+    assert info.value.args[0].startswith("NLopt global search (GN_DIRECT_L)")
+    assert info.value.code == -301 and info.value.status == "optimiser failure"
