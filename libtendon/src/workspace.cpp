@@ -112,7 +112,8 @@ inline double closed_form(int m, int n_rt, const double *A, const double *J, con
         nj = std::max(nj, sj);
         ni = std::max(ni, si);
     }
-    if (!(1.0 / (nj * ni) > rank_tol)) {
+    // rcond > rank_tol, written without a division; NaN or inf fail it.
+    if (!(nj * ni * rank_tol < 1.0)) {
         if (flat) *flat = true;
         return 0.0;
     }
