@@ -6,8 +6,10 @@
  * The caller owns every buffer; the library never allocates memory it hands
  * back, never prints, never aborts and keeps no global mutable state, so every
  * function is re-entrant and may be called from several threads at once
- * (the Ipopt-based design functions serialise their solves internally on one
- * mutex, the only global state: Ipopt 3.11 with MUMPS is not thread-safe).
+ * (the design functions serialise what is not re-entrant on internal mutexes,
+ * the only global state: Ipopt solves, as Ipopt 3.11 with MUMPS is not
+ * thread-safe, and NLopt's seeded stochastic searches, as NLopt's random
+ * generator is process-global).
  *
  * Every function returns a status (TENDON_OK == 0 or a negative
  * tendon_status code) and, when `err` is not NULL, fills it with the code and
@@ -356,8 +358,8 @@ typedef struct tendon_isotropic_result {
  * positive tension analysis) before feasible is set. Ipopt failures (invalid
  * problem, callback errors) return TENDON_E_OPTIMIZER with Ipopt's status.
  * Ipopt 3.11 with MUMPS is not thread-safe: solves are serialised by one
- * internal mutex (the library's only global state), so concurrent calls are
- * safe but do not run in parallel.
+ * internal mutex, so concurrent calls are safe but their Ipopt solves do not
+ * run in parallel.
  */
 TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const int *share,
                                       int n_radii, const double *J,
