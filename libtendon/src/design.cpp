@@ -14,7 +14,7 @@
 // positive_tension's margin) before it is called feasible.
 //
 // Ipopt 3.11 with MUMPS is not thread-safe: every solve holds ipopt_mutex,
-// the library's one piece of global mutable state.
+// one of the library's two pieces of global state (optimize.cpp has the other).
 #include "design.hpp"
 
 #include "ellipsoid.hpp"
