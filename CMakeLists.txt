@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(libtendon VERSION 0.1.0 LANGUAGES CXX)
+project(libtendon VERSION 0.1.0 LANGUAGES C CXX)
 
 # Tests only when libtendon is the top-level project (not inside a wheel build).
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT SKBUILD)
@@ -10,6 +10,7 @@ endif()
 option(TENDON_BUILD_TESTS "Build the GoogleTest suite" ${_tendon_top})
 option(TENDON_BUILD_BENCHMARKS "Build the benchmarks" ${_tendon_top})
 option(TENDON_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(TENDON_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -56,6 +57,17 @@ if(TENDON_SANITIZE)
   target_link_options(tendon PUBLIC -fsanitize=address,undefined)
 endif()
 
+if(TENDON_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TENDON_BUILD_FUZZERS needs clang (CC=clang CXX=clang++)")
+  endif()
+  # The library gets coverage instrumentation and the sanitizers; the fuzz
+  # targets add libFuzzer's main.
+  target_compile_options(tendon PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  target_link_options(tendon PUBLIC -fsanitize=address,undefined)
+endif()
+
 if(SKBUILD)
   # Wheel: the shared library sits inside the Python package, found by ctypes.
   install(TARGETS tendon LIBRARY DESTINATION tendon)
@@ -71,8 +83,19 @@ if(TENDON_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(TENDON_BUILD_TESTS)
+  # The C example, run as a smoke test (its Python twin runs under pytest).
+  add_executable(example_01_velocity_polytope libtendon/examples/01_velocity_polytope.c)
+  target_link_libraries(example_01_velocity_polytope PRIVATE tendon::tendon m)
+  add_test(NAME example_01_velocity_polytope COMMAND example_01_velocity_polytope)
+  set_tests_properties(example_01_velocity_polytope PROPERTIES
+    PASS_REGULAR_EXPRESSION "12 vertices, 8 facets, v_a = 7.698004, v_max = 16.329932")
+endif()
+
 if(TENDON_BUILD_BENCHMARKS)
-  add_executable(bench_map tests/bench/bench_map.cpp)
-  target_compile_features(bench_map PRIVATE cxx_std_17)
-  target_link_libraries(bench_map PRIVATE tendon::tendon tendon_warnings Threads::Threads)
+  add_subdirectory(tests/bench)
+endif()
+
+if(TENDON_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -6,6 +6,7 @@ add_executable(tendon_tests
   cpp/test_ellipsoid.cpp
   cpp/test_polytope.cpp
   cpp/test_errors.cpp
+  cpp/test_hardening.cpp
   cpp/test_map.cpp
   cpp/test_design.cpp)
 target_compile_features(tendon_tests PRIVATE cxx_std_17)
