@@ -1,7 +1,7 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report review nightly test test-cpp test-python bench clean \
+.PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design clean \
         test-asan test-valgrind fuzz test-hardening
 
 BUILD ?= build
@@ -39,6 +39,17 @@ test: test-cpp test-python
 bench: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) >/dev/null
 	@$(PY) tests/bench/bench_polytope.py
+
+# Workspace-map throughput vs a hand-written loop, k = 1e3..1e7, 1 vs 2 threads
+# (BENCH_MAX_K=1000000 for a quicker run). Build type Release, as $(BUILD).
+BENCH_MAX_K ?= 10000000
+bench-map: $(BUILD)/build.ninja
+	@cmake --build $(BUILD) --target bench_map -j2 >/dev/null
+	@$(BUILD)/tests/bench/bench_map $(BENCH_MAX_K)
+
+# Solve times of the Ipopt / NLopt design tools on the paper's examples.
+bench-design: setup
+	@$(PY) tests/bench/bench_design.py
 
 # --- Hardening (issue 5) ---------------------------------------------------
 # The C/C++ suite under ASan + UBSan (GCC, TENDON_SANITIZE=ON, own build tree).

@@ -6,7 +6,10 @@
  * The caller owns every buffer; the library never allocates memory it hands
  * back, never prints, never aborts and keeps no global mutable state, so every
  * function is re-entrant and may be called from several threads at once
- * (the Ipopt-based design functions serialise their solves internally).
+ * (the design functions serialise what is not re-entrant on internal mutexes,
+ * the only global state: Ipopt solves, as Ipopt 3.11 with MUMPS is not
+ * thread-safe, and NLopt's seeded stochastic searches, as NLopt's random
+ * generator is process-global).
  *
  * Every function returns a status (TENDON_OK == 0 or a negative
  * tendon_status code) and, when `err` is not NULL, fills it with the code and
@@ -273,6 +276,177 @@ TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d,
                                          const double *s_min, const double *s_max,
                                          const tendon_settings *settings,
                                          double *v_a, int *flat, tendon_error *err);
+
+/* ------------------------------------------------------------------------ */
+/* Workspace maps (design tools)                                            */
+/* ------------------------------------------------------------------------ */
+
+/**
+ * Dexterity measures over k configurations in one call:
+ *   v_a[i]               = tendon_dexterous_velocity at q_i          [L/s]
+ *   volume[i], condition[i] = tendon_velocity_ellipsoid summary at q_i
+ *                          (condition = largest/smallest semi-axis, +inf when flat)
+ *   isotropy_residual[i] = tendon_isotropy(...).residual at q_i      (relative)
+ * with J = tendon_jacobian(kin, q_i). Every value equals the corresponding
+ * per-configuration call bit for bit (the same routines compute both).
+ * kin: any model; A: m x n row-major; s_min/s_max: m limits (s_min may be
+ * NULL = -s_max; s_max is needed only when v_a is requested); Q: k x n
+ * row-major joint angles [rad]; each output (k doubles) may be NULL to skip
+ * that measure. threads: 1 = the calling thread only, t > 1 = t std::threads
+ * on contiguous chunks, 0 = one per hardware core. Inputs are checked once;
+ * the v_a loop then allocates nothing per configuration (for square J; d < n
+ * goes through the exact polytope). The ellipsoid measures use the SVD of the
+ * per-configuration routine, which allocates Eigen temporaries.
+ */
+TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const double *A,
+                                    const double *s_min, const double *s_max, int k,
+                                    const double *Q, int threads,
+                                    const tendon_settings *settings, double *v_a,
+                                    double *volume, double *condition,
+                                    double *isotropy_residual, tendon_error *err);
+
+/* ------------------------------------------------------------------------ */
+/* Isotropic radius synthesis (Ipopt)                                       */
+/* ------------------------------------------------------------------------ */
+
+#define TENDON_ISO_NOMINAL 0        /**< minimise sum_p ((r_p - r_nominal_p) / r_nominal_p)^2 */
+#define TENDON_ISO_MIN_MAX_RADIUS 1 /**< minimise the largest radius max_p r_p */
+
+typedef struct tendon_isotropic_options {
+    int objective;          /**< TENDON_ISO_NOMINAL (default) or TENDON_ISO_MIN_MAX_RADIUS */
+    double tension_margin;  /**< required min(t)/mean(t) of a tension vector, in (0,1); default 0.05 */
+    int n_starts;           /**< Ipopt starts: start 0 at the nominal point, others random; default 8 */
+    unsigned seed;          /**< start s draws its point from std::mt19937_64(seed + s); default 0 */
+    int max_iter;           /**< Ipopt iterations per start; default 500 */
+    double residual_tol;    /**< a set is isotropic when tendon_isotropy's residual <= this; default 1e-8 */
+} tendon_isotropic_options;
+
+/** Fill every field of *o with its default. */
+TENDON_API void tendon_isotropic_options_default(tendon_isotropic_options *o);
+
+typedef struct tendon_isotropic_result {
+    int feasible;           /**< 1: the returned set passed the independent check; 0: none found */
+    double c;               /**< fingertip speed per unit tendon-speed norm of the returned set */
+    double residual;        /**< tendon_isotropy residual of the returned set (smallest found if infeasible) */
+    double tension_margin;  /**< tendon_structure_analyze's margin min(t)/mean(t) of the returned A */
+    double objective;       /**< objective value of the returned set (radii in L) */
+    int best_start;         /**< start that produced it (-1: none usable) */
+    int n_starts;           /**< starts run */
+    unsigned seed;          /**< seed used */
+    int solver_status;      /**< Ipopt ApplicationReturnStatus of that start (0 = Solve_Succeeded) */
+    int iterations;         /**< Ipopt iterations over all starts */
+    char message[TENDON_MESSAGE_SIZE]; /**< what happened, e.g. "no isotropic radius set in these bounds ..." */
+} tendon_isotropic_result;
+
+/**
+ * Pulley radii r (in [r_min, r_max]) for a fixed routing such that
+ * c^2 A^T A = J^T J (eq. 10) for some c > 0 and some tension vector t > 0 with
+ * A^T t = 0 has min(t)/mean(t) >= options.tension_margin.
+ *   pattern: m x n ints (row-major) of +1/-1/0, the signs of A (zeros stay zero).
+ *   share: NULL (each non-zero entry its own radius, numbered row-major; then
+ *     n_radii must equal the number of non-zeros) or m x n radius indices
+ *     0..n_radii-1 (entries sharing a pulley share an index; ignored at zeros).
+ *   J: n x n row-major Jacobian, used when kin is NULL. Otherwise J = J(kin, q)
+ *     (task dimension must equal n), and when length_min/length_max are given
+ *     (3 for finger3, n for planar; not DH) the link lengths are unknowns too,
+ *     started from kin->params.
+ *   r_min, r_max, r_nominal: n_radii each [L]; r_nominal NULL = midpoints.
+ * Outputs (each optional): A_out (m x n), radii_out (n_radii), lengths_out
+ * (the link lengths used), tension_out (m, tendon_structure_analyze's vector,
+ * smallest entry 1). When no set is feasible they hold the start of smallest
+ * residual and result->feasible = 0: "none in these bounds" is an outcome, not
+ * an error. Every returned set is verified independently (tendon_isotropy,
+ * positive tension analysis) before feasible is set. Ipopt failures (invalid
+ * problem, callback errors) return TENDON_E_OPTIMIZER with Ipopt's status.
+ * Ipopt 3.11 with MUMPS is not thread-safe: solves are serialised by one
+ * internal mutex, so concurrent calls are safe but their Ipopt solves do not
+ * run in parallel.
+ */
+TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const int *share,
+                                      int n_radii, const double *J,
+                                      const tendon_kinematics *kin, const double *q,
+                                      const double *length_min, const double *length_max,
+                                      const double *r_min, const double *r_max,
+                                      const double *r_nominal,
+                                      const tendon_isotropic_options *options, double *A_out,
+                                      double *radii_out, double *lengths_out,
+                                      double *tension_out, tendon_isotropic_result *result,
+                                      tendon_error *err);
+
+/* ------------------------------------------------------------------------ */
+/* Best configuration and best radii (NLopt)                                */
+/* ------------------------------------------------------------------------ */
+
+#define TENDON_GLOBAL_DIRECT_L 0  /**< NLOPT_GN_DIRECT_L: deterministic (default) */
+#define TENDON_GLOBAL_CRS2 1      /**< NLOPT_GN_CRS2_LM: stochastic, seeded */
+#define TENDON_GLOBAL_ISRES 2     /**< NLOPT_GN_ISRES: stochastic, seeded */
+#define TENDON_LOCAL_SBPLX 0      /**< NLOPT_LN_SBPLX (default) */
+#define TENDON_LOCAL_NELDERMEAD 1 /**< NLOPT_LN_NELDERMEAD */
+#define TENDON_LOCAL_BOBYQA 2     /**< NLOPT_LN_BOBYQA */
+#define TENDON_LOCAL_NONE 3       /**< no polish */
+
+typedef struct tendon_optimize_options {
+    int global_algorithm;   /**< TENDON_GLOBAL_*; default DIRECT_L */
+    int local_algorithm;    /**< TENDON_LOCAL_*; default SBPLX (LN_COBYLA when constraints apply) */
+    int global_evaluations; /**< evaluation budget of the global search; default 3000 */
+    int local_evaluations;  /**< evaluation budget of the polish; default 2000 */
+    double xtol_rel;        /**< relative x tolerance of the polish; default 1e-10 */
+    unsigned seed;          /**< nlopt_srand seed for the stochastic algorithms; default 0 */
+} tendon_optimize_options;
+
+/** Fill every field of *o with its default. */
+TENDON_API void tendon_optimize_options_default(tendon_optimize_options *o);
+
+typedef struct tendon_optimum {
+    double v_a;                 /**< value at the returned point (re-evaluated there) [L/s] */
+    int evaluations;            /**< objective evaluations, global + polish */
+    int global_evaluations;     /**< of which in the global search */
+    int global_status;          /**< nlopt_result of the global search (> 0 success) */
+    int local_status;           /**< nlopt_result of the polish */
+    unsigned seed;              /**< seed used */
+    char global_algorithm[64];  /**< NLopt name without prefix, e.g. "GN_DIRECT_L" */
+    char local_algorithm[64];   /**< e.g. "LN_SBPLX", or "none" */
+    int feasible;               /**< best radii: constraints hold at the returned radii */
+    double tension_margin;      /**< best radii: min(t)/mean(t) of the returned A */
+    double isotropy_residual;   /**< best radii: residual at the isotropy configuration, -1 if none */
+    char message[TENDON_MESSAGE_SIZE];
+} tendon_optimum;
+
+/**
+ * The configuration q in the box [q_min, q_max] (n each, rad) maximising v_a
+ * (tendon_dexterous_velocity with J = J(kin, q)): a global derivative-free
+ * search then a local polish (kept only if it improves). q_out: n doubles.
+ * Solver failures return TENDON_E_OPTIMIZER with NLopt's status; hitting the
+ * evaluation budget is a normal outcome (status fields of *result).
+ */
+TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, const double *A,
+                                         const double *s_min, const double *s_max,
+                                         const double *q_min, const double *q_max,
+                                         const tendon_optimize_options *options, double *q_out,
+                                         tendon_optimum *result, tendon_error *err);
+
+#define TENDON_AGGREGATE_MIN 0  /**< worst-case v_a over the configurations */
+#define TENDON_AGGREGATE_MEAN 1 /**< mean v_a over the configurations */
+
+/**
+ * Radii (routing pattern/share as in tendon_isotropic_radii, bounds r_min,
+ * r_max: n_radii each [L]) maximising the worst-case or mean v_a over the k
+ * configurations Q (k x n row-major, rad), keeping a positive tension vector
+ * with min(t)/mean(t) >= tension_margin and, when isotropic_at >= 0, isotropy
+ * at configuration Q[isotropic_at] (residual <= 1e-8; the polish is then
+ * LN_COBYLA with both as constraints). radii_out: n_radii; A_out (m x n) optional.
+ * result->feasible tells whether the constraints hold at the returned radii.
+ * v_a scales as 1/r while isotropy and the tension margin do not depend on the
+ * scale of r, so every candidate is scaled down until a radius meets its
+ * lower bound: the optimiser searches over radius ratios.
+ */
+TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int *pattern,
+                                 const int *share, int n_radii, const double *r_min,
+                                 const double *r_max, const double *s_min, const double *s_max,
+                                 int k, const double *Q, int aggregate, double tension_margin,
+                                 int isotropic_at, const tendon_optimize_options *options,
+                                 double *radii_out, double *A_out, tendon_optimum *result,
+                                 tendon_error *err);
 
 #ifdef __cplusplus
 }

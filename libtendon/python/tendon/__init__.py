@@ -8,6 +8,14 @@ velocity v_a. Every function raises :class:`TendonError` on bad input.
 """
 
 from . import _ffi
+from .design import (
+    BestConfiguration,
+    BestRadii,
+    IsotropicRadii,
+    best_configuration,
+    best_radii,
+    isotropic_radii,
+)
 from .ellipsoid import Ellipsoid, Isotropy, isotropy, velocity_ellipsoid
 from .errors import TendonError
 from .kinematics import (
@@ -18,6 +26,7 @@ from .kinematics import (
     planar_jacobian,
     tip_position,
 )
+from .maps import DexterityMap, dexterity_map
 from .polytope import Polytope, dexterous_velocity, tendon_polytope, velocity_polytope
 from .structure import CoordinationMatrix, StructureReport, coordination, structure_report
 
@@ -29,5 +38,8 @@ __all__ = [
     "Model", "planar_jacobian", "finger3_jacobian", "dh_jacobian", "jacobian", "tip_position",
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
     "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",
+    "DexterityMap", "dexterity_map",
+    "IsotropicRadii", "isotropic_radii", "BestConfiguration", "best_configuration",
+    "BestRadii", "best_radii",
     "__version__",
 ]
