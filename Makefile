@@ -1,7 +1,7 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report test test-cpp test-python bench clean
+.PHONY: setup report test test-cpp test-python bench bench-sweep clean
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -28,6 +28,10 @@ test: test-cpp test-python
 bench: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) >/dev/null
 	@$(PY) tests/bench/bench_polytope.py
+
+# Sweep throughput on a local Dask cluster of 1 and 2 workers (issue 6).
+bench-sweep: setup
+	@$(PY) tests/bench/bench_sweep.py
 
 clean:
 	rm -rf $(BUILD) reports/out

@@ -36,6 +36,6 @@ hash=$( (cat pyproject.toml CMakeLists.txt; find libtendon -type f \( -name '*.c
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$hash" ]; then
   echo "setup: building libtendon into .venv"
   .venv/bin/pip install -q --upgrade pip >/dev/null
-  .venv/bin/pip install -q ".[reports,test]"
+  .venv/bin/pip install -q ".[reports,test,sweep]"
   echo "$hash" > "$stamp"
 fi

@@ -21,6 +21,7 @@ from .kinematics import (
 from .maps import DexterityMap, dexterity_map
 from .polytope import Polytope, dexterous_velocity, tendon_polytope, velocity_polytope
 from .structure import CoordinationMatrix, StructureReport, coordination, structure_report
+from .sweeps import sweep
 
 __version__: str = _ffi.lib.tendon_version().decode()
 
@@ -31,5 +32,6 @@ __all__ = [
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
     "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",
     "DexterityMap", "dexterity_map",
+    "sweep",
     "__version__",
 ]

@@ -1,6 +1,7 @@
 """The `tendon` command line.
 
     tendon analyze DESIGN [--json]
+    tendon sweep SWEEP_FILE --out DIR [--workers N | --scheduler ADDRESS] [--resume]
 
 DESIGN is a YAML/JSON design file, or the name of a design shipped with the
 package (see `tendon designs`). Errors print one line and exit with status 2.
@@ -19,7 +20,7 @@ from typing import Sequence
 from .errors import TendonError
 
 #: Modules that add subcommands: each defines register(subparsers).
-COMMAND_MODULES: tuple[str, ...] = ()
+COMMAND_MODULES: tuple[str, ...] = ("tendon.sweeps.command",)
 
 
 def builtin_designs() -> dict[str, Path]:

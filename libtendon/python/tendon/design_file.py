@@ -207,14 +207,15 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
                   source=source, raw=d)
 
 
-def load_design(path: str | Path) -> Design:
-    """Read and validate a YAML (.yaml/.yml) or JSON (.json) design file."""
+def read_document(path: str | Path, what: str = "design file") -> Any:
+    """The content of a YAML (.yaml/.yml) or JSON (.json) file; TendonError
+    (naming the file, and the line where the syntax breaks) if unreadable or empty."""
     p = Path(path)
     source = str(path)
     try:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
-        raise TendonError(f"{source}: cannot read design file: {exc.strerror}") from None
+        raise TendonError(f"{source}: cannot read {what}: {exc.strerror}") from None
     try:
         data = json.loads(text) if p.suffix.lower() == ".json" else yaml.safe_load(text)
     except (json.JSONDecodeError, yaml.YAMLError) as exc:
@@ -226,5 +227,10 @@ def load_design(path: str | Path) -> Design:
             where = f" at line {exc.lineno}, column {exc.colno}"
         raise TendonError(f"{source}: not valid {'JSON' if p.suffix.lower() == '.json' else 'YAML'}{where}") from None
     if data is None:
-        raise TendonError(f"{source}: the design file is empty")
-    return parse_design(data, source)
+        raise TendonError(f"{source}: the {what} is empty")
+    return data
+
+
+def load_design(path: str | Path) -> Design:
+    """Read and validate a YAML (.yaml/.yml) or JSON (.json) design file."""
+    return parse_design(read_document(path, "design file"), str(path))
