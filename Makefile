@@ -1,7 +1,7 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report test test-cpp test-python bench bench-sweep clean
+.PHONY: setup report test test-cpp test-python bench bench-map bench-design bench-sweep clean
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -32,6 +32,17 @@ bench: setup $(BUILD)/build.ninja
 # Sweep throughput on a local Dask cluster of 1 and 2 workers (issue 6).
 bench-sweep: setup
 	@$(PY) tests/bench/bench_sweep.py
+
+# Workspace-map throughput vs a hand-written loop, k = 1e3..1e7, 1 vs 2 threads
+# (BENCH_MAX_K=1000000 for a quicker run). Build type Release, as $(BUILD).
+BENCH_MAX_K ?= 10000000
+bench-map: $(BUILD)/build.ninja
+	@cmake --build $(BUILD) --target bench_map -j2 >/dev/null
+	@$(BUILD)/bench_map $(BENCH_MAX_K)
+
+# Solve times of the Ipopt / NLopt design tools on the paper's examples.
+bench-design: setup
+	@$(PY) tests/bench/bench_design.py
 
 clean:
 	rm -rf $(BUILD) reports/out

@@ -481,11 +481,9 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
             if (!(p.gscale > 0.0))
                 fail(TENDON_E_INVALID_ARGUMENT, "J^T J is zero: the fingertip cannot move, no c > 0 exists");
         }
-        if (p.R.n * (p.R.n + 1) / 2 + p.R.n + 1 > p.nvar)
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("%d equality constraints but only %d unknowns: share fewer radii",
-                        p.R.n * (p.R.n + 1) / 2 + p.R.n + 1, p.nvar));
-
+        // Too few unknowns for the equality constraints is left to Ipopt, whose
+        // Not_Enough_Degrees_Of_Freedom comes back as TENDON_E_OPTIMIZER (with a hint).
+        const int n_eq = p.R.n * (p.R.n + 1) / 2 + p.R.n + 1;
         // Multi-start: start 0 from the nominal radii (and lengths), the others
         // from points drawn by std::mt19937_64 seeded with seed + start.
         Candidate best, closest;
@@ -521,6 +519,11 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
                 app->Options()->SetStringValue("hessian_approximation", "limited-memory");
                 app->Options()->SetNumericValue("tol", 1e-10);
                 app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
+                // "Acceptable" must not mean a loose isotropy residual.
+                app->Options()->SetNumericValue("acceptable_tol", 1e-9);
+                // Radii exactly within their bounds: no relaxation that clamping would undo.
+                app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+                app->Options()->SetNumericValue("acceptable_constr_viol_tol", 1e-12);
                 app->Options()->SetIntegerValue("max_iter", opt.max_iter);
                 std::istringstream no_options_file;  // never read ./ipopt.opt
                 status = int(app->Initialize(no_options_file));
@@ -536,6 +539,9 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
             if (status <= -10) {
                 last_error = format("Ipopt failed with status %d (%s) at start %d", status,
                                     ipopt_status_name(status), s);
+                if (status == int(Ipopt::Not_Enough_Degrees_Of_Freedom))
+                    last_error += format(": %d equality constraints (isotropy, A^T t = 0, sum t = m) "
+                                         "for %d unknowns; share fewer radii", n_eq, p.nvar);
                 continue;
             }
             ++ok_solves;

@@ -2,6 +2,7 @@
 
     tendon analyze DESIGN [--json]
     tendon sweep SWEEP_FILE --out DIR [--workers N | --scheduler ADDRESS] [--resume]
+    tendon design isotropic|best-config|best-radii DESIGN [options] [--json]
 
 DESIGN is a YAML/JSON design file, or the name of a design shipped with the
 package (see `tendon designs`). Errors print one line and exit with status 2.
@@ -20,7 +21,7 @@ from typing import Sequence
 from .errors import TendonError
 
 #: Modules that add subcommands: each defines register(subparsers).
-COMMAND_MODULES: tuple[str, ...] = ("tendon.sweeps.command",)
+COMMAND_MODULES: tuple[str, ...] = ("tendon.cli_design", "tendon.sweeps.command")
 
 
 def builtin_designs() -> dict[str, Path]:
