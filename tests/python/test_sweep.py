@@ -160,6 +160,24 @@ def test_isotropic_design_is_found(tmp_path):
     assert cols["isotropy_residual"][i] < 1e-9 and cols["c"][i] == pytest.approx(2.5)
 
 
+def test_best_configuration_per_design(tmp_path):
+    """compute.best_configuration: tendon.best_configuration over the grid's box."""
+    data = dict(SMALL, parameters=SMALL["parameters"][:1], block_size=1,
+                compute={"best_configuration": True, "seed": 3})
+    path = write(tmp_path, data)
+    cols = columns(tendon.sweep(path, workers=0))
+    spec = load_sweep(path)
+    base = load_design(resolve_design("paper_example1_k1"))
+    for i, r00 in enumerate([1.8, 4 / S3]):
+        A = base.A.copy()
+        A[0, 0] = r00
+        b = tendon.best_configuration(base.kinematics, A, base.s_max, spec.grid.lower,
+                                      spec.grid.upper, seed=3)
+        assert cols["va_best"][i] == b.v_a and cols["best_evaluations"][i] == b.evaluations
+        assert [cols[f"q_best[{j}]"][i] for j in range(2)] == b.q.tolist()
+        assert cols["va_best"][i] >= 0.99 * cols["va_max"][i]  # no worse than the 15 x 20 grid
+
+
 # ---------------------------------------------------------------- kill and resume
 
 def _start(args: list[str], **kw) -> subprocess.Popen:
