@@ -1,7 +1,7 @@
 """Sweep throughput: designs x configurations per second, in this process and
 on a local Dask cluster of 1 and 2 workers (1 thread each).
 
-    .venv/bin/python tests/bench/bench_sweep.py [--designs 192] [--steps 30] [--repeat 3]
+    .venv/bin/python tests/bench/bench_sweep.py [--designs 256] [--steps 40] [--repeat 3]
 
 The sweep varies two pulley radii and a speed limit of the paper's Example 2
 finger (finger3, 4 tendons) over a steps^3 grid inside its joint limits. Each
@@ -49,8 +49,8 @@ def best_of(repeat: int, fn) -> float:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--designs", type=int, default=192)
-    ap.add_argument("--steps", type=int, default=30)
+    ap.add_argument("--designs", type=int, default=256)
+    ap.add_argument("--steps", type=int, default=40)
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
 

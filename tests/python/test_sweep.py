@@ -372,6 +372,8 @@ def test_failing_designs_reported_others_finish(tmp_path, dask_cluster):
     ({"parameters": [{"target": "s_max[0]", "values": [1]}, {"target": "s_max[*]", "values": [1]}]},
      "'parameters[1].target'"),
     ({"parameters": [{"target": "lengths[2]", "values": [1]}]}, "'parameters[0].target'"),
+    ({"parameters": [{"target": "structure_matrix[0]", "values": [[1, 0]]},
+                     {"target": "radius[0][0]", "values": [1]}]}, "'parameters[1].target'"),
     ({"combine": "zip"}, "'combine'"),
     ({"grid": {"unit": "deg", "lower": [0, 0], "upper": [90, 90], "steps": 0}}, "'grid.steps'"),
     ({"grid": {"lower": [0, 0], "upper": [90, 90], "steps": 3}}, "'grid.unit'"),
@@ -388,6 +390,32 @@ def test_bad_sweep_file_names_the_key(change, key):
         parse_sweep(data, "s.yaml")
     msg = str(e.value)
     assert msg.startswith("s.yaml: ") and key in msg and "\n" not in msg
+
+
+def test_parameters_make_the_design(tmp_path):
+    spec = parse_sweep({"base": "paper_example1_k1", "grid": {"steps": 2}, "parameters": [
+        {"target": "s_min[1]", "values": [-0.5]},
+        {"target": "s_max[0]", "values": [3]},
+        {"target": "structure_matrix[1]", "values": [[-1, "sqrt(2)"]]},
+        {"target": "radius[2][1]", "values": [1.5]},
+        {"target": "lengths[0]", "values": [12]}]})
+    (kind, lengths), A, s_max, s_min = spec.design(0)
+    assert kind == "planar" and lengths.tolist() == [12, 10 / np.sqrt(2)]
+    assert s_max.tolist() == [3, 1, 1] and s_min.tolist() == [-3, -0.5, -1]
+    assert A.tolist() == [[4 / S3, 0], [-1, np.sqrt(2)], [-2 / S3, -1.5]]
+    again = load_design(write(tmp_path, spec.design_dict(0), "design.yaml"))
+    assert again.A.tolist() == A.tolist() and again.s_min.tolist() == s_min.tolist()
+
+
+def test_csv_parts_when_pyarrow_is_absent(tmp_path):
+    """The CSV fallback of the part files round-trips every column exactly."""
+    from tendon.sweeps.store import read_table, write_table
+
+    cols = columns(tendon.sweep(write(tmp_path, FAILING), workers=0))
+    dtypes = {"design": "int64", "block": "int64", "error": "str", "controllable": "bool"}
+    dtypes.update({c: "float64" for c in cols if c not in dtypes})
+    write_table(tmp_path / "t.csv", cols, "csv")
+    assert_same(read_table(tmp_path / "t.csv", "csv", dtypes), cols)
 
 
 def test_grid_from_joint_limits_and_cli_error(tmp_path, capsys):

@@ -25,19 +25,22 @@ from .spec import SweepSpec, result_columns
 
 CHUNK = 1 << 18  #: configurations per dexterity_map call (6 MB of Q for n = 3)
 
-_GRID_CACHE: dict[tuple[str, int], np.ndarray] = {}
+GRID_CACHE_BYTES = 128 << 20  #: grids up to this size are kept per worker process
+
+_GRID_CACHE: dict[str, Any] = {"digest": None, "chunks": {}}
 
 
 def _grid_chunk(spec: SweepSpec, start: int) -> np.ndarray:
-    """Grid points start..start+CHUNK, cached per worker process (every design
-    of a sweep shares the grid)."""
-    key = (spec.digest, start)
-    Q = _GRID_CACHE.get(key)
+    """Grid points start..start+CHUNK. Every design of a sweep shares the grid,
+    so a worker keeps it (one sweep at a time) unless it is larger than
+    GRID_CACHE_BYTES; then each chunk is rebuilt when needed."""
+    Q = _GRID_CACHE["chunks"].get(start) if _GRID_CACHE["digest"] == spec.digest else None
     if Q is None:
-        if len(_GRID_CACHE) > 64:
-            _GRID_CACHE.clear()
         Q = spec.grid.points(start, min(start + CHUNK, spec.grid.size))
-        _GRID_CACHE[key] = Q
+        if spec.grid.size * Q.shape[1] * 8 <= GRID_CACHE_BYTES:
+            if _GRID_CACHE["digest"] != spec.digest:
+                _GRID_CACHE["digest"], _GRID_CACHE["chunks"] = spec.digest, {}
+            _GRID_CACHE["chunks"][start] = Q
     return Q
 
 

@@ -151,7 +151,10 @@ class SweepSpec:
         A = base.A.copy()
         s_max = base.s_max.copy()
         s_min = None if base.s_min is None else base.s_min.copy()
-        for p, i in zip(self.parameters, self.choice(design)):
+        # s_min parameters last: an s_min the base design does not give starts at -s_max
+        # of this design
+        chosen = sorted(zip(self.parameters, self.choice(design)), key=lambda pi: pi[0].kind == "s_min")
+        for p, i in chosen:
             v = p.values[i]
             if p.kind == "s_min" and s_min is None:
                 s_min = -s_max
@@ -212,7 +215,7 @@ def _parameter(r: _Reader, entry: Any, key: str, base: Design) -> Parameter:
         i = index(g[0], m, "the structure matrix has rows")[0]
         if g[1] is None:
             row = True
-            cells = [(i, 0)]
+            cells = [(i, j) for j in range(n)]
         else:
             cells = [(i, index(g[1], n, "the structure matrix has columns")[0])]
         signs = [1.0] * len(cells)
