@@ -54,7 +54,7 @@ FAILING = {
     "block_size": 2,
 }
 
-# Example 2's finger: 24 blocks of 12 designs over a 26^3 grid, long enough to
+# Example 2's finger: 24 blocks of 12 designs over a 34^3 grid (~0.5 s on 2 idle cores), long enough to
 # be stopped midway.
 LONG = {
     "name": "long",
@@ -63,7 +63,7 @@ LONG = {
         {"target": "radius[0][0]", "range": {"from": 1.2, "to": 2.4, "num": 24}},
         {"target": "s_max[3]", "range": {"from": 2, "to": 5, "num": 12}},
     ],
-    "grid": {"steps": 26},
+    "grid": {"steps": 34},
     "compute": {"threshold": 1.0},
     "block_size": 12,
 }
@@ -195,7 +195,7 @@ def _committed(out: Path) -> dict:
 def _stop_after(proc: subprocess.Popen, out: Path, blocks: int, sig: int) -> tuple[str, str]:
     """Send ``sig`` to the sweep's process group once ``blocks`` blocks are committed."""
     while len(_committed(out)) < blocks and proc.poll() is None:
-        time.sleep(0.01)
+        time.sleep(0.005)
     try:
         os.killpg(proc.pid, sig)
     except ProcessLookupError:
