@@ -56,15 +56,24 @@ bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, 
 
 // Affine dimension of the points V.row(idx[k]) by modified Gram-Schmidt on
 // their differences, in a caller-provided buffer (no allocation per call:
-// this runs once per candidate facet, the polytope's hot loop).
-int affine_rank(const RowMat &V, const std::vector<int> &idx, double tol, RowMat &basis) {
+// this runs once per candidate facet, the polytope's hot loop). rel_tol is
+// relative to the longest difference, so the rank does not depend on the
+// polytope's size.
+int affine_rank(const RowMat &V, const std::vector<int> &idx, double rel_tol, RowMat &basis) {
+    // Differences are divided by their largest coordinate, so neither 1e200
+    // nor 1e-300 sized polytopes overflow or underflow the norms below.
+    double longest = 0.0;
+    for (size_t k = 1; k < idx.size(); ++k)
+        longest = std::max(longest, (V.row(idx[k]) - V.row(idx[0])).cwiseAbs().maxCoeff());
+    if (!(longest > 0.0)) return 0;
+    const double tol = rel_tol;
     int r = 0;
     const int dim = int(V.cols());
     for (size_t k = 1; k < idx.size() && r < dim; ++k) {
-        basis.row(r) = V.row(idx[k]) - V.row(idx[0]);
+        basis.row(r) = (V.row(idx[k]) - V.row(idx[0])) / longest;
         for (int j = 0; j < r; ++j) basis.row(r) -= basis.row(r).dot(basis.row(j)) * basis.row(j);
         const double nrm = basis.row(r).norm();
-        if (nrm > tol) {
+        if (nrm > tol && nrm > 0.0) {
             basis.row(r) /= nrm;
             ++r;
         }
@@ -74,8 +83,9 @@ int affine_rank(const RowMat &V, const std::vector<int> &idx, double tol, RowMat
 
 // Facets of a full-dimensional polytope given its vertices and candidate
 // halfspaces: a halfspace is a facet when its tight vertices have affine
-// rank dim-1; duplicate hyperplanes collapse to one facet.
-void collect_facets(Polytope &P, const Halfspaces &hs, double tol) {
+// rank dim-1; duplicate hyperplanes collapse to one facet. tol is an absolute
+// distance, rel_tol the relative rank threshold.
+void collect_facets(Polytope &P, const Halfspaces &hs, double tol, double rel_tol) {
     const int dim = P.dim;
     std::vector<std::vector<int>> seen;
     std::vector<int> chosen, tight;
@@ -87,7 +97,7 @@ void collect_facets(Polytope &P, const Halfspaces &hs, double tol) {
         for (int v = 0; v < P.vertices.rows(); ++v)
             if (std::abs(dots(h, v) - hs.offsets[h]) <= tol) tight.push_back(v);
         if (int(tight.size()) < dim) continue;
-        if (affine_rank(P.vertices, tight, tol, basis) != dim - 1) continue;
+        if (affine_rank(P.vertices, tight, rel_tol, basis) != dim - 1) continue;
         if (std::find(seen.begin(), seen.end(), tight) != seen.end()) continue;
         seen.push_back(tight);
         chosen.push_back(h);
@@ -102,7 +112,13 @@ void collect_facets(Polytope &P, const Halfspaces &hs, double tol) {
 }
 
 void finish_measures(Polytope &P) {
-    P.max_speed = P.vertices.rows() ? P.vertices.rowwise().norm().maxCoeff() : 0.0;
+    // Scaled norms: vertices of ~1e200 (huge J) are finite but their plain
+    // norm() overflowed to v_max = inf.
+    P.max_speed = 0.0;
+    for (int v = 0; v < P.vertices.rows(); ++v) {
+        const double big = P.vertices.row(v).cwiseAbs().maxCoeff();
+        if (big > 0.0) P.max_speed = std::max(P.max_speed, big * (P.vertices.row(v) / big).norm());
+    }
     if (P.flat || P.offsets.size() == 0) {
         P.inscribed_radius = 0.0;
     } else {
@@ -124,11 +140,16 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     int kept = 0;
     double scale = 0.0;
     for (int i = 0; i < m; ++i) {
-        const double rho = M.row(i).norm();
-        if (!(rho > 0.0)) continue;
-        U.row(kept) = M.row(i) / rho;
-        blo[kept] = lo[i] / rho;
-        bhi[kept] = hi[i] / rho;
+        // Norm of the row pre-scaled by its largest entry: a plain norm()
+        // overflows to inf for entries above ~1e154 (the row then became 0 and
+        // its limits 0, a false constraint) and underflows to 0 for denormal
+        // rows (silently dropping a real constraint).
+        const double big = M.row(i).cwiseAbs().maxCoeff();
+        if (!(big > 0.0)) continue;
+        const double rho = (M.row(i) / big).norm();  // in [1, sqrt(n)]
+        U.row(kept) = M.row(i) / big / rho;
+        blo[kept] = lo[i] / big / rho;
+        bhi[kept] = hi[i] / big / rho;
         scale = std::max({scale, std::abs(blo[kept]), std::abs(bhi[kept])});
         ++kept;
     }
@@ -141,7 +162,12 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         fail(TENDON_E_TOO_LARGE,
              format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
                     kept, n, n, st.max_combinations));
-    const double tol = st.vertex_tol * std::max(scale, 1e-300);
+    // Tolerances are relative to the larger of the facet distances and the
+    // candidate's own size: the rounding error of U x grows with |x|, and a
+    // long thin polytope (J nearly singular) has vertices far beyond its
+    // facet distances; a tolerance from the distances alone failed every
+    // tightness test there and returned no facets.
+    const double base_tol = st.vertex_tol * std::max(scale, 1e-300);
 
     Polytope P;
     P.dim = n;
@@ -177,6 +203,10 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
                 slack += (sgn * delta[a]) * G.col(a);
             }
             // Raw loops: these run 2^n C(m,n) times per polytope.
+            double xmax = 0.0;
+            for (int c = 0; c < n; ++c) xmax = std::max(xmax, std::abs(x[c]));
+            if (!std::isfinite(xmax)) continue;
+            const double tol = std::max(base_tol, st.vertex_tol * xmax);
             const double *sl = slack.data(), *up = bhi.data(), *dn = blo.data();
             bool feasible = true;
             for (int i = 0; i < kept && feasible; ++i)
@@ -195,6 +225,22 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     } while (next_combination(idx, kept));
 
     P.vertices = V.topRows(nv);
+    RowMat basis(n, n);
+    {
+        // Thinner than the tolerance in some direction (e.g. a limit interval
+        // of width 1e-304 next to widths of 1): within vertex_tol the polytope
+        // is flat, so say so (as for a singular J) instead of returning a
+        // "full-dimensional" polytope with fewer than n+1 facets.
+        std::vector<int> all(nv);
+        for (int v = 0; v < nv; ++v) all[v] = v;
+        const int r = affine_rank(P.vertices, all, st.vertex_tol, basis);
+        if (r < n) {
+            P.flat = true;
+            P.affine_dim = r;
+            finish_measures(P);
+            return P;
+        }
+    }
     Halfspaces hs{RowMat(2 * kept, n), Vec(2 * kept)};
     for (int i = 0; i < kept; ++i) {
         hs.normals.row(2 * i) = U.row(i);
@@ -202,7 +248,8 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         hs.normals.row(2 * i + 1) = -U.row(i);
         hs.offsets[2 * i + 1] = -blo[i];
     }
-    collect_facets(P, hs, tol);
+    const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
+    collect_facets(P, hs, std::max(base_tol, st.vertex_tol * size), st.vertex_tol);
     finish_measures(P);
     return P;
 }
@@ -279,7 +326,7 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
 
     // Facets on all points, then keep only extreme points and re-index.
     P.vertices = W;
-    collect_facets(P, hs, tol);
+    collect_facets(P, hs, tol, st.vertex_tol);
     std::vector<int> keep, new_index(k, -1);
     for (int v = 0; v < k; ++v) {
         std::vector<int> on;

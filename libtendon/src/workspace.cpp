@@ -96,12 +96,35 @@ namespace {
 
 // Rows of A J^-1 and their norms: the shared tail of the closed form.
 // NN > 0 fixes n at compile time (unrolled loops for the paper's fingers).
+// ||a J'^-1|| for one row a of A, with a scaled by a power of two first: the
+// slow path for rows whose squared norm would over- or underflow. Returns the
+// norm of (a / 2^ea) J'^-1 and sets ea; 0 for a zero row.
+inline double scaled_row_norm(int n, const double *a, const double *inv, double *row, int &ea) {
+    double amax = 0.0;
+    for (int l = 0; l < n; ++l) amax = std::max(amax, std::abs(a[l]));
+    ea = 0;
+    if (!(amax > 0.0)) return 0.0;
+    ea = std::ilogb(amax);
+    for (int j = 0; j < n; ++j) row[j] = 0.0;
+    for (int l = 0; l < n; ++l) {
+        const double al = std::ldexp(a[l], -ea);
+        for (int j = 0; j < n; ++j) row[j] += al * inv[l * n + j];
+    }
+    double rr = 0.0;
+    for (int j = 0; j < n; ++j) rr += row[j] * row[j];
+    return std::sqrt(rr);
+}
+
+// The closed form on J = 2^eJ J' (J' the argument, inv = J'^-1):
+//   h_i = min(hi_i, -lo_i) / ||A_i J^-1|| = 2^eJ min(hi_i, -lo_i) / ||A_i J'^-1||.
+// NN > 0 fixes n at compile time (unrolled loops for the paper's fingers).
 template <int NN>
 inline double closed_form(int m, int n_rt, const double *A, const double *J, const double *inv,
-                          const double *lo, const double *hi, double rank_tol, bool *flat,
+                          int eJ, const double *lo, const double *hi, double rank_tol, bool *flat,
                           double *row) {
     const int n = NN > 0 ? NN : n_rt;
-    // rcond = 1 / (||J||_1 ||J^-1||_1); the NaN/inf of a near-singular inverse fails the test too.
+    // rcond = 1 / (||J||_1 ||J^-1||_1) (scale-free); the NaN/inf of a
+    // near-singular inverse fails the test too.
     double nj = 0.0, ni = 0.0;
     for (int j = 0; j < n; ++j) {
         double sj = 0.0, si = 0.0;
@@ -132,24 +155,43 @@ inline double closed_form(int m, int n_rt, const double *A, const double *J, con
         }
         double rr = 0.0;
         for (int j = 0; j < n; ++j) rr += row[j] * row[j];
-        if (rr > 0.0) va = std::min(va, std::min(hi[i], -lo[i]) / std::sqrt(rr));
+        const double lim = std::min(hi[i], -lo[i]);
+        double h;
+        if (rr > 0x1p-900 && rr < 0x1p900) {
+            h = lim / std::sqrt(rr);
+            if (eJ) h = std::ldexp(h, eJ);
+        } else {
+            int ea = 0;
+            const double r = scaled_row_norm(n, a, inv, row, ea);
+            if (!(r > 0.0)) continue;  // a zero row constrains nothing
+            h = std::ldexp(lim / r, eJ - ea);
+        }
+        va = std::min(va, h);
     }
     return va;
 }
 
-}  // namespace
-
-namespace {
-
 template <int NN>
 double square_va(int m, int n, const double *A, const double *J, const double *lo,
                  const double *hi, double rank_tol, double *work, bool *flat) {
-    double *inv = work, *lu = work + n * n, *row = work + 2 * n * n;
-    if (!invert(NN > 0 ? NN : n, J, inv, lu)) {
+    double *inv = work, *lu = work + n * n, *row = work + 2 * n * n, *Js = work + 2 * n * n + n;
+    const int nn = NN > 0 ? NN : n;
+    // J of extreme scale (|J| outside 2^-200..2^200) is inverted as J' = J / 2^eJ,
+    // a power of two, so the adjugate's products neither overflow nor underflow.
+    double jmax = 0.0;
+    for (int e = 0; e < nn * nn; ++e) jmax = std::max(jmax, std::abs(J[e]));
+    int eJ = 0;
+    const double *Jw = J;
+    if (!(jmax > 0x1p-200 && jmax < 0x1p200) && jmax > 0.0 && std::isfinite(jmax)) {
+        eJ = std::ilogb(jmax);
+        for (int e = 0; e < nn * nn; ++e) Js[e] = std::ldexp(J[e], -eJ);
+        Jw = Js;
+    }
+    if (!invert(nn, Jw, inv, lu)) {
         if (flat) *flat = true;
         return 0.0;
     }
-    return closed_form<NN>(m, n, A, J, inv, lo, hi, rank_tol, flat, row);
+    return closed_form<NN>(m, n, A, Jw, inv, eJ, lo, hi, rank_tol, flat, row);
 }
 
 }  // namespace

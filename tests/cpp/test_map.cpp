@@ -131,3 +131,24 @@ TEST(DexterityMap, BadInputs) {
                                        nullptr, out, nullptr, nullptr, nullptr, err),
                   TENDON_E_RANK_DEFICIENT, "rank");
 }
+
+// The shared v_a kernel rescales J and rows of A by powers of two when their
+// magnitude is extreme: v_a(a A, j J, s) = (j s / a) v_a(A, J, 1) from 1e-200 to 1e200.
+TEST(DexterityMap, ExtremeScalesOfJAndA) {
+    const double base = paper::exact_va();
+    const double s2 = std::sqrt(2.0);
+    for (double a : {1e-200, 1e-150, 1.0, 1e150, 1e200})
+        for (double j : {1e-200, 1e-100, 1.0, 1e100, 1e200}) {
+            std::vector<double> A = paper::A_k, J(9, 0.0);
+            for (double &x : A) x *= a;
+            for (int i = 0; i < 3; ++i) J[i * 4] = -(10 / s2) * j;
+            double va = 0;
+            ASSERT_EQ(tendon_dexterous_velocity(4, 3, A.data(), 3, J.data(), nullptr,
+                                                paper::ex2_smax.data(), nullptr, &va, nullptr, nullptr),
+                      TENDON_OK);
+            const double expect = base * (j / a);
+            if (std::isfinite(expect) && expect > 1e-300) {
+                EXPECT_NEAR(va / expect, 1.0, 1e-12) << "a = " << a << ", j = " << j;
+            }
+        }
+}
