@@ -1,7 +1,7 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design clean \
+.PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design bench-sweep clean \
         test-asan test-valgrind fuzz test-hardening
 
 BUILD ?= build
@@ -39,6 +39,10 @@ test: test-cpp test-python
 bench: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) >/dev/null
 	@$(PY) tests/bench/bench_polytope.py
+
+# Sweep throughput on a local Dask cluster of 1 and 2 workers (issue 6).
+bench-sweep: setup
+	@$(PY) tests/bench/bench_sweep.py
 
 # Workspace-map throughput vs a hand-written loop, k = 1e3..1e7, 1 vs 2 threads
 # (BENCH_MAX_K=1000000 for a quicker run). Build type Release, as $(BUILD).
