@@ -15,10 +15,13 @@
 #include "structure.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace tendon {
 
 namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // Halfspace u . x <= b with |u| = 1 (a row of M scaled, one side of it).
 struct Halfspace {
@@ -145,11 +148,18 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
             for (int a = 0; a < n; ++a) rhs[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
             x = lu.solve(rhs);
             if (!x.allFinite()) continue;
-            const double tol = std::max(base_tol, st.vertex_tol * x.cwiseAbs().maxCoeff());
+            // Feasibility at rounding level in |x| (U x has error ~ eps |x|):
+            // a tolerance of vertex_tol * |x| let the far-away intersections
+            // of nearly parallel rows through as fake vertices of a sliver
+            // (v_max 7.8 where the exact polytope has 4.47). Coincidence stays
+            // at vertex_tol.
+            const double xsize = x.cwiseAbs().maxCoeff();
+            const double feas_tol = std::max(base_tol, 1e3 * kEps * xsize);
+            const double tol = std::max(base_tol, st.vertex_tol * xsize);
             slack.noalias() = U.topRows(kept) * x;
             bool feasible = true;
             for (int i = 0; i < kept && feasible; ++i)
-                feasible = slack[i] <= bhi[i] + tol && slack[i] >= blo[i] - tol;
+                feasible = slack[i] <= bhi[i] + feas_tol && slack[i] >= blo[i] - feas_tol;
             if (!feasible) continue;
             bool dup = false;
             for (const Vec &v : verts)
@@ -280,12 +290,20 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st) {
     const int n = int(A.cols()), d = int(J.rows());
+    int r_max = d;  // affine dimension cap from a sliver found below
     if (d == n) {
         Eigen::PartialPivLU<Mat> lu{Mat(J)};
         if (lu.rcond() > st.rank_tol) {
             // S_v = { v : lo <= A J^-1 v <= hi }, with (A J^-1)^T = J^-T A^T.
             const Mat M = Mat(A) * lu.inverse();
-            return box_polytope(M, lo, hi, st);
+            Polytope P = box_polytope(M, lo, hi, st);
+            if (!P.flat) return P;
+            // J invertible but S_v thinner than vertex_tol (J nearly
+            // singular): the ends of the sliver are ill-conditioned
+            // intersections in this representation, so build the flat
+            // polytope from J times the vertices of P below, as for a
+            // singular J, keeping the affine dimension found here.
+            r_max = P.affine_dim;
         }
     }
     // Projection (d < n) or singular J: hull of J times the vertices of P.
@@ -296,6 +314,7 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     int r = 0;
     for (int i = 0; i < sv.size(); ++i)
         if (sv[0] > 0.0 && sv[i] > st.rank_tol * sv[0]) ++r;
+    r = std::min(r, r_max);
     if (r == d) return point_hull(W, st);
 
     // Flat: hull inside the r-dimensional range of J, then back to task space.
@@ -306,7 +325,12 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     if (r == 0) {
         P.vertices = RowMat::Zero(1, d);
     } else {
-        const Mat Ur = svd.matrixU().leftCols(r);
+        // The affine hull (through the origin, which is inside) is spanned by
+        // the leading right singular vectors of the points themselves: equal
+        // to range(J) when J is singular, and also right when the flatness
+        // comes from a sliver of the limits (not from J).
+        Eigen::JacobiSVD<Mat> ws(Mat(W), Eigen::ComputeFullV);
+        const Mat Ur = ws.matrixV().leftCols(r);
         const Polytope inner = point_hull(W * Ur, st);
         P.vertices = inner.vertices * Ur.transpose();
     }

@@ -277,17 +277,19 @@ inline void check_polytope(const tendon_polytope &p, int dim, const double *M, i
         double rho = 0.0;
         for (int k = 0; k < dim; ++k) rho = std::max(rho, std::abs(M[static_cast<size_t>(i) * dim + k]));
         for (size_t v = 0; v < nv; ++v) {
-            double s = 0.0, mag = 0.0;
+            // Within vertex_tol relative to the limit and to |row| |vertex|
+            // (the library resolves positions to rounding in the vertex size).
+            double s = 0.0, xs = 0.0;
             for (int k = 0; k < dim; ++k) {
                 s += M[static_cast<size_t>(i) * dim + k] * p.vertices[v * dim + k];
-                mag += std::abs(M[static_cast<size_t>(i) * dim + k] * p.vertices[v * dim + k]);
+                xs = std::max(xs, std::abs(p.vertices[v * dim + k]));
             }
+            const double mag = rho * xs * dim;
             const double tol = 1e3 * vertex_tol * (std::max(std::abs(lo[i]), std::abs(hi[i])) + mag) + 1e-300;
             FUZZ_CHECK(s <= hi[i] + tol && s >= lo[i] - tol,
                        "%s: vertex %zu gives row %d = %.17g outside [%.17g, %.17g] (tol %g)", name,
                        v, i, s, lo[i], hi[i], tol);
         }
-        (void)rho;
     }
 
     // Facet incidences and planes.

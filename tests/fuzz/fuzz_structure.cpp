@@ -39,14 +39,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 double tmin = HUGE_VAL;
                 for (int i = 0; i < m; ++i) tmin = std::min(tmin, t[i]);
                 FUZZ_CHECK(std::abs(tmin - 1.0) <= 1e-9, "min tension %.17g != 1", tmin);
-                // A^T t = 0 relative to the sizes involved.
+                // A^T t = 0 up to the numerical rank: singular values below
+                // rank_tol * sigma_max count as 0, so the residual is bounded
+                // by rank_tol * max|A| * sum(t) (times the sizes), not entry-wise.
+                double amax = 0.0, tsum = 0.0;
+                for (int i = 0; i < m * n; ++i) amax = std::max(amax, std::abs(A[i]));
+                for (int i = 0; i < m; ++i) tsum += std::abs(t[i]);
+                const double bound = 1e3 * st.rank_tol * amax * tsum * m * n + 1e-300;
                 for (int j = 0; j < n; ++j) {
-                    double s = 0.0, mag = 0.0;
-                    for (int i = 0; i < m; ++i) {
-                        s += A[static_cast<size_t>(i) * n + j] * t[i];
-                        mag += std::abs(A[static_cast<size_t>(i) * n + j] * t[i]);
-                    }
-                    FUZZ_CHECK(std::abs(s) <= 1e-6 * mag + 1e-300, "(A^T t)[%d] = %g (scale %g)", j, s, mag);
+                    double s = 0.0;
+                    for (int i = 0; i < m; ++i) s += A[static_cast<size_t>(i) * n + j] * t[i];
+                    FUZZ_CHECK(std::abs(s) <= bound, "(A^T t)[%d] = %g (bound %g)", j, s, bound);
                 }
             } else {
                 for (int i = 0; i < m; ++i) FUZZ_CHECK(t[i] == 0.0, "tension[%d] = %g without vector", i, t[i]);
