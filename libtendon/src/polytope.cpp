@@ -82,15 +82,40 @@ void finish_measures(Polytope &P) {
         P.inscribed_radius = 0.0;
     } else {
         // The origin lies inside (0 is within every speed limit), so every
-        // offset is >= 0; tolerance noise below zero is clipped.
+        // offset is >= 0; tolerance noise below zero is clipped. The ball
+        // cannot reach past a vertex either: with the origin itself a vertex
+        // (lower limits 0), rounding left v_a = 1.1e-16 instead of 0.
         P.inscribed_radius = std::max(0.0, P.offsets.minCoeff());
+        if (P.vertices.rows())
+            P.inscribed_radius = std::min(P.inscribed_radius, P.vertices.rowwise().stableNorm().minCoeff());
     }
 }
 
 }  // namespace
 
+// For square J: false when J is singular (sigma_min / sigma_max <= rank_tol,
+// the same test as the projection path); otherwise Ms and k with
+// A J^-1 = Ms 2^-k. A and J are scaled by powers of two and Ms is an LU
+// solve (J_s^T Ms^T = A_s^T), so neither a denormal nor a 1e300 J overflows;
+// PartialPivLU's rcond estimate called an exactly singular J invertible and
+// its inverse filled M with NaN.
+bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st, Mat &Ms, int &k) {
+    const double amax = A.cwiseAbs().maxCoeff(), jmax = J.cwiseAbs().maxCoeff();
+    if (!(jmax > 0.0)) return false;
+    const int ea = amax > 0.0 ? std::ilogb(amax) : 0, ej = std::ilogb(jmax);
+    const Mat As = Mat(A).unaryExpr([ea](double v) { return std::ldexp(v, -ea); });
+    const Mat Js = Mat(J).unaryExpr([ej](double v) { return std::ldexp(v, -ej); });
+    Eigen::JacobiSVD<Mat> svd(Js);
+    const Vec &s = svd.singularValues();
+    if (!(s[0] > 0.0 && s[s.size() - 1] > st.rank_tol * s[0])) return false;
+    Ms = Eigen::PartialPivLU<Mat>(Mat(Js.transpose())).solve(Mat(As.transpose())).transpose();
+    if (!Ms.allFinite()) return false;
+    k = ej - ea;  // A J^-1 = As 2^ea (Js 2^ej)^-1 = Ms 2^(ea - ej)
+    return true;
+}
+
 Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
-                      const tendon_settings &st) {
+                      const tendon_settings &st, int k) {
     const int m = int(M.rows()), n = int(M.cols());
     // Scale each row to unit norm so tolerances mean distances. A zero row
     // constrains nothing (0 is within its limits) and is dropped.
@@ -99,7 +124,10 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     Mat U(m, n);
     Vec blo(m), bhi(m);
     int kept = 0;
-    double scale = 0.0;
+    // Noise floor for tolerances: the smallest row extent. (The largest one
+    // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
+    // of every row to 1e292 and S_s vertices broke other limits.)
+    double scale = std::numeric_limits<double>::infinity();
     for (int i = 0; i < m; ++i) {
         // Norm of the row pre-scaled by its largest entry: a plain norm()
         // overflows to inf for entries above ~1e154 (the row then became 0 and
@@ -110,9 +138,12 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         const Vec r = M.row(i).transpose() / big;
         const double rho = r.norm();  // in [1, sqrt(n)]
         U.row(kept) = r.transpose() / rho;
-        blo[kept] = lo[i] / big / rho;
-        bhi[kept] = hi[i] / big / rho;
-        scale = std::max({scale, std::abs(blo[kept]), std::abs(bhi[kept])});
+        blo[kept] = std::ldexp(lo[i] / rho, k - std::ilogb(big)) / std::ldexp(big, -std::ilogb(big));
+        bhi[kept] = std::ldexp(hi[i] / rho, k - std::ilogb(big)) / std::ldexp(big, -std::ilogb(big));
+        if (!(std::isfinite(blo[kept]) && std::isfinite(bhi[kept])))
+            fail(TENDON_E_NUMERICAL,
+                 format("tendon %d: its speed limits, in joint/task units, exceed the double range", i));
+        scale = std::min(scale, std::max(std::abs(blo[kept]), std::abs(bhi[kept])));
         ++kept;
     }
     if (kept < n)
@@ -143,11 +174,16 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         for (int a = 0; a < n; ++a) B.row(a) = U.row(idx[a]);
         Eigen::PartialPivLU<Mat> lu(B);
         // A nearly singular basis gives no vertex: its rows are (nearly) parallel.
-        if (!(lu.rcond() > st.rank_tol)) continue;
+        // rcond() is only an estimate, and for an exactly singular basis (a
+        // zero pivot) it can come out large (0.0176 seen) while solve()
+        // returns NaN: test the pivots of U as well.
+        const Vec piv = lu.matrixLU().diagonal().cwiseAbs();
+        if (!(lu.rcond() > st.rank_tol) || !(piv.minCoeff() > st.rank_tol * piv.maxCoeff())) continue;
         for (unsigned sides = 0; sides < (1u << n); ++sides) {
             for (int a = 0; a < n; ++a) rhs[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
             x = lu.solve(rhs);
-            if (!x.allFinite()) continue;
+            if (!x.allFinite())  // never drop a vertex silently
+                fail(TENDON_E_NUMERICAL, "a polytope vertex exceeds the double range");
             // Feasibility at rounding level in |x| (U x has error ~ eps |x|):
             // a tolerance of vertex_tol * |x| let the far-away intersections
             // of nearly parallel rows through as fake vertices of a sliver
@@ -222,6 +258,12 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
         if (!dup) pts.push_back(p);
     }
     const int k = int(pts.size());
+    // Fewer than dim+1 distinct points span no dim-dimensional hull; the
+    // enumeration below would index past W (heap overflow found by
+    // fuzz_polytope). Callers pass points of numerical rank dim.
+    if (k < dim + 1)
+        fail(TENDON_E_NUMERICAL,
+             format("convex hull of %d distinct points in %d dimensions is degenerate", k, dim));
     RowMat W(k, dim);
     for (int i = 0; i < k; ++i) W.row(i) = pts[i].transpose();
 
@@ -292,11 +334,11 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     const int n = int(A.cols()), d = int(J.rows());
     int r_max = d;  // affine dimension cap from a sliver found below
     if (d == n) {
-        Eigen::PartialPivLU<Mat> lu{Mat(J)};
-        if (lu.rcond() > st.rank_tol) {
-            // S_v = { v : lo <= A J^-1 v <= hi }, with (A J^-1)^T = J^-T A^T.
-            const Mat M = Mat(A) * lu.inverse();
-            Polytope P = box_polytope(M, lo, hi, st);
+        Mat Ms;
+        int k = 0;
+        if (scaled_task_matrix(A, J, st, Ms, k)) {
+            // S_v = { v : lo <= A J^-1 v <= hi }.
+            Polytope P = box_polytope(Ms, lo, hi, st, k);
             if (!P.flat) return P;
             // J invertible but S_v thinner than vertex_tol (J nearly
             // singular): the ends of the sliver are ill-conditioned
@@ -314,7 +356,21 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     int r = 0;
     for (int i = 0; i < sv.size(); ++i)
         if (sv[0] > 0.0 && sv[i] > st.rank_tol * sv[0]) ++r;
-    r = std::min(r, r_max);
+    // r_max (the box path saw a sliver) is not used as the rank: its merged
+    // vertices can under-count it (affine_dim 0 gave a sliver of length 10
+    // the single vertex 0); the points below are accurate.
+    (void)r_max;
+    // The points' own rank at vertex_tol (the hull contains the origin, so its
+    // affine hull is their span): a J of full rank can still map P onto a set
+    // thinner than the tolerance.
+    Eigen::JacobiSVD<Mat> ws(Mat(W), Eigen::ComputeFullV);
+    {
+        const Vec &pv = ws.singularValues();
+        int rp = 0;
+        for (int i = 0; i < pv.size(); ++i)
+            if (pv[0] > 0.0 && pv[i] > st.vertex_tol * pv[0]) ++rp;
+        r = std::min(r, rp);
+    }
     if (r == d) return point_hull(W, st);
 
     // Flat: hull inside the r-dimensional range of J, then back to task space.
@@ -329,7 +385,6 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
         // the leading right singular vectors of the points themselves: equal
         // to range(J) when J is singular, and also right when the flatness
         // comes from a sliver of the limits (not from J).
-        Eigen::JacobiSVD<Mat> ws(Mat(W), Eigen::ComputeFullV);
         const Mat Ur = ws.matrixV().leftCols(r);
         const Polytope inner = point_hull(W * Ur, st);
         P.vertices = inner.vertices * Ur.transpose();
@@ -342,8 +397,16 @@ Polytope tendon_space_polytope(const CMap &A, const Vec &lo, const Vec &hi, cons
                                const tendon_settings &st, std::vector<int> &used) {
     const Coordination c = coordination(A, independent, st);
     used = c.independent;
-    // In coordinates s_I, every tendon speed is row i of A A_I^-1 times s_I.
-    const Mat M = Mat(A) * c.AI_inv;
+    // In coordinates s_I, every tendon speed is row i of A A_I^-1 times s_I:
+    // exactly e_a for the independent tendon a, and row k of B (computed
+    // backward-stably, finite) for dependent tendon k. Forming A A_I^-1
+    // numerically gave independent rows off e_a by cond(A_I) * eps (1e-4 for a
+    // nearly singular A_I: vertices broke the tendons' own limits), and
+    // overflowed for a denormal A_I.
+    const int n = int(A.cols());
+    Mat M = Mat::Zero(A.rows(), n);
+    for (int a = 0; a < n; ++a) M(c.independent[a], a) = 1.0;
+    for (size_t k = 0; k < c.dependent.size(); ++k) M.row(c.dependent[k]) = c.B.row(k);
     return box_polytope(M, lo, hi, st);
 }
 
@@ -355,18 +418,21 @@ double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec
         if (flat) *flat = P.flat;
         return P.inscribed_radius;
     }
-    Eigen::PartialPivLU<Mat> lu{Mat(J)};
-    if (!(lu.rcond() > st.rank_tol)) {
+    Mat Ms;
+    int k = 0;
+    if (!scaled_task_matrix(A, J, st, Ms, k)) {
         if (flat) *flat = true;
         return 0.0;
     }
     if (flat) *flat = false;
-    const Mat M = Mat(A) * lu.inverse();
+    // M = Ms 2^-k: distance min(hi, -lo) / |M_i| = 2^k min(hi, -lo) / |Ms_i|.
     double va = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < M.rows(); ++i) {
-        const double rho = M.row(i).norm();
-        if (rho > 0.0) va = std::min(va, std::min(hi[i], -lo[i]) / rho);
+    for (int i = 0; i < Ms.rows(); ++i) {
+        const double rho = Ms.row(i).stableNorm();
+        if (rho > 0.0) va = std::min(va, std::ldexp(std::min(hi[i], -lo[i]) / rho, k));
     }
+    if (!std::isfinite(va))  // as the polytope does: never return inf as a speed
+        fail(TENDON_E_NUMERICAL, "v_a exceeds the double range");
     return va;
 }
 

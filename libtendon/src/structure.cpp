@@ -230,6 +230,9 @@ Coordination coordination(const CMap &A, const int *independent, const tendon_se
     for (int k = 0; k < m - n; ++k) AD.row(k) = A.row(c.dependent[k]);
     Eigen::PartialPivLU<Mat> lut(Mat(c.AI.transpose()));
     c.B = m > n ? Mat(lut.solve(Mat(AD.transpose())).transpose()) : Mat(0, n);
+    if (!c.B.allFinite())  // e.g. A_I = [6.4e-310], A_D = [-16]: B = -2.5e310
+        fail(TENDON_E_NUMERICAL,
+             "coordination matrix B = A_D A_I^-1 exceeds the double range (A_I is nearly singular)");
     return c;
 }
 

@@ -187,3 +187,65 @@ TEST(Hardening, IsotropyTolMustBeBelowOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// fuzz_polytope (long run): PartialPivLU::rcond() estimated 0.0176 for an
+// exactly singular basis (two equal rows of A), whose solve is NaN; the
+// velocity polytope of this A then failed. Pivots are now tested too.
+TEST(Hardening, ExactlySingularBasisIsSkipped) {
+    const double A[24] = {17.75, 17.75, 21.75, 31.750000000403226, 31.750000000403226, 17.75, 15.875, -1e-300,
+                          21.75, 31.75, 31.750000000403226, 31.749999999606302, -15.5, -15.5, -15.5, -15.5,
+                          -15.5, -16, -16, -16, -15.5, -15.5, -15.5, -15.5};
+    const double I[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    const double J[16] = {-16, -16, -15, -15.5, -15.5, -15.5, -15.5, -15.5,
+                          -15.5, -15.5, -15.5, -15.5, -15.5, -15.5, -15.5, -15.5};
+    const double smax[6] = {2.5, 2.5, 2.5, 2.5, 31.750000000403226, 0.5};
+    PolyBuf b(1000, 1000, 20000);
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(6, 4, A, 4, I, nullptr, smax, nullptr, &b.p, &e), TENDON_OK) << e.message;
+    EXPECT_EQ(b.p.flat, 0);
+    ASSERT_EQ(tendon_velocity_polytope(6, 4, A, 4, J, nullptr, smax, nullptr, &b.p, &e), TENDON_OK) << e.message;
+    EXPECT_EQ(b.p.flat, 1);  // J has three equal rows
+}
+
+// fuzz_polytope (long run): the tolerance came from the largest row extent,
+// so |1e-300 s| <= 2.5 (extent 2.5e300) let S_s vertices break every other
+// limit (s = 2.5 where -16/13.5 s must stay within 2.5).
+TEST(Hardening, FarAwayConstraintDoesNotLoosenTheOthers) {
+    const double A[6] = {13.5, -1e-300, -16, -15.5, -15.5, -15.5};
+    const double smax[6] = {2.5, 2.5, 2.5, 2.5, 2.5, 2.5};
+    PolyBuf b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_tendon_polytope(6, 1, A, nullptr, smax, nullptr, nullptr, nullptr, &b.p, &e), TENDON_OK)
+        << e.message;
+    for (int v = 0; v < b.p.n_vertices; ++v) EXPECT_LE(std::abs(b.v(v, 0) * 16 / 13.5), 2.5 * (1 + 1e-12));
+}
+
+// fuzz_polytope (long run): with lower limits 0 the origin is a vertex, so
+// v_a is 0 exactly (rounding gave 1.1e-16 > |vertex| = 0).
+TEST(Hardening, OriginVertexGivesZeroVa) {
+    const double A[6] = {1, 0, -1, 1, -1, -1};
+    const double smin[3] = {0, 0, -1}, smax[3] = {1, 1, 1};
+    const double J[4] = {3, 1, 1, 2};
+    PolyBuf b;
+    ASSERT_EQ(tendon_velocity_polytope(3, 2, A, 2, J, smin, smax, nullptr, &b.p, nullptr), TENDON_OK);
+    EXPECT_EQ(b.p.inscribed_radius, 0.0);
+}
+
+// fuzz_polytope (long run): a hull of fewer than dim+1 distinct points read
+// past its point array (ASan heap-buffer-overflow in point_hull). The input
+// is in tests/fuzz/corpus/polytope/regress_heap_overflow; here: it must
+// return a documented status.
+TEST(Hardening, DegenerateProjectionDoesNotOverflow) {
+    const double A[12] = {1.8371173070873834, 4.7783097445370715e-299, -16, -15.25, -16, -15,
+                          -15.875, -16, 4.1665811754761315e-309, 0, -0.00014950475635289992, 1.7320508075688772};
+    const double J[6] = {-16, -16, -16, -10.25, -27, 3};
+    const double smin[4] = {-2.8114201124953214e+284, -0.5, -4, -0.5}, smax[4] = {0.5, 2.5, 0.5, 0.5};
+    PolyBuf b;
+    tendon_error e{};
+    const int rc = tendon_velocity_polytope(4, 3, A, 2, J, smin, smax, nullptr, &b.p, &e);
+    EXPECT_TRUE(rc == TENDON_OK || rc == TENDON_E_NUMERICAL) << rc << " " << e.message;
+}
+
+}  // namespace

@@ -317,7 +317,7 @@ inline void check_polytope(const tendon_polytope &p, int dim, const double *M, i
             FUZZ_CHECK(s <= p.offsets[f] + 1e3 * vertex_tol * scale,
                        "%s: vertex %zu beyond facet %d: %.17g > %.17g", name, v, f, s, p.offsets[f]);
         }
-        FUZZ_CHECK(p.inscribed_radius <= p.offsets[f] * (1.0 + 1e-12) + 1e-300,
+        FUZZ_CHECK(p.inscribed_radius <= std::max(p.offsets[f], 0.0) * (1.0 + 1e-12) + 1e-300,
                    "%s: v_a %.17g > facet %d offset %.17g", name, p.inscribed_radius, f, p.offsets[f]);
     }
 }

@@ -137,7 +137,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 FUZZ_CHECK(flat == buf.p.flat, "flat %d vs polytope flat %d", flat, buf.p.flat);
         }
     }
-    if (rc != TENDON_OK && rc != TENDON_E_TOO_LARGE && rc_va == TENDON_OK && d == n)
+    if (rc != TENDON_OK && rc != TENDON_E_TOO_LARGE && rc != TENDON_E_NUMERICAL && rc_va == TENDON_OK && d == n)
         FUZZ_CHECK(false, "v_a fast path accepts an input the polytope rejects (%d)", rc);
     return 0;
 }

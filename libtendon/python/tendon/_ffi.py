@@ -196,12 +196,16 @@ def indices(x: Sequence[int] | None, name: str, length: int) -> np.ndarray | Non
         return None
     try:
         raw = np.asarray(x)
-        a = np.ascontiguousarray(raw, dtype=np.int32)
     except (TypeError, ValueError, OverflowError) as exc:
         raise TendonError(f"{name} must be a list of tendon indices: {exc}") from None
-    if raw.dtype.kind not in "iu" or a.ndim != 1 or a.shape[0] != length:
+    if raw.dtype.kind not in "iu" or raw.ndim != 1 or raw.shape[0] != length:
         raise TendonError(f"{name} must be {length} integer tendon indices, got {list(np.ravel(raw))}")
-    return a
+    # Range-check before narrowing to C int: 99999999999 used to wrap to
+    # 1215752191 and the library then reported that value instead.
+    bad = [int(i) for i in raw if not -2**31 <= int(i) < 2**31]
+    if bad:
+        raise TendonError(f"{name}[{list(raw).index(bad[0])}] = {bad[0]} is not a tendon index")
+    return np.ascontiguousarray(raw, dtype=np.int32)
 
 
 def address(a: np.ndarray | None) -> int | None:

@@ -43,8 +43,19 @@ def _analyze(args: argparse.Namespace) -> int:
     from .analysis import analyze, format_text
     from .design_file import load_design
 
-    result = analyze(load_design(resolve_design(args.design)))
-    print(json.dumps(result, indent=2) if args.json else format_text(result))
+    design = load_design(resolve_design(args.design))
+    try:
+        result = analyze(design)
+    except TendonError as exc:
+        # The library names the quantity; say which design it came from.
+        raise TendonError(f"{design.source}: {exc}", exc.code, exc.status) from None
+    # Render completely before writing anything, so a failure never leaves
+    # half an analysis on stdout.
+    try:
+        text = json.dumps(result, indent=2, allow_nan=False) if args.json else format_text(result)
+    except ValueError as exc:  # NaN/inf would make invalid JSON
+        raise TendonError(f"{design.source}: the analysis holds a non-finite number ({exc})") from None
+    print(text)
     return 0
 
 

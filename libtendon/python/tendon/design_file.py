@@ -29,6 +29,53 @@ _CONSTS = {"pi": math.pi}
 _OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
         ast.Div: operator.truediv, ast.Pow: operator.pow}
 
+#: Longest expression accepted (the parser recurses; a 100 000-character
+#: "----1" used to end in MemoryError with a traceback).
+MAX_EXPRESSION = 200
+
+
+def _short(x: Any, limit: int = 60) -> str:
+    """repr of x, cut to `limit` characters so an error stays one short line."""
+    text = repr(x)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that rejects a key given twice in one mapping (PyYAML
+    silently keeps the last one, hiding typos such as two `limits:`)."""
+
+
+def _construct_unique(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    seen = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        try:
+            duplicate = key in seen
+        except TypeError:  # unhashable key: let the default constructor report it
+            break
+        if duplicate:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"duplicate key {_short(key)}", key_node.start_mark)
+        seen.add(key)
+    return loader.construct_mapping(node, deep=deep)
+
+
+class _DuplicateJSONKey(ValueError):
+    pass
+
+
+def _unique_json_object(pairs: list) -> dict:
+    """json object_pairs_hook: a key given twice is an error, as in YAML."""
+    out: dict = {}
+    for k, v in pairs:
+        if k in out:
+            raise _DuplicateJSONKey(f"duplicate key {_short(k)}")
+        out[k] = v
+    return out
+
+
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique)
+
 TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
             "limits", "independent", "joint_limits"}
 
@@ -67,20 +114,26 @@ class _Reader:
         if isinstance(x, bool):
             raise self.fail(key, f"expected a number, got {x!r}")
         if isinstance(x, (int, float)):
-            v = float(x)
+            try:
+                v = float(x)
+            except OverflowError:  # an integer beyond the double range
+                raise self.fail(key, f"{_short(x)} is too large for a floating-point number") from None
         elif isinstance(x, str):
             v = self.expression(x, key)
         else:
-            raise self.fail(key, f"expected a number, got {x!r}")
+            raise self.fail(key, f"expected a number, got {_short(x)}")
         if not math.isfinite(v):
-            raise self.fail(key, f"{x!r} is not a finite number")
+            raise self.fail(key, f"{_short(x)} is not a finite number")
         return v
 
     def expression(self, text: str, key: str) -> float:
+        if len(text) > MAX_EXPRESSION:
+            raise self.fail(key, f"expression of {len(text)} characters is longer than "
+                                 f"{MAX_EXPRESSION}: {_short(text)}")
         try:
             tree = ast.parse(text, mode="eval")
-        except SyntaxError:
-            raise self.fail(key, f"{text!r} is not a number or arithmetic expression") from None
+        except (SyntaxError, ValueError, MemoryError, RecursionError):
+            raise self.fail(key, f"{_short(text)} is not a number or arithmetic expression") from None
 
         def ev(node: ast.AST) -> float:
             if isinstance(node, ast.Expression):
@@ -98,24 +151,29 @@ class _Reader:
             if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
                     and node.func.id in _FUNCS and len(node.args) == 1 and not node.keywords):
                 return _FUNCS[node.func.id](ev(node.args[0]))
-            raise self.fail(key, f"{text!r} uses something other than numbers, + - * / **, "
+            raise self.fail(key, f"{_short(text)} uses something other than numbers, + - * / **, "
                                  f"sqrt, sin, cos, tan and pi")
 
         try:
-            return ev(tree)
-        except (ZeroDivisionError, ValueError, OverflowError) as exc:
-            raise self.fail(key, f"{text!r} cannot be evaluated: {exc}") from None
+            v = ev(tree)
+        except TendonError:  # a ValueError too: must not be wrapped a second time
+            raise
+        except (ZeroDivisionError, ValueError, OverflowError, RecursionError, MemoryError) as exc:
+            raise self.fail(key, f"{_short(text)} cannot be evaluated: {exc}") from None
+        if isinstance(v, complex):  # (-1) ** 0.5
+            raise self.fail(key, f"{_short(text)} is not a real number")
+        return v
 
     def vector(self, x: Any, key: str, length: int | None = None) -> np.ndarray:
         if not isinstance(x, list) or not x:
-            raise self.fail(key, f"expected a non-empty list of numbers, got {x!r}")
+            raise self.fail(key, f"expected a non-empty list of numbers, got {_short(x)}")
         if length is not None and len(x) != length:
             raise self.fail(key, f"expected {length} numbers, got {len(x)}")
         return np.array([self.number(v, f"{key}[{i}]") for i, v in enumerate(x)])
 
     def matrix(self, x: Any, key: str, cols: int | None = None) -> np.ndarray:
         if not isinstance(x, list) or not x:
-            raise self.fail(key, f"expected a non-empty list of rows, got {x!r}")
+            raise self.fail(key, f"expected a non-empty list of rows, got {_short(x)}")
         rows = [self.vector(r, f"{key}[{i}]") for i, r in enumerate(x)]
         width = cols if cols is not None else len(rows[0])
         for i, r in enumerate(rows):
@@ -125,20 +183,26 @@ class _Reader:
 
     def mapping(self, x: Any, key: str, required: set[str], optional: set[str]) -> dict:
         if not isinstance(x, dict):
-            raise self.fail(key, f"expected a mapping, got {x!r}")
-        for k in required:
+            raise self.fail(key, f"expected a mapping, got {_short(x)}")
+        for k in sorted(required):
             if k not in x:
                 raise self.fail(f"{key}.{k}" if key else k, "is missing")
         for k in x:
             if k not in required | optional:
                 allowed = ", ".join(sorted(required | optional))
-                raise self.fail(f"{key}.{k}" if key else str(k), f"unknown key (allowed: {allowed})")
+                name = f"{key}.{k}" if key else str(k)
+                raise self.fail(_short(name, 40).strip("'"), f"unknown key (allowed: {allowed})")
         return x
 
     def unit(self, x: Any, key: str) -> float:
-        if x not in _UNITS:
-            raise self.fail(key, f"angle unit must be 'deg' or 'rad', got {x!r}")
+        if not isinstance(x, str) or x not in _UNITS:  # a list here used to raise TypeError
+            raise self.fail(key, f"angle unit must be 'deg' or 'rad', got {_short(x)}")
         return _UNITS[x]
+
+    def text(self, x: Any, key: str) -> str:
+        if not isinstance(x, str) or not x.strip():
+            raise self.fail(key, f"expected non-empty text, got {_short(x)}")
+        return x
 
 
 def parse_design(data: Any, source: str = "<design>") -> Design:
@@ -167,7 +231,7 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
         spec = ("dh", table)
         n = table.shape[0]
     else:
-        raise r.fail("kinematics.model", f"must be 'planar', 'finger3' or 'dh', got {model!r}")
+        raise r.fail("kinematics.model", f"must be 'planar', 'finger3' or 'dh', got {_short(model)}")
 
     conf = r.mapping(d["configuration"], "configuration", {"unit", "q"}, set())
     q = r.vector(conf["q"], "configuration.q", n) * r.unit(conf["unit"], "configuration.unit")
@@ -178,12 +242,27 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
     lim = r.mapping(d["limits"], "limits", {"s_max"}, {"s_min"})
     s_max = r.vector(lim["s_max"], "limits.s_max", m)
     s_min = r.vector(lim["s_min"], "limits.s_min", m) if "s_min" in lim else None
+    # The library's rule (every interval contains 0 and has positive width),
+    # checked here so the message names the file and the key.
+    for i in range(m):
+        if s_min is None and not s_max[i] > 0:
+            raise r.fail(f"limits.s_max[{i}]", f"{s_max[i]:g} must be > 0 (s_min is -s_max when not given)")
+        if s_min is not None and not (s_min[i] <= 0 <= s_max[i] and s_min[i] < s_max[i]):
+            raise r.fail(f"limits.s_min[{i}]", f"interval [{s_min[i]:g}, {s_max[i]:g}] must contain 0 "
+                                               f"and have s_min < s_max")
 
     independent = None
     if "independent" in d:
         ind = d["independent"]
         if not (isinstance(ind, list) and all(isinstance(i, int) and not isinstance(i, bool) for i in ind)):
-            raise r.fail("independent", f"expected a list of {n} tendon indices, got {ind!r}")
+            raise r.fail("independent", f"expected a list of {n} tendon indices, got {_short(ind)}")
+        if len(ind) != n:
+            raise r.fail("independent", f"expected {n} tendon indices (one per joint), got {len(ind)}")
+        for a, i in enumerate(ind):
+            if not 0 <= i < m:
+                raise r.fail(f"independent[{a}]", f"{_short(i)} is not a tendon index in 0..{m - 1}")
+            if i in ind[:a]:
+                raise r.fail(f"independent[{a}]", f"{i} repeats a tendon already chosen")
         independent = tuple(ind)
 
     q_min = q_max = None
@@ -200,10 +279,12 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
     units = r.mapping(d.get("units", {}), "units", set(), {"length", "time"})
     name = d.get("name", Path(source).stem)
     if not isinstance(name, str):
-        raise r.fail("name", f"expected text, got {name!r}")
+        raise r.fail("name", f"expected text, got {_short(name)}")
+    length_unit = r.text(units["length"], "units.length") if "length" in units else "L"
+    time_unit = r.text(units["time"], "units.time") if "time" in units else "s"
     return Design(name=name, kinematics=spec, q=q, A=A, s_max=s_max, s_min=s_min,
                   independent=independent, q_min=q_min, q_max=q_max,
-                  length_unit=str(units.get("length", "L")), time_unit=str(units.get("time", "s")),
+                  length_unit=length_unit, time_unit=time_unit,
                   source=source, raw=d)
 
 
@@ -215,8 +296,15 @@ def load_design(path: str | Path) -> Design:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
         raise TendonError(f"{source}: cannot read design file: {exc.strerror}") from None
+    except UnicodeDecodeError as exc:
+        raise TendonError(f"{source}: not a text file (invalid UTF-8 at byte {exc.start})") from None
     try:
-        data = json.loads(text) if p.suffix.lower() == ".json" else yaml.safe_load(text)
+        data = (json.loads(text, object_pairs_hook=_unique_json_object) if p.suffix.lower() == ".json"
+                else yaml.load(text, Loader=_UniqueKeyLoader))
+    except RecursionError:
+        raise TendonError(f"{source}: nested too deeply to read") from None
+    except _DuplicateJSONKey as exc:
+        raise TendonError(f"{source}: not valid JSON: {exc}") from None
     except (json.JSONDecodeError, yaml.YAMLError) as exc:
         where = ""
         mark = getattr(exc, "problem_mark", None)
@@ -224,7 +312,10 @@ def load_design(path: str | Path) -> Design:
             where = f" at line {mark.line + 1}, column {mark.column + 1}"
         elif isinstance(exc, json.JSONDecodeError):
             where = f" at line {exc.lineno}, column {exc.colno}"
-        raise TendonError(f"{source}: not valid {'JSON' if p.suffix.lower() == '.json' else 'YAML'}{where}") from None
+        problem = getattr(exc, "problem", None) or getattr(exc, "msg", None)
+        what = f": {problem}" if problem else ""
+        raise TendonError(f"{source}: not valid {'JSON' if p.suffix.lower() == '.json' else 'YAML'}"
+                          f"{where}{what}") from None
     if data is None:
         raise TendonError(f"{source}: the design file is empty")
     return parse_design(data, source)
