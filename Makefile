@@ -35,7 +35,7 @@ bench: setup $(BUILD)/build.ninja
 ASAN_BUILD ?= build-asan
 test-asan: setup
 	@[ -f $(ASAN_BUILD)/build.ninja ] || cmake -S . -B $(ASAN_BUILD) -G Ninja \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTENDON_SANITIZE=ON -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
+	  -DCMAKE_BUILD_TYPE=Debug -DTENDON_SANITIZE=ON -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
 	@cmake --build $(ASAN_BUILD) -j2 --target tendon_tests >/dev/null
 	@ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

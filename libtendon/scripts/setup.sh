@@ -10,7 +10,7 @@ APT_PACKAGES=(
   libeigen3-dev libnlopt-dev libnlopt-cxx-dev coinor-libipopt-dev libblas-dev liblapack-dev
   python3-venv python3-dev
   chromium libjs-mathjax poppler-utils fonts-dejavu-core
-  valgrind clang
+  valgrind clang libclang-rt-14-dev  # libFuzzer + sanitizer runtimes: only a Recommends of clang
 )
 
 missing=()

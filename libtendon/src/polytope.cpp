@@ -350,7 +350,14 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     }
     // Projection (d < n) or singular J: hull of J times the vertices of P.
     const Polytope joint = box_polytope(Mat(A), lo, hi, st);
-    const RowMat W = joint.vertices * J.transpose();
+    // The images of P's vertices, plus the origin: 0 is in P, so it is in
+    // S_v exactly. For a nearly rank-deficient A (P a sliver ~1e11 long that
+    // J projects across) the images carry large rounding errors and their
+    // hull could miss the origin (a facet offset of -0.55); with the origin
+    // among the points it never does. It is dropped again if not extreme.
+    RowMat W(joint.vertices.rows() + 1, d);
+    W.topRows(joint.vertices.rows()) = joint.vertices * J.transpose();
+    W.row(joint.vertices.rows()).setZero();
     Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
     const Vec &sv = svd.singularValues();
     int r = 0;
