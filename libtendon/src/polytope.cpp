@@ -316,6 +316,13 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
             keep.push_back(v);
         }
     }
+    // Rounding in a nearly degenerate point set can leave no facet through
+    // enough points: report it rather than return a polytope with no vertex.
+    if (int(keep.size()) < dim + 1 || int(P.facets.size()) < dim + 1)
+        fail(TENDON_E_NUMERICAL,
+             format("convex hull of %d points in %d dimensions is numerically degenerate "
+                    "(%d extreme points, %d facets)",
+                    k, dim, int(keep.size()), int(P.facets.size())));
     RowMat V(keep.size(), dim);
     for (size_t a = 0; a < keep.size(); ++a) V.row(a) = W.row(keep[a]);
     P.vertices = V;

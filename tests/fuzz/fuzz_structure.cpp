@@ -87,7 +87,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 for (int a = 0; a < n; ++a)
                     for (int j = 0; j < n; ++j) anorm = std::max(anorm, std::abs(A[static_cast<size_t>(ind_out[a]) * n + j]));
                 for (int j = 0; j < n; ++j) dnorm = std::max(dnorm, std::abs(A[static_cast<size_t>(dep_out[k]) * n + j]));
-                const double mag = bnorm * anorm + dnorm;
+                // (+ underflow: B = A_D / A_I may be below the double range)
+                const double mag = bnorm * anorm + dnorm + 1e3 * 2.2250738585072014e-308 * anorm;
                 for (int j = 0; j < n; ++j) {
                     double s = 0.0;
                     for (int a = 0; a < n; ++a)
