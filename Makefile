@@ -2,7 +2,7 @@
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
 .PHONY: setup report test test-cpp test-python bench clean \
-        test-asan test-valgrind fuzz test-hardening
+        test-asan test-valgrind fuzz fuzz-ci test-hardening
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -53,6 +53,10 @@ test-valgrind: setup $(BUILD)/build.ninja
 FUZZ_SECONDS ?= 45
 fuzz: setup
 	@tests/fuzz/run.sh $(FUZZ_SECONDS)
+
+# The CI variant: seed 1 and fixed run counts (same verdict every time).
+fuzz-ci: setup
+	@FUZZ_DETERMINISTIC=1 tests/fuzz/run.sh
 
 test-hardening: test-asan test-valgrind fuzz
 

@@ -9,6 +9,10 @@
 # summary line per target: executions, coverage (cov) and features (ft).
 # A crash, sanitizer report, invariant violation, leak or 10 s timeout fails
 # the run; the reproducer is left in build-fuzz/artifacts/<target>/.
+#
+# FUZZ_DETERMINISTIC=1 (used by .ci/run): seed 1, a fixed number of runs per
+# target (about 20-30 s each here) from the committed seeds only, so CI gives
+# the same verdict every time; time-bounded exploration is for `make fuzz`.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 SECONDS_PER_TARGET=${1:-45}
@@ -28,10 +32,22 @@ cmake --build "$BUILD" -j "${JOBS:-2}" >/dev/null
 status=0
 for t in "${TARGETS[@]}"; do
   corpus="$BUILD/corpus/$t" art="$BUILD/artifacts/$t"
+  if [ "${FUZZ_DETERMINISTIC:-0}" = 1 ]; then
+    corpus="$BUILD/corpus-ci/$t"
+    rm -rf "$corpus"
+    case $t in
+      structure) runs=40000 ;; kinematics) runs=400000 ;; ellipsoid) runs=200000 ;;
+      polytope) runs=15000 ;; *) runs=20000 ;;
+    esac
+    budget=(-seed=1 -runs="$runs")
+  else
+    budget=(-max_total_time="$SECONDS_PER_TARGET")
+  fi
   mkdir -p "$corpus" "$art"
   cp -n tests/fuzz/corpus/"$t"/* "$corpus"/ 2>/dev/null || true
   log="$BUILD/fuzz-$t.log"
-  if "$BUILD/tests/fuzz/fuzz_$t" "$corpus" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
+  start=$(date +%s)
+  if "$BUILD/tests/fuzz/fuzz_$t" "$corpus" "${budget[@]}" -timeout=10 \
        -rss_limit_mb=2048 -max_len=1024 -print_final_stats=1 -artifact_prefix="$art/" >"$log" 2>&1; then
     res=ok
   else
@@ -39,7 +55,7 @@ for t in "${TARGETS[@]}"; do
   fi
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -oE 'cov: [0-9]+ ft: [0-9]+' || true)
-  echo "fuzz_$t: $res, ${execs:-?} executions in ${SECONDS_PER_TARGET}s, ${last:-cov ?}, corpus $(ls "$corpus" | wc -l)"
+  echo "fuzz_$t: $res, ${execs:-?} executions in $(( $(date +%s) - start ))s, ${last:-cov ?}, corpus $(ls "$corpus" | wc -l)"
   if [ "$res" = FAILED ]; then
     grep -E 'INVARIANT|ERROR|runtime error|SUMMARY|Test unit written' "$log" | head -20
   fi
