@@ -2,7 +2,7 @@
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
 .PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design bench-sweep clean \
-        test-asan test-valgrind fuzz test-hardening
+        test-asan test-valgrind fuzz fuzz-ci test-hardening
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -60,7 +60,7 @@ bench-design: setup
 ASAN_BUILD ?= build-asan
 test-asan: setup
 	@[ -f $(ASAN_BUILD)/build.ninja ] || cmake -S . -B $(ASAN_BUILD) -G Ninja \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTENDON_SANITIZE=ON -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
+	  -DCMAKE_BUILD_TYPE=Debug -DTENDON_SANITIZE=ON -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
 	@cmake --build $(ASAN_BUILD) -j2 --target tendon_tests >/dev/null
 	@ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
@@ -78,6 +78,10 @@ test-valgrind: setup $(BUILD)/build.ninja
 FUZZ_SECONDS ?= 45
 fuzz: setup
 	@tests/fuzz/run.sh $(FUZZ_SECONDS)
+
+# The CI variant: seed 1 and fixed run counts (same verdict every time).
+fuzz-ci: setup
+	@FUZZ_DETERMINISTIC=1 tests/fuzz/run.sh
 
 test-hardening: test-asan test-valgrind fuzz
 

@@ -16,129 +16,119 @@
 #include "workspace.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace tendon {
 
 namespace {
 
-// Candidate halfspaces normals.row(h) . x <= offsets[h], unit normals, all
-// valid for the polytope (a row of M scaled, one side of it).
-struct Halfspaces {
-    RowMat normals;
-    Vec offsets;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// Halfspace u . x <= b with |u| = 1 (a row of M scaled, one side of it).
+struct Halfspace {
+    Vec u;
+    double b;
 };
-
-// Matrix 1-norm (largest absolute column sum), allocation-free.
-double norm1(const Mat &B) {
-    double best = 0.0;
-    for (int j = 0; j < B.cols(); ++j) {
-        double col = 0.0;
-        for (int i = 0; i < B.rows(); ++i) col += std::abs(B(i, j));
-        best = std::max(best, col);
-    }
-    return best;
-}
-
-// Inverse of a square matrix, or false when it is numerically singular
-// (reciprocal 1-norm condition number at or below rank_tol). The exact
-// condition number comes from the inverse itself, which is cheaper for these
-// small matrices than Eigen's rcond estimate.
-bool invert(const Mat &B, Eigen::PartialPivLU<Mat> &lu, const Mat &I, Mat &Binv, double rank_tol) {
-    lu.compute(B);
-    Binv.noalias() = lu.solve(I);
-    const double cond = norm1(B) * norm1(Binv);
-    return std::isfinite(cond) && 1.0 / cond > rank_tol;
-}
 
 bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, double tol) {
     return (a - b).cwiseAbs().maxCoeff() <= tol;
 }
 
-// Affine dimension of the points V.row(idx[k]) by modified Gram-Schmidt on
-// their differences, in a caller-provided buffer (no allocation per call:
-// this runs once per candidate facet, the polytope's hot loop). rel_tol is
-// relative to the longest difference, so the rank does not depend on the
-// polytope's size.
-int affine_rank(const RowMat &V, const std::vector<int> &idx, double rel_tol, RowMat &basis) {
-    // Differences are divided by their largest coordinate, so neither 1e200
-    // nor 1e-300 sized polytopes overflow or underflow the norms below.
-    double longest = 0.0;
-    for (size_t k = 1; k < idx.size(); ++k)
-        longest = std::max(longest, (V.row(idx[k]) - V.row(idx[0])).cwiseAbs().maxCoeff());
-    if (!(longest > 0.0)) return 0;
-    const double tol = rel_tol;
-    int r = 0;
-    const int dim = int(V.cols());
-    for (size_t k = 1; k < idx.size() && r < dim; ++k) {
-        basis.row(r) = (V.row(idx[k]) - V.row(idx[0])) / longest;
-        for (int j = 0; j < r; ++j) basis.row(r) -= basis.row(r).dot(basis.row(j)) * basis.row(j);
-        const double nrm = basis.row(r).norm();
-        if (nrm > tol && nrm > 0.0) {
-            basis.row(r) /= nrm;
-            ++r;
-        }
-    }
-    return r;
+// Affine dimension of a set of points (rows of V selected by idx).
+// rel_tol is relative to the largest pivot (Eigen's setThreshold is relative;
+// passing it an absolute length made the rank depend on the polytope's size).
+int affine_rank(const RowMat &V, const std::vector<int> &idx, double rel_tol) {
+    if (idx.size() <= 1) return 0;
+    Mat D(idx.size() - 1, V.cols());
+    for (size_t k = 1; k < idx.size(); ++k) D.row(k - 1) = V.row(idx[k]) - V.row(idx[0]);
+    Eigen::FullPivLU<Mat> lu(D);
+    lu.setThreshold(rel_tol);
+    return int(lu.rank());
 }
 
 // Facets of a full-dimensional polytope given its vertices and candidate
-// halfspaces: a halfspace is a facet when its tight vertices have affine
-// rank dim-1; duplicate hyperplanes collapse to one facet. tol is an absolute
-// distance, rel_tol the relative rank threshold.
-void collect_facets(Polytope &P, const Halfspaces &hs, double tol, double rel_tol) {
+// halfspaces (all valid): a halfspace is a facet when its tight vertices
+// have affine rank dim-1; duplicate hyperplanes collapse to one facet.
+// tol is an absolute distance, rel_tol the relative rank threshold.
+void collect_facets(Polytope &P, const std::vector<Halfspace> &hs, double tol, double rel_tol) {
     const int dim = P.dim;
     std::vector<std::vector<int>> seen;
-    std::vector<int> chosen, tight;
-    tight.reserve(P.vertices.rows());
-    RowMat basis(dim, dim);
-    const Mat dots = hs.normals * P.vertices.transpose();  // h x k, one product
-    for (int h = 0; h < hs.normals.rows(); ++h) {
-        tight.clear();
+    std::vector<Vec> normals;
+    std::vector<double> offsets;
+    for (const Halfspace &h : hs) {
+        std::vector<int> tight;
         for (int v = 0; v < P.vertices.rows(); ++v)
-            if (std::abs(dots(h, v) - hs.offsets[h]) <= tol) tight.push_back(v);
+            if (std::abs(P.vertices.row(v).dot(h.u) - h.b) <= tol) tight.push_back(v);
         if (int(tight.size()) < dim) continue;
-        if (affine_rank(P.vertices, tight, rel_tol, basis) != dim - 1) continue;
+        if (affine_rank(P.vertices, tight, rel_tol) != dim - 1) continue;
         if (std::find(seen.begin(), seen.end(), tight) != seen.end()) continue;
         seen.push_back(tight);
-        chosen.push_back(h);
+        normals.push_back(h.u);
+        offsets.push_back(h.b);
     }
-    P.normals.resize(chosen.size(), dim);
-    P.offsets.resize(chosen.size());
-    for (size_t f = 0; f < chosen.size(); ++f) {
-        P.normals.row(f) = hs.normals.row(chosen[f]);
-        P.offsets[f] = hs.offsets[chosen[f]];
+    P.normals.resize(normals.size(), dim);
+    P.offsets.resize(offsets.size());
+    for (size_t f = 0; f < normals.size(); ++f) {
+        P.normals.row(f) = normals[f].transpose();
+        P.offsets[f] = offsets[f];
     }
     P.facets = std::move(seen);
 }
 
 void finish_measures(Polytope &P) {
-    // Scaled norms: vertices of ~1e200 (huge J) are finite but their plain
+    // stableNorm: vertices of ~1e200 (huge J) are finite but their plain
     // norm() overflowed to v_max = inf.
-    P.max_speed = 0.0;
-    for (int v = 0; v < P.vertices.rows(); ++v) {
-        const double big = P.vertices.row(v).cwiseAbs().maxCoeff();
-        if (big > 0.0) P.max_speed = std::max(P.max_speed, big * (P.vertices.row(v) / big).norm());
-    }
+    P.max_speed = P.vertices.rows() ? P.vertices.rowwise().stableNorm().maxCoeff() : 0.0;
     if (P.flat || P.offsets.size() == 0) {
         P.inscribed_radius = 0.0;
     } else {
         // The origin lies inside (0 is within every speed limit), so every
-        // offset is >= 0; tolerance noise below zero is clipped.
+        // offset is >= 0; tolerance noise below zero is clipped. The ball
+        // cannot reach past a vertex either: with the origin itself a vertex
+        // (lower limits 0), rounding left v_a = 1.1e-16 instead of 0.
         P.inscribed_radius = std::max(0.0, P.offsets.minCoeff());
+        if (P.vertices.rows())
+            P.inscribed_radius = std::min(P.inscribed_radius, P.vertices.rowwise().stableNorm().minCoeff());
     }
 }
 
 }  // namespace
 
+// For square J: false when J is singular (sigma_min / sigma_max <= rank_tol,
+// the same test as the projection path); otherwise Ms and k with
+// A J^-1 = Ms 2^-k. A and J are scaled by powers of two and Ms is an LU
+// solve (J_s^T Ms^T = A_s^T), so neither a denormal nor a 1e300 J overflows;
+// PartialPivLU's rcond estimate called an exactly singular J invertible and
+// its inverse filled M with NaN.
+bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st, Mat &Ms, int &k) {
+    const double amax = A.cwiseAbs().maxCoeff(), jmax = J.cwiseAbs().maxCoeff();
+    if (!(jmax > 0.0)) return false;
+    const int ea = amax > 0.0 ? std::ilogb(amax) : 0, ej = std::ilogb(jmax);
+    const Mat As = Mat(A).unaryExpr([ea](double v) { return std::ldexp(v, -ea); });
+    const Mat Js = Mat(J).unaryExpr([ej](double v) { return std::ldexp(v, -ej); });
+    Eigen::JacobiSVD<Mat> svd(Js);
+    const Vec &s = svd.singularValues();
+    if (!(s[0] > 0.0 && s[s.size() - 1] > st.rank_tol * s[0])) return false;
+    Ms = Eigen::PartialPivLU<Mat>(Mat(Js.transpose())).solve(Mat(As.transpose())).transpose();
+    if (!Ms.allFinite()) return false;
+    k = ej - ea;  // A J^-1 = As 2^ea (Js 2^ej)^-1 = Ms 2^(ea - ej)
+    return true;
+}
+
 Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
-                      const tendon_settings &st) {
+                      const tendon_settings &st, int k) {
     const int m = int(M.rows()), n = int(M.cols());
     // Scale each row to unit norm so tolerances mean distances. A zero row
     // constrains nothing (0 is within its limits) and is dropped.
-    RowMat U(m, n);
+    std::vector<Halfspace> hs;
+    std::vector<int> row_of;  // rows kept, for the basis enumeration
+    Mat U(m, n);
     Vec blo(m), bhi(m);
     int kept = 0;
-    double scale = 0.0;
+    // Noise floor for tolerances: the smallest row extent. (The largest one
+    // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
+    // of every row to 1e292 and S_s vertices broke other limits.)
+    double scale = std::numeric_limits<double>::infinity();
     for (int i = 0; i < m; ++i) {
         // Norm of the row pre-scaled by its largest entry: a plain norm()
         // overflows to inf for entries above ~1e154 (the row then became 0 and
@@ -146,94 +136,88 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         // rows (silently dropping a real constraint).
         const double big = M.row(i).cwiseAbs().maxCoeff();
         if (!(big > 0.0)) continue;
-        const double rho = (M.row(i) / big).norm();  // in [1, sqrt(n)]
-        U.row(kept) = M.row(i) / big / rho;
-        blo[kept] = lo[i] / big / rho;
-        bhi[kept] = hi[i] / big / rho;
-        scale = std::max({scale, std::abs(blo[kept]), std::abs(bhi[kept])});
+        const Vec r = M.row(i).transpose() / big;
+        const double rho = r.norm();  // in [1, sqrt(n)]
+        U.row(kept) = r.transpose() / rho;
+        blo[kept] = std::ldexp(lo[i] / rho, k - std::ilogb(big)) / std::ldexp(big, -std::ilogb(big));
+        bhi[kept] = std::ldexp(hi[i] / rho, k - std::ilogb(big)) / std::ldexp(big, -std::ilogb(big));
+        if (!(std::isfinite(blo[kept]) && std::isfinite(bhi[kept])))
+            fail(TENDON_E_NUMERICAL,
+                 format("tendon %d: its speed limits, in joint/task units, exceed the double range", i));
+        scale = std::min(scale, std::max(std::abs(blo[kept]), std::abs(bhi[kept])));
         ++kept;
     }
     if (kept < n)
         fail(TENDON_E_RANK_DEFICIENT,
              format("only %d non-zero constraint rows for %d dimensions: the polytope is unbounded",
                     kept, n));
-    const double bases = binomial(kept, n) * std::ldexp(1.0, n);
-    if (bases > st.max_combinations)
+    if (binomial(kept, n) * std::ldexp(1.0, n) > st.max_combinations)
         fail(TENDON_E_TOO_LARGE,
              format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
                     kept, n, n, st.max_combinations));
     // Tolerances are relative to the larger of the facet distances and the
     // candidate's own size: the rounding error of U x grows with |x|, and a
     // long thin polytope (J nearly singular) has vertices far beyond its
-    // facet distances; a tolerance from the distances alone failed every
-    // tightness test there and returned no facets.
+    // facet distances. With a tolerance from the distances alone, its
+    // vertices all failed the tightness test and S_v came back with no
+    // facets and v_a = 0 although it is full-dimensional.
     const double base_tol = st.vertex_tol * std::max(scale, 1e-300);
 
     Polytope P;
     P.dim = n;
     P.affine_dim = n;
-    RowMat V(int(std::min(bases, 4096.0)), n);  // grows by doubling if needed
-    int nv = 0;
+    std::vector<Vec> verts;
     std::vector<int> idx(n);
     for (int i = 0; i < n; ++i) idx[i] = i;
-    Mat B(n, n), Binv(n, n), G(kept, n);
-    const Mat I = Mat::Identity(n, n);
-    Vec x(n), slack(kept), delta(n);
-    Eigen::PartialPivLU<Mat> lu(n);
-    const RowMat Uk = U.topRows(kept);
+    Mat B(n, n);
+    Vec rhs(n), x(n), slack(kept);
     do {
         for (int a = 0; a < n; ++a) B.row(a) = U.row(idx[a]);
-        // A (nearly) singular basis has (nearly) parallel rows: no vertex.
-        if (!invert(B, lu, I, Binv, st.rank_tol)) continue;
-        // The 2^n vertices of this basis, visited in Gray-code order: each step
-        // moves one tight row from its upper to its lower limit or back, so x
-        // and the row values U x change by one column of B^-1 and of U B^-1.
-        G.noalias() = Uk * Binv;
-        for (int a = 0; a < n; ++a) delta[a] = blo[idx[a]] - bhi[idx[a]];
-        x.setZero();
-        for (int a = 0; a < n; ++a) x += Binv.col(a) * bhi[idx[a]];
-        slack.noalias() = Uk * x;
-        unsigned gray = 0;
-        for (unsigned step = 0; step < (1u << n); ++step) {
-            if (step) {
-                const int a = __builtin_ctz(step);  // the bit that flips
-                const double sgn = (gray >> a & 1u) ? -1.0 : 1.0;
-                gray ^= 1u << a;
-                x += (sgn * delta[a]) * Binv.col(a);
-                slack += (sgn * delta[a]) * G.col(a);
-            }
-            // Raw loops: these run 2^n C(m,n) times per polytope.
-            double xmax = 0.0;
-            for (int c = 0; c < n; ++c) xmax = std::max(xmax, std::abs(x[c]));
-            if (!std::isfinite(xmax)) continue;
-            const double tol = std::max(base_tol, st.vertex_tol * xmax);
-            const double *sl = slack.data(), *up = bhi.data(), *dn = blo.data();
+        Eigen::PartialPivLU<Mat> lu(B);
+        // A nearly singular basis gives no vertex: its rows are (nearly) parallel.
+        // rcond() is only an estimate, and for an exactly singular basis (a
+        // zero pivot) it can come out large (0.0176 seen) while solve()
+        // returns NaN: test the pivots of U as well.
+        const Vec piv = lu.matrixLU().diagonal().cwiseAbs();
+        if (!(lu.rcond() > st.rank_tol) || !(piv.minCoeff() > st.rank_tol * piv.maxCoeff())) continue;
+        for (unsigned sides = 0; sides < (1u << n); ++sides) {
+            for (int a = 0; a < n; ++a) rhs[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
+            x = lu.solve(rhs);
+            if (!x.allFinite())  // never drop a vertex silently
+                fail(TENDON_E_NUMERICAL, "a polytope vertex exceeds the double range");
+            // Feasibility at rounding level in |x| (U x has error ~ eps |x|):
+            // a tolerance of vertex_tol * |x| let the far-away intersections
+            // of nearly parallel rows through as fake vertices of a sliver
+            // (v_max 7.8 where the exact polytope has 4.47). Coincidence stays
+            // at vertex_tol.
+            const double xsize = x.cwiseAbs().maxCoeff();
+            const double feas_tol = std::max(base_tol, 1e3 * kEps * xsize);
+            const double tol = std::max(base_tol, st.vertex_tol * xsize);
+            slack.noalias() = U.topRows(kept) * x;
             bool feasible = true;
             for (int i = 0; i < kept && feasible; ++i)
-                feasible = sl[i] <= up[i] + tol && sl[i] >= dn[i] - tol;
+                feasible = slack[i] <= bhi[i] + feas_tol && slack[i] >= blo[i] - feas_tol;
             if (!feasible) continue;
             bool dup = false;
-            for (int v = 0; v < nv && !dup; ++v) {
-                const double *row = V.data() + std::ptrdiff_t(v) * n;
-                dup = true;
-                for (int c = 0; c < n && dup; ++c) dup = std::abs(row[c] - x[c]) <= tol;
-            }
-            if (dup) continue;
-            if (nv == V.rows()) V.conservativeResize(2 * nv, n);
-            V.row(nv++) = x.transpose();
+            for (const Vec &v : verts)
+                if (same_point(v, x, tol)) {
+                    dup = true;
+                    break;
+                }
+            if (!dup) verts.push_back(x);
         }
     } while (next_combination(idx, kept));
 
-    P.vertices = V.topRows(nv);
-    RowMat basis(n, n);
+    P.vertices.resize(verts.size(), n);
+    for (size_t v = 0; v < verts.size(); ++v) P.vertices.row(v) = verts[v].transpose();
+    // Thinner than the tolerance in some direction (e.g. a limit interval of
+    // width 1e-304 next to widths of 1): within vertex_tol the polytope is
+    // flat, so report it as flat (as for a singular J) instead of returning a
+    // "full-dimensional" polytope with fewer than n+1 facets.
     {
-        // Thinner than the tolerance in some direction (e.g. a limit interval
-        // of width 1e-304 next to widths of 1): within vertex_tol the polytope
-        // is flat, so say so (as for a singular J) instead of returning a
-        // "full-dimensional" polytope with fewer than n+1 facets.
-        std::vector<int> all(nv);
-        for (int v = 0; v < nv; ++v) all[v] = v;
-        const int r = affine_rank(P.vertices, all, st.vertex_tol, basis);
+        std::vector<int> all(verts.size());
+        for (size_t v = 0; v < verts.size(); ++v) all[v] = int(v);
+        const int r = affine_rank(P.vertices, all, st.vertex_tol);
         if (r < n) {
             P.flat = true;
             P.affine_dim = r;
@@ -241,12 +225,10 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
             return P;
         }
     }
-    Halfspaces hs{RowMat(2 * kept, n), Vec(2 * kept)};
+    hs.reserve(2 * kept);
     for (int i = 0; i < kept; ++i) {
-        hs.normals.row(2 * i) = U.row(i);
-        hs.offsets[2 * i] = bhi[i];
-        hs.normals.row(2 * i + 1) = -U.row(i);
-        hs.offsets[2 * i + 1] = -blo[i];
+        hs.push_back({U.row(i).transpose(), bhi[i]});
+        hs.push_back({-U.row(i).transpose(), -blo[i]});
     }
     const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
     collect_facets(P, hs, std::max(base_tol, st.vertex_tol * size), st.vertex_tol);
@@ -277,6 +259,12 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
         if (!dup) pts.push_back(p);
     }
     const int k = int(pts.size());
+    // Fewer than dim+1 distinct points span no dim-dimensional hull; the
+    // enumeration below would index past W (heap overflow found by
+    // fuzz_polytope). Callers pass points of numerical rank dim.
+    if (k < dim + 1)
+        fail(TENDON_E_NUMERICAL,
+             format("convex hull of %d distinct points in %d dimensions is degenerate", k, dim));
     RowMat W(k, dim);
     for (int i = 0; i < k; ++i) W.row(i) = pts[i].transpose();
 
@@ -288,14 +276,11 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
              format("convex hull of %d points in %d dimensions exceeds settings.max_combinations = %g",
                     k, dim, st.max_combinations));
 
-    std::vector<Vec> hn;
-    std::vector<double> hb;
+    std::vector<Halfspace> hs;
     if (dim == 1) {
         // An interval: its two end points are the facets.
-        hn.push_back(Vec::Ones(1));
-        hb.push_back(W.col(0).maxCoeff());
-        hn.push_back(-Vec::Ones(1));
-        hb.push_back(-W.col(0).minCoeff());
+        hs.push_back({Vec::Ones(1), W.col(0).maxCoeff()});
+        hs.push_back({-Vec::Ones(1), -W.col(0).minCoeff()});
     } else {
         std::vector<int> idx(dim);
         for (int i = 0; i < dim; ++i) idx[i] = i;
@@ -309,19 +294,11 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
             u.normalize();
             const double b = u.dot(W.row(idx[0]));
             const Vec proj = W * u;
-            if (proj.maxCoeff() - b <= tol) {
-                hn.push_back(u);
-                hb.push_back(b);
-            } else if (proj.minCoeff() - b >= -tol) {
-                hn.push_back(-u);
-                hb.push_back(-b);
-            }
+            if (proj.maxCoeff() - b <= tol)
+                hs.push_back({u, b});
+            else if (proj.minCoeff() - b >= -tol)
+                hs.push_back({-u, -b});
         } while (next_combination(idx, k));
-    }
-    Halfspaces hs{RowMat(hn.size(), dim), Vec(hn.size())};
-    for (size_t h = 0; h < hn.size(); ++h) {
-        hs.normals.row(h) = hn[h].transpose();
-        hs.offsets[h] = hb[h];
     }
 
     // Facets on all points, then keep only extreme points and re-index.
@@ -340,6 +317,13 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
             keep.push_back(v);
         }
     }
+    // Rounding in a nearly degenerate point set can leave no facet through
+    // enough points: report it rather than return a polytope with no vertex.
+    if (int(keep.size()) < dim + 1 || int(P.facets.size()) < dim + 1)
+        fail(TENDON_E_NUMERICAL,
+             format("convex hull of %d points in %d dimensions is numerically degenerate "
+                    "(%d extreme points, %d facets)",
+                    k, dim, int(keep.size()), int(P.facets.size())));
     RowMat V(keep.size(), dim);
     for (size_t a = 0; a < keep.size(); ++a) V.row(a) = W.row(keep[a]);
     P.vertices = V;
@@ -356,22 +340,52 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st) {
     const int n = int(A.cols()), d = int(J.rows());
+    int r_max = d;  // affine dimension cap from a sliver found below
     if (d == n) {
-        Mat Jinv(n, n);
-        Eigen::PartialPivLU<Mat> lu(n);
-        if (invert(Mat(J), lu, Mat::Identity(n, n), Jinv, st.rank_tol)) {
-            // S_v = { v : lo <= A J^-1 v <= hi }
-            return box_polytope(Mat(A) * Jinv, lo, hi, st);
+        Mat Ms;
+        int k = 0;
+        if (scaled_task_matrix(A, J, st, Ms, k)) {
+            // S_v = { v : lo <= A J^-1 v <= hi }.
+            Polytope P = box_polytope(Ms, lo, hi, st, k);
+            if (!P.flat) return P;
+            // J invertible but S_v thinner than vertex_tol (J nearly
+            // singular): the ends of the sliver are ill-conditioned
+            // intersections in this representation, so build the flat
+            // polytope from J times the vertices of P below, as for a
+            // singular J, keeping the affine dimension found here.
+            r_max = P.affine_dim;
         }
     }
     // Projection (d < n) or singular J: hull of J times the vertices of P.
     const Polytope joint = box_polytope(Mat(A), lo, hi, st);
-    const RowMat W = joint.vertices * J.transpose();
+    // The images of P's vertices, plus the origin: 0 is in P, so it is in
+    // S_v exactly. For a nearly rank-deficient A (P a sliver ~1e11 long that
+    // J projects across) the images carry large rounding errors and their
+    // hull could miss the origin (a facet offset of -0.55); with the origin
+    // among the points it never does. It is dropped again if not extreme.
+    RowMat W(joint.vertices.rows() + 1, d);
+    W.topRows(joint.vertices.rows()) = joint.vertices * J.transpose();
+    W.row(joint.vertices.rows()).setZero();
     Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
     const Vec &sv = svd.singularValues();
     int r = 0;
     for (int i = 0; i < sv.size(); ++i)
         if (sv[0] > 0.0 && sv[i] > st.rank_tol * sv[0]) ++r;
+    // r_max (the box path saw a sliver) is not used as the rank: its merged
+    // vertices can under-count it (affine_dim 0 gave a sliver of length 10
+    // the single vertex 0); the points below are accurate.
+    (void)r_max;
+    // The points' own rank at vertex_tol (the hull contains the origin, so its
+    // affine hull is their span): a J of full rank can still map P onto a set
+    // thinner than the tolerance.
+    Eigen::JacobiSVD<Mat> ws(Mat(W), Eigen::ComputeFullV);
+    {
+        const Vec &pv = ws.singularValues();
+        int rp = 0;
+        for (int i = 0; i < pv.size(); ++i)
+            if (pv[0] > 0.0 && pv[i] > st.vertex_tol * pv[0]) ++rp;
+        r = std::min(r, rp);
+    }
     if (r == d) return point_hull(W, st);
 
     // Flat: hull inside the r-dimensional range of J, then back to task space.
@@ -382,7 +396,11 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     if (r == 0) {
         P.vertices = RowMat::Zero(1, d);
     } else {
-        const Mat Ur = svd.matrixU().leftCols(r);
+        // The affine hull (through the origin, which is inside) is spanned by
+        // the leading right singular vectors of the points themselves: equal
+        // to range(J) when J is singular, and also right when the flatness
+        // comes from a sliver of the limits (not from J).
+        const Mat Ur = ws.matrixV().leftCols(r);
         const Polytope inner = point_hull(W * Ur, st);
         P.vertices = inner.vertices * Ur.transpose();
     }
@@ -394,8 +412,16 @@ Polytope tendon_space_polytope(const CMap &A, const Vec &lo, const Vec &hi, cons
                                const tendon_settings &st, std::vector<int> &used) {
     const Coordination c = coordination(A, independent, st);
     used = c.independent;
-    // In coordinates s_I, every tendon speed is row i of A A_I^-1 times s_I.
-    const Mat M = Mat(A) * c.AI_inv;
+    // In coordinates s_I, every tendon speed is row i of A A_I^-1 times s_I:
+    // exactly e_a for the independent tendon a, and row k of B (computed
+    // backward-stably, finite) for dependent tendon k. Forming A A_I^-1
+    // numerically gave independent rows off e_a by cond(A_I) * eps (1e-4 for a
+    // nearly singular A_I: vertices broke the tendons' own limits), and
+    // overflowed for a denormal A_I.
+    const int n = int(A.cols());
+    Mat M = Mat::Zero(A.rows(), n);
+    for (int a = 0; a < n; ++a) M(c.independent[a], a) = 1.0;
+    for (size_t k = 0; k < c.dependent.size(); ++k) M.row(c.dependent[k]) = c.B.row(k);
     return box_polytope(M, lo, hi, st);
 }
 
@@ -407,7 +433,8 @@ double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec
         if (flat) *flat = P.flat;
         return P.inscribed_radius;
     }
-    // The allocation-free kernel shared with the workspace maps (workspace.cpp).
+    // The allocation-free kernel shared with the workspace maps (workspace.cpp),
+    // so that a map and per-configuration calls agree bit for bit.
     std::vector<double> work(square_va_work_size(n));
     return square_dexterous_velocity(int(A.rows()), n, A.data(), J.data(), lo.data(), hi.data(),
                                      st.rank_tol, work.data(), flat);
