@@ -192,6 +192,10 @@ OptResult maximise(Objective &obj, const std::vector<double> &lo, const std::vec
         check_status(out.global_status, obj, "global search", short_name(ga));
     }
     out.global_evaluations = obj.evaluations;
+    // DIRECT works in scaled coordinates and can return a point one rounding
+    // error outside [lo, hi] (seen at an upper bound); NLopt then refuses to
+    // start the polish there with NLOPT_INVALID_ARGS. Clamp it back.
+    for (unsigned i = 0; i < n; ++i) x[i] = std::min(std::max(x[i], lo[i]), hi[i]);
     out.x = x;
     out.value = -fmin;
     if (la != NLOPT_NUM_ALGORITHMS && opt.local_evaluations > 0) {

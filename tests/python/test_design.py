@@ -110,6 +110,18 @@ def test_best_configuration_no_worse_than_dense_grid(ex2):
     assert tendon.dexterous_velocity(ex2["A"], J, ex2["s_max"]) == best.v_a
 
 
+def test_best_configuration_with_the_optimum_on_a_bound():
+    """DIRECT can return its best point one rounding error outside the box
+    (here q2 = its upper bound, 60 + 60 deg); the polish must still start."""
+    q0 = np.radians([30.0, 60.0])
+    lo, hi = q0 - np.radians(60.0), q0 + np.radians(60.0)
+    A = [[2, 0], [2, 2], [2, -2]]
+    best = tendon.best_configuration(("planar", [10, 7]), A, [1, 1, 1], lo, hi)
+    assert best.local_status > 0
+    assert np.all(best.q >= lo) and np.all(best.q <= hi)
+    assert best.q[1] == pytest.approx(hi[1], abs=1e-9)
+
+
 @pytest.mark.parametrize("algorithm", ["DIRECT_L", "CRS2", "ISRES"])
 def test_best_configuration_algorithms_and_seeds(ex1, algorithm):
     kin = ("planar", ex1["lengths"])

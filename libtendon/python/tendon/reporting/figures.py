@@ -278,52 +278,87 @@ class VaMap:
 
 
 def va_map(design: object, points: int = 41, span_deg: float = 60.0,
-           evaluate: Callable[[np.ndarray], float] | None = None) -> VaMap:
+           evaluate: Callable[[np.ndarray], float] | None = None, threads: int = 1) -> VaMap:
     """Sample v_a over the joint ranges of ``design`` (its joint limits, or
     the working configuration +- ``span_deg`` when it has none).
 
-    One plain loop over :func:`tendon.dexterous_velocity`; this is the single
-    place a batch map API can replace.
+    Each grid (or slice) is one call of the batch API :func:`tendon.dexterity_map`
+    (equal to per-configuration :func:`tendon.dexterous_velocity` calls);
+    ``evaluate(q) -> v_a`` replaces it by a plain loop.
     """
-    from ..kinematics import Model
-    from ..polytope import dexterous_velocity
-
-    model = Model(design.kinematics)
-    if evaluate is None:
-        def evaluate(q: np.ndarray) -> float:
-            return dexterous_velocity(design.A, model.jacobian(q), design.s_max, design.s_min)
+    from ..maps import dexterity_map
 
     q0 = np.asarray(design.q, dtype=float)
     n = len(q0)
-    from_limits = design.q_min is not None
-    lo = np.asarray(design.q_min) if from_limits else q0 - np.radians(span_deg)
-    hi = np.asarray(design.q_max) if from_limits else q0 + np.radians(span_deg)
+    lo, hi, from_limits = joint_ranges(design, span_deg)
     pairs = [(0, 1)] if n == 2 else [(i, i + 1) for i in range(n - 1)]
     grids, values = [], []
     best_va, best_q = -np.inf, q0.copy()
     for i, j in pairs:
         gi, gj = np.linspace(lo[i], hi[i], points), np.linspace(lo[j], hi[j], points)
-        Z = np.empty((points, points))
-        for a, x in enumerate(gi):
-            for b, y in enumerate(gj):
-                q = q0.copy()
-                q[i], q[j] = x, y
-                Z[a, b] = evaluate(q)
-                if Z[a, b] > best_va:
-                    best_va, best_q = Z[a, b], q
+        Q = np.broadcast_to(q0, (points, points, n)).copy()
+        Q[:, :, i] = gi[:, None]
+        Q[:, :, j] = gj[None, :]
+        if evaluate is None:
+            Z = dexterity_map(design.kinematics, design.A, design.s_max, Q, s_min=design.s_min,
+                              threads=threads, measures=("v_a",)).v_a
+        else:
+            Z = np.array([[evaluate(q) for q in row] for row in Q])
+        a, b = np.unravel_index(np.argmax(Z), Z.shape)  # first maximum, row-major
+        if Z[a, b] > best_va:
+            best_va, best_q = Z[a, b], Q[a, b].copy()
         grids.append((gi, gj))
         values.append(Z)
-    return VaMap(pairs, grids, values, q0, best_q, float(best_va), float(evaluate(q0)),
+    work = (dexterity_map(design.kinematics, design.A, design.s_max, q0[None, :],
+                          s_min=design.s_min, measures=("v_a",)).v_a[0]
+            if evaluate is None else evaluate(q0))
+    return VaMap(pairs, grids, values, q0, best_q, float(best_va), float(work),
                  (lo, hi), from_limits)
 
 
-def va_map_figure(M: VaMap, unit: str) -> plt.Figure:
-    """Heat map(s) of v_a with the best sampled point (star) and the working
-    configuration (circle) marked."""
+def joint_ranges(design: object, span_deg: float = 60.0) -> tuple[np.ndarray, np.ndarray, bool]:
+    """(q_lo, q_hi, from_limits) [rad]: the design's joint limits, or the
+    working configuration +- ``span_deg`` when it has none."""
+    q0 = np.asarray(design.q, dtype=float)
+    from_limits = design.q_min is not None
+    lo = np.asarray(design.q_min, float) if from_limits else q0 - np.radians(span_deg)
+    hi = np.asarray(design.q_max, float) if from_limits else q0 + np.radians(span_deg)
+    return lo, hi, from_limits
+
+
+@dataclass
+class GridBest:
+    """Best point of a full grid over all joints."""
+
+    q: np.ndarray
+    v_a: float
+    points: int  #: per joint axis
+    evaluations: int
+
+
+def grid_search(design: object, lo: np.ndarray, hi: np.ndarray, points: int) -> GridBest:
+    """The best v_a on a full ``points``^n grid over [lo, hi] (one batch call)."""
+    from ..maps import dexterity_map
+
+    axes = [np.linspace(a, b, points) for a, b in zip(lo, hi)]
+    Q = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(lo))
+    Z = dexterity_map(design.kinematics, design.A, design.s_max, Q, s_min=design.s_min,
+                      measures=("v_a",)).v_a
+    k = int(np.argmax(Z))
+    return GridBest(Q[k].copy(), float(Z[k]), points, len(Q))
+
+
+def va_map_figure(M: VaMap, unit: str, optimum: object | None = None) -> plt.Figure:
+    """Heat map(s) of v_a with the best sampled point (star), the working
+    configuration (circle) and, if given, the optimiser's optimum
+    (:class:`tendon.BestConfiguration`, diamond; in a slice its projection
+    when the held joints differ from the optimum's)."""
     k = len(M.pairs)
-    fig, axes = plt.subplots(1, k, figsize=(min(3.3 * k, 10.0), 3.6), squeeze=False,
-                             layout="constrained")
+    fig, axes = plt.subplots(1, k, figsize=(min(3.3 * k, 10.0), 3.8 if optimum is not None else 3.6),
+                             squeeze=False, layout="constrained")
     vmax = max(float(np.max(Z)) for Z in M.values)
+    if optimum is not None:
+        vmax = max(vmax, float(optimum.v_a))
     im = None
     for ax, (i, j), (gi, gj), Z in zip(axes[0], M.pairs, M.grids, M.values):
         im = ax.pcolormesh(np.degrees(gi), np.degrees(gj), Z.T, shading="nearest",
@@ -335,6 +370,12 @@ def va_map_figure(M: VaMap, unit: str) -> plt.Figure:
                 mew=0.8, label=f"best in slice: {Z[a, b]:.3f}")
         ax.plot(np.degrees(M.q_work[i]), np.degrees(M.q_work[j]), "o", ms=6, mfc="w", mec="k",
                 label=f"working q: {M.work_va:.3f}")
+        if optimum is not None:
+            held = [h for h in range(len(M.q_work)) if h not in (i, j)]
+            in_plane = all(abs(optimum.q[h] - M.q_work[h]) < 1e-9 for h in held)
+            ax.plot(np.degrees(optimum.q[i]), np.degrees(optimum.q[j]), "D", ms=7, mfc="#CC79A7",
+                    mec="k", mew=0.8, clip_on=False, zorder=6,
+                    label=f"optimum{'' if in_plane else ' (projected)'}: {optimum.v_a:.3f}")
         ax.set_xlabel(f"joint angle $q_{i + 1}$ [deg]")
         ax.set_ylabel(f"joint angle $q_{j + 1}$ [deg]")
         ax.grid(False)
@@ -347,4 +388,5 @@ def va_map_figure(M: VaMap, unit: str) -> plt.Figure:
 __all__ = ["setup", "show", "ellipse_figure", "tendon_speed_figure", "facet_polygons",
            "polygon_2d", "circle_2d", "axes3d", "polytope_3d", "equal_3d", "sphere_3d",
            "box_edges", "plane_in_box", "box_and_planes_3d", "VaMap", "va_map", "va_map_figure",
+           "joint_ranges", "GridBest", "grid_search",
            "COLORS", "STYLES"]
