@@ -15,6 +15,7 @@
 design: str = "paper_example2"  # design file (path) or shipped design name
 map_points: int = 31  # grid points per joint axis of the v_a map
 map_span_deg: float = 60.0  # without joint limits: map q_work +- this many degrees
+seed: int = 0  # seed of the optimiser's multi-start/stochastic phases (reported)
 
 # %%
 import numpy as np
@@ -208,27 +209,74 @@ out
 
 # %%
 out = None
+opt = grid = None
+opt_error = ""
 if full_rank:
     vmap = F.va_map(d, points=map_points, span_deg=map_span_deg)
     lo, hi = vmap.ranges
+    try:
+        opt = tendon.best_configuration(d.kinematics, d.A, d.s_max, lo, hi, s_min=d.s_min, seed=seed)
+    except tendon.TendonError as exc:
+        opt_error = str(exc)
+    if n == 3:  # a full grid is cheap for 3 joints (the map shows slices only)
+        grid = F.grid_search(d, lo, hi, map_points)
     rng = ", ".join(f"q{j + 1} ∈ [{a:.0f}°, {b:.0f}°]" for j, (a, b) in enumerate(zip(np.degrees(lo), np.degrees(hi))))
     what = ("over the joint limits of the design file" if vmap.from_limits
             else f"over the working configuration ± {map_span_deg:g}° (the design file has no joint limits)")
     kind = ("a full grid" if n == 2 else
             "slices through the working configuration, one per pair of adjacent joints (the other joints held at q_work)")
+    deg = lambda q: "(" + ", ".join(f"{x:.1f}°" for x in np.degrees(q)) + ")"  # noqa: E731
+    if opt is not None:
+        gain = opt.v_a - vmap.best_va
+        found = (f"**Optimum (NLopt {opt.algorithm}, seed {opt.seed}, {opt.evaluations} evaluations)** "
+                 f"within the same joint ranges: q = {deg(opt.q)} with v<sub>a</sub> = {opt.v_a:.6f} {u}, "
+                 + ("equal to the best sampled point (to 1e-9), which lies on the optimum's ridge."
+                    if abs(gain) <= 1e-9 * max(1.0, abs(opt.v_a)) else
+                    f"{gain:.3g} {u} ({100 * gain / vmap.best_va:.2f} %) above the best sampled point."
+                    if gain > 0 else
+                    f"{-gain:.3g} {u} BELOW the best sampled point (the optimiser missed it)."))
+    else:
+        found = f"**Optimum:** the optimiser failed — {opt_error}"
     out = T.md(f"""## 5. v<sub>a</sub> over the configurations
 
 v<sub>a</sub> sampled {what}: {rng}, {map_points} points per axis, as {kind}.
-Best sampled configuration: q = ({', '.join(f'{x:.1f}°' for x in np.degrees(vmap.best_q))}) with
-v<sub>a</sub> = {vmap.best_va:.4f} {u}; at the working configuration v<sub>a</sub> = {vmap.work_va:.4f} {u}.""")
+Best sampled configuration: q = {deg(vmap.best_q)} with
+v<sub>a</sub> = {vmap.best_va:.4f} {u}; at the working configuration v<sub>a</sub> = {vmap.work_va:.4f} {u}.
+
+{found}""")
 out
 
 # %%
 out = None
 if full_rank:
-    out = F.show(F.va_map_figure(vmap, u),
+    rows = [["working configuration", deg(vmap.q_work), f"{vmap.work_va:.6f}", "1"],
+            [f"best point of the map ({'grid' if n == 2 else 'slices'}, {map_points} per axis)",
+             deg(vmap.best_q), f"{vmap.best_va:.6f}", str(sum(Z.size for Z in vmap.values))]]
+    if grid is not None:
+        rows.append([f"best point of the full grid ({grid.points}³)", deg(grid.q), f"{grid.v_a:.6f}",
+                     str(grid.evaluations)])
+    if opt is not None:
+        rows.append([f"optimiser: {opt.algorithm}, seed {opt.seed}", deg(opt.q), f"{opt.v_a:.6f}",
+                     str(opt.evaluations)])
+    else:
+        rows.append(["optimiser", "failed", "", ""])
+    out = T.table(["configuration", "q", f"v_a [{u}]", "evaluations"], rows,
+                  caption=f"Table 6. Best v_a of the sampled map against the optimiser (NLopt: a global "
+                          f"derivative-free search, then a local polish), over the joint ranges of section 5.",
+                  css="optimum")
+out
+
+# %%
+out = None
+if full_rank:
+    opt_text = ("" if opt is None else
+                f" Diamond: the optimum found by NLopt ({opt.algorithm}, seed {opt.seed}, "
+                f"{opt.evaluations} evaluations), v_a = {opt.v_a:.4f} {u}"
+                + ("." if n == 2 else "; in a slice whose held joints differ from the optimum's it is "
+                   "the optimum's projection (labelled so) and need not lie on a bright cell."))
+    out = F.show(F.va_map_figure(vmap, u, optimum=opt),
                  "Dexterous manipulating velocity v_a over joint angles (heat map"
                  + ("" if n == 2 else "s: slices through the working configuration") + "). Star: best "
-                 "sampled point of each panel; circle: the working configuration. v_a = 0 marks singular "
-                 "configurations where S_v flattens.", "Figure 3")
+                 "sampled point of each panel; circle: the working configuration." + opt_text
+                 + " v_a = 0 marks singular configurations where S_v flattens.", "Figure 3")
 out

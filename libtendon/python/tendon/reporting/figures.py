@@ -278,20 +278,24 @@ class VaMap:
 
 
 def va_map(design: object, points: int = 41, span_deg: float = 60.0,
-           evaluate: Callable[[np.ndarray], float] | None = None, threads: int = 1) -> VaMap:
+           evaluate: Callable[[np.ndarray], float] | None = None, threads: int = 1,
+           pairs: Sequence[tuple[int, int]] | None = None) -> VaMap:
     """Sample v_a over the joint ranges of ``design`` (its joint limits, or
     the working configuration +- ``span_deg`` when it has none).
 
     Each grid (or slice) is one call of the batch API :func:`tendon.dexterity_map`
     (equal to per-configuration :func:`tendon.dexterous_velocity` calls);
-    ``evaluate(q) -> v_a`` replaces it by a plain loop.
+    ``evaluate(q) -> v_a`` replaces it by a plain loop. ``pairs`` chooses the
+    slices (default: the full grid for 2 joints, else each adjacent pair).
     """
     from ..maps import dexterity_map
 
     q0 = np.asarray(design.q, dtype=float)
     n = len(q0)
     lo, hi, from_limits = joint_ranges(design, span_deg)
-    pairs = [(0, 1)] if n == 2 else [(i, i + 1) for i in range(n - 1)]
+    if pairs is None:
+        pairs = [(0, 1)] if n == 2 else [(i, i + 1) for i in range(n - 1)]
+    pairs = [tuple(p) for p in pairs]
     grids, values = [], []
     best_va, best_q = -np.inf, q0.copy()
     for i, j in pairs:
@@ -348,13 +352,14 @@ def grid_search(design: object, lo: np.ndarray, hi: np.ndarray, points: int) -> 
     return GridBest(Q[k].copy(), float(Z[k]), points, len(Q))
 
 
-def va_map_figure(M: VaMap, unit: str, optimum: object | None = None) -> plt.Figure:
+def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
+                  work_label: str = "working q", width: float = 3.3) -> plt.Figure:
     """Heat map(s) of v_a with the best sampled point (star), the working
     configuration (circle) and, if given, the optimiser's optimum
     (:class:`tendon.BestConfiguration`, diamond; in a slice its projection
     when the held joints differ from the optimum's)."""
     k = len(M.pairs)
-    fig, axes = plt.subplots(1, k, figsize=(min(3.3 * k, 10.0), 3.8 if optimum is not None else 3.6),
+    fig, axes = plt.subplots(1, k, figsize=(min(width * k, 10.0), 3.8 if optimum is not None else 3.6),
                              squeeze=False, layout="constrained")
     vmax = max(float(np.max(Z)) for Z in M.values)
     if optimum is not None:
@@ -369,7 +374,7 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None) -> plt.Fig
         ax.plot(np.degrees(gi[a]), np.degrees(gj[b]), "*", ms=12, mfc="#E69F00", mec="k",
                 mew=0.8, label=f"best in slice: {Z[a, b]:.3f}")
         ax.plot(np.degrees(M.q_work[i]), np.degrees(M.q_work[j]), "o", ms=6, mfc="w", mec="k",
-                label=f"working q: {M.work_va:.3f}")
+                label=f"{work_label}: {M.work_va:.3f}")
         if optimum is not None:
             held = [h for h in range(len(M.q_work)) if h not in (i, j)]
             in_plane = all(abs(optimum.q[h] - M.q_work[h]) < 1e-9 for h in held)
