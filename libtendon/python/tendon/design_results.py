@@ -21,6 +21,11 @@ from .kinematics import jacobian
 #: Relative tolerances for golden comparisons.
 TOLERANCES = {"v_a": 1e-6, "q": 1e-4, "radii": 1e-6, "residual": 1e-8}
 
+#: Radius bounds of Example 1 too tight for isotropy: c absorbs the scale of
+#: the radii, so only their ratios matter, and [0.5, 0.6] allows ratios up to
+#: 1.2 while A_k1's are 2 (2.309 / 1.155).
+TIGHT_BOUNDS = (0.5, 0.6)
+
 
 def _shipped(name: str):
     return load_design(resources.files("tendon") / "designs" / f"{name}.yaml")
@@ -63,7 +68,82 @@ def example1_isotropic_radii(seed: int = 0, objective: str = "nominal") -> dict[
     }
 
 
+def smallest_residual_on_grid(J: np.ndarray, pattern: np.ndarray, r_min: float, r_max: float,
+                              points: int = 9) -> float:
+    """Independent evidence for an infeasible case: the smallest isotropy
+    residual ||c^2 A^T A - J^T J||_F / ||J^T J||_F (best c for each set) over
+    a grid of ``points`` values per radius in [r_min, r_max], ignoring the
+    tension margin (so a bound for the constrained problem too)."""
+    pattern = np.asarray(pattern)
+    nz = np.flatnonzero(pattern)
+    vals = np.linspace(r_min, r_max, points)
+    R = np.stack(np.meshgrid(*[vals] * len(nz), indexing="ij"), axis=-1).reshape(-1, len(nz))
+    A = np.zeros((len(R), pattern.size))
+    A[:, nz] = R * pattern.ravel()[nz]
+    A = A.reshape(len(R), *pattern.shape)
+    W = np.einsum("kij,kil->kjl", A, A)
+    G = J.T @ J
+    c2 = np.einsum("kjl,jl->k", W, G) / np.einsum("kjl,kjl->k", W, W)
+    res = np.linalg.norm(c2[:, None, None] * W - G, axis=(1, 2)) / np.linalg.norm(G)
+    return float(res.min())
+
+
+def example1_tight_bounds(seed: int = 0) -> dict[str, Any]:
+    """Example 1's routing with radii in :data:`TIGHT_BOUNDS`: reported infeasible."""
+    k1 = _shipped("paper_example1_k1")
+    J = jacobian(k1.kinematics, k1.q)
+    pattern = np.sign(k1.A).astype(int)
+    lo, hi = TIGHT_BOUNDS
+    res = isotropic_radii(J, pattern, lo, hi, seed=seed)
+    return {
+        "feasible": res.feasible, "bounds": [lo, hi], "residual": res.residual,
+        "radii": res.radii.tolist(), "message": res.message, "seed": res.seed,
+        "n_starts": res.n_starts, "solver_status": res.solver_status_name,
+        "grid_points": 9, "grid_smallest_residual": smallest_residual_on_grid(J, pattern, lo, hi, 9),
+        "tolerance": {"residual": 1e-4},
+    }
+
+
 def beyond_the_paper(seed: int = 0) -> dict[str, Any]:
-    """Both results, for the paper report's "beyond the paper" section."""
+    """All three results, for the paper report's "beyond the paper" section."""
     return {"example2_best_configuration": example2_best_configuration(seed),
-            "example1_isotropic_radii": example1_isotropic_radii(seed)}
+            "example1_isotropic_radii": example1_isotropic_radii(seed),
+            "example1_tight_bounds": example1_tight_bounds(seed)}
+
+
+def golden_entries(seed: int = 0) -> dict[str, dict[str, Any]]:
+    """The design-tool results the nightly suite compares with golden values:
+    per entry ``values`` (only what a fixed seed makes deterministic, plus the
+    seed and algorithm, compared exactly) and ``tolerances`` that fit an
+    optimiser (``abs(new - old) <= tol * max(1, abs(old))``)."""
+    b = example2_best_configuration(seed)
+    r = example1_isotropic_radii(seed)
+    t = example1_tight_bounds(seed)
+    t_pos = bool(np.all(np.asarray(r["tension_vector"]) > 0))
+    return {
+        "paper_example2 best_configuration (NLopt)": {
+            "values": {"v_a": b["v_a"], "q[1:]": b["q_rad"][1:], "algorithm": b["algorithm"],
+                       "seed": b["seed"]},
+            "tolerances": {"v_a": TOLERANCES["v_a"], "q[1:]": TOLERANCES["q"], "algorithm": 0,
+                           "seed": 0},
+            "note": "q[0] (abduction) does not change v_a, so it is not compared; q in rad",
+        },
+        "paper_example1 isotropic_radii (Ipopt)": {
+            "values": {"feasible": r["feasible"], "c": r["c"], "radii": r["radii"],
+                       "residual": r["residual"], "check_residual": r["check_residual"],
+                       "tension_vector": r["tension_vector"], "tension_positive": t_pos,
+                       "seed": r["seed"], "n_starts": r["n_starts"]},
+            "tolerances": {"feasible": 0, "c": TOLERANCES["radii"], "radii": TOLERANCES["radii"],
+                           "residual": TOLERANCES["residual"], "check_residual": TOLERANCES["residual"],
+                           "tension_vector": TOLERANCES["radii"], "tension_positive": 0, "seed": 0,
+                           "n_starts": 0},
+            "note": "routing of A_k1 at (30, 135) deg, radii in [0.5, 5] closest to A_k2's",
+        },
+        "paper_example1 tight bounds (Ipopt)": {
+            "values": {"feasible": t["feasible"], "residual": t["residual"], "seed": t["seed"],
+                       "n_starts": t["n_starts"]},
+            "tolerances": {"feasible": 0, "residual": t["tolerance"]["residual"], "seed": 0,
+                           "n_starts": 0},
+            "note": f"radii in {list(TIGHT_BOUNDS)}: must stay infeasible; residual = smallest found",
+        },
+    }

@@ -74,7 +74,7 @@ def _run(args: argparse.Namespace) -> int:
         if args.update_golden:
             suite = params.get("suite") or list(G.SUITE)
             G.write_golden(gpath, suite)
-            _say(f"golden values of {len(suite)} designs rewritten in {gpath}; review them "
+            _say(f"golden values of {len(suite)} designs and the design tools rewritten in {gpath}; review them "
                  "with git diff before committing")
         extra = ("nightly.json",)
 

@@ -7,6 +7,12 @@ file's ``tolerances``. Vertex sets compare by count and by the Hausdorff
 distance between the two sets (vertex order does not matter); booleans and
 counts must be equal. ``tendon report nightly --update-golden`` rewrites the
 values from the current library and keeps the tolerances.
+
+The file's ``design_tools`` section holds the results of the design tools on
+the paper's examples (:func:`tendon.design_results.golden_entries`: NLopt's
+best configuration, Ipopt's isotropic radius set and a case it must report
+infeasible), each entry with its own ``tolerances`` that fit an optimiser;
+seeds, algorithms and verdicts compare exactly.
 """
 
 from __future__ import annotations
@@ -73,6 +79,8 @@ class Check:
 def _short(x: Any) -> str:
     if x is None:
         return "none"
+    if isinstance(x, str):
+        return x
     if isinstance(x, bool):
         return "yes" if x else "no"
     if isinstance(x, (int, float)):
@@ -88,6 +96,8 @@ def difference(quantity: str, computed: Any, golden: Any) -> float:
     shapes or kinds differ."""
     if computed is None or golden is None:
         return 0.0 if computed is None and golden is None else np.inf
+    if isinstance(golden, str) or isinstance(computed, str):
+        return 0.0 if computed == golden else 1.0
     if isinstance(golden, (bool, int)):
         return 0.0 if computed == golden else 1.0
     c, g = np.asarray(computed, dtype=float), np.asarray(golden, dtype=float)
@@ -124,6 +134,42 @@ def compare(golden: dict[str, Any], suite: tuple[str, ...] | list[str]) -> list[
     return out
 
 
+def compare_design_tools(golden: dict[str, Any]) -> list[Check]:
+    """The design-tool entries (seed 0) against the golden file's ``design_tools``;
+    an entry missing on either side fails."""
+    from ..design_results import golden_entries
+
+    computed = golden_entries()
+    gold = golden.get("design_tools", {})
+    out = []
+    for name in list(computed) + [k for k in gold if k not in computed]:
+        g, c = gold.get(name), computed.get(name)
+        if g is None or c is None:
+            out.append(Check(name, "(golden values)" if g is None else "(not computed)",
+                             "missing" if g is None else "present", "-", np.inf, 0, False))
+            continue
+        tols = {**c["tolerances"], **g.get("tolerances", {})}
+        gv_all, cv_all = g.get("values", {}), c["values"]
+        for key in list(cv_all) + [k for k in gv_all if k not in cv_all]:
+            gv, cv = gv_all.get(key), cv_all.get(key, "(not computed)")
+            if key not in gv_all:
+                gv = "(no golden value)"
+            diff = difference(key, cv, gv)
+            tol = float(tols.get(key, 0.0))
+            out.append(Check(name, key, _short(gv), _short(cv), diff, tol, bool(diff <= tol)))
+    return out
+
+
+def design_tools_golden(old: dict[str, Any]) -> dict[str, Any]:
+    """Fresh design-tool entries, keeping the tolerances stated in ``old``."""
+    from ..design_results import golden_entries
+
+    new = golden_entries()
+    for name, entry in new.items():
+        entry["tolerances"].update(old.get(name, {}).get("tolerances", {}))
+    return new
+
+
 def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, Any]:
     """Recompute the golden values of ``suite`` and write them to ``path``,
     keeping the tolerances of an existing file."""
@@ -132,10 +178,13 @@ def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, An
     old = json.loads(path.read_text()) if path.exists() else {}
     data = {
         "about": "Golden values for `tendon report nightly`; refresh on purpose with "
-                 "`tendon report nightly --update-golden` and review the diff.",
+                 "`tendon report nightly --update-golden` and review the diff. A check passes when "
+                 "max|computed - golden| / max(1, max|golden|) <= tol; each design_tools entry "
+                 "(optimiser results, seed 0) states its own tolerances.",
         "libtendon": __version__,
         "tolerances": {**DEFAULT_TOLERANCES, **old.get("tolerances", {})},
         "designs": {name: quantities(name) for name in suite},
+        "design_tools": design_tools_golden(old.get("design_tools", {})),
     }
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
@@ -143,4 +192,4 @@ def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, An
 
 
 __all__ = ["SUITE", "DEFAULT_TOLERANCES", "quantities", "Check", "difference", "compare",
-           "write_golden"]
+           "compare_design_tools", "design_tools_golden", "write_golden"]
