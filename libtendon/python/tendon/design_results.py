@@ -31,12 +31,15 @@ def _shipped(name: str):
     return load_design(resources.files("tendon") / "designs" / f"{name}.yaml")
 
 
-def example2_best_configuration(seed: int = 0) -> dict[str, Any]:
-    """The configuration of largest v_a of Example 2's finger within its joint limits.
+def example2_best_configuration(seed: int = 0, design: Any = None) -> dict[str, Any]:
+    """The configuration of largest v_a of Example 2's finger within its joint limits
+    (``design``: a loaded design instead of the shipped ``paper_example2``).
 
     The abduction angle q[0] only rotates S_v about the abduction axis, so v_a
     does not depend on it: compare golden values on v_a and q[1:] only."""
-    d = _shipped("paper_example2")
+    d = _shipped("paper_example2") if design is None else design
+    if d.q_min is None or d.q_max is None:
+        raise ValueError(f"design {d.name!r} has no joint limits to search within")
     best = best_configuration(d.kinematics, d.A, d.s_max, d.q_min, d.q_max, s_min=d.s_min, seed=seed)
     J = jacobian(d.kinematics, d.q)
     from .polytope import dexterous_velocity
@@ -44,19 +47,26 @@ def example2_best_configuration(seed: int = 0) -> dict[str, Any]:
     return {
         "design": d.name, "q_rad": best.q.tolist(), "q_deg": np.degrees(best.q).tolist(),
         "v_a": best.v_a, "v_a_at_paper_configuration": dexterous_velocity(d.A, J, d.s_max, d.s_min),
+        "q_paper_rad": np.asarray(d.q, float).tolist(),
+        "q_min_rad": np.asarray(d.q_min, float).tolist(), "q_max_rad": np.asarray(d.q_max, float).tolist(),
         "evaluations": best.evaluations, "algorithm": best.algorithm, "seed": best.seed,
+        "message": best.message,
         "tolerance": {"v_a": TOLERANCES["v_a"], "q[1:]": TOLERANCES["q"]},
     }
 
 
-def example1_isotropic_radii(seed: int = 0, objective: str = "nominal") -> dict[str, Any]:
+def example1_isotropic_radii(seed: int = 0, objective: str = "nominal", k1: Any = None,
+                             k2: Any = None, bounds: tuple[float, float] = (0.5, 5.0)) -> dict[str, Any]:
     """An isotropic radius set for Example 1's routing at (30, 135) deg, radii in
-    [0.5, 5], closest to the radii of A_k2 (which is not isotropic)."""
-    k1, k2 = _shipped("paper_example1_k1"), _shipped("paper_example1_k2")
+    ``bounds`` (default [0.5, 5]), closest to the radii of A_k2 (which is not
+    isotropic). ``k1``, ``k2``: loaded designs instead of the shipped ones."""
+    k1 = _shipped("paper_example1_k1") if k1 is None else k1
+    k2 = _shipped("paper_example1_k2") if k2 is None else k2
     J = jacobian(k1.kinematics, k1.q)
     pattern = np.sign(k1.A).astype(int)
     nominal = np.abs(k2.A[k2.A != 0])
-    res = isotropic_radii(J, pattern, 0.5, 5.0, r_nominal=nominal, objective=objective, seed=seed)
+    res = isotropic_radii(J, pattern, bounds[0], bounds[1], r_nominal=nominal, objective=objective,
+                          seed=seed)
     return {
         "feasible": res.feasible, "A": res.A.tolist(), "radii": res.radii.tolist(),
         "nominal_radii": nominal.tolist(), "c": res.c, "residual": res.residual,
@@ -64,6 +74,8 @@ def example1_isotropic_radii(seed: int = 0, objective: str = "nominal") -> dict[
         "A_k2_residual": isotropy(k2.A, J).residual,
         "tension_vector": res.tension_vector.tolist(), "tension_margin": res.tension_margin,
         "seed": res.seed, "n_starts": res.n_starts, "solver_status": res.solver_status_name,
+        "iterations": res.iterations, "bounds": list(bounds), "objective": objective,
+        "message": res.message, "J": J.tolist(),
         "tolerance": {"radii": TOLERANCES["radii"], "residual": TOLERANCES["residual"]},
     }
 
@@ -88,12 +100,13 @@ def smallest_residual_on_grid(J: np.ndarray, pattern: np.ndarray, r_min: float, 
     return float(res.min())
 
 
-def example1_tight_bounds(seed: int = 0) -> dict[str, Any]:
-    """Example 1's routing with radii in :data:`TIGHT_BOUNDS`: reported infeasible."""
-    k1 = _shipped("paper_example1_k1")
+def example1_tight_bounds(seed: int = 0, k1: Any = None,
+                          bounds: tuple[float, float] = TIGHT_BOUNDS) -> dict[str, Any]:
+    """Example 1's routing with radii in ``bounds`` (:data:`TIGHT_BOUNDS`): reported infeasible."""
+    k1 = _shipped("paper_example1_k1") if k1 is None else k1
     J = jacobian(k1.kinematics, k1.q)
     pattern = np.sign(k1.A).astype(int)
-    lo, hi = TIGHT_BOUNDS
+    lo, hi = bounds
     res = isotropic_radii(J, pattern, lo, hi, seed=seed)
     return {
         "feasible": res.feasible, "bounds": [lo, hi], "residual": res.residual,

@@ -353,7 +353,8 @@ def grid_search(design: object, lo: np.ndarray, hi: np.ndarray, points: int) -> 
 
 
 def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
-                  work_label: str = "working q", width: float = 3.3) -> plt.Figure:
+                  work_label: str = "working q", width: float = 3.3,
+                  optimum_label: str | None = None) -> plt.Figure:
     """Heat map(s) of v_a with the best sampled point (star), the working
     configuration (circle) and, if given, the optimiser's optimum
     (:class:`tendon.BestConfiguration`, diamond; in a slice its projection
@@ -366,21 +367,22 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
         vmax = max(vmax, float(optimum.v_a))
     im = None
     for ax, (i, j), (gi, gj), Z in zip(axes[0], M.pairs, M.grids, M.values):
+        # Rasterised: vector cells leave white seams between them in PDF viewers.
         im = ax.pcolormesh(np.degrees(gi), np.degrees(gj), Z.T, shading="nearest",
-                           cmap="viridis", vmin=0, vmax=vmax)
+                           cmap="viridis", vmin=0, vmax=vmax, rasterized=True)
         ax.contour(np.degrees(gi), np.degrees(gj), Z.T, levels=6, colors="w", linewidths=0.4,
                    alpha=0.7)
         a, b = np.unravel_index(np.argmax(Z), Z.shape)
-        ax.plot(np.degrees(gi[a]), np.degrees(gj[b]), "*", ms=12, mfc="#E69F00", mec="k",
-                mew=0.8, label=f"best in slice: {Z[a, b]:.3f}")
+        ax.plot(np.degrees(gi[a]), np.degrees(gj[b]), "*", ms=11, mfc="#E69F00", mec="k",
+                mew=0.8, zorder=7, clip_on=False, label=f"best in slice: {Z[a, b]:.3f}")
         ax.plot(np.degrees(M.q_work[i]), np.degrees(M.q_work[j]), "o", ms=6, mfc="w", mec="k",
                 label=f"{work_label}: {M.work_va:.3f}")
         if optimum is not None:
             held = [h for h in range(len(M.q_work)) if h not in (i, j)]
             in_plane = all(abs(optimum.q[h] - M.q_work[h]) < 1e-9 for h in held)
-            ax.plot(np.degrees(optimum.q[i]), np.degrees(optimum.q[j]), "D", ms=7, mfc="#CC79A7",
-                    mec="k", mew=0.8, clip_on=False, zorder=6,
-                    label=f"optimum{'' if in_plane else ' (projected)'}: {optimum.v_a:.3f}")
+            name = optimum_label or f"optimum{'' if in_plane else ' (projected)'}"
+            ax.plot(np.degrees(optimum.q[i]), np.degrees(optimum.q[j]), "D", ms=11, mfc="#CC79A7",
+                    mec="k", mew=0.8, clip_on=False, zorder=6, label=f"{name}: {optimum.v_a:.3f}")
         ax.set_xlabel(f"joint angle $q_{i + 1}$ [deg]")
         ax.set_ylabel(f"joint angle $q_{j + 1}$ [deg]")
         ax.grid(False)

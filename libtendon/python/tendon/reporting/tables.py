@@ -30,6 +30,15 @@ def vec(v: Iterable[float], prec: int = 4) -> str:
     return "(" + ", ".join(num(x, prec) for x in v) + ")"
 
 
+def latex_sci(x: float, prec: int = 1) -> str:
+    r"""LaTeX scientific notation, ``3.6\times10^{-17}`` (``0`` for zero)."""
+    v = float(x)
+    if v == 0 or not np.isfinite(v):
+        return num(v, prec)
+    m, e = f"{v:.{prec}e}".split("e")
+    return rf"{m}\times10^{{{int(e)}}}"
+
+
 def latex_matrix(M: np.ndarray, prec: int = 4) -> str:
     r"""A matrix as LaTeX ``\begin{bmatrix}`` (for display maths in Markdown)."""
     M = np.atleast_2d(np.asarray(M, dtype=float))
