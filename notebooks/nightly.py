@@ -82,5 +82,5 @@ if tool_checks:
                     T.verdict_badge(c.passed)] for c in tool_checks],
                   caption="Table 3. Results of the design tools on the paper's examples (seed 0) against "
                           "their golden values, at the tolerances stated per entry in the golden file.",
-                  row_classes=["" if c.passed else "fail" for c in tool_checks])
+                  row_classes=["" if c.passed else "fail" for c in tool_checks], css="design-tools")
 out

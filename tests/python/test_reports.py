@@ -104,11 +104,56 @@ def test_paper_html_is_self_contained(paper):
     assert not re.search(r"""<(script|link|img)[^>]+(src|href)=["']https?:""", html)
     assert "file:///usr/share/javascript/mathjax/MathJax.js" in html
     assert "import tendon" not in html and "F.show(" not in html  # readers see no code
-    assert html.count('<figure class="tendon-figure"><svg') == 5
-    for k in (1, 2, 3, 4, 5):
+    assert html.count('<figure class="tendon-figure"><svg') == 7
+    for k in (1, 2, 3, 4, 5, 6, 7):
         assert f"Figure R{k}." in html
     for paper_fig in ("paper figure 3", "paper figure 4", "paper figure 6"):
         assert f"Regenerates {paper_fig}" in html
+
+
+def test_paper_beyond_the_paper_best_configuration(paper):
+    """Section 6.1's numbers are those of a direct best_configuration call."""
+    html = " ".join((paper[0] / "paper.html").read_text().split())
+    d = load_design("paper_example2")
+    best = tendon.best_configuration(d.kinematics, d.A, d.s_max, d.q_min, d.q_max, s_min=d.s_min, seed=0)
+    at_paper = tendon.dexterous_velocity(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
+    assert best.v_a > at_paper
+    q = ", ".join(f"{x:.2f}°" for x in np.degrees(best.q))
+    assert (f"best configuration q = ({q}) with v<sub>a</sub> = {best.v_a:.6f} mm/s" in html)
+    assert f"{best.algorithm}, seed 0, {best.evaluations} evaluations" in html
+    rows = table_rows(html, "beyond-config")
+    assert [r[0] for r in rows] == ["paper (Example 2)", f"best: {best.algorithm}, seed 0", "difference"]
+    assert float(rows[0][4]) == pytest.approx(at_paper, abs=1e-6)
+    assert float(rows[1][4]) == pytest.approx(best.v_a, abs=1e-6)
+    np.testing.assert_allclose([float(x) for x in rows[1][2:4]], np.degrees(best.q[1:]), atol=5e-3)
+    assert "Figure R6." in html and "NLopt's optimum" in html
+
+
+def test_paper_beyond_the_paper_isotropic_radii(paper):
+    """Section 6.2/6.3 show the set a direct isotropic_radii call finds, which
+    passes the independent check, and the tight bounds reported infeasible."""
+    html = flat = " ".join((paper[0] / "paper.html").read_text().split())
+    k1, k2 = load_design("paper_example1_k1"), load_design("paper_example1_k2")
+    J = tendon.jacobian(k1.kinematics, k1.q)
+    pattern = np.sign(k1.A).astype(int)
+    res = tendon.isotropic_radii(J, pattern, 0.5, 5.0, r_nominal=np.abs(k2.A[k2.A != 0]), seed=0)
+    assert res.feasible
+    W, G = res.A.T @ res.A, J.T @ J
+    assert np.linalg.norm(res.c ** 2 * W - G) / np.linalg.norm(G) <= 1e-8
+    assert np.all(res.tension_vector > 0) and np.allclose(res.A.T @ res.tension_vector, 0, atol=1e-9)
+    rows = table_rows(html, "beyond-radii")
+    shown = [float(r[3]) for r in rows[:5]]
+    np.testing.assert_allclose(shown, res.A[pattern != 0], atol=5e-5)
+    assert rows[5][0] == "c" and float(rows[5][3]) == pytest.approx(res.c, abs=5e-5)
+    assert f"c = {res.c:.6f}" in html
+    t = "(" + ", ".join(f"{x:.4f}" for x in res.tension_vector) + ")"
+    assert f"tension vector $t = {t}$" in html
+    assert "<strong>passes</strong> the check" in html and "From 8 starts (seed 0; Ipopt Solve_Succeeded)" in html
+    tight = tendon.isotropic_radii(J, pattern, 0.5, 0.6, seed=0)
+    assert not tight.feasible
+    assert "the tool reports <strong>infeasible</strong>" in flat
+    assert htmllib.escape(tight.message, quote=False) in flat
+    assert f"no lower than Ipopt's {tight.residual:.3e}" in flat
 
 
 def test_paper_pdf_has_the_same_vertex_table(paper_text):
@@ -160,6 +205,15 @@ def test_review_default_design(reviews):
     assert len(table_rows(html, "vertices")) == 12
     assert len(table_rows(html, "facets")) == 8
     assert "Best sampled configuration" in html and "Figure 3." in html
+    # The optimiser's optimum within the joint limits, from a direct call.
+    d = load_design("paper_example2")
+    opt = tendon.best_configuration(d.kinematics, d.A, d.s_max, d.q_min, d.q_max, s_min=d.s_min, seed=0)
+    rows = table_rows(html, "optimum")
+    assert rows[-1][0] == f"optimiser: {opt.algorithm}, seed 0"
+    assert rows[-1][2] == f"{opt.v_a:.6f}" and rows[-1][3] == str(opt.evaluations)
+    assert float(rows[-1][2]) >= max(float(r[2]) for r in rows[:-1]) - 1e-9  # no worse than the grids
+    assert f"v<sub>a</sub> = {opt.v_a:.6f} mm/s" in html
+    assert "Diamond: the optimum found by NLopt" in html
 
 
 def test_review_of_the_four_joint_finger(reviews):
@@ -172,6 +226,9 @@ def test_review_of_the_four_joint_finger(reviews):
     assert html.count('<figure class="tendon-figure">') == 3
     assert "4-dimensional" in html
     assert len(table_rows(html, "facets")) == 14
+    rows = table_rows(html, "optimum")
+    assert rows[-1][0].startswith("optimiser: GN_DIRECT_L + LN_SBPLX, seed 0")
+    assert float(rows[-1][2]) >= float(rows[1][2])  # at least the best sampled point
 
 
 def test_review_of_an_uncontrollable_design_says_why(reviews):
@@ -214,6 +271,44 @@ def test_nightly_passes_on_the_golden_suite(nightly):
     assert summary["passed"] and summary["checked"] >= 50
     html = (out / "nightly.html").read_text()
     assert "PASS: all" in html and (out / "nightly.pdf").exists()
+
+
+def test_nightly_checks_the_design_tools(nightly):
+    """The golden file holds the design tools' results with per-entry tolerances,
+    and the nightly report checks each of them (and they pass)."""
+    from tendon.design_results import golden_entries
+
+    out, proc = nightly
+    gold = json.loads((ROOT / "reports/golden/nightly.json").read_text())["design_tools"]
+    computed = golden_entries()
+    assert set(gold) == set(computed) == {"paper_example2 best_configuration (NLopt)",
+                                          "paper_example1 isotropic_radii (Ipopt)",
+                                          "paper_example1 tight bounds (Ipopt)"}
+    for name, entry in gold.items():
+        assert set(entry["values"]) == set(entry["tolerances"]) == set(computed[name]["values"])
+    best = gold["paper_example2 best_configuration (NLopt)"]
+    assert best["tolerances"]["v_a"] == 1e-6 and best["tolerances"]["q[1:]"] == 1e-4
+    assert len(best["values"]["q[1:]"]) == 2  # q[0] does not change v_a: not compared
+    iso = gold["paper_example1 isotropic_radii (Ipopt)"]["values"]
+    assert iso["feasible"] and iso["tension_positive"] and iso["residual"] <= 1e-8
+    assert gold["paper_example1 tight bounds (Ipopt)"]["values"]["feasible"] is False
+    rows = table_rows((out / "nightly.html").read_text(), "design-tools")
+    assert len(rows) == sum(len(e["values"]) for e in gold.values())
+    assert {r[0] for r in rows} == set(gold) and all(r[-1] == "PASS" for r in rows)
+
+
+def test_nightly_fails_when_a_design_tool_golden_value_is_perturbed(tmp_path):
+    gold = json.loads((ROOT / "reports/golden/nightly.json").read_text())
+    gold["design_tools"]["paper_example2 best_configuration (NLopt)"]["values"]["v_a"] += 1e-4
+    gold["design_tools"]["paper_example1 tight bounds (Ipopt)"]["values"]["feasible"] = True
+    f = tmp_path / "golden.json"
+    f.write_text(json.dumps(gold))
+    proc = tendon_cli("report", "nightly", "--out", str(tmp_path / "out"), "--no-pdf",
+                      "-p", f"golden={f}", "-p", "suite=[paper_example2]", check=False)
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert "REGRESSION paper_example2 best_configuration (NLopt) v_a" in proc.stdout
+    assert "REGRESSION paper_example1 tight bounds (Ipopt) feasible" in proc.stdout
+    assert "2 of" in proc.stdout
 
 
 def test_nightly_fails_when_a_golden_value_is_perturbed(tmp_path):
