@@ -71,7 +71,7 @@ T.table(["design", "quantity", "golden", "computed", "difference", "tol", "resul
           "inf" if not np.isfinite(c.difference) else f"{c.difference:.2e}", f"{c.tol:g}",
           T.verdict_badge(c.passed)] for c in design_checks],
         caption="Table 2. Every check of the designs, pass or fail, with its difference.",
-        row_classes=["" if c.passed else "fail" for c in design_checks])
+        row_classes=["" if c.passed else "fail" for c in design_checks], css="wrap-text")
 
 # %%
 out = None
@@ -82,5 +82,5 @@ if tool_checks:
                     T.verdict_badge(c.passed)] for c in tool_checks],
                   caption="Table 3. Results of the design tools on the paper's examples (seed 0) against "
                           "their golden values, at the tolerances stated per entry in the golden file.",
-                  row_classes=["" if c.passed else "fail" for c in tool_checks], css="design-tools")
+                  row_classes=["" if c.passed else "fail" for c in tool_checks], css="design-tools wrap-text")
 out

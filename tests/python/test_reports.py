@@ -292,7 +292,7 @@ def test_nightly_checks_the_design_tools(nightly):
     iso = gold["paper_example1 isotropic_radii (Ipopt)"]["values"]
     assert iso["feasible"] and iso["tension_positive"] and iso["residual"] <= 1e-8
     assert gold["paper_example1 tight bounds (Ipopt)"]["values"]["feasible"] is False
-    rows = table_rows((out / "nightly.html").read_text(), "design-tools")
+    rows = table_rows((out / "nightly.html").read_text(), "design-tools wrap-text")
     assert len(rows) == sum(len(e["values"]) for e in gold.values())
     assert {r[0] for r in rows} == set(gold) and all(r[-1] == "PASS" for r in rows)
 
