@@ -191,7 +191,16 @@ double square_va(int m, int n, const double *A, const double *J, const double *l
         if (flat) *flat = true;
         return 0.0;
     }
-    return closed_form<NN>(m, n, A, Jw, inv, eJ, lo, hi, rank_tol, flat, row);
+    const double va = closed_form<NN>(m, n, A, Jw, inv, eJ, lo, hi, rank_tol, flat, row);
+    // Every row of A J^-1 of zero or non-finite norm: impossible for a J that
+    // is invertible in floating point, so J is numerically singular in a way
+    // the rcond test missed (rows of 1e-300 next to 10, found by fuzzing): the
+    // fingertip polytope is flat there, as the polytope path reports.
+    if (!std::isfinite(va)) {
+        if (flat) *flat = true;
+        return 0.0;
+    }
+    return va;
 }
 
 }  // namespace

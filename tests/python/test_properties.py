@@ -188,3 +188,19 @@ def test_coordination_relation_holds():
         B2 = tendon.coordination(A, independent=[m - 1, 0, 1])
         assert B2.independent == (m - 1, 0, 1)
         np.testing.assert_allclose(s[list(B2.dependent)], B2 @ s[list(B2.independent)], atol=1e-10)
+
+
+def test_fast_va_on_numerically_singular_jacobian_is_zero_not_inf():
+    """Found by fuzzing the merged map kernel: rows of 1e-300 next to 10.6 make
+    J numerically rank 1; v_a must be 0 (flat), as the polytope says, not inf."""
+    A = np.array([[17.75, 17.75, -15.75, 0], [17.75, 17.75, 31.75, 17.75],
+                  [17.75, 17.75, 17.75, 31.75], [31.75, -19.0, 31.75, 31.75],
+                  [31.75, 31.75, -1e-300, -1e-300], [-1e-300, -16, -16, -16]])
+    J = np.full((4, 4), -1e-300)
+    J[0, 0] = 10.625
+    lo, hi = np.full(6, -1e-300), np.zeros(6)
+    P = tendon.velocity_polytope(A, J, hi, lo)
+    assert P.flat and P.v_a == 0.0
+    assert tendon.dexterous_velocity(A, J, hi, lo) == 0.0
+    m = tendon.dexterity_map(("dh", [[0, 0, 0, 0]] * 4), A, np.ones(6), np.zeros((1, 4)))
+    assert np.all(np.isfinite(m.v_a))
