@@ -70,3 +70,13 @@ def test_bad_key_is_one_line_exit_2(tmp_path):
     r = run("analyze", str(p))
     assert r.returncode == 2
     assert r.stderr.strip() == f"tendon: error: {p}: key 'configuration.unit': is missing"
+
+
+def test_closed_pipe_is_not_a_traceback():
+    """`tendon analyze X | head -1`: the reader leaves early; no traceback."""
+    p = subprocess.Popen([sys.executable, "-m", "tendon.cli", "analyze", "finger4"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdout.close()  # before the child (still importing) writes: its write gets EPIPE
+    err = p.stderr.read().decode()
+    p.wait()
+    assert "Traceback" not in err and p.returncode == 0

@@ -102,6 +102,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("tendon: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # `tendon analyze X | head`: the reader left; no traceback, and keep
+        # Python from complaining again when it flushes stdout at exit.
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":
