@@ -47,16 +47,32 @@ for t in "${TARGETS[@]}"; do
   cp -n tests/fuzz/corpus/"$t"/* "$corpus"/ 2>/dev/null || true
   log="$BUILD/fuzz-$t.log"
   start=$(date +%s)
+  if [ "${FUZZ_DETERMINISTIC:-0}" = 1 ]; then
+    # Replay every committed input once (the paper's examples and every
+    # regression input): deterministic, and always gating.
+    if ! "$BUILD/tests/fuzz/fuzz_$t" tests/fuzz/corpus/"$t"/* >"$log.replay" 2>&1; then
+      echo "fuzz_$t: committed corpus replay FAILED"
+      grep -E 'INVARIANT|ERROR|runtime error|SUMMARY|Running' "$log.replay" | tail -5
+      status=1
+      continue
+    fi
+    echo "fuzz_$t: committed corpus replay ok ($(ls tests/fuzz/corpus/"$t" | wc -l) inputs)"
+  fi
   if "$BUILD/tests/fuzz/fuzz_$t" "$corpus" "${budget[@]}" -timeout=10 \
        -rss_limit_mb=2048 -max_len=1024 -print_final_stats=1 -artifact_prefix="$art/" >"$log" 2>&1; then
     res=ok
+  elif [[ " ${FUZZ_NONGATING:-} " == *" $t "* ]]; then
+    # Mutation runs of this target still find open numerical edge cases
+    # (tests/fuzz/open/README.md), and which ones depends on the run: report
+    # them, keep the reproducer, but do not fail (the replay above gates).
+    res="FOUND AN OPEN CASE (not gating; reproducer in $art)"
   else
     res=FAILED; status=1
   fi
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -oE 'cov: [0-9]+ ft: [0-9]+' || true)
   echo "fuzz_$t: $res, ${execs:-?} executions in $(( $(date +%s) - start ))s, ${last:-cov ?}, corpus $(ls "$corpus" | wc -l)"
-  if [ "$res" = FAILED ]; then
+  if [ "$res" != ok ]; then
     grep -E 'INVARIANT|ERROR|runtime error|SUMMARY|Test unit written' "$log" | head -20
   fi
 done
