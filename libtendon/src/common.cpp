@@ -78,10 +78,45 @@ void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &
     }
 }
 
+namespace {
+template <int N>
+Vec fixed_singular_values(const Eigen::Ref<const Mat> &M) {
+    const Eigen::Matrix<double, N, N> F = M;
+    return Eigen::JacobiSVD<Eigen::Matrix<double, N, N>>(F).singularValues();
+}
+}  // namespace
+
+Vec singular_values(const Eigen::Ref<const Mat> &M) {
+    // A tall matrix has the singular values of the R of its QR (Householder
+    // QR is backward stable), which is square: the fixed-size path below
+    // applies to every structure matrix of a finger with up to 4 joints.
+    if (M.rows() > M.cols()) {
+        const Eigen::HouseholderQR<Mat> qr(M);
+        const Mat R = qr.matrixQR().topRows(M.cols()).triangularView<Eigen::Upper>();
+        return singular_values(R);
+    }
+    if (M.rows() < M.cols()) return singular_values(M.transpose());
+    if (M.rows() == M.cols()) {
+        switch (M.rows()) {
+            case 2: return fixed_singular_values<2>(M);
+            case 3: return fixed_singular_values<3>(M);
+            case 4: return fixed_singular_values<4>(M);
+            default: break;
+        }
+    }
+    return Eigen::JacobiSVD<Mat>(M).singularValues();
+}
+
+Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e) {
+    // 2^-e is exact and normal for |e| <= 1022; multiplying by it rounds
+    // exactly as ldexp does (only a subnormal result rounds at all).
+    if (e >= -1022 && e <= 1022) return M * std::ldexp(1.0, -e);
+    return M.unaryExpr([e](double v) { return std::ldexp(v, -e); });
+}
+
 int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {
     if (M.size() == 0) return 0;
-    Eigen::JacobiSVD<Mat> svd(M);
-    const Vec &s = svd.singularValues();
+    const Vec s = singular_values(M);
     if (s.size() == 0 || !(s[0] > 0.0)) return 0;
     int r = 0;
     for (int i = 0; i < s.size(); ++i)
@@ -90,15 +125,15 @@ int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {
 }
 
 void require_rank(const CMap &A, double rank_tol) {
-    // Rank-revealing QR: a third of an SVD's cost, and this check runs on
-    // every polytope and map evaluation.
-    // Scaled by a power of two (exact) first: entries of 1e300 overflow the
-    // Householder norms and 1e-300 underflow them.
+    // The same rank as structure_report's (singular values relative to the
+    // largest): a rank-revealing QR here passed a cond 2e13 A that the SVD
+    // calls rank-deficient at rank_tol 1e-13, and the polytope then found no
+    // basis well enough conditioned for a vertex. Scaled by a power of two
+    // (exact) first: entries of 1e300 overflow the Householder norms and
+    // 1e-300 underflow them.
     const double big = A.size() ? A.cwiseAbs().maxCoeff() : 0.0;
     const int e = big > 0.0 ? std::ilogb(big) : 0;
-    Eigen::ColPivHouseholderQR<Mat> qr{Mat(A).unaryExpr([e](double v) { return std::ldexp(v, -e); })};
-    qr.setThreshold(rank_tol);
-    const int r = int(qr.rank());
+    const int r = numerical_rank(scaled_by_power_of_two(A, e), rank_tol);
     if (r < A.cols())
         fail(TENDON_E_RANK_DEFICIENT,
              format("structure matrix A (%dx%d) has rank %d < n = %d: some joint motions leave every "

@@ -47,6 +47,15 @@ void require_rank(const CMap &A, double rank_tol);
 
 tendon_settings settings_or_default(const tendon_settings *s);
 
+// Singular values, descending. Square 2x2..4x4 matrices (every Jacobian of a
+// finger) take a fixed-size JacobiSVD: the same one-sided Jacobi algorithm
+// without heap allocation, which was a third of a velocity polytope's cost.
+Vec singular_values(const Eigen::Ref<const Mat> &M);
+
+// M times 2^-e for every entry, exactly as std::ldexp (which is a libm call
+// per entry) when 2^-e is a normal double; per-entry ldexp otherwise.
+Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e);
+
 // Numerical rank by singular values relative to the largest one.
 int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol);
 

@@ -24,61 +24,200 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// Halfspace u . x <= b with |u| = 1 (a row of M scaled, one side of it).
-struct Halfspace {
-    Vec u;
-    double b;
+// Candidate halfspaces normals.row(h) . x <= offsets[h], unit normals, all
+// valid for the polytope (a row of M scaled, one side of it).
+struct Halfspaces {
+    RowMat normals;
+    std::vector<double> offsets;
+    void add(const double *u, int dim, double b, double sign) {
+        const int h = int(offsets.size());
+        if (h == normals.rows()) normals.conservativeResize(std::max(8, 2 * h), dim);
+        for (int c = 0; c < dim; ++c) normals(h, c) = sign * u[c];
+        offsets.push_back(sign * b);
+    }
 };
 
 bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, double tol) {
     return (a - b).cwiseAbs().maxCoeff() <= tol;
 }
 
-// Affine dimension of a set of points (rows of V selected by idx).
-// rel_tol is relative to the largest pivot (Eigen's setThreshold is relative;
-// passing it an absolute length made the rank depend on the polytope's size).
+// The small dense kernels below run once per basis (C(m,n) times) or once per
+// candidate vertex (2^n C(m,n) times) on n x n matrices with n of 2..6: raw
+// loops on caller buffers, so a polytope costs a few allocations in total
+// instead of several per basis (Eigen's dynamic-size LU, rcond estimate and
+// FullPivLU allocate on every call, which was most of the time).
+
+// In-place LU with partial pivoting of the row-major n x n matrix a (the
+// unblocked LAPACK getf2 order): P a = L U, perm[k] the row swapped with k.
+void lu_factor(double *a, int *perm, int n) {
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        for (int i = k + 1; i < n; ++i)
+            if (std::abs(a[i * n + k]) > std::abs(a[p * n + k])) p = i;
+        perm[k] = p;
+        if (p != k)
+            for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
+        const double piv = a[k * n + k];
+        if (piv == 0.0) continue;  // singular: the pivot test rejects it
+        for (int i = k + 1; i < n; ++i) {
+            const double l = a[i * n + k] /= piv;
+            for (int j = k + 1; j < n; ++j) a[i * n + j] -= l * a[k * n + j];
+        }
+    }
+}
+
+// Solves (L U) x = P b in place in b.
+void lu_solve(const double *lu, const int *perm, int n, double *b) {
+    for (int k = 0; k < n; ++k)
+        if (perm[k] != k) std::swap(b[k], b[perm[k]]);
+    for (int i = 1; i < n; ++i)
+        for (int j = 0; j < i; ++j) b[i] -= lu[i * n + j] * b[j];
+    for (int i = n - 1; i >= 0; --i) {
+        for (int j = i + 1; j < n; ++j) b[i] -= lu[i * n + j] * b[j];
+        b[i] /= lu[i * n + i];
+    }
+}
+
+// Matrix 1-norm (largest absolute column sum) of a row-major n x n matrix.
+double norm1(const double *a, int n) {
+    double best = 0.0;
+    for (int j = 0; j < n; ++j) {
+        double col = 0.0;
+        for (int i = 0; i < n; ++i) col += std::abs(a[i * n + j]);
+        best = std::max(best, col);
+    }
+    return best;
+}
+
+// Whether the factored basis (rows b, LU in lu) is well enough conditioned to
+// define a vertex. Two tests: the pivots of U (an exactly singular basis has a
+// zero pivot), and the exact reciprocal 1-norm condition number
+// 1 / (|B|_1 |B^-1|_1) > rank_tol, with B^-1 formed column by column (Eigen's
+// rcond() only estimates |B^-1|_1 from below, so it can accept a basis this
+// rejects; forming B^-1 is cheaper than the estimate at these sizes).
+bool well_conditioned(const double *b, const double *lu, const int *perm, int n, double rank_tol,
+                      double *col) {
+    double pmin = std::numeric_limits<double>::infinity(), pmax = 0.0;
+    for (int k = 0; k < n; ++k) {
+        pmin = std::min(pmin, std::abs(lu[k * n + k]));
+        pmax = std::max(pmax, std::abs(lu[k * n + k]));
+    }
+    if (!(pmin > rank_tol * pmax)) return false;
+    double inv_norm = 0.0;
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) col[i] = i == j ? 1.0 : 0.0;
+        lu_solve(lu, perm, n, col);
+        double sum = 0.0;
+        for (int i = 0; i < n; ++i) sum += std::abs(col[i]);
+        inv_norm = std::max(inv_norm, sum);
+    }
+    const double cond = norm1(b, n) * inv_norm;
+    return std::isfinite(cond) && 1.0 / cond > rank_tol;
+}
+
+// Affine dimension of the points V.row(idx[k]): the rank of their differences
+// from the first by Gaussian elimination with complete pivoting, counting the
+// pivots above rel_tol times the largest (the rule of Eigen's
+// FullPivLU::rank() with setThreshold(rel_tol), relative so that the rank
+// does not depend on the polytope's size). D is a caller buffer reused across
+// calls: this runs once per candidate facet.
+int affine_rank(const RowMat &V, const int *idx, int count, double rel_tol, std::vector<double> &D) {
+    const int rows = count - 1, cols = int(V.cols());
+    if (rows <= 0) return 0;
+    D.resize(size_t(rows) * cols);
+    for (int k = 0; k < rows; ++k)
+        for (int c = 0; c < cols; ++c) D[k * cols + c] = V(idx[k + 1], c) - V(idx[0], c);
+    const int steps = std::min(rows, cols);
+    double maxpivot = 0.0;
+    int nonzero = steps;
+    double piv[64];
+    for (int s = 0; s < steps; ++s) {
+        int pr = s, pc = s;
+        double big = 0.0;
+        for (int i = s; i < rows; ++i)
+            for (int j = s; j < cols; ++j)
+                if (std::abs(D[i * cols + j]) > big) {
+                    big = std::abs(D[i * cols + j]);
+                    pr = i;
+                    pc = j;
+                }
+        if (big == 0.0) {
+            nonzero = s;
+            break;
+        }
+        maxpivot = std::max(maxpivot, big);
+        if (pr != s)
+            for (int j = 0; j < cols; ++j) std::swap(D[s * cols + j], D[pr * cols + j]);
+        if (pc != s)
+            for (int i = 0; i < rows; ++i) std::swap(D[i * cols + s], D[i * cols + pc]);
+        const double p = D[s * cols + s];
+        piv[s] = p;
+        for (int i = s + 1; i < rows; ++i) {
+            const double l = D[i * cols + s] / p;
+            for (int j = s + 1; j < cols; ++j) D[i * cols + j] -= l * D[s * cols + j];
+        }
+    }
+    int r = 0;
+    for (int s = 0; s < nonzero; ++s) r += std::abs(piv[s]) > maxpivot * rel_tol;
+    return r;
+}
+
 int affine_rank(const RowMat &V, const std::vector<int> &idx, double rel_tol) {
-    if (idx.size() <= 1) return 0;
-    Mat D(idx.size() - 1, V.cols());
-    for (size_t k = 1; k < idx.size(); ++k) D.row(k - 1) = V.row(idx[k]) - V.row(idx[0]);
-    Eigen::FullPivLU<Mat> lu(D);
-    lu.setThreshold(rel_tol);
-    return int(lu.rank());
+    std::vector<double> D;
+    return affine_rank(V, idx.data(), int(idx.size()), rel_tol, D);
 }
 
 // Facets of a full-dimensional polytope given its vertices and candidate
 // halfspaces (all valid): a halfspace is a facet when its tight vertices
 // have affine rank dim-1; duplicate hyperplanes collapse to one facet.
 // tol is an absolute distance, rel_tol the relative rank threshold.
-void collect_facets(Polytope &P, const std::vector<Halfspace> &hs, double tol, double rel_tol) {
-    const int dim = P.dim;
+void collect_facets(Polytope &P, const Halfspaces &hs, double tol, double rel_tol) {
+    const int dim = P.dim, nv = int(P.vertices.rows());
     std::vector<std::vector<int>> seen;
-    std::vector<Vec> normals;
-    std::vector<double> offsets;
-    for (const Halfspace &h : hs) {
-        std::vector<int> tight;
-        for (int v = 0; v < P.vertices.rows(); ++v)
-            if (std::abs(P.vertices.row(v).dot(h.u) - h.b) <= tol) tight.push_back(v);
+    std::vector<int> chosen, tight;
+    std::vector<double> D;
+    tight.reserve(nv);
+    for (int h = 0; h < int(hs.offsets.size()); ++h) {
+        tight.clear();
+        for (int v = 0; v < nv; ++v) {
+            double dot = 0.0;
+            for (int c = 0; c < dim; ++c) dot += P.vertices(v, c) * hs.normals(h, c);
+            if (std::abs(dot - hs.offsets[h]) <= tol) tight.push_back(v);
+        }
         if (int(tight.size()) < dim) continue;
-        if (affine_rank(P.vertices, tight, rel_tol) != dim - 1) continue;
+        if (affine_rank(P.vertices, tight.data(), int(tight.size()), rel_tol, D) != dim - 1) continue;
         if (std::find(seen.begin(), seen.end(), tight) != seen.end()) continue;
         seen.push_back(tight);
-        normals.push_back(h.u);
-        offsets.push_back(h.b);
+        chosen.push_back(h);
     }
-    P.normals.resize(normals.size(), dim);
-    P.offsets.resize(offsets.size());
-    for (size_t f = 0; f < normals.size(); ++f) {
-        P.normals.row(f) = normals[f].transpose();
-        P.offsets[f] = offsets[f];
+    P.normals.resize(chosen.size(), dim);
+    P.offsets.resize(chosen.size());
+    for (size_t f = 0; f < chosen.size(); ++f) {
+        P.normals.row(f) = hs.normals.row(chosen[f]);
+        P.offsets[f] = hs.offsets[chosen[f]];
     }
     P.facets = std::move(seen);
 }
 
+// Euclidean norm of row v, scaled by its largest entry: vertices of ~1e200
+// (huge J) are finite but their plain norm overflowed to v_max = inf.
+double row_norm(const RowMat &V, int v) {
+    double big = 0.0;
+    for (int c = 0; c < V.cols(); ++c) big = std::max(big, std::abs(V(v, c)));
+    if (!(big > 0.0)) return 0.0;
+    double sum = 0.0;
+    for (int c = 0; c < V.cols(); ++c) sum += (V(v, c) / big) * (V(v, c) / big);
+    return big * std::sqrt(sum);
+}
+
 void finish_measures(Polytope &P) {
-    // stableNorm: vertices of ~1e200 (huge J) are finite but their plain
-    // norm() overflowed to v_max = inf.
-    P.max_speed = P.vertices.rows() ? P.vertices.rowwise().stableNorm().maxCoeff() : 0.0;
+    double vmin = std::numeric_limits<double>::infinity(), vmax = 0.0;
+    for (int v = 0; v < P.vertices.rows(); ++v) {
+        const double r = row_norm(P.vertices, v);
+        vmin = std::min(vmin, r);
+        vmax = std::max(vmax, r);
+    }
+    P.max_speed = vmax;
     if (P.flat || P.offsets.size() == 0) {
         P.inscribed_radius = 0.0;
     } else {
@@ -87,8 +226,7 @@ void finish_measures(Polytope &P) {
         // cannot reach past a vertex either: with the origin itself a vertex
         // (lower limits 0), rounding left v_a = 1.1e-16 instead of 0.
         P.inscribed_radius = std::max(0.0, P.offsets.minCoeff());
-        if (P.vertices.rows())
-            P.inscribed_radius = std::min(P.inscribed_radius, P.vertices.rowwise().stableNorm().minCoeff());
+        if (P.vertices.rows()) P.inscribed_radius = std::min(P.inscribed_radius, vmin);
     }
 }
 
@@ -104,10 +242,9 @@ bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st,
     const double amax = A.cwiseAbs().maxCoeff(), jmax = J.cwiseAbs().maxCoeff();
     if (!(jmax > 0.0)) return false;
     const int ea = amax > 0.0 ? std::ilogb(amax) : 0, ej = std::ilogb(jmax);
-    const Mat As = Mat(A).unaryExpr([ea](double v) { return std::ldexp(v, -ea); });
-    const Mat Js = Mat(J).unaryExpr([ej](double v) { return std::ldexp(v, -ej); });
-    Eigen::JacobiSVD<Mat> svd(Js);
-    const Vec &s = svd.singularValues();
+    const Mat As = scaled_by_power_of_two(A, ea);
+    const Mat Js = scaled_by_power_of_two(J, ej);
+    const Vec s = singular_values(Js);
     if (!(s[0] > 0.0 && s[s.size() - 1] > st.rank_tol * s[0])) return false;
     Ms = Eigen::PartialPivLU<Mat>(Mat(Js.transpose())).solve(Mat(As.transpose())).transpose();
     if (!Ms.allFinite()) return false;
@@ -120,10 +257,8 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     const int m = int(M.rows()), n = int(M.cols());
     // Scale each row to unit norm so tolerances mean distances. A zero row
     // constrains nothing (0 is within its limits) and is dropped.
-    std::vector<Halfspace> hs;
-    std::vector<int> row_of;  // rows kept, for the basis enumeration
-    Mat U(m, n);
-    Vec blo(m), bhi(m);
+    RowMat U(m, n);
+    std::vector<double> blo(m), bhi(m);
     int kept = 0;
     // Noise floor for tolerances: the smallest row extent. (The largest one
     // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
@@ -136,11 +271,13 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         // rows (silently dropping a real constraint).
         const double big = M.row(i).cwiseAbs().maxCoeff();
         if (!(big > 0.0)) continue;
-        const Vec r = M.row(i).transpose() / big;
-        const double rho = r.norm();  // in [1, sqrt(n)]
-        U.row(kept) = r.transpose() / rho;
-        blo[kept] = std::ldexp(lo[i] / rho, k - std::ilogb(big)) / std::ldexp(big, -std::ilogb(big));
-        bhi[kept] = std::ldexp(hi[i] / rho, k - std::ilogb(big)) / std::ldexp(big, -std::ilogb(big));
+        double rho = 0.0;  // in [1, sqrt(n)]
+        for (int c = 0; c < n; ++c) rho += (M(i, c) / big) * (M(i, c) / big);
+        rho = std::sqrt(rho);
+        for (int c = 0; c < n; ++c) U(kept, c) = M(i, c) / big / rho;
+        const int e = std::ilogb(big);
+        blo[kept] = std::ldexp(lo[i] / rho, k - e) / std::ldexp(big, -e);
+        bhi[kept] = std::ldexp(hi[i] / rho, k - e) / std::ldexp(big, -e);
         if (!(std::isfinite(blo[kept]) && std::isfinite(bhi[kept])))
             fail(TENDON_E_NUMERICAL,
                  format("tendon %d: its speed limits, in joint/task units, exceed the double range", i));
@@ -151,7 +288,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         fail(TENDON_E_RANK_DEFICIENT,
              format("only %d non-zero constraint rows for %d dimensions: the polytope is unbounded",
                     kept, n));
-    if (binomial(kept, n) * std::ldexp(1.0, n) > st.max_combinations)
+    if (n > 30 || binomial(kept, n) * std::ldexp(1.0, n) > st.max_combinations)
         fail(TENDON_E_TOO_LARGE,
              format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
                     kept, n, n, st.max_combinations));
@@ -160,63 +297,80 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     // long thin polytope (J nearly singular) has vertices far beyond its
     // facet distances. With a tolerance from the distances alone, its
     // vertices all failed the tightness test and S_v came back with no
-    // facets and v_a = 0 although it is full-dimensional.
-    const double base_tol = st.vertex_tol * std::max(scale, 1e-300);
+    // facets and v_a = 0 although it is full-dimensional. (scale > 0: every
+    // limit interval has positive width around 0. An absolute floor of 1e-300
+    // here exceeded a whole polytope with subnormal limits and merged its
+    // vertices; vertex_tol * scale may underflow to 0, and the |x| terms
+    // below then carry the tolerance.)
+    const double base_tol = st.vertex_tol * scale;
 
     Polytope P;
     P.dim = n;
     P.affine_dim = n;
-    std::vector<Vec> verts;
-    std::vector<int> idx(n);
+    // Vertices found so far, row-major, in a buffer that grows by doubling.
+    std::vector<double> verts;
+    verts.reserve(size_t(std::min(binomial(kept, n) * std::ldexp(1.0, n), 4096.0)) * n);
+    int nv = 0;
+    std::vector<int> idx(n), perm(n);
     for (int i = 0; i < n; ++i) idx[i] = i;
-    Mat B(n, n);
-    Vec rhs(n), x(n), slack(kept);
+    std::vector<double> B(n * n), LU(n * n), x(n), col(n);
     do {
-        for (int a = 0; a < n; ++a) B.row(a) = U.row(idx[a]);
-        Eigen::PartialPivLU<Mat> lu(B);
-        // A nearly singular basis gives no vertex: its rows are (nearly) parallel.
-        // rcond() is only an estimate, and for an exactly singular basis (a
-        // zero pivot) it can come out large (0.0176 seen) while solve()
-        // returns NaN: test the pivots of U as well.
-        const Vec piv = lu.matrixLU().diagonal().cwiseAbs();
-        if (!(lu.rcond() > st.rank_tol) || !(piv.minCoeff() > st.rank_tol * piv.maxCoeff())) continue;
+        for (int a = 0; a < n; ++a)
+            for (int c = 0; c < n; ++c) B[a * n + c] = U(idx[a], c);
+        LU = B;
+        lu_factor(LU.data(), perm.data(), n);
+        // A (nearly) singular basis has (nearly) parallel rows: no vertex.
+        if (!well_conditioned(B.data(), LU.data(), perm.data(), n, st.rank_tol, col.data())) continue;
         for (unsigned sides = 0; sides < (1u << n); ++sides) {
-            for (int a = 0; a < n; ++a) rhs[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
-            x = lu.solve(rhs);
-            if (!x.allFinite())  // never drop a vertex silently
+            for (int a = 0; a < n; ++a) x[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
+            lu_solve(LU.data(), perm.data(), n, x.data());
+            double xsize = 0.0;
+            for (int c = 0; c < n; ++c) xsize = std::max(xsize, std::abs(x[c]));
+            if (!std::isfinite(xsize))  // never drop a vertex silently
                 fail(TENDON_E_NUMERICAL, "a polytope vertex exceeds the double range");
             // Feasibility at rounding level in |x| (U x has error ~ eps |x|):
             // a tolerance of vertex_tol * |x| let the far-away intersections
             // of nearly parallel rows through as fake vertices of a sliver
             // (v_max 7.8 where the exact polytope has 4.47). Coincidence stays
             // at vertex_tol.
-            const double xsize = x.cwiseAbs().maxCoeff();
             const double feas_tol = std::max(base_tol, 1e3 * kEps * xsize);
             const double tol = std::max(base_tol, st.vertex_tol * xsize);
-            slack.noalias() = U.topRows(kept) * x;
             bool feasible = true;
-            for (int i = 0; i < kept && feasible; ++i)
-                feasible = slack[i] <= bhi[i] + feas_tol && slack[i] >= blo[i] - feas_tol;
+            for (int i = 0; i < kept && feasible; ++i) {
+                double ux = 0.0;
+                for (int c = 0; c < n; ++c) ux += U(i, c) * x[c];
+                feasible = ux <= bhi[i] + feas_tol && ux >= blo[i] - feas_tol;
+            }
             if (!feasible) continue;
             bool dup = false;
-            for (const Vec &v : verts)
-                if (same_point(v, x, tol)) {
-                    dup = true;
-                    break;
-                }
-            if (!dup) verts.push_back(x);
+            for (int v = 0; v < nv && !dup; ++v) {
+                const double *row = verts.data() + size_t(v) * n;
+                dup = true;
+                for (int c = 0; c < n && dup; ++c) dup = std::abs(row[c] - x[c]) <= tol;
+            }
+            if (dup) continue;
+            verts.insert(verts.end(), x.begin(), x.end());
+            ++nv;
         }
     } while (next_combination(idx, kept));
+    // 0 is in the polytope and M has full column rank, so there is at least
+    // one vertex; none means every basis failed the condition test: M is
+    // rank-deficient at rank_tol although the rank-revealing QR of A passed
+    // it (cond(A) = 2e13 was reported as the single point 0, found by fuzzing).
+    if (nv == 0)
+        fail(TENDON_E_RANK_DEFICIENT,
+             format("no %d of the %d constraint rows form a basis with reciprocal condition number above "
+                    "settings.rank_tol = %g: the structure matrix is numerically rank-deficient",
+                    n, kept, st.rank_tol));
 
-    P.vertices.resize(verts.size(), n);
-    for (size_t v = 0; v < verts.size(); ++v) P.vertices.row(v) = verts[v].transpose();
+    P.vertices = Eigen::Map<const RowMat>(verts.data(), nv, n);
     // Thinner than the tolerance in some direction (e.g. a limit interval of
     // width 1e-304 next to widths of 1): within vertex_tol the polytope is
     // flat, so report it as flat (as for a singular J) instead of returning a
     // "full-dimensional" polytope with fewer than n+1 facets.
     {
-        std::vector<int> all(verts.size());
-        for (size_t v = 0; v < verts.size(); ++v) all[v] = int(v);
+        std::vector<int> all(nv);
+        for (int v = 0; v < nv; ++v) all[v] = v;
         const int r = affine_rank(P.vertices, all, st.vertex_tol);
         if (r < n) {
             P.flat = true;
@@ -225,10 +379,11 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
             return P;
         }
     }
-    hs.reserve(2 * kept);
+    Halfspaces hs{RowMat(2 * kept, n), {}};
+    hs.offsets.reserve(2 * kept);
     for (int i = 0; i < kept; ++i) {
-        hs.push_back({U.row(i).transpose(), bhi[i]});
-        hs.push_back({-U.row(i).transpose(), -blo[i]});
+        hs.add(U.row(i).data(), n, bhi[i], 1.0);
+        hs.add(U.row(i).data(), n, blo[i], -1.0);
     }
     const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
     collect_facets(P, hs, std::max(base_tol, st.vertex_tol * size), st.vertex_tol);
@@ -276,11 +431,12 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
              format("convex hull of %d points in %d dimensions exceeds settings.max_combinations = %g",
                     k, dim, st.max_combinations));
 
-    std::vector<Halfspace> hs;
+    Halfspaces hs{RowMat(0, dim), {}};
     if (dim == 1) {
         // An interval: its two end points are the facets.
-        hs.push_back({Vec::Ones(1), W.col(0).maxCoeff()});
-        hs.push_back({-Vec::Ones(1), -W.col(0).minCoeff()});
+        const double one = 1.0;
+        hs.add(&one, 1, W.col(0).maxCoeff(), 1.0);
+        hs.add(&one, 1, W.col(0).minCoeff(), -1.0);
     } else {
         std::vector<int> idx(dim);
         for (int i = 0; i < dim; ++i) idx[i] = i;
@@ -295,9 +451,9 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
             const double b = u.dot(W.row(idx[0]));
             const Vec proj = W * u;
             if (proj.maxCoeff() - b <= tol)
-                hs.push_back({u, b});
+                hs.add(u.data(), dim, b, 1.0);
             else if (proj.minCoeff() - b >= -tol)
-                hs.push_back({-u, -b});
+                hs.add(u.data(), dim, b, -1.0);
         } while (next_combination(idx, k));
     }
 
@@ -346,14 +502,21 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
         int k = 0;
         if (scaled_task_matrix(A, J, st, Ms, k)) {
             // S_v = { v : lo <= A J^-1 v <= hi }.
-            Polytope P = box_polytope(Ms, lo, hi, st, k);
-            if (!P.flat) return P;
-            // J invertible but S_v thinner than vertex_tol (J nearly
-            // singular): the ends of the sliver are ill-conditioned
-            // intersections in this representation, so build the flat
-            // polytope from J times the vertices of P below, as for a
-            // singular J, keeping the affine dimension found here.
-            r_max = P.affine_dim;
+            try {
+                Polytope P = box_polytope(Ms, lo, hi, st, k);
+                if (!P.flat) return P;
+                // J invertible but S_v thinner than vertex_tol (J nearly
+                // singular): the ends of the sliver are ill-conditioned
+                // intersections in this representation, so build the flat
+                // polytope from J times the vertices of P below, as for a
+                // singular J, keeping the affine dimension found here.
+                r_max = P.affine_dim;
+            } catch (const Error &e) {
+                // No basis of A J^-1 is well enough conditioned (J passed the
+                // singularity test, but cond(J) cond(A) is past 1/rank_tol):
+                // A itself has full rank, so J P below is still exact.
+                if (e.code != TENDON_E_RANK_DEFICIENT) throw;
+            }
         }
     }
     // Projection (d < n) or singular J: hull of J times the vertices of P.
@@ -401,8 +564,20 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
         // to range(J) when J is singular, and also right when the flatness
         // comes from a sliver of the limits (not from J).
         const Mat Ur = ws.matrixV().leftCols(r);
-        const Polytope inner = point_hull(W * Ur, st);
-        P.vertices = inner.vertices * Ur.transpose();
+        const RowMat Wr = W * Ur;
+        const Polytope inner = point_hull(Wr, st);
+        // The hull in r coordinates only selects the extreme points; each is
+        // returned as it was, J times a vertex of P, not projected back onto
+        // the r-dimensional subspace: the projection moved a sliver's
+        // vertices by its thickness (up to vertex_tol times its length) and
+        // they broke the speed limits by 20 % of a limit (found by fuzzing).
+        // point_hull copies its input rows, so the match is exact.
+        P.vertices.resize(inner.vertices.rows(), d);
+        for (int v = 0; v < inner.vertices.rows(); ++v) {
+            int src = 0;
+            while (src + 1 < Wr.rows() && Wr.row(src) != inner.vertices.row(v)) ++src;
+            P.vertices.row(v) = W.row(src);
+        }
     }
     finish_measures(P);
     return P;

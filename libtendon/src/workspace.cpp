@@ -25,7 +25,13 @@ namespace {
 // J^-1 (n x n, row-major) into inv; returns false when J is exactly singular.
 // n = 2, 3 by the adjugate (the fingers of the paper); larger n by
 // Gauss-Jordan elimination with partial pivoting in `lu` (n x n scratch).
-inline bool invert(int n, const double *J, double *inv, double *lu) {
+// *doubtful is set when the 3x3 determinant is below 2^-30 of the magnitude
+// of the products it is made of: then it may be rounding noise (J exactly
+// singular, e.g. two equal rows, found by fuzzing), the adjugate "inverse"
+// noise over noise, and the caller checks J inv = I before trusting it. Above
+// that bound the adjugate is accurate to ~2^30 eps and the check is skipped.
+inline bool invert(int n, const double *J, double *inv, double *lu, bool *doubtful) {
+    *doubtful = false;
     if (n == 1) {
         if (J[0] == 0.0) return false;
         inv[0] = 1.0 / J[0];
@@ -47,6 +53,10 @@ inline bool invert(int n, const double *J, double *inv, double *lu) {
         const double c02 = J[3] * J[7] - J[4] * J[6];
         const double det = J[0] * c00 + J[1] * c01 + J[2] * c02;
         if (det == 0.0) return false;
+        const double size = std::abs(J[0]) * (std::abs(J[4] * J[8]) + std::abs(J[5] * J[7])) +
+                            std::abs(J[1]) * (std::abs(J[5] * J[6]) + std::abs(J[3] * J[8])) +
+                            std::abs(J[2]) * (std::abs(J[3] * J[7]) + std::abs(J[4] * J[6]));
+        *doubtful = !(std::abs(det) > 0x1p-30 * size);
         const double r = 1.0 / det;
         inv[0] = c00 * r;
         inv[1] = (J[2] * J[7] - J[1] * J[8]) * r;
@@ -171,6 +181,26 @@ inline double closed_form(int m, int n_rt, const double *A, const double *J, con
     return va;
 }
 
+// Whether inv is an inverse of J at all: max |J inv - I| <= 0.1. The rcond
+// test below trusts |inv|, but the adjugate of an exactly singular J (two
+// equal rows) is rounding noise divided by a rounding-noise determinant, an
+// O(1) "inverse" that passed the test and gave v_a = 1.5e-5 where S_v is flat
+// (found by fuzzing). An honest inverse of a J within the rcond test
+// (cond <= 1/rank_tol) has a residual of about cond * eps << 0.1; for those
+// the result is unchanged, bit for bit. Only run for a doubtful determinant
+// (see invert): it would cost the maps 10 % on every configuration.
+template <int NN>
+inline bool inverse_is_meaningful(int n_rt, const double *J, const double *inv) {
+    const int n = NN > 0 ? NN : n_rt;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            double r = i == j ? -1.0 : 0.0;
+            for (int l = 0; l < n; ++l) r += J[i * n + l] * inv[l * n + j];
+            if (!(std::abs(r) <= 0.1)) return false;
+        }
+    return true;
+}
+
 template <int NN>
 double square_va(int m, int n, const double *A, const double *J, const double *lo,
                  const double *hi, double rank_tol, double *work, bool *flat) {
@@ -187,7 +217,8 @@ double square_va(int m, int n, const double *A, const double *J, const double *l
         for (int e = 0; e < nn * nn; ++e) Js[e] = std::ldexp(J[e], -eJ);
         Jw = Js;
     }
-    if (!invert(nn, Jw, inv, lu)) {
+    bool doubtful = false;
+    if (!invert(nn, Jw, inv, lu, &doubtful) || (doubtful && !inverse_is_meaningful<NN>(nn, Jw, inv))) {
         if (flat) *flat = true;
         return 0.0;
     }

@@ -249,3 +249,122 @@ TEST(Hardening, DegenerateProjectionDoesNotOverflow) {
 }
 
 }  // namespace
+
+namespace {
+
+// x = M^-1 y for a small row-major n x n M (Gaussian elimination with
+// partial pivoting, written out here so the check is independent of the
+// library's own solves).
+std::vector<double> solve(const double *M, const double *y, int n) {
+    std::vector<double> a(M, M + n * n), x(y, y + n);
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        for (int i = k + 1; i < n; ++i)
+            if (std::abs(a[i * n + k]) > std::abs(a[p * n + k])) p = i;
+        for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
+        std::swap(x[k], x[p]);
+        for (int i = k + 1; i < n; ++i) {
+            const double l = a[i * n + k] / a[k * n + k];
+            for (int j = k; j < n; ++j) a[i * n + j] -= l * a[k * n + j];
+            x[i] -= l * x[k];
+        }
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        for (int j = i + 1; j < n; ++j) x[i] -= a[i * n + j] * x[j];
+        x[i] /= a[i * n + i];
+    }
+    return x;
+}
+
+// fuzz_polytope (this session's mutation run): A with three nearly parallel
+// rows (cond 4.9e11) makes P a sliver 2e10 long and S_v flat. Its vertices
+// were the hull's points projected onto their leading singular subspace,
+// which moved them by the sliver's thickness: tendon 0 ran at 31.95 for a
+// limit of 31.75, others at -3.06 for -2.5. Now each vertex is J times a
+// vertex of P, which keeps every limit to rounding.
+TEST(Hardening, FlatSliverVerticesKeepTheLimits) {
+    const double t = 31.750000000403226;
+    const double A[24] = {17.75, 17.75, -15.75, 0, 17.75, 17.75, 17.75, 19.75,
+                          31.75, t, 31.75, 31.750000000292101, 11.5, 11.5, 11.5, 11.5,
+                          11.5, 11.5, 11.5, 15.875, t, t, 31.750000000200028, 31.750000000200028};
+    const double J[16] = {t, t, -14.250000000101176, 17.75, t, 31.7500000000508, -15.5, -15.5,
+                          -15.5, -15.5, -15.5, -15.5, 15.875, 17.75, 17.75, 17.75};
+    const double smin[6] = {0, -2.5, -2.5, -2.5, -2.5, -2.5}, smax[6] = {t, 2.5, 2.5, 2.5, 2.5, 2.5};
+    PolyBuf sv;
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(6, 4, A, 4, J, smin, smax, nullptr, &sv.p, &e), TENDON_OK) << e.message;
+    EXPECT_EQ(sv.p.flat, 1);
+    EXPECT_EQ(sv.p.inscribed_radius, 0.0);
+    ASSERT_GE(sv.p.n_vertices, 2);
+    for (int v = 0; v < sv.p.n_vertices; ++v) {
+        // Tendon speeds A J^-1 v. cond(J) = 83 and |v| ~ 2e10, so the solve
+        // itself is good to ~0.03 in these speeds; the projection broke the
+        // limits by 0.2-0.56.
+        const std::vector<double> q = solve(J, sv.p.vertices + 4 * v, 4);
+        for (int i = 0; i < 6; ++i) {
+            double s = 0;
+            for (int c = 0; c < 4; ++c) s += A[i * 4 + c] * q[c];
+            EXPECT_LE(s, smax[i] + 0.05) << "vertex " << v << " tendon " << i;
+            EXPECT_GE(s, smin[i] - 0.05) << "vertex " << v << " tendon " << i;
+        }
+    }
+}
+
+// fuzz_polytope (open finding of the previous session): limits of 2.2e-310
+// (subnormal) beside 2.5. The absolute tolerance floor of 1e-300 exceeded the
+// whole polytope, its vertices merged and S_v was reported flat with v_a = 0
+// although the closed form gives a positive v_a; the floor is gone.
+TEST(Hardening, SubnormalLimitsKeepAFullPolytope) {
+    const double A[6] = {-32, -16, 4.25, 4.25, 160.00000000016001, 80};
+    const double J[4] = {0, 17.250000000084526, 0.2499999999968, -14.5};
+    const double smax[3] = {2.5, 2.1999999999999834e-310, 2.1999999999999834e-310};
+    PolyBuf b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(3, 2, A, 2, J, nullptr, smax, nullptr, &b.p, &e), TENDON_OK) << e.message;
+    double va = -1;
+    int flat = -1;
+    ASSERT_EQ(tendon_dexterous_velocity(3, 2, A, 2, J, nullptr, smax, nullptr, &va, &flat, &e), TENDON_OK);
+    EXPECT_EQ(flat, 0);
+    EXPECT_GT(va, 0.0);
+    EXPECT_EQ(b.p.flat, 0);
+    EXPECT_GE(b.p.n_facets, 3);
+    EXPECT_NEAR(b.p.inscribed_radius, va, 1e-6 * va);
+}
+
+// fuzz_polytope (this session): J with two equal rows and a third parallel to
+// them up to 3e-12. The adjugate "inverse" of this singular J was rounding
+// noise that passed the rcond test, and the closed form gave v_a = 1.5e-5
+// while S_v is flat. Both paths must now say flat and v_a = 0.
+TEST(Hardening, FastVaSeesASingularJWithEqualRows) {
+    const double A[12] = {-15.875, 7.875, -12.125, 2.1999999999999834e-310, -8, -16,
+                          -3.5, -13.25, -5.875, -3.5, 15.75, 15.75};
+    const double J[9] = {0.75, 5, 6.75, 0.75, 5, 6.75, -3.2812500000032814, -21.875, -29.53125};
+    const double smax[4] = {1.5, 1.5, 1.5, 1.5};
+    double va = -1;
+    int flat = -1;
+    tendon_error e{};
+    ASSERT_EQ(tendon_dexterous_velocity(4, 3, A, 3, J, nullptr, smax, nullptr, &va, &flat, &e), TENDON_OK)
+        << e.message;
+    EXPECT_EQ(flat, 1);
+    EXPECT_EQ(va, 0.0);
+    PolyBuf b;
+    ASSERT_EQ(tendon_velocity_polytope(4, 3, A, 3, J, nullptr, smax, nullptr, &b.p, &e), TENDON_OK) << e.message;
+    EXPECT_EQ(b.p.flat, 1);
+    EXPECT_EQ(b.p.inscribed_radius, 0.0);
+}
+
+// fuzz_polytope corpus (regress_long_62552423), newly failing with the exact
+// basis condition test: J nearly singular (det 8e-10 against entries of 60)
+// passes the SVD test, but no basis of A J^-1 is well enough conditioned for
+// a vertex. S_v must then come from J P (A itself is fine), not an error.
+TEST(Hardening, IllConditionedTaskMatrixFallsBackToJP) {
+    const double A[6] = {6.6085891531262766e-310, -16, 11.75, 11.75, -27, -14.75};
+    const double J[4] = {-16, 13, -63.000000000063004, 51.1875};
+    const double smin[3] = {0, -15.625, 0}, smax[3] = {0.5, 0, 2.5};
+    PolyBuf b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(3, 2, A, 2, J, smin, smax, nullptr, &b.p, &e), TENDON_OK) << e.message;
+    EXPECT_GE(b.p.n_vertices, 2);
+}
+
+}  // namespace

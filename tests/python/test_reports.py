@@ -356,6 +356,27 @@ def test_failing_cell_keeps_the_notebook_and_the_previous_report(nightly, tmp_pa
     assert not list(out.glob(".nightly-*"))
 
 
+def _children(pid):
+    out = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                stat = (d / "stat").read_text()
+            except OSError:
+                continue
+            if int(stat[stat.rindex(")") + 2:].split()[1]) == pid:
+                out.append(int(d.name))
+    return out
+
+
+def _alive(pid):
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat[stat.rindex(")") + 2] != "Z"
+
+
 def test_sigterm_leaves_the_previous_report_intact(nightly, tmp_path):
     out = tmp_path / "out"
     shutil.copytree(nightly[0], out)
@@ -365,11 +386,18 @@ def test_sigterm_leaves_the_previous_report_intact(nightly, tmp_path):
     deadline = time.time() + 60
     while not list(out.glob(".nightly-*/nightly.source.ipynb")) and time.time() < deadline:
         time.sleep(0.05)
-    time.sleep(0.5)  # inside execution
+    while not _children(proc.pid) and time.time() < deadline:  # the kernel is starting
+        time.sleep(0.05)
+    time.sleep(0.3)  # inside execution
+    kids = _children(proc.pid)
     proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=60)
+    # Promptly: raising into papermill used to hang here for over a minute
+    # while nbclient waited for a kernel that was still starting.
+    _, err = proc.communicate(timeout=20)
     assert proc.returncode == 143, err
     assert "nothing in" in err
+    time.sleep(0.2)
+    assert kids and not [k for k in kids if _alive(k)], "the kernel outlived the terminated report"
     after = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
     assert after == before
     assert not list(out.glob(".nightly-*"))

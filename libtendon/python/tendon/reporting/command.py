@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import shutil
 import signal
 import sys
 import time
@@ -24,13 +26,42 @@ from ..errors import TendonError
 REPORTS = ("paper", "review", "nightly")
 
 
-class Terminated(BaseException):
-    """SIGTERM arrived: unwind (the temporary folder is removed, the previous
-    report stays)."""
+def _children() -> list[int]:
+    """PIDs of this process's direct children (the Jupyter kernel, chromium)."""
+    me, out = os.getpid(), []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                stat = Path(f"/proc/{d}/stat").read_text()
+            except OSError:
+                continue
+            # The command name (field 2) may contain spaces; the parent PID is
+            # the second field after its closing parenthesis.
+            if int(stat[stat.rindex(")") + 2:].split()[1]) == me:
+                out.append(int(d))
+    return out
 
 
-def _on_sigterm(signum: int, frame: object) -> None:
-    raise Terminated()
+def _terminate_now(staging: dict[str, Any], out: Path) -> None:
+    """SIGTERM: stop the kernel and chromium, remove the staging folder, exit
+    143. Raising into papermill instead could hang for a minute in its kernel
+    shutdown (nbclient waits for a kernel that was still starting), so nothing
+    is unwound: the outputs are staged in a temporary folder and the move
+    into place blocks SIGTERM, so there is nothing else to undo."""
+    for pid in _children():
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+    tmp = staging.get("tmp")
+    if tmp is not None and not staging.get("committed"):
+        shutil.rmtree(tmp, ignore_errors=True)
+        _say(f"terminated; nothing in {out} was replaced")
+    elif staging.get("committed"):
+        _say(f"terminated after the report was written to {out}")
+    else:
+        _say(f"terminated before anything was written to {out}")
+    os._exit(143)
 
 
 def _say(text: str) -> None:
@@ -78,16 +109,14 @@ def _run(args: argparse.Namespace) -> int:
                  "with git diff before committing")
         extra = ("nightly.json",)
 
-    old = signal.signal(signal.SIGTERM, _on_sigterm)
+    staging: dict[str, Any] = {}
+    old = signal.signal(signal.SIGTERM, lambda signum, frame: _terminate_now(staging, out))
     try:
         t0 = time.perf_counter()
         res = R.render(args.report, out, params, param_file=Path(args.params) if args.params else None,
                        root=root, pdf=not args.no_pdf, extra_outputs=extra, progress=_say,
-                       output_name=output_name, progress_bar=sys.stderr.isatty())
+                       output_name=output_name, progress_bar=sys.stderr.isatty(), staging=staging)
         wall = time.perf_counter() - t0
-    except Terminated:
-        _say(f"terminated; nothing in {out} was replaced")
-        return 143
     finally:
         signal.signal(signal.SIGTERM, old)
     for kind, p in res.files.items():

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import subprocess
 import tempfile
 import time
@@ -176,13 +177,17 @@ def print_pdf(html_path: Path, pdf_path: Path, budget_ms: int = 15000) -> None:
 def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *,
            param_file: Path | None = None, root: Path | None = None, pdf: bool = True,
            extra_outputs: tuple[str, ...] = (), progress: Callable[[str], None] | None = None,
-           progress_bar: bool = False, output_name: str | None = None) -> Rendered:
+           progress_bar: bool = False, output_name: str | None = None,
+           staging: dict[str, Any] | None = None) -> Rendered:
     """Execute ``notebooks/NAME.py`` and write OUT.html, OUT.pdf and the
     executed OUT.ipynb into ``out_dir`` (OUT = ``output_name`` or NAME),
     atomically.
 
     The notebook gets an extra parameter ``output_dir`` (the temporary folder)
     for side files; those named in ``extra_outputs`` are moved along.
+    ``staging``, when given, receives ``tmp`` (the temporary folder) and
+    ``committed`` (True once the outputs are in place), so that a signal
+    handler can clean up and exit without unwinding through papermill.
     """
     import jupytext
     import papermill as pm
@@ -209,6 +214,8 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
     out_dir.mkdir(parents=True, exist_ok=True)
     base = output_name or name
     tmp = Path(tempfile.mkdtemp(prefix=f".{base}-", dir=out_dir))
+    if staging is not None:
+        staging.update(tmp=tmp, committed=False)
     result = Rendered(base, {})
     try:
         source_nb = tmp / f"{base}.source.ipynb"
@@ -253,11 +260,22 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
                 raise ReportError(f"{name}: the notebook did not write {extra}")
             staged[extra] = p
         source_nb.unlink()
-        # Everything succeeded: move into place (each os.replace is atomic).
-        for kind, p in staged.items():
-            final = out_dir / p.name
-            os.replace(p, final)
-            result.files[kind] = final
+        # Everything succeeded: move into place (each os.replace is atomic;
+        # SIGTERM waits until all of them are done, so a terminated run never
+        # leaves a new HTML beside an old PDF).
+        block = hasattr(signal, "pthread_sigmask")
+        if block:
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM})
+        try:
+            for kind, p in staged.items():
+                final = out_dir / p.name
+                os.replace(p, final)
+                result.files[kind] = final
+            if staging is not None:
+                staging["committed"] = True
+        finally:
+            if block:
+                signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGTERM})
         stale = out_dir / "failed" / f"{base}.ipynb"
         if stale.exists():
             stale.unlink()
