@@ -117,3 +117,22 @@ def test_lists_ints_and_transposes_are_accepted():
     B = tendon.coordination(np.array([[1, 0], [-1, 1], [-1, -1]]))
     assert B.independent == (1, 2)
     np.testing.assert_allclose(B, [[-0.5, -0.5]])
+
+
+def test_read_only_and_strided_inputs_are_passed_correctly():
+    """Arrays reach the C API by address: writable ones through the buffer
+    protocol, read-only ones (views of constants, memory maps) by their data
+    pointer, strided ones after a contiguous copy. All give the same result."""
+    s = np.array([2.0, 2, 2, 4])
+    want = tendon.velocity_polytope(A2, J2, s)
+    ro = [x.copy() for x in (A2, J2, s)]
+    for x in ro:
+        x.flags.writeable = False
+    got = tendon.velocity_polytope(*ro)
+    np.testing.assert_array_equal(got.vertices, want.vertices)
+    wide = np.zeros((4, 6))
+    wide[:, ::2] = A2  # a strided view of A2
+    got = tendon.velocity_polytope(wide[:, ::2], J2, s[::1])
+    np.testing.assert_array_equal(got.vertices, want.vertices)
+    assert abs(tendon.dexterous_velocity(*ro) - want.inscribed_radius) <= 1e-12 * want.inscribed_radius
+    assert [list(f) for f in got.facet_vertices] == [list(f) for f in want.facet_vertices]

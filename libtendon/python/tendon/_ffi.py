@@ -16,8 +16,38 @@ import numpy as np
 
 from .errors import TendonError
 
-_dbl_p = np.ctypeslib.ndpointer(np.float64, flags="C_CONTIGUOUS")
-_int_p = np.ctypeslib.ndpointer(np.int32, flags="C_CONTIGUOUS")
+class _ArrayArg:
+    """argtype for a ``double*`` / ``int*`` parameter: a C-contiguous ndarray
+    of the right dtype (``matrix()`` / ``vector()`` / ``indices()`` make them),
+    passed by address.
+
+    numpy's ``ndpointer`` does the same checks but costs ~2.5 us per array
+    (it builds an ``ndarray.ctypes`` object); for Example 2's velocity polytope
+    that was half of the Python call. A writable array is passed through
+    ``from_buffer`` (0.3 us); a read-only one by its ``ctypes.data`` address.
+    """
+
+    dtype: np.dtype = np.dtype(np.float64)
+
+    @classmethod
+    def from_param(cls, a: Any) -> Any:
+        if type(a) is not np.ndarray or a.dtype != cls.dtype or not a.flags.c_contiguous:
+            raise TypeError(f"expected a C-contiguous {cls.dtype} ndarray, got {type(a).__name__}")
+        if a.flags.writeable and a.nbytes:
+            return C.byref(C.c_char.from_buffer(a))
+        return C.c_void_p(a.ctypes.data)
+
+
+class _DoubleArray(_ArrayArg):
+    dtype = np.dtype(np.float64)
+
+
+class _IntArray(_ArrayArg):
+    dtype = np.dtype(np.int32)
+
+
+_dbl_p = _DoubleArray
+_int_p = _IntArray
 _opt_dbl = C.c_void_p  # optional double* (None or an address)
 _opt_int = C.c_void_p
 
@@ -280,6 +310,12 @@ def indices(x: Sequence[int] | None, name: str, length: int) -> np.ndarray | Non
     if bad:
         raise TendonError(f"{name}[{list(raw).index(bad[0])}] = {bad[0]} is not a tendon index")
     return np.ascontiguousarray(raw, dtype=np.int32)
+
+
+def address_of_new(a: np.ndarray) -> int:
+    """Address of a freshly allocated, writable, non-empty array (an output
+    block): through the buffer protocol, a third of ``a.ctypes.data``'s cost."""
+    return C.addressof(C.c_char.from_buffer(a))
 
 
 def address(a: np.ndarray | None) -> int | None:

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import ctypes as C
 from dataclasses import dataclass, field
+from functools import cached_property
 from math import comb
 from typing import Sequence
 
@@ -34,12 +35,26 @@ class Polytope:
     vertices: np.ndarray  #: k x dim, extreme points only
     normals: np.ndarray  #: f x dim outward unit normals
     offsets: np.ndarray  #: f distances of the facet planes from the origin
-    facet_vertices: tuple[np.ndarray, ...]
     inscribed_radius: float  #: v_a, eq. (17); 0 when flat or the origin is on a facet
     max_speed: float  #: v_max, the largest vertex norm
     flat: bool  #: affine hull of lower dimension (singular configuration)
     affine_dim: int
     independent: tuple[int, ...] = field(default=())  #: tendon coordinates of S_s
+    # Facet-vertex incidences as the C API returns them (compressed rows:
+    # facet f's vertices are _incidences[_facet_start[f]:_facet_start[f+1]]);
+    # facet_vertices splits them on first use, which is most of a small
+    # polytope's Python cost when only v_a or the vertices are wanted.
+    _facet_start: np.ndarray = field(default_factory=lambda: np.zeros(1, np.intp), repr=False,
+                                     compare=False)
+    _incidences: np.ndarray = field(default_factory=lambda: np.zeros(0, np.intp), repr=False,
+                                    compare=False)
+
+    @cached_property
+    def facet_vertices(self) -> tuple[np.ndarray, ...]:
+        """Indices of the vertices on each facet, one array per facet."""
+        bounds = self._facet_start.tolist()
+        inc = self._incidences.astype(np.intp)
+        return tuple(inc[a:b] for a, b in zip(bounds[:-1], bounds[1:]))
 
     @property
     def v_a(self) -> float:
@@ -73,21 +88,19 @@ class _Buffers:
         self.b = f[(nv + nf) * dim:]
         self.start = i[: nf + 1]
         self.inc = i[nf + 1:]
-        fa, ia = f.ctypes.data, i.ctypes.data
+        fa, ia = _ffi.address_of_new(f), _ffi.address_of_new(i)
         self.c = _ffi.Polytope(nv, nf, ni, fa, fa + 8 * nv * dim, fa + 8 * (nv + nf) * dim,
                                ia, ia + 4 * (nf + 1))
 
     def result(self, independent: tuple[int, ...] = ()) -> Polytope:
         c = self.c
         # Views into blocks owned by this result alone: no copies needed.
-        bounds = self.start[: c.n_facets + 1].tolist()
-        inc = self.inc[: c.n_incidences].astype(np.intp)
-        facets = tuple(inc[a:b] for a, b in zip(bounds[:-1], bounds[1:]))
         return Polytope(
             vertices=self.V[: c.n_vertices],
             normals=self.N[: c.n_facets],
             offsets=self.b[: c.n_facets],
-            facet_vertices=facets,
+            _facet_start=self.start[: c.n_facets + 1],
+            _incidences=self.inc[: c.n_incidences],
             inscribed_radius=c.inscribed_radius,
             max_speed=c.max_speed,
             flat=bool(c.flat),
