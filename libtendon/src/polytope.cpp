@@ -354,13 +354,16 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         }
     } while (next_combination(idx, kept));
     // 0 is in the polytope and M has full column rank, so there is at least
-    // one vertex; none means every basis failed the condition test: M is
-    // rank-deficient at rank_tol although the rank-revealing QR of A passed
-    // it (cond(A) = 2e13 was reported as the single point 0, found by fuzzing).
+    // one vertex; none means every basis failed the condition test (it was
+    // reported as the single point 0, found by fuzzing). M can have full rank
+    // by its singular values and still no basis within rank_tol in the
+    // 1-norm (the best basis can be worse than M by a factor of about
+    // n sqrt(1 + n (m - n))): the vertices cannot be computed reliably.
     if (nv == 0)
-        fail(TENDON_E_RANK_DEFICIENT,
+        fail(TENDON_E_NUMERICAL,
              format("no %d of the %d constraint rows form a basis with reciprocal condition number above "
-                    "settings.rank_tol = %g: the structure matrix is numerically rank-deficient",
+                    "settings.rank_tol = %g: the structure matrix is too close to rank-deficient for "
+                    "its polytope's vertices",
                     n, kept, st.rank_tol));
 
     P.vertices = Eigen::Map<const RowMat>(verts.data(), nv, n);
@@ -513,9 +516,10 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
                 r_max = P.affine_dim;
             } catch (const Error &e) {
                 // No basis of A J^-1 is well enough conditioned (J passed the
-                // singularity test, but cond(J) cond(A) is past 1/rank_tol):
-                // A itself has full rank, so J P below is still exact.
-                if (e.code != TENDON_E_RANK_DEFICIENT) throw;
+                // singularity test, but cond(J) cond(A) is past 1/rank_tol),
+                // or a vertex of A J^-1's polytope left the double range:
+                // J P below does not divide by J and may still succeed.
+                if (e.code != TENDON_E_NUMERICAL) throw;
             }
         }
     }

@@ -56,7 +56,9 @@ typedef enum tendon_status {
     TENDON_E_SINGULAR_SUBSET = -106,  /**< the chosen independent tendons are singular */
     TENDON_E_INVALID_ARGUMENT = -107, /**< any other bad argument (index, tolerance, model) */
     TENDON_E_BUFFER_TOO_SMALL = -108, /**< an output capacity is too small; counts say how much */
-    TENDON_E_NUMERICAL = -201,        /**< a decomposition failed to converge */
+    TENDON_E_NUMERICAL = -201,        /**< a decomposition failed to converge, a result left the
+                                           double range, or no basis of n constraint rows is
+                                           conditioned within rank_tol (polytope vertices) */
     TENDON_E_TOO_LARGE = -202,        /**< combinatorial size above settings.max_combinations */
     TENDON_E_OPTIMIZER = -301,        /**< an optimiser (NLopt, Ipopt) failed */
     TENDON_E_OUT_OF_MEMORY = -901,
