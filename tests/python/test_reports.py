@@ -103,6 +103,8 @@ def test_paper_html_is_self_contained(paper):
     html = (paper[0] / "paper.html").read_text()
     assert not re.search(r"""<(script|link|img)[^>]+(src|href)=["']https?:""", html)
     assert "file:///usr/share/javascript/mathjax/MathJax.js" in html
+    # Only a reader without the local MathJax loads a network copy.
+    assert '<script onerror="tendonMathjaxFallback()" src="file:///usr/share/javascript/mathjax/' in html
     assert "import tendon" not in html and "F.show(" not in html  # readers see no code
     assert html.count('<figure class="tendon-figure"><svg') == 7
     for k in (1, 2, 3, 4, 5, 6, 7):
