@@ -210,6 +210,15 @@ double row_norm(const RowMat &V, int v) {
     return big * std::sqrt(sum);
 }
 
+// Vertices and facet offsets times 2^e (exact unless they leave the range).
+void unscale(Polytope &P, int e) {
+    if (e == 0) return;
+    P.vertices = P.vertices.unaryExpr([e](double v) { return std::ldexp(v, e); });
+    P.offsets = P.offsets.unaryExpr([e](double v) { return std::ldexp(v, e); });
+    if (!P.vertices.allFinite())
+        fail(TENDON_E_NUMERICAL, "a polytope vertex exceeds the double range");
+}
+
 void finish_measures(Polytope &P) {
     double vmin = std::numeric_limits<double>::infinity(), vmax = 0.0;
     for (int v = 0; v < P.vertices.rows(); ++v) {
@@ -264,6 +273,12 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
     // of every row to 1e292 and S_s vertices broke other limits.)
     double scale = std::numeric_limits<double>::infinity();
+    // The limits are first scaled by 2^-el0 (exact), el0 the exponent of the
+    // largest one, so that limits of 4.9e-324 are not rounded away by the
+    // divisions below; the result is scaled back at the end.
+    double lim_max = 0.0;
+    for (int i = 0; i < m; ++i) lim_max = std::max({lim_max, std::abs(lo[i]), std::abs(hi[i])});
+    const int el0 = lim_max > 0.0 ? std::ilogb(lim_max) : 0;
     for (int i = 0; i < m; ++i) {
         // Norm of the row pre-scaled by its largest entry: a plain norm()
         // overflows to inf for entries above ~1e154 (the row then became 0 and
@@ -276,8 +291,8 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         rho = std::sqrt(rho);
         for (int c = 0; c < n; ++c) U(kept, c) = M(i, c) / big / rho;
         const int e = std::ilogb(big);
-        blo[kept] = std::ldexp(lo[i] / rho, k - e) / std::ldexp(big, -e);
-        bhi[kept] = std::ldexp(hi[i] / rho, k - e) / std::ldexp(big, -e);
+        blo[kept] = std::ldexp(std::ldexp(lo[i], -el0) / rho, k - e) / std::ldexp(big, -e);
+        bhi[kept] = std::ldexp(std::ldexp(hi[i], -el0) / rho, k - e) / std::ldexp(big, -e);
         if (!(std::isfinite(blo[kept]) && std::isfinite(bhi[kept])))
             fail(TENDON_E_NUMERICAL,
                  format("tendon %d: its speed limits, in joint/task units, exceed the double range", i));
@@ -300,12 +315,27 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     // facets and v_a = 0 although it is full-dimensional. (scale > 0: every
     // limit interval has positive width around 0. An absolute floor of 1e-300
     // here exceeded a whole polytope with subnormal limits and merged its
-    // vertices; vertex_tol * scale may underflow to 0, and the |x| terms
-    // below then carry the tolerance.)
-    const double base_tol = st.vertex_tol * scale;
+    // vertices. The floor is taken after the rescaling below, so it does not
+    // underflow for tiny limits.)
 
     Polytope P;
     P.dim = n;
+    // Everything below works on the polytope scaled by 2^-el, el the exponent
+    // of the largest limit, and scales the result back exactly: with limits
+    // of 4.9e-324 (the smallest denormal) the arithmetic had one bit of
+    // precision left, every tolerance underflowed to 0 and S_v came out
+    // "full-dimensional" with 3 facets in 4-D (found by fuzzing).
+    int el = 0;
+    {
+        double bmax = 0.0;
+        for (int i = 0; i < kept; ++i) bmax = std::max({bmax, std::abs(blo[i]), std::abs(bhi[i])});
+        el = std::ilogb(bmax);  // bmax > 0: every interval has positive width
+        for (int i = 0; i < kept; ++i) {
+            blo[i] = std::ldexp(blo[i], -el);
+            bhi[i] = std::ldexp(bhi[i], -el);
+        }
+    }
+    const double tol_floor = st.vertex_tol * std::ldexp(scale, -el);
     P.affine_dim = n;
     // Vertices found so far, row-major, in a buffer that grows by doubling.
     std::vector<double> verts;
@@ -333,8 +363,8 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
             // of nearly parallel rows through as fake vertices of a sliver
             // (v_max 7.8 where the exact polytope has 4.47). Coincidence stays
             // at vertex_tol.
-            const double feas_tol = std::max(base_tol, 1e3 * kEps * xsize);
-            const double tol = std::max(base_tol, st.vertex_tol * xsize);
+            const double feas_tol = std::max(tol_floor, 1e3 * kEps * xsize);
+            const double tol = std::max(tol_floor, st.vertex_tol * xsize);
             bool feasible = true;
             for (int i = 0; i < kept && feasible; ++i) {
                 double ux = 0.0;
@@ -378,6 +408,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         if (r < n) {
             P.flat = true;
             P.affine_dim = r;
+            unscale(P, el0 + el);
             finish_measures(P);
             return P;
         }
@@ -389,7 +420,8 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         hs.add(U.row(i).data(), n, blo[i], -1.0);
     }
     const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
-    collect_facets(P, hs, std::max(base_tol, st.vertex_tol * size), st.vertex_tol);
+    collect_facets(P, hs, std::max(tol_floor, st.vertex_tol * size), st.vertex_tol);
+    unscale(P, el0 + el);
     finish_measures(P);
     return P;
 }
@@ -399,11 +431,26 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
 // subset spans a hyperplane; it is a facet plane when every point lies on one
 // side. A point is a vertex when the facets through it have normals spanning
 // the space. Exact for any dim; the cost C(k, dim) is capped by settings.
+Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st);
+
 Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
+    // On the points scaled by a power of two to a largest entry in [1, 2),
+    // and back (as box_polytope does): tiny points (1e-310) lost their
+    // precision and a tolerance floor merged them all.
+    const double big = W_in.size() ? W_in.cwiseAbs().maxCoeff() : 0.0;
+    if (!(big > 0.0) || !std::isfinite(big)) return point_hull_scaled(W_in, st);
+    const int e = std::ilogb(big);
+    Polytope P = point_hull_scaled(W_in.unaryExpr([e](double v) { return std::ldexp(v, -e); }), st);
+    unscale(P, e);
+    finish_measures(P);
+    return P;
+}
+
+Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
     const int dim = int(W_in.cols());
     double scale = 0.0;
     for (int i = 0; i < W_in.rows(); ++i) scale = std::max(scale, W_in.row(i).norm());
-    const double tol = st.vertex_tol * std::max(scale, 1e-300);
+    const double tol = st.vertex_tol * scale;
 
     std::vector<Vec> pts;
     for (int i = 0; i < W_in.rows(); ++i) {
@@ -575,11 +622,19 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
         // the r-dimensional subspace: the projection moved a sliver's
         // vertices by its thickness (up to vertex_tol times its length) and
         // they broke the speed limits by 20 % of a limit (found by fuzzing).
-        // point_hull copies its input rows, so the match is exact.
+        // point_hull returns copies of its input rows (up to exact power-of-two
+        // scaling), so the nearest input row is the one.
         P.vertices.resize(inner.vertices.rows(), d);
         for (int v = 0; v < inner.vertices.rows(); ++v) {
             int src = 0;
-            while (src + 1 < Wr.rows() && Wr.row(src) != inner.vertices.row(v)) ++src;
+            double best = std::numeric_limits<double>::infinity();
+            for (int i = 0; i < Wr.rows(); ++i) {
+                const double dist = (Wr.row(i) - inner.vertices.row(v)).cwiseAbs().maxCoeff();
+                if (dist < best) {
+                    best = dist;
+                    src = i;
+                }
+            }
             P.vertices.row(v) = W.row(src);
         }
     }

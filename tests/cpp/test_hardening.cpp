@@ -367,4 +367,36 @@ TEST(Hardening, IllConditionedTaskMatrixFallsBackToJP) {
     EXPECT_GE(b.p.n_vertices, 2);
 }
 
+// fuzz_polytope (this session): limits of 4.9e-324 (the smallest denormal)
+// left the enumeration one bit of precision and zero tolerances; S_v came out
+// full-dimensional with 3 facets in 4-D. The polytope scales with its limits,
+// so Example 2 with limits times 2^-1060 (about 1e-319, 14 bits left in the
+// vertices) must be Example 2 times 2^-1060: 12 vertices, 8 facets.
+TEST(Hardening, DenormalLimitsScaleTheWholePolytope) {
+    std::vector<double> J(9);
+    tendon_kinematics kin{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()};
+    ASSERT_EQ(tendon_jacobian(&kin, paper::ex2_q.data(), J.data(), nullptr), TENDON_OK);
+    std::vector<double> tiny(4);
+    for (int i = 0; i < 4; ++i) tiny[i] = std::ldexp(paper::ex2_smax[i], -1060);
+    PolyBuf ref, b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(4, 3, paper::A_k.data(), 3, J.data(), nullptr, paper::ex2_smax.data(),
+                                       nullptr, &ref.p, &e), TENDON_OK) << e.message;
+    ASSERT_EQ(tendon_velocity_polytope(4, 3, paper::A_k.data(), 3, J.data(), nullptr, tiny.data(), nullptr,
+                                       &b.p, &e), TENDON_OK) << e.message;
+    EXPECT_EQ(b.p.flat, 0);
+    ASSERT_EQ(b.p.n_vertices, 12);
+    EXPECT_EQ(b.p.n_facets, 8);
+    for (int v = 0; v < 12; ++v) {
+        double best = 1e300;  // distance to the nearest scaled reference vertex
+        for (int w = 0; w < 12; ++w) {
+            double d = 0;
+            for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(std::ldexp(b.v(v, k), 1060) - ref.v(w, k)));
+            best = std::min(best, d);
+        }
+        EXPECT_LT(best, 1e-3 * ref.p.max_speed) << "vertex " << v;
+    }
+    EXPECT_NEAR(std::ldexp(b.p.inscribed_radius, 1060), paper::exact_va(), 1e-3 * paper::exact_va());
+}
+
 }  // namespace
