@@ -329,7 +329,14 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     {
         double bmax = 0.0;
         for (int i = 0; i < kept; ++i) bmax = std::max({bmax, std::abs(blo[i]), std::abs(bhi[i])});
-        el = std::ilogb(bmax);  // bmax > 0: every interval has positive width
+        // Every interval has positive width, but in row units (limit / |row|)
+        // all of them can still underflow to 0 (rows of 1e300 with limits of
+        // 1e-300): then no vertex is representable.
+        if (!(bmax > 0.0))
+            fail(TENDON_E_NUMERICAL,
+                 "the speed limits divided by their rows of the constraint matrix are all below the "
+                 "double range (the polytope is smaller than the smallest double)");
+        el = std::ilogb(bmax);
         for (int i = 0; i < kept; ++i) {
             blo[i] = std::ldexp(blo[i], -el);
             bhi[i] = std::ldexp(bhi[i], -el);
