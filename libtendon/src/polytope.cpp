@@ -210,6 +210,16 @@ double row_norm(const RowMat &V, int v) {
     return big * std::sqrt(sum);
 }
 
+// The power of two e to divide a polytope's limits by: the smallest limit
+// extent (the binding constraints, where precision matters) goes to [1, 2),
+// unless that would put the largest above 2^960 (vertices can lie 1/rcond
+// beyond the limits, and must not overflow). Scaling by the largest instead
+// underflowed the binding limit of 4.4e-310 next to one of 1.3e302 to 0.
+int balancing_exponent(double ext_min, double ext_max) {
+    if (!(ext_min > 0.0) || !std::isfinite(ext_max)) return 0;
+    return std::max(std::ilogb(ext_min), std::ilogb(ext_max) - 960);
+}
+
 // Vertices and facet offsets times 2^e (exact unless they leave the range).
 void unscale(Polytope &P, int e) {
     if (e == 0) return;
@@ -273,12 +283,16 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
     // of every row to 1e292 and S_s vertices broke other limits.)
     double scale = std::numeric_limits<double>::infinity();
-    // The limits are first scaled by 2^-el0 (exact), el0 the exponent of the
-    // largest one, so that limits of 4.9e-324 are not rounded away by the
-    // divisions below; the result is scaled back at the end.
-    double lim_max = 0.0;
-    for (int i = 0; i < m; ++i) lim_max = std::max({lim_max, std::abs(lo[i]), std::abs(hi[i])});
-    const int el0 = lim_max > 0.0 ? std::ilogb(lim_max) : 0;
+    // The limits are first scaled by 2^-el0 (exact), so that limits of
+    // 4.9e-324 are not rounded away by the divisions below; the result is
+    // scaled back at the end.
+    double ext_min = std::numeric_limits<double>::infinity(), ext_max = 0.0;
+    for (int i = 0; i < m; ++i) {
+        const double ext = std::max(std::abs(lo[i]), std::abs(hi[i]));
+        ext_min = std::min(ext_min, ext);
+        ext_max = std::max(ext_max, ext);
+    }
+    const int el0 = balancing_exponent(ext_min, ext_max);
     for (int i = 0; i < m; ++i) {
         // Norm of the row pre-scaled by its largest entry: a plain norm()
         // overflows to inf for entries above ~1e154 (the row then became 0 and
@@ -320,15 +334,19 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
 
     Polytope P;
     P.dim = n;
-    // Everything below works on the polytope scaled by 2^-el, el the exponent
-    // of the largest limit, and scales the result back exactly: with limits
-    // of 4.9e-324 (the smallest denormal) the arithmetic had one bit of
+    // Everything below works on the polytope scaled by 2^-el (see
+    // balancing_exponent) and scales the result back exactly: with limits of
+    // 4.9e-324 (the smallest denormal) the arithmetic had one bit of
     // precision left, every tolerance underflowed to 0 and S_v came out
     // "full-dimensional" with 3 facets in 4-D (found by fuzzing).
     int el = 0;
     {
-        double bmax = 0.0;
-        for (int i = 0; i < kept; ++i) bmax = std::max({bmax, std::abs(blo[i]), std::abs(bhi[i])});
+        double bmin = std::numeric_limits<double>::infinity(), bmax = 0.0;
+        for (int i = 0; i < kept; ++i) {
+            const double ext = std::max(std::abs(blo[i]), std::abs(bhi[i]));
+            if (ext > 0.0) bmin = std::min(bmin, ext);
+            bmax = std::max(bmax, ext);
+        }
         // Every interval has positive width, but in row units (limit / |row|)
         // all of them can still underflow to 0 (rows of 1e300 with limits of
         // 1e-300): then no vertex is representable.
@@ -336,13 +354,14 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
             fail(TENDON_E_NUMERICAL,
                  "the speed limits divided by their rows of the constraint matrix are all below the "
                  "double range (the polytope is smaller than the smallest double)");
-        el = std::ilogb(bmax);
+        el = balancing_exponent(bmin, bmax);
         for (int i = 0; i < kept; ++i) {
             blo[i] = std::ldexp(blo[i], -el);
             bhi[i] = std::ldexp(bhi[i], -el);
         }
+        scale = std::ldexp(scale, -el);
     }
-    const double tol_floor = st.vertex_tol * std::ldexp(scale, -el);
+    const double tol_floor = st.vertex_tol * scale;
     P.affine_dim = n;
     // Vertices found so far, row-major, in a buffer that grows by doubling.
     std::vector<double> verts;
