@@ -210,16 +210,6 @@ double row_norm(const RowMat &V, int v) {
     return big * std::sqrt(sum);
 }
 
-// The power of two e to divide a polytope's limits by: the smallest limit
-// extent (the binding constraints, where precision matters) goes to [1, 2),
-// unless that would put the largest above 2^960 (vertices can lie 1/rcond
-// beyond the limits, and must not overflow). Scaling by the largest instead
-// underflowed the binding limit of 4.4e-310 next to one of 1.3e302 to 0.
-int balancing_exponent(double ext_min, double ext_max) {
-    if (!(ext_min > 0.0) || !std::isfinite(ext_max)) return 0;
-    return std::max(std::ilogb(ext_min), std::ilogb(ext_max) - 960);
-}
-
 // Vertices and facet offsets times 2^e (exact unless they leave the range).
 void unscale(Polytope &P, int e) {
     if (e == 0) return;
@@ -279,20 +269,11 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     RowMat U(m, n);
     std::vector<double> blo(m), bhi(m);
     int kept = 0;
-    // Noise floor for tolerances: the smallest row extent. (The largest one
-    // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
-    // of every row to 1e292 and S_s vertices broke other limits.)
-    double scale = std::numeric_limits<double>::infinity();
-    // The limits are first scaled by 2^-el0 (exact), so that limits of
-    // 4.9e-324 are not rounded away by the divisions below; the result is
-    // scaled back at the end.
-    double ext_min = std::numeric_limits<double>::infinity(), ext_max = 0.0;
-    for (int i = 0; i < m; ++i) {
-        const double ext = std::max(std::abs(lo[i]), std::abs(hi[i]));
-        ext_min = std::min(ext_min, ext);
-        ext_max = std::max(ext_max, ext);
-    }
-    const int el0 = balancing_exponent(ext_min, ext_max);
+    // Each row's limits are kept as an O(1) mantissa (blo, bhi) and a
+    // power-of-two exponent E, limit / |row| = mantissa 2^E, so that neither
+    // limits of 4.9e-324 nor rows of 1e-300 round or overflow on the way; the
+    // rows are brought to one scale 2^-el below and the result scaled back.
+    std::vector<int> E(m);
     for (int i = 0; i < m; ++i) {
         // Norm of the row pre-scaled by its largest entry: a plain norm()
         // overflows to inf for entries above ~1e154 (the row then became 0 and
@@ -305,12 +286,11 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         rho = std::sqrt(rho);
         for (int c = 0; c < n; ++c) U(kept, c) = M(i, c) / big / rho;
         const int e = std::ilogb(big);
-        blo[kept] = std::ldexp(std::ldexp(lo[i], -el0) / rho, k - e) / std::ldexp(big, -e);
-        bhi[kept] = std::ldexp(std::ldexp(hi[i], -el0) / rho, k - e) / std::ldexp(big, -e);
-        if (!(std::isfinite(blo[kept]) && std::isfinite(bhi[kept])))
-            fail(TENDON_E_NUMERICAL,
-                 format("tendon %d: its speed limits, in joint/task units, exceed the double range", i));
-        scale = std::min(scale, std::max(std::abs(blo[kept]), std::abs(bhi[kept])));
+        const int ex = std::ilogb(std::max(std::abs(lo[i]), std::abs(hi[i])));  // > 0: positive width
+        const double d = rho * std::ldexp(big, -e);                               // in [1, 2 sqrt(n))
+        blo[kept] = std::ldexp(lo[i], -ex) / d;
+        bhi[kept] = std::ldexp(hi[i], -ex) / d;
+        E[kept] = ex + k - e;
         ++kept;
     }
     if (kept < n)
@@ -321,46 +301,42 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         fail(TENDON_E_TOO_LARGE,
              format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
                     kept, n, n, st.max_combinations));
+
+    Polytope P;
+    P.dim = n;
+    // One scale for all rows, 2^-el: the smallest row extent (the binding
+    // constraints, where precision matters) near 1, unless that puts the
+    // largest above 2^960 (vertices lie up to 1/rcond beyond the limits and
+    // must not overflow). Scaling by the largest underflowed a binding limit
+    // of 4.4e-310 beside one of 1.3e302 to 0; working in raw units left limits
+    // of 4.9e-324 one bit of precision and every tolerance 0 (S_v had 3
+    // facets in 4-D). Both found by fuzzing.
+    const int el = std::max(*std::min_element(E.begin(), E.begin() + kept),
+                            *std::max_element(E.begin(), E.begin() + kept) - 960);
+    // Noise floor for tolerances: the smallest row extent. (The largest one
+    // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
+    // of every row to 1e292 and S_s vertices broke other limits.)
+    double scale = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < kept; ++i) {
+        const double l = std::ldexp(blo[i], E[i] - el), h = std::ldexp(bhi[i], E[i] - el);
+        // Limits more than the double range apart from the others (2^2000):
+        // this row cannot be represented on the common scale.
+        if (!(std::isfinite(l) && std::isfinite(h)) || (blo[i] != 0.0 && l == 0.0) || (bhi[i] != 0.0 && h == 0.0))
+            fail(TENDON_E_NUMERICAL,
+                 format("constraint %d: its speed limits, in joint/task units, differ from the others' by "
+                        "more than the double range",
+                        i));
+        blo[i] = l;
+        bhi[i] = h;
+        scale = std::min(scale, std::max(std::abs(l), std::abs(h)));
+    }
     // Tolerances are relative to the larger of the facet distances and the
     // candidate's own size: the rounding error of U x grows with |x|, and a
     // long thin polytope (J nearly singular) has vertices far beyond its
     // facet distances. With a tolerance from the distances alone, its
     // vertices all failed the tightness test and S_v came back with no
-    // facets and v_a = 0 although it is full-dimensional. (scale > 0: every
-    // limit interval has positive width around 0. An absolute floor of 1e-300
-    // here exceeded a whole polytope with subnormal limits and merged its
-    // vertices. The floor is taken after the rescaling below, so it does not
-    // underflow for tiny limits.)
-
-    Polytope P;
-    P.dim = n;
-    // Everything below works on the polytope scaled by 2^-el (see
-    // balancing_exponent) and scales the result back exactly: with limits of
-    // 4.9e-324 (the smallest denormal) the arithmetic had one bit of
-    // precision left, every tolerance underflowed to 0 and S_v came out
-    // "full-dimensional" with 3 facets in 4-D (found by fuzzing).
-    int el = 0;
-    {
-        double bmin = std::numeric_limits<double>::infinity(), bmax = 0.0;
-        for (int i = 0; i < kept; ++i) {
-            const double ext = std::max(std::abs(blo[i]), std::abs(bhi[i]));
-            if (ext > 0.0) bmin = std::min(bmin, ext);
-            bmax = std::max(bmax, ext);
-        }
-        // Every interval has positive width, but in row units (limit / |row|)
-        // all of them can still underflow to 0 (rows of 1e300 with limits of
-        // 1e-300): then no vertex is representable.
-        if (!(bmax > 0.0))
-            fail(TENDON_E_NUMERICAL,
-                 "the speed limits divided by their rows of the constraint matrix are all below the "
-                 "double range (the polytope is smaller than the smallest double)");
-        el = balancing_exponent(bmin, bmax);
-        for (int i = 0; i < kept; ++i) {
-            blo[i] = std::ldexp(blo[i], -el);
-            bhi[i] = std::ldexp(bhi[i], -el);
-        }
-        scale = std::ldexp(scale, -el);
-    }
+    // facets and v_a = 0 although it is full-dimensional. (An absolute floor
+    // of 1e-300 here exceeded a whole polytope with subnormal limits.)
     const double tol_floor = st.vertex_tol * scale;
     P.affine_dim = n;
     // Vertices found so far, row-major, in a buffer that grows by doubling.
@@ -434,7 +410,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         if (r < n) {
             P.flat = true;
             P.affine_dim = r;
-            unscale(P, el0 + el);
+            unscale(P, el);
             finish_measures(P);
             return P;
         }
@@ -447,7 +423,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     }
     const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
     collect_facets(P, hs, std::max(tol_floor, st.vertex_tol * size), st.vertex_tol);
-    unscale(P, el0 + el);
+    unscale(P, el);
     finish_measures(P);
     return P;
 }

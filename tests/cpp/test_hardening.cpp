@@ -399,4 +399,29 @@ TEST(Hardening, DenormalLimitsScaleTheWholePolytope) {
     EXPECT_NEAR(std::ldexp(b.p.inscribed_radius, 1060), paper::exact_va(), 1e-3 * paper::exact_va());
 }
 
+// fuzz_polytope (this session): a binding limit of 2.2e-310 beside a
+// far-away constraint (4 / 1e-300): scaling the polytope by its largest limit
+// underflowed the binding one to 0 and S_v (an interval of half-width
+// 4.4e-310) was reported flat while the closed form saw it.
+TEST(Hardening, BindingTinyLimitBesideAHugeOne) {
+    const double A[5] = {2, 4, -1e-300, -1.5, 15.875};
+    const double J[1] = {31.7499999999111};
+    const double smax[5] = {2.5, 1, 4, 2, 2.1999999999999834e-310};
+    PolyBuf b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(5, 1, A, 1, J, nullptr, smax, nullptr, &b.p, &e), TENDON_OK) << e.message;
+    double va = -1;
+    int flat = -1;
+    ASSERT_EQ(tendon_dexterous_velocity(5, 1, A, 1, J, nullptr, smax, nullptr, &va, &flat, &e), TENDON_OK);
+    EXPECT_EQ(flat, 0);
+    EXPECT_EQ(b.p.flat, 0);
+    EXPECT_EQ(b.p.n_vertices, 2);
+    const double want = 2.1999999999999834e-310 / 15.875 * 31.7499999999111;  // exact: the interval's half-width
+    // The two constraint distances (4.4e-310 and 1.3e302) are 2^2030 apart:
+    // no common double scale holds both, so the binding one keeps only a few
+    // bits (1.2 % here). The closed form needs no common scale.
+    EXPECT_NEAR(b.p.inscribed_radius, want, 5e-2 * want);
+    EXPECT_NEAR(va, want, 1e-9 * want);
+}
+
 }  // namespace
