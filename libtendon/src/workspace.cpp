@@ -28,8 +28,11 @@ namespace {
 // *doubtful is set when the 3x3 determinant is below 2^-30 of the magnitude
 // of the products it is made of: then it may be rounding noise (J exactly
 // singular, e.g. two equal rows, found by fuzzing), the adjugate "inverse"
-// noise over noise, and the caller checks J inv = I before trusting it. Above
-// that bound the adjugate is accurate to ~2^30 eps and the check is skipped.
+// noise over noise, and the caller inverts again by Gauss-Jordan elimination
+// with partial pivoting (a zero pivot for such a J). Above that bound the
+// adjugate is accurate to ~2^30 eps and is used as it is.
+inline bool invert_gauss_jordan(int n, const double *J, double *inv, double *lu);
+
 inline bool invert(int n, const double *J, double *inv, double *lu, bool *doubtful) {
     *doubtful = false;
     if (n == 1) {
@@ -69,6 +72,10 @@ inline bool invert(int n, const double *J, double *inv, double *lu, bool *doubtf
         inv[8] = (J[0] * J[4] - J[1] * J[3]) * r;
         return true;
     }
+    return invert_gauss_jordan(n, J, inv, lu);
+}
+
+inline bool invert_gauss_jordan(int n, const double *J, double *inv, double *lu) {
     std::copy(J, J + n * n, lu);
     for (int i = 0; i < n * n; ++i) inv[i] = 0.0;
     for (int i = 0; i < n; ++i) inv[i * n + i] = 1.0;
@@ -181,26 +188,6 @@ inline double closed_form(int m, int n_rt, const double *A, const double *J, con
     return va;
 }
 
-// Whether inv is an inverse of J at all: max |J inv - I| <= 0.1. The rcond
-// test below trusts |inv|, but the adjugate of an exactly singular J (two
-// equal rows) is rounding noise divided by a rounding-noise determinant, an
-// O(1) "inverse" that passed the test and gave v_a = 1.5e-5 where S_v is flat
-// (found by fuzzing). An honest inverse of a J within the rcond test
-// (cond <= 1/rank_tol) has a residual of about cond * eps << 0.1; for those
-// the result is unchanged, bit for bit. Only run for a doubtful determinant
-// (see invert): it would cost the maps 10 % on every configuration.
-template <int NN>
-inline bool inverse_is_meaningful(int n_rt, const double *J, const double *inv) {
-    const int n = NN > 0 ? NN : n_rt;
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            double r = i == j ? -1.0 : 0.0;
-            for (int l = 0; l < n; ++l) r += J[i * n + l] * inv[l * n + j];
-            if (!(std::abs(r) <= 0.1)) return false;
-        }
-    return true;
-}
-
 template <int NN>
 double square_va(int m, int n, const double *A, const double *J, const double *lo,
                  const double *hi, double rank_tol, double *work, bool *flat) {
@@ -218,7 +205,7 @@ double square_va(int m, int n, const double *A, const double *J, const double *l
         Jw = Js;
     }
     bool doubtful = false;
-    if (!invert(nn, Jw, inv, lu, &doubtful) || (doubtful && !inverse_is_meaningful<NN>(nn, Jw, inv))) {
+    if (!invert(nn, Jw, inv, lu, &doubtful) || (doubtful && !invert_gauss_jordan(nn, Jw, inv, lu))) {
         if (flat) *flat = true;
         return 0.0;
     }
