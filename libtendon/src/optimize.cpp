@@ -311,6 +311,9 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
         check_kinematics(kin);
         const int n = kin->n_joints;
         require_dims(m, n);
+        // d <= n, as tendon_dexterous_velocity requires (found by fuzzing: a
+        // planar chain of 1 joint, d = 2, went into the polytope with d > n).
+        require_task_dim(task_dim(*kin), n);
         require_ptr(A, "A");
         require_ptr(q_out, "q_out");
         require_ptr(result, "result");
@@ -349,6 +352,7 @@ TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int 
         check_kinematics(kin);
         const int n = kin->n_joints;
         const Routing R = make_routing(m, n, pattern, share, n_radii);
+        require_task_dim(task_dim(*kin), n);  // as in tendon_best_configuration
         const int P = R.n_radii;
         require_ptr(radii_out, "radii_out");
         require_ptr(result, "result");
@@ -360,6 +364,16 @@ TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int 
         for (int p = 0; p < P; ++p)
             if (!(rl[p] > 0.0))
                 fail(TENDON_E_INVALID_ARGUMENT, format("r_min[%d] = %g must be > 0", p, rl[p]));
+        // NLopt's LN_COBYLA (the polish under isotropy) squares steps of the
+        // size of the box: with r_max = 1e200 they overflow and it never
+        // returns, whatever the evaluation budget (found by fuzzing; NLopt
+        // issues 118, 370). Radii matter only as ratios here.
+        for (int p = 0; p < P; ++p)
+            if (!(rh[p] <= 1e100))
+                fail(TENDON_E_INVALID_ARGUMENT,
+                     format("r_max[%d] = %g must be <= 1e100 (larger boxes overflow the optimiser; "
+                            "only radius ratios matter, so a larger length unit does the same)",
+                            p, rh[p]));
         if (k < 1) fail(TENDON_E_DIMENSION, format("k = %d configurations: at least one needed", k));
         if (k > std::numeric_limits<int>::max() / n)
             fail(TENDON_E_DIMENSION, format("k = %d configurations exceed the int range", k));
@@ -391,11 +405,22 @@ TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int 
         // scale-free: every candidate is first scaled down until one radius
         // meets its lower bound (alpha = min_p r_p / r_min_p >= 1 inside the box).
         std::vector<double> scaled(P);
+        // r_p / (r_p / r_min_p) rounds to one ulp below r_min_p at times
+        // (3.8749999999999996 for 3.875, found by fuzzing): the radius that
+        // defines alpha is set to its bound exactly and the others are kept
+        // inside their bounds, so the result lies in the box and a second
+        // rescale leaves it unchanged (alpha = 1).
         auto rescale = [&](const double *r) {
             double alpha = std::numeric_limits<double>::infinity();
-            for (int p = 0; p < P; ++p) alpha = std::min(alpha, r[p] / rl[p]);
-            if (!(alpha >= 1.0)) alpha = 1.0;
-            for (int p = 0; p < P; ++p) scaled[p] = r[p] / alpha;
+            int tight = 0;
+            for (int p = 0; p < P; ++p)
+                if (r[p] / rl[p] < alpha) alpha = r[p] / rl[p], tight = p;
+            if (!(alpha > 1.0)) {
+                std::copy(r, r + P, scaled.begin());
+                return scaled.data();
+            }
+            for (int p = 0; p < P; ++p) scaled[p] = std::min(std::max(r[p] / alpha, rl[p]), rh[p]);
+            scaled[tight] = rl[tight];
             return scaled.data();
         };
         // The design value: the aggregate of v_a over the configurations.

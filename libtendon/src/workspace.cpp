@@ -302,6 +302,10 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
         check_kinematics(kin);
         const int n = kin->n_joints, d = task_dim(*kin);
         require_dims(m, n);
+        // d <= n as in every per-configuration call (found by fuzzing: a planar
+        // chain of 1 joint or a DH chain of 1-2 joints, d > n, read past the
+        // singular values in the ellipsoid and isotropy measures).
+        require_task_dim(d, n);
         require_ptr(A, "A");
         require_finite(A, m * n, "A", n);
         if (k < 0) fail(TENDON_E_DIMENSION, format("number of configurations k = %d must be >= 0", k));

@@ -289,7 +289,7 @@ TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d,
  *   isotropy_residual[i] = tendon_isotropy(...).residual at q_i      (relative)
  * with J = tendon_jacobian(kin, q_i). Every value equals the corresponding
  * per-configuration call bit for bit (the same routines compute both).
- * kin: any model; A: m x n row-major; s_min/s_max: m limits (s_min may be
+ * kin: any model with task dimension d <= n; A: m x n row-major; s_min/s_max: m limits (s_min may be
  * NULL = -s_max; s_max is needed only when v_a is requested); Q: k x n
  * row-major joint angles [rad]; each output (k doubles) may be NULL to skip
  * that measure. threads: 1 = the calling thread only, t > 1 = t std::threads
@@ -416,6 +416,7 @@ typedef struct tendon_optimum {
  * The configuration q in the box [q_min, q_max] (n each, rad) maximising v_a
  * (tendon_dexterous_velocity with J = J(kin, q)): a global derivative-free
  * search then a local polish (kept only if it improves). q_out: n doubles.
+ * The kinematics must have d <= n (as for tendon_dexterous_velocity).
  * Solver failures return TENDON_E_OPTIMIZER with NLopt's status; hitting the
  * evaluation budget is a normal outcome (status fields of *result).
  */
@@ -429,8 +430,8 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
 #define TENDON_AGGREGATE_MEAN 1 /**< mean v_a over the configurations */
 
 /**
- * Radii (routing pattern/share as in tendon_isotropic_radii, bounds r_min,
- * r_max: n_radii each [L]) maximising the worst-case or mean v_a over the k
+ * Radii (routing pattern/share as in tendon_isotropic_radii, bounds
+ * 0 < r_min < r_max <= 1e100: n_radii each [L]) maximising the worst-case or mean v_a over the k
  * configurations Q (k x n row-major, rad), keeping a positive tension vector
  * with min(t)/mean(t) >= tension_margin and, when isotropic_at >= 0, isotropy
  * at configuration Q[isotropic_at] (residual <= 1e-8; the polish is then
@@ -438,7 +439,8 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
  * result->feasible tells whether the constraints hold at the returned radii.
  * v_a scales as 1/r while isotropy and the tension margin do not depend on the
  * scale of r, so every candidate is scaled down until a radius meets its
- * lower bound: the optimiser searches over radius ratios.
+ * lower bound: the optimiser searches over radius ratios. The kinematics
+ * must have d <= n (as for tendon_dexterous_velocity).
  */
 TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int *pattern,
                                  const int *share, int n_radii, const double *r_min,
