@@ -132,8 +132,147 @@ def kinematics(model, params, q, n):
     return e.b
 
 
+def finger(e, model, params, n=None):
+    """fuzz_map / fuzz_design: shape byte (model), n unless finger3, parameters."""
+    e.byte(model - 1)
+    if model != 2 and n is not None:
+        e.range(1, n)
+    for x in params:
+        e.value(x)
+
+
+def sym_limits(e, s_max, mode_range=True):
+    """Symmetric limits (s_min NULL), in the map's and design's decoders."""
+    e.byte(0)
+    for x in s_max:
+        if mode_range:  # map: flag + raw value, twice
+            e.byte(1)
+            e.value(x)
+            e.byte(1)
+            e.value(-x)
+        else:  # design: plain byte (not a nasty) + range(1, 8) / 2, twice
+            e.byte(1)
+            e.range(1, int(2 * x))
+            e.byte(1)
+            e.range(1, int(2 * x))
+
+
+def dexterity_map(model, params, n, A, s_max, Q, outputs=15):
+    e = Enc()
+    finger(e, model, params, n)
+    e.range(1, len(A))
+    e.matrix(A)
+    sym_limits(e, s_max)
+    e.range(0, len(Q))
+    for q in Q:
+        e.byte(0)  # plain values
+        for x in q:
+            e.value(x)
+    e.byte(0)  # Q given
+    e.byte(1)  # settings: defaults
+    e.byte(outputs)
+    return e.b
+
+
+def routing(e, A):
+    for row in A:
+        for x in row:
+            e.byte(0 if x < 0 else 2 if x > 0 else 1)
+    e.byte(0)  # no share table
+    e.byte(0)  # n_radii = number of non-zeros
+
+
+def radius_bounds(e, count, lo, hi):
+    for _ in range(count):
+        e.byte(1)
+        e.range(1, int(8 * lo))
+        e.range(0, int(8 * (hi - lo)))
+
+
+def optimize_options(e, global_evaluations=24, local_evaluations=16, local=0):
+    e.byte(0)
+    e.range(0, 0)  # DIRECT-L
+    e.byte(0)
+    e.range(0, local)
+    e.byte(0)
+    e.range(1, global_evaluations)
+    e.byte(0)
+    e.range(0, local_evaluations)
+    e.byte(0)  # xtol_rel default
+    e.byte(0)  # seed
+
+
+def design_isotropic(A, J=None, kin=None, q=None, starts=1, max_iter=4):
+    e = Enc()
+    e.byte(0)  # tendon_isotropic_radii
+    n = len(A[0])
+    e.byte(1 if kin else 0)
+    model, params = kin if kin else (1, [1.0, 1.0])
+    finger(e, model, params, None)  # square: n follows from the model
+    if not kin:
+        e.range(2, n)
+    e.range(n, len(A))
+    routing(e, A)
+    e.matrix(J if J else [[0.0] * n] * n)
+    for x in q if q else [0.0] * n:
+        e.value(x)
+    if kin:
+        e.byte(0)  # lengths fixed
+    radius_bounds(e, max(len(params), 1), 1, 2)  # length bounds (unused)
+    nnz = sum(x != 0 for row in A for x in row)
+    radius_bounds(e, nnz, 0.5, 4.0)
+    e.byte(0)  # r_nominal NULL
+    for _ in range(nnz):
+        e.byte(0)
+    e.byte(0)
+    e.range(0, 0)  # TENDON_ISO_NOMINAL
+    e.byte(0)  # tension margin 0.05
+    e.range(1, starts)
+    e.byte(0)
+    e.range(1, max_iter)
+    e.byte(0)  # residual_tol 1e-8
+    e.byte(0)  # seed
+    return e.b
+
+
+def design_best_configuration(model, params, n, A, s_max, q_box):
+    e = Enc()
+    e.byte(1)
+    finger(e, model, params, n)
+    e.range(1, len(A))
+    e.matrix(A)
+    sym_limits(e, s_max, mode_range=False)
+    for lo, hi in q_box:
+        e.byte(1)
+        e.byte(int(round(lo * 16)) + 128)
+        e.range(0, int(round((hi - lo) * 16)))
+    optimize_options(e)
+    return e.b
+
+
+def design_best_radii(model, params, n, A, s_max, Q, isotropic_at=-1):
+    e = Enc()
+    e.byte(2)
+    finger(e, model, params, n)
+    e.range(1, len(A))
+    routing(e, A)
+    nnz = sum(x != 0 for row in A for x in row)
+    radius_bounds(e, nnz, 0.5, 4.0)
+    sym_limits(e, s_max, mode_range=False)
+    e.range(1, len(Q))
+    for q in Q:
+        for x in q:
+            e.value(x)
+    e.byte(0)
+    e.range(0, 0)  # worst case
+    e.byte(0)  # tension margin 0.05
+    e.range(-1, isotropic_at)
+    optimize_options(e, global_evaluations=16, local_evaluations=8)
+    return e.b
+
+
 def main():
-    out = {"structure": {}, "ellipsoid": {}, "polytope": {}, "kinematics": {}}
+    out = {"structure": {}, "ellipsoid": {}, "polytope": {}, "kinematics": {}, "map": {}, "design": {}}
     for name, (A, J, lo, hi) in EXAMPLES.items():
         out["structure"][name] = structure(A)
         out["ellipsoid"][name] = ellipsoid(A, J)
@@ -143,6 +282,35 @@ def main():
     out["kinematics"]["finger3_ex2"] = kinematics(2, [10 / s2, 10, 10 / s2], [d(90), d(45), d(135)], 3)
     out["kinematics"]["dh_finger4"] = kinematics(
         3, [[0, math.pi / 2, 0, 0], [5, 0, 0, 0], [4, 0, 0, 0], [3, 0, 0, 0]], [0.1, 0.5, 0.4, 0.3], 4)
+    # Maps: Example 1 (planar, both structure matrices) around its configuration
+    # and through the singular stretched-out one; Example 2 (finger3); a
+    # redundant planar chain (d < n: through the polytope); a 4-joint DH chain.
+    l1 = [10, 10 / s2]
+    Q1 = [[d(30), d(135)], [0.0, 0.0], [d(30), d(90)], [d(-45), d(60)]]
+    out["map"]["ex1_k1"] = dexterity_map(1, l1, 2, A_k1, [1, 1, 1], Q1)
+    out["map"]["ex1_k2"] = dexterity_map(1, l1, 2, A_k2, [1, 1, 1], Q1)
+    l2 = [10 / s2, 10, 10 / s2]
+    Q2 = [[d(90), d(45), d(135)], [0.0, 0.0, 0.0], [d(60), d(30), d(90)]]
+    out["map"]["ex2"] = dexterity_map(2, l2, 3, A_ex2, [2, 2, 2, 4], Q2)
+    out["map"]["planar3_redundant"] = dexterity_map(1, [5, 4, 3], 3, A_ex2, [2, 2, 2, 4], Q2, outputs=1)
+    A_dh = [[1, 1, 1, 1], [-1, 1, 1, 1], [0, -1, 1, 1], [0, 0, -1, 1], [0, 0, 0, -1]]
+    dh4 = [0, math.pi / 2, 0, 0, 5, 0, 0, 0, 4, 0, 0, 0, 3, 0, 0, 0]
+    out["map"]["dh_finger4"] = dexterity_map(3, dh4, 4, A_dh, [1] * 5, [[0.1, 0.5, 0.4, 0.3], [0.0] * 4])
+    # Regression: planar chain of one joint (d = 2 > n = 1) read past the
+    # ellipsoid's singular values in the map (heap-buffer-overflow).
+    out["map"]["regress_task_dim_above_n"] = dexterity_map(1, [1.0], 1, [[1.0], [-1.0]], [1, 1], [[0.5]])
+
+    # Design tools: the paper's routings with tiny iteration / evaluation caps.
+    out["design"]["iso_ex1_fixed_J"] = design_isotropic(A_k1, J=J_ex1)
+    out["design"]["iso_ex2_finger3"] = design_isotropic(A_ex2, kin=(2, l2), q=[d(90), d(45), d(135)])
+    box1 = [(0.0, 1.5), (0.5, 2.5)]
+    out["design"]["bestconf_ex1"] = design_best_configuration(1, l1, 2, A_k1, [1, 1, 1], box1)
+    box2 = [(0.5, 2.0), (0.0, 1.5), (0.5, 2.5)]
+    out["design"]["bestconf_ex2"] = design_best_configuration(2, l2, 3, A_ex2, [2, 2, 2, 4], box2)
+    out["design"]["bestradii_ex1_isotropic"] = design_best_radii(1, l1, 2, A_k1, [1, 1, 1],
+                                                                 [[d(30), d(135)], [d(30), d(90)]], 0)
+    out["design"]["bestradii_ex2"] = design_best_radii(2, l2, 3, A_ex2, [2, 2, 2, 4],
+                                                       [[d(90), d(45), d(135)]])
     for target, files in out.items():
         folder = HERE / "corpus" / target
         folder.mkdir(parents=True, exist_ok=True)
