@@ -89,6 +89,20 @@ std::vector<double> build(const Routing &r, int m, int n, const double *radii) {
     return A;
 }
 
+// Returned radii inside their bounds, and A_out exactly the routing built
+// from them; returns that A.
+std::vector<double> checked_radii(const Routing &R, int m, int n, const std::vector<double> &radii,
+                                  const std::vector<double> &rmin, const std::vector<double> &rmax,
+                                  const std::vector<double> &A_out) {
+    for (int p = 0; p < R.n_radii; ++p)
+        FUZZ_CHECK(radii[p] >= rmin[p] && radii[p] <= rmax[p], "radius %d = %.17g outside [%.17g, %.17g]", p,
+                   radii[p], rmin[p], rmax[p]);
+    std::vector<double> A = build(R, m, n, radii.data());
+    for (int e = 0; e < m * n; ++e)
+        FUZZ_CHECK(same_bits(A[e], A_out[e]), "A_out[%d] = %.17g but the radii give %.17g", e, A_out[e], A[e]);
+    return A;
+}
+
 void dump_routing(const Routing &r, int m, int n) {
     if (!verbose()) return;
     const std::vector<double> sign(r.pattern.begin(), r.pattern.end()), share(r.share.begin(), r.share.end());
@@ -229,12 +243,7 @@ void fuzz_isotropic(Bytes &in) {
     if (res.best_start < 0) return;  // no start gave a full-rank A: nothing written
     FUZZ_CHECK(std::isfinite(res.residual) && res.residual >= 0.0 && std::isfinite(res.c) && res.c >= 0.0,
                "residual %g c %g", res.residual, res.c);
-    for (int p = 0; p < R.n_radii; ++p)
-        FUZZ_CHECK(radii[p] >= rmin[p] && radii[p] <= rmax[p], "radius %d = %.17g outside [%.17g, %.17g]", p,
-                   radii[p], rmin[p], rmax[p]);
-    const std::vector<double> A = build(R, m, n, radii.data());
-    for (int e = 0; e < m * n; ++e)
-        FUZZ_CHECK(same_bits(A[e], A_out[e]), "A_out[%d] = %.17g but the radii give %.17g", e, A_out[e], A[e]);
+    const std::vector<double> A = checked_radii(R, m, n, radii, rmin, rmax, A_out);
 
     // J of the returned set: the fixed J, J(kin, q), or J with the returned lengths.
     std::vector<double> Jr = J, lp = f.params;
@@ -354,12 +363,7 @@ void fuzz_best_radii(Bytes &in) {
     if (verbose()) std::fprintf(stderr, "result: %s\n", res.message);
     FUZZ_CHECK(terminated(res.message, sizeof res.message) && res.message[0], "result message empty");
     FUZZ_CHECK(res.feasible == 0 || res.feasible == 1, "feasible = %d", res.feasible);
-    for (int p = 0; p < R.n_radii; ++p)
-        FUZZ_CHECK(radii[p] >= rmin[p] && radii[p] <= rmax[p], "radius %d = %.17g outside [%.17g, %.17g]", p,
-                   radii[p], rmin[p], rmax[p]);
-    const std::vector<double> A = build(R, m, n, radii.data());
-    for (int e = 0; e < m * n; ++e)
-        FUZZ_CHECK(same_bits(A[e], A_out[e]), "A_out[%d] = %.17g but the radii give %.17g", e, A_out[e], A[e]);
+    const std::vector<double> A = checked_radii(R, m, n, radii, rmin, rmax, A_out);
     FUZZ_CHECK(std::isfinite(res.v_a) && res.v_a >= 0.0, "v_a = %g", res.v_a);
     FUZZ_CHECK(!std::isnan(res.tension_margin) && res.tension_margin >= 0.0 && res.tension_margin <= 1.0 + 1e-9,
                "tension margin %g", res.tension_margin);
