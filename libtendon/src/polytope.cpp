@@ -243,26 +243,36 @@ void finish_measures(Polytope &P) {
 
 // For square J: false when J is singular (sigma_min / sigma_max <= rank_tol,
 // the same test as the projection path); otherwise Ms and k with
-// A J^-1 = Ms 2^-k. A and J are scaled by powers of two and Ms is an LU
-// solve (J_s^T Ms^T = A_s^T), so neither a denormal nor a 1e300 J overflows;
-// PartialPivLU's rcond estimate called an exactly singular J invertible and
-// its inverse filled M with NaN.
-bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st, Mat &Ms, int &k) {
-    const double amax = A.cwiseAbs().maxCoeff(), jmax = J.cwiseAbs().maxCoeff();
+// row i of A J^-1 = row i of Ms times 2^-k[i]. Each row of A and J as a whole
+// are scaled by powers of two and Ms is an LU solve (J_s^T Ms^T = A_s^T), so
+// neither a denormal nor a 1e300 J overflows. Rows of A are scaled one by
+// one: scaling A by its largest entry turned a row of 9.9e-324 beside one of
+// 10 into 0, and the one-way tendon it carried was lost (v_a 3.24 where the
+// origin is on a facet; found by fuzzing). PartialPivLU's rcond estimate
+// called an exactly singular J invertible and its inverse filled M with NaN.
+bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st, Mat &Ms,
+                        std::vector<int> &k) {
+    const int m = int(A.rows()), n = int(A.cols());
+    const double jmax = J.cwiseAbs().maxCoeff();
     if (!(jmax > 0.0)) return false;
-    const int ea = amax > 0.0 ? std::ilogb(amax) : 0, ej = std::ilogb(jmax);
-    const Mat As = scaled_by_power_of_two(A, ea);
+    const int ej = std::ilogb(jmax);
     const Mat Js = scaled_by_power_of_two(J, ej);
     const Vec s = singular_values(Js);
     if (!(s[0] > 0.0 && s[s.size() - 1] > st.rank_tol * s[0])) return false;
-    Ms = Eigen::PartialPivLU<Mat>(Mat(Js.transpose())).solve(Mat(As.transpose())).transpose();
-    if (!Ms.allFinite()) return false;
-    k = ej - ea;  // A J^-1 = As 2^ea (Js 2^ej)^-1 = Ms 2^(ea - ej)
-    return true;
+    Mat As(n, m);  // A_s^T
+    k.assign(m, 0);
+    for (int i = 0; i < m; ++i) {
+        const double amax = A.row(i).cwiseAbs().maxCoeff();
+        const int ea = amax > 0.0 ? std::ilogb(amax) : 0;
+        for (int c = 0; c < n; ++c) As(c, i) = std::ldexp(A(i, c), -ea);
+        k[i] = ej - ea;  // row i of A J^-1 = row i of As 2^ea (Js 2^ej)^-1 = Ms_i 2^(ea - ej)
+    }
+    Ms = Eigen::PartialPivLU<Mat>(Mat(Js.transpose())).solve(As).transpose();
+    return Ms.allFinite();
 }
 
 Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
-                      const tendon_settings &st, int k) {
+                      const tendon_settings &st, const int *k) {
     const int m = int(M.rows()), n = int(M.cols());
     // Scale each row to unit norm so tolerances mean distances. A zero row
     // constrains nothing (0 is within its limits) and is dropped.
@@ -290,7 +300,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         const double d = rho * std::ldexp(big, -e);                               // in [1, 2 sqrt(n))
         blo[kept] = std::ldexp(lo[i], -ex) / d;
         bhi[kept] = std::ldexp(hi[i], -ex) / d;
-        E[kept] = ex + k - e;
+        E[kept] = ex + (k ? k[i] : 0) - e;
         ++kept;
     }
     if (kept < n)
@@ -551,11 +561,11 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     int r_max = d;  // affine dimension cap from a sliver found below
     if (d == n) {
         Mat Ms;
-        int k = 0;
+        std::vector<int> k;
         if (scaled_task_matrix(A, J, st, Ms, k)) {
             // S_v = { v : lo <= A J^-1 v <= hi }.
             try {
-                Polytope P = box_polytope(Ms, lo, hi, st, k);
+                Polytope P = box_polytope(Ms, lo, hi, st, k.data());
                 if (!P.flat) return P;
                 // J invertible but S_v thinner than vertex_tol (J nearly
                 // singular): the ends of the sliver are ill-conditioned

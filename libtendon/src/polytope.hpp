@@ -15,16 +15,19 @@ struct Polytope {
     double inscribed_radius = 0.0, max_speed = 0.0;
 };
 
-// { x : lo 2^k <= M x <= hi 2^k }, M of full column rank, 0 in [lo, hi].
-// (k lets callers pass a power-of-two-scaled M without overflowing it.)
+// { x : lo_i 2^k_i <= (M x)_i <= hi_i 2^k_i }, M of full column rank, 0 in
+// [lo, hi]. (k, one exponent per row or null for none, lets callers pass a
+// row-scaled M without over- or underflowing it.)
 Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
-                      const tendon_settings &st, int k = 0);
+                      const tendon_settings &st, const int *k = nullptr);
 // Convex hull of full-dimensional points (rows).
 Polytope point_hull(const RowMat &W, const tendon_settings &st);
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st);
-// Square J: A J^-1 = Ms 2^-k, false when J is singular (see polytope.cpp).
-bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st, Mat &Ms, int &k);
+// Square J: row i of A J^-1 = row i of Ms times 2^-k[i], false when J is
+// singular (see polytope.cpp).
+bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st, Mat &Ms,
+                        std::vector<int> &k);
 // v_a without vertices; *flat set when S_v is flat.
 double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                           const tendon_settings &st, bool *flat);

@@ -424,4 +424,22 @@ TEST(Hardening, BindingTinyLimitBesideAHugeOne) {
     EXPECT_NEAR(va, want, 1e-9 * want);
 }
 
+// fuzz_polytope (CI seed run, this session): a row of A of 9.9e-324 carrying
+// a one-way tendon (s_min = 0) beside rows of 10. Scaling A by its largest
+// entry turned that row into 0, the constraint q <= 0 was lost and S_v came
+// back symmetric with v_a = 3.24; the origin is on a facet, so v_a = 0.
+TEST(Hardening, DenormalRowOfAOneWayTendonIsKept) {
+    const double A[3] = {-9.8813129168249309e-324, -5.75, -10};
+    const double J[1] = {-9.25};
+    const double smin[3] = {0, -3.5, -3.5}, smax[3] = {0.5, 3.5, 3.5};
+    PolyBuf b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(3, 1, A, 1, J, smin, smax, nullptr, &b.p, &e), TENDON_OK) << e.message;
+    ASSERT_EQ(b.p.n_vertices, 2);
+    const double lo = std::min(b.v(0, 0), b.v(1, 0)), hi = std::max(b.v(0, 0), b.v(1, 0));
+    EXPECT_EQ(lo, 0.0);                       // q <= 0 and J < 0: v >= 0
+    EXPECT_NEAR(hi, 3.5 / 10 * 9.25, 1e-12);  // |10 q| <= 3.5
+    EXPECT_EQ(b.p.inscribed_radius, 0.0);
+}
+
 }  // namespace
