@@ -267,7 +267,16 @@ bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st,
         for (int c = 0; c < n; ++c) As(c, i) = std::ldexp(A(i, c), -ea);
         k[i] = ej - ea;  // row i of A J^-1 = row i of As 2^ea (Js 2^ej)^-1 = Ms_i 2^(ea - ej)
     }
-    Ms = Eigen::PartialPivLU<Mat>(Mat(Js.transpose())).solve(As).transpose();
+    const Eigen::PartialPivLU<Mat> luT(Mat(Js.transpose()));
+    // The closed-form v_a (tendon_dexterous_velocity, the maps) calls J
+    // singular when its 1-norm condition number reaches 1/rank_tol; the same
+    // test here, so that the two never disagree on whether S_v is flat (J of
+    // sigma ratio 2e-12 but cond_1 above 1e13 gave v_a 0.113 here and 0
+    // there; found by fuzzing). |Js^-1|_1 is the largest row sum of Js^-T.
+    const Mat invT = luT.inverse();
+    const double cond1 = Js.cwiseAbs().colwise().sum().maxCoeff() * invT.cwiseAbs().rowwise().sum().maxCoeff();
+    if (!(cond1 * st.rank_tol < 1.0)) return false;
+    Ms = luT.solve(As).transpose();
     return Ms.allFinite();
 }
 
@@ -283,7 +292,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     // power-of-two exponent E, limit / |row| = mantissa 2^E, so that neither
     // limits of 4.9e-324 nor rows of 1e-300 round or overflow on the way; the
     // rows are brought to one scale 2^-el below and the result scaled back.
-    std::vector<int> E(m);
+    std::vector<int> E(m), row_of(m);
     for (int i = 0; i < m; ++i) {
         // Norm of the row pre-scaled by its largest entry: a plain norm()
         // overflows to inf for entries above ~1e154 (the row then became 0 and
@@ -301,6 +310,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         blo[kept] = std::ldexp(lo[i], -ex) / d;
         bhi[kept] = std::ldexp(hi[i], -ex) / d;
         E[kept] = ex + (k ? k[i] : 0) - e;
+        row_of[kept] = i;
         ++kept;
     }
     if (kept < n)
@@ -321,8 +331,54 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     // of 4.4e-310 beside one of 1.3e302 to 0; working in raw units left limits
     // of 4.9e-324 one bit of precision and every tolerance 0 (S_v had 3
     // facets in 4-D). Both found by fuzzing.
-    const int el = std::max(*std::min_element(E.begin(), E.begin() + kept),
-                            *std::max_element(E.begin(), E.begin() + kept) - 960);
+    const int emin = *std::min_element(E.begin(), E.begin() + kept);
+    const int emax = *std::max_element(E.begin(), E.begin() + kept);
+    if (emax - emin > 1900) {
+        // On the common scale below the largest distance goes to 2^960, so
+        // the smallest keeps full precision while the span is below about
+        // 2^1980. Wider spans (found by fuzzing: 1.2 % error, facets lost)
+        // first try without the far rows (often redundant: a constraint
+        // 2^1900 beyond the others rarely touches the polytope).
+        // The polytope of the near rows contains this one; when its vertices
+        // satisfy every far row, the two are equal (convexity), and the near
+        // rows are computed on a scale of their own.
+        std::vector<int> near, far;
+        for (int r = 0; r < kept; ++r) (E[r] - emin <= 1900 ? near : far).push_back(r);
+        if (int(near.size()) >= n) {
+            Mat Mn(near.size(), n);
+            Vec lon(near.size()), hin(near.size());
+            std::vector<int> kn(near.size());
+            for (size_t a = 0; a < near.size(); ++a) {
+                const int i = row_of[near[a]];
+                Mn.row(a) = M.row(i);
+                lon[a] = lo[i];
+                hin[a] = hi[i];
+                kn[a] = k ? k[i] : 0;
+            }
+            try {
+                Polytope Pn = box_polytope(Mn, lon, hin, st, kn.data());
+                bool redundant = true;
+                for (int r : far) {
+                    const double l = std::ldexp(blo[r], E[r]), h = std::ldexp(bhi[r], E[r]);
+                    for (int v = 0; v < Pn.vertices.rows() && redundant; ++v) {
+                        double ux = 0.0, size = 0.0;
+                        for (int c = 0; c < n; ++c) {
+                            ux += U(r, c) * Pn.vertices(v, c);
+                            size = std::max(size, std::abs(Pn.vertices(v, c)));
+                        }
+                        const double tol = st.vertex_tol * size;
+                        redundant = ux <= h + tol && ux >= l - tol;
+                    }
+                    if (!redundant) break;
+                }
+                if (redundant) return Pn;
+            } catch (const Error &) {
+                // The near rows alone do not bound a polytope (or fail
+                // otherwise): all rows on one scale below.
+            }
+        }
+    }
+    const int el = std::max(emin, emax - 960);
     // Noise floor for tolerances: the smallest row extent. (The largest one
     // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
     // of every row to 1e292 and S_s vertices broke other limits.)
@@ -559,6 +615,7 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
                            const tendon_settings &st) {
     const int n = int(A.cols()), d = int(J.rows());
     int r_max = d;  // affine dimension cap from a sliver found below
+    bool j_singular = false;
     if (d == n) {
         Mat Ms;
         std::vector<int> k;
@@ -580,6 +637,12 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
                 // J P below does not divide by J and may still succeed.
                 if (e.code != TENDON_E_NUMERICAL) throw;
             }
+        } else {
+            // J singular at rank_tol (the closed form's test): S_v is flat
+            // by definition, even where A's own near-null direction lines up
+            // with J's and the exact J P still has some thickness (v_a 0.08
+            // here while the closed form says 0; found by fuzzing).
+            j_singular = true;
         }
     }
     // Projection (d < n) or singular J: hull of J times the vertices of P.
@@ -612,6 +675,7 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
             if (pv[0] > 0.0 && pv[i] > st.vertex_tol * pv[0]) ++rp;
         r = std::min(r, rp);
     }
+    if (j_singular) r = std::min(r, d - 1);
     if (r == d) return point_hull(W, st);
 
     // Flat: hull inside the r-dimensional range of J, then back to task space.

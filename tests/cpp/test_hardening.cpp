@@ -418,9 +418,10 @@ TEST(Hardening, BindingTinyLimitBesideAHugeOne) {
     EXPECT_EQ(b.p.n_vertices, 2);
     const double want = 2.1999999999999834e-310 / 15.875 * 31.7499999999111;  // exact: the interval's half-width
     // The two constraint distances (4.4e-310 and 1.3e302) are 2^2030 apart:
-    // no common double scale holds both, so the binding one keeps only a few
-    // bits (1.2 % here). The closed form needs no common scale.
-    EXPECT_NEAR(b.p.inscribed_radius, want, 5e-2 * want);
+    // no common double scale holds both (the binding one kept a few bits,
+    // 1.2 % error). The far row is redundant, so the polytope of the others
+    // is the answer, at full precision.
+    EXPECT_NEAR(b.p.inscribed_radius, want, 1e-9 * want);
     EXPECT_NEAR(va, want, 1e-9 * want);
 }
 
@@ -439,6 +440,33 @@ TEST(Hardening, DenormalRowOfAOneWayTendonIsKept) {
     const double lo = std::min(b.v(0, 0), b.v(1, 0)), hi = std::max(b.v(0, 0), b.v(1, 0));
     EXPECT_EQ(lo, 0.0);                       // q <= 0 and J < 0: v >= 0
     EXPECT_NEAR(hi, 3.5 / 10 * 9.25, 1e-12);  // |10 q| <= 3.5
+    EXPECT_EQ(b.p.inscribed_radius, 0.0);
+}
+
+// fuzz_polytope (CI seed run, this session): J with sigma ratio ~1e-12 (its
+// last row is -3.9375 times its second up to 1e-9) passes the SVD test but
+// not the closed form's 1-norm condition test, and A's near-null direction
+// lines up with J's: the polytope said v_a 0.113, the closed form 0. One test
+// for both now: J is singular at rank_tol, S_v flat, v_a 0.
+TEST(Hardening, PolytopeAndClosedFormAgreeOnASingularJ) {
+    const double A[24] = {17.75, 17.75, -15.75, 0, 17.75, 17.75, 17.75, 19.75,
+                          31.75, 31.750000000403226, 31.75, 31.750000000292101, 11.5, 11.5, 11.5, 11.5,
+                          11.5, 11.5, 11.5, 15.875, 31.750000000403226, 31.750000000403226,
+                          31.750000000200028, 31.750000000200028};
+    const double J[16] = {31.749999999882522, 31.750000000403226, -14.250000000101176, 17.75,
+                          31.750000000403226, 31.7500000000508, -15.5, -15.5,
+                          -15.5, -15.5, -15.5, -15.5,
+                          -125.01562500171273, -125.01562500020003, 61.03125, 61.03125};
+    const double smax[6] = {1.5, 1.5, 1.5, 1.5, 1.5, 1.5};
+    PolyBuf b;
+    tendon_error e{};
+    ASSERT_EQ(tendon_velocity_polytope(6, 4, A, 4, J, nullptr, smax, nullptr, &b.p, &e), TENDON_OK) << e.message;
+    double va = -1;
+    int flat = -1;
+    ASSERT_EQ(tendon_dexterous_velocity(6, 4, A, 4, J, nullptr, smax, nullptr, &va, &flat, &e), TENDON_OK);
+    EXPECT_EQ(flat, 1);
+    EXPECT_EQ(va, 0.0);
+    EXPECT_EQ(b.p.flat, 1);
     EXPECT_EQ(b.p.inscribed_radius, 0.0);
 }
 
