@@ -213,8 +213,16 @@ double row_norm(const RowMat &V, int v) {
 // Vertices and facet offsets times 2^e (exact unless they leave the range).
 void unscale(Polytope &P, int e) {
     if (e == 0) return;
-    P.vertices = P.vertices.unaryExpr([e](double v) { return std::ldexp(v, e); });
-    P.offsets = P.offsets.unaryExpr([e](double v) { return std::ldexp(v, e); });
+    if (e >= -1022 && e <= 1022) {
+        // 2^e is a normal double: the product rounds exactly as ldexp (a libm
+        // call per entry) does.
+        const double f = std::ldexp(1.0, e);
+        P.vertices *= f;
+        P.offsets *= f;
+    } else {
+        P.vertices = P.vertices.unaryExpr([e](double v) { return std::ldexp(v, e); });
+        P.offsets = P.offsets.unaryExpr([e](double v) { return std::ldexp(v, e); });
+    }
     if (!P.vertices.allFinite())
         fail(TENDON_E_NUMERICAL, "a polytope vertex exceeds the double range");
 }
@@ -241,8 +249,8 @@ void finish_measures(Polytope &P) {
 
 }  // namespace
 
-// For square J: false when J is singular (sigma_min / sigma_max <= rank_tol,
-// the same test as the projection path); otherwise Ms and k with
+// For square J: false when J is singular (1-norm condition number at or
+// above 1/rank_tol, the closed form's and the maps' test); otherwise Ms and k with
 // row i of A J^-1 = row i of Ms times 2^-k[i]. Each row of A and J as a whole
 // are scaled by powers of two and Ms is an LU solve (J_s^T Ms^T = A_s^T), so
 // neither a denormal nor a 1e300 J overflows. Rows of A are scaled one by
@@ -256,27 +264,54 @@ bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st,
     const double jmax = J.cwiseAbs().maxCoeff();
     if (!(jmax > 0.0)) return false;
     const int ej = std::ilogb(jmax);
-    const Mat Js = scaled_by_power_of_two(J, ej);
-    const Vec s = singular_values(Js);
-    if (!(s[0] > 0.0 && s[s.size() - 1] > st.rank_tol * s[0])) return false;
-    Mat As(n, m);  // A_s^T
+    // Js^T, row-major, factored in place (the small kernels above).
+    std::vector<double> lu(n * n), col(n), jt(n * n);
+    std::vector<int> perm(n);
+    // x 2^-e by one multiplication when 2^-e is a normal double (rounds as
+    // ldexp, a libm call per entry, does); by ldexp otherwise.
+    const auto pow2_scaler = [](int e) {
+        const bool normal = e >= -1022 && e <= 1022;
+        const double f = normal ? std::ldexp(1.0, -e) : 0.0;
+        return [normal, f, e](double v) { return normal ? v * f : std::ldexp(v, -e); };
+    };
+    const auto js = pow2_scaler(ej);
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) jt[r * n + c] = js(J(c, r));
+    lu = jt;
+    lu_factor(lu.data(), perm.data(), n);
+    // The closed-form v_a (tendon_dexterous_velocity, the maps) calls J
+    // singular when its 1-norm condition number reaches 1/rank_tol; the same
+    // test here (it replaced a singular-value test), so that the two never
+    // disagree on whether S_v is flat (J of sigma ratio 2e-12 but cond_1
+    // above 1e13 gave v_a 0.113 here and 0 there; found by fuzzing). An
+    // exactly singular J has a zero pivot: inf or NaN, which fail the test.
+    // |Js|_1 = |Js^T|_inf and |Js^-1|_1 = |Js^-T|_inf (largest row sums).
+    double nj = 0.0, ni = 0.0;
+    std::vector<double> inv_rows(n, 0.0);
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) col[i] = i == j ? 1.0 : 0.0;
+        lu_solve(lu.data(), perm.data(), n, col.data());  // column j of Js^-T
+        for (int i = 0; i < n; ++i) inv_rows[i] += std::abs(col[i]);
+    }
+    for (int r = 0; r < n; ++r) {
+        double sum = 0.0;
+        for (int c = 0; c < n; ++c) sum += std::abs(jt[r * n + c]);
+        nj = std::max(nj, sum);
+        ni = std::max(ni, inv_rows[r]);
+    }
+    if (!(nj * ni * st.rank_tol < 1.0)) return false;
+    // Row i of Ms solves Js^T y = (row i of A / 2^ea_i)^T.
+    Ms.resize(m, n);
     k.assign(m, 0);
     for (int i = 0; i < m; ++i) {
         const double amax = A.row(i).cwiseAbs().maxCoeff();
         const int ea = amax > 0.0 ? std::ilogb(amax) : 0;
-        for (int c = 0; c < n; ++c) As(c, i) = std::ldexp(A(i, c), -ea);
-        k[i] = ej - ea;  // row i of A J^-1 = row i of As 2^ea (Js 2^ej)^-1 = Ms_i 2^(ea - ej)
+        const auto as = pow2_scaler(ea);
+        for (int c = 0; c < n; ++c) col[c] = as(A(i, c));
+        lu_solve(lu.data(), perm.data(), n, col.data());
+        for (int c = 0; c < n; ++c) Ms(i, c) = col[c];
+        k[i] = ej - ea;  // row i of A J^-1 = row i of Ms 2^(ea - ej)
     }
-    const Eigen::PartialPivLU<Mat> luT(Mat(Js.transpose()));
-    // The closed-form v_a (tendon_dexterous_velocity, the maps) calls J
-    // singular when its 1-norm condition number reaches 1/rank_tol; the same
-    // test here, so that the two never disagree on whether S_v is flat (J of
-    // sigma ratio 2e-12 but cond_1 above 1e13 gave v_a 0.113 here and 0
-    // there; found by fuzzing). |Js^-1|_1 is the largest row sum of Js^-T.
-    const Mat invT = luT.inverse();
-    const double cond1 = Js.cwiseAbs().colwise().sum().maxCoeff() * invT.cwiseAbs().rowwise().sum().maxCoeff();
-    if (!(cond1 * st.rank_tol < 1.0)) return false;
-    Ms = luT.solve(As).transpose();
     return Ms.allFinite();
 }
 
