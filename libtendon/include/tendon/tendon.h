@@ -260,7 +260,10 @@ TENDON_API int tendon_tendon_polytope(int m, int n, const double *A,
  * Square invertible J: S_v = { v : s_min <= A J^-1 v <= s_max }. Otherwise the
  * convex hull of the images of P's vertices. At a singular configuration S_v is
  * flat: flat = 1, inscribed_radius = 0, no facets, vertices are the extreme
- * points within its affine hull.
+ * points within its affine hull (each is J times a vertex of P). A square J
+ * is singular when its 1-norm condition number |J|_1 |J^-1|_1 reaches
+ * 1 / settings.rank_tol, the same test as tendon_dexterous_velocity and the
+ * maps; a J with fewer rows than joints, by its singular values.
  */
 TENDON_API int tendon_velocity_polytope(int m, int n, const double *A, int d,
                                         const double *J,
