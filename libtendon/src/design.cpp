@@ -409,6 +409,15 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
                 fail(TENDON_E_INVALID_ARGUMENT,
                      format("radius bounds r_min[%d] = %g, r_max[%d] = %g must satisfy 0 < r_min <= r_max",
                             k, p.rmin[k], k, p.rmax[k]));
+            else if (!(p.rmax[k] <= 1e100 && p.rmin[k] >= 1e-100))
+                // Start points are drawn across the box and A^T A squares the
+                // radii: r_max = 1e300 overflowed the Hessian and Ipopt handed
+                // NaN to MUMPS, which crashed (SEGV in dmumps_mtransw; found
+                // by fuzzing). The same limit as tendon_best_radii.
+                fail(TENDON_E_INVALID_ARGUMENT,
+                     format("radius bounds r_min[%d] = %g, r_max[%d] = %g must lie in [1e-100, 1e100] "
+                            "(only radius ratios matter, so a different length unit does the same)",
+                            k, p.rmin[k], k, p.rmax[k]));
         if (r_nominal) {
             require_finite(r_nominal, P, "r_nominal");
             p.rnom = Eigen::Map<const Vec>(r_nominal, P);
@@ -454,6 +463,10 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
                         fail(TENDON_E_INVALID_ARGUMENT,
                              format("length bounds length_min[%d] = %g, length_max[%d] = %g must satisfy "
                                     "0 < min <= max", l, p.K.Lmin[l], l, p.K.Lmax[l]));
+                    else if (!(p.K.Lmax[l] <= 1e100 && p.K.Lmin[l] >= 1e-100))
+                        fail(TENDON_E_INVALID_ARGUMENT,
+                             format("length bounds length_min[%d] = %g, length_max[%d] = %g must lie in "
+                                    "[1e-100, 1e100]", l, p.K.Lmin[l], l, p.K.Lmax[l]));
                 std::vector<double> unit(nl, 0.0);
                 for (int l = 0; l < nl; ++l) {
                     std::fill(unit.begin(), unit.end(), 0.0);
@@ -525,6 +538,10 @@ TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const in
                 app->Options()->SetNumericValue("bound_relax_factor", 0.0);
                 app->Options()->SetNumericValue("acceptable_constr_viol_tol", 1e-12);
                 app->Options()->SetIntegerValue("max_iter", opt.max_iter);
+                // A NaN or inf derivative ends the solve with a status (the
+                // start is skipped) instead of reaching the linear solver,
+                // which does not check its input.
+                app->Options()->SetStringValue("check_derivatives_for_naninf", "yes");
                 std::istringstream no_options_file;  // never read ./ipopt.opt
                 status = int(app->Initialize(no_options_file));
                 if (status == int(Ipopt::Solve_Succeeded)) {

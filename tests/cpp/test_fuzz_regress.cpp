@@ -116,3 +116,24 @@ TEST(FuzzRegress, BestRadiiRejectsBoundsThatHangCobyla) {
     EXPECT_GE(radii[0], r_min[0]);
     EXPECT_LE(radii[0], r_max[0]);
 }
+
+// fuzz_design (CI seed run): isotropic radii with r_max = 1e300 started Ipopt
+// from radii near 1e299; A^T A overflowed, the NaN Hessian reached MUMPS and
+// it crashed (SEGV in dmumps_mtransw_). Bounds outside [1e-100, 1e100] are
+// now rejected with a message, like tendon_best_radii's.
+TEST(FuzzRegress, IsotropicRadiiRejectsBoundsThatOverflow) {
+    const int pattern[6] = {1, 0, -1, 1, -1, -1};
+    const double J[4] = {-8.125, -15.875, -16, -15.875};
+    for (double lo_hi : {1e300, 1e-300}) {
+        std::vector<double> rmin(5, 0.5), rmax(5, 5.0), A(6), radii(5), t(3);
+        if (lo_hi > 1) rmax[2] = lo_hi;
+        else rmin[2] = lo_hi;
+        tendon_isotropic_result res{};
+        tendon_error err{};
+        const int rc = tendon_isotropic_radii(3, 2, pattern, nullptr, 5, J, nullptr, nullptr, nullptr,
+                                              nullptr, rmin.data(), rmax.data(), nullptr, nullptr, A.data(),
+                                              radii.data(), nullptr, t.data(), &res, &err);
+        EXPECT_EQ(rc, TENDON_E_INVALID_ARGUMENT);
+        EXPECT_NE(std::string(err.message).find("must lie in [1e-100, 1e100]"), std::string::npos) << err.message;
+    }
+}

@@ -355,7 +355,7 @@ typedef struct tendon_isotropic_result {
  *     (task dimension must equal n), and when length_min/length_max are given
  *     (3 for finger3, n for planar; not DH) the link lengths are unknowns too,
  *     started from kin->params.
- *   r_min, r_max, r_nominal: n_radii each [L]; r_nominal NULL = midpoints.
+ *   r_min, r_max, r_nominal: n_radii each [L], bounds within [1e-100, 1e100]; r_nominal NULL = midpoints.
  * Outputs (each optional): A_out (m x n), radii_out (n_radii), lengths_out
  * (the link lengths used), tension_out (m, tendon_structure_analyze's vector,
  * smallest entry 1). When no set is feasible they hold the start of smallest
