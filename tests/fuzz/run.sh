@@ -29,6 +29,9 @@ if [ ! -f "$BUILD/build.ninja" ]; then
 fi
 cmake --build "$BUILD" -j "${JOBS:-2}" >/dev/null
 
+# Leaks inside third-party libraries (MUMPS) are suppressed, ours are not.
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+
 status=0
 for t in "${TARGETS[@]}"; do
   corpus="$BUILD/corpus/$t" art="$BUILD/artifacts/$t"
