@@ -81,7 +81,7 @@ fuzz: setup
 
 # The CI variant: seed 1 and fixed run counts (same verdict every time).
 fuzz-ci: setup
-	@FUZZ_DETERMINISTIC=1 FUZZ_NONGATING="polytope" tests/fuzz/run.sh
+	@FUZZ_DETERMINISTIC=1 FUZZ_NONGATING="polytope design" tests/fuzz/run.sh
 
 test-hardening: test-asan test-valgrind fuzz
 

@@ -329,7 +329,9 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
         Objective obj;
         obj.f = [&](const double *q) { return va(A, q); };
         const OptResult o = maximise(obj, ql, qh, opt, {});
-        std::copy(o.x.begin(), o.x.end(), q_out);
+        // NLopt's local polish can end one ulp outside the box (q = -3.8750000000000004
+        // for q_min = -3.875, found by fuzzing): the answer is inside it, always.
+        for (int j = 0; j < n; ++j) q_out[j] = std::min(std::max(o.x[j], ql[j]), qh[j]);
         write_result(result, o, opt, false);
         // Re-evaluate at the returned point: the reported v_a is exactly v_a(q_out).
         result->v_a = va(A, q_out);
