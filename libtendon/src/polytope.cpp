@@ -649,7 +649,6 @@ Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st) {
     const int n = int(A.cols()), d = int(J.rows());
-    int r_max = d;  // affine dimension cap from a sliver found below
     bool j_singular = false;
     if (d == n) {
         Mat Ms;
@@ -663,8 +662,9 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
                 // singular): the ends of the sliver are ill-conditioned
                 // intersections in this representation, so build the flat
                 // polytope from J times the vertices of P below, as for a
-                // singular J, keeping the affine dimension found here.
-                r_max = P.affine_dim;
+                // singular J. (Its affine dimension is not reused: the merged
+                // vertices can under-count it, affine_dim 0 gave a sliver of
+                // length 10 the single vertex 0; the points below are accurate.)
             } catch (const Error &e) {
                 // No basis of A J^-1 is well enough conditioned (J passed the
                 // singularity test, but cond(J) cond(A) is past 1/rank_tol),
@@ -695,10 +695,6 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     int r = 0;
     for (int i = 0; i < sv.size(); ++i)
         if (sv[0] > 0.0 && sv[i] > st.rank_tol * sv[0]) ++r;
-    // r_max (the box path saw a sliver) is not used as the rank: its merged
-    // vertices can under-count it (affine_dim 0 gave a sliver of length 10
-    // the single vertex 0); the points below are accurate.
-    (void)r_max;
     // The points' own rank at vertex_tol (the hull contains the origin, so its
     // affine hull is their span): a J of full rank can still map P onto a set
     // thinner than the tolerance.
