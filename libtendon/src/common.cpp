@@ -108,10 +108,7 @@ Vec singular_values(const Eigen::Ref<const Mat> &M) {
 }
 
 Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e) {
-    // 2^-e is exact and normal for |e| <= 1022; multiplying by it rounds
-    // exactly as ldexp does (only a subnormal result rounds at all).
-    if (e >= -1022 && e <= 1022) return M * std::ldexp(1.0, -e);
-    return M.unaryExpr([e](double v) { return std::ldexp(v, -e); });
+    return M.unaryExpr(Pow2(-e));
 }
 
 int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {

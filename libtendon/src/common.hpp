@@ -52,8 +52,17 @@ tendon_settings settings_or_default(const tendon_settings *s);
 // without heap allocation, which was a third of a velocity polytope's cost.
 Vec singular_values(const Eigen::Ref<const Mat> &M);
 
-// M times 2^-e for every entry, exactly as std::ldexp (which is a libm call
-// per entry) when 2^-e is a normal double; per-entry ldexp otherwise.
+// v -> v 2^e, rounding exactly as std::ldexp(v, e): one multiplication when
+// 2^e is a normal double (ldexp is a libm call per entry), ldexp otherwise.
+struct Pow2 {
+    int e;
+    bool normal;
+    double f;
+    explicit Pow2(int e_) : e(e_), normal(e_ >= -1022 && e_ <= 1022), f(normal ? std::ldexp(1.0, e_) : 0.0) {}
+    double operator()(double v) const { return normal ? v * f : std::ldexp(v, e); }
+};
+
+// M times 2^-e for every entry (see Pow2).
 Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e);
 
 // Numerical rank by singular values relative to the largest one.

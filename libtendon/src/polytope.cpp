@@ -124,13 +124,13 @@ bool well_conditioned(const double *b, const double *lu, const int *perm, int n,
 int affine_rank(const RowMat &V, const int *idx, int count, double rel_tol, std::vector<double> &D) {
     const int rows = count - 1, cols = int(V.cols());
     if (rows <= 0) return 0;
-    D.resize(size_t(rows) * cols);
+    const int steps = std::min(rows, cols);
+    D.resize(size_t(rows) * cols + steps);  // the differences, then the pivots
+    double *piv = D.data() + size_t(rows) * cols;
     for (int k = 0; k < rows; ++k)
         for (int c = 0; c < cols; ++c) D[k * cols + c] = V(idx[k + 1], c) - V(idx[0], c);
-    const int steps = std::min(rows, cols);
     double maxpivot = 0.0;
     int nonzero = steps;
-    double piv[64];
     for (int s = 0; s < steps; ++s) {
         int pr = s, pc = s;
         double big = 0.0;
@@ -213,16 +213,9 @@ double row_norm(const RowMat &V, int v) {
 // Vertices and facet offsets times 2^e (exact unless they leave the range).
 void unscale(Polytope &P, int e) {
     if (e == 0) return;
-    if (e >= -1022 && e <= 1022) {
-        // 2^e is a normal double: the product rounds exactly as ldexp (a libm
-        // call per entry) does.
-        const double f = std::ldexp(1.0, e);
-        P.vertices *= f;
-        P.offsets *= f;
-    } else {
-        P.vertices = P.vertices.unaryExpr([e](double v) { return std::ldexp(v, e); });
-        P.offsets = P.offsets.unaryExpr([e](double v) { return std::ldexp(v, e); });
-    }
+    const Pow2 scale(e);
+    P.vertices = P.vertices.unaryExpr(scale);
+    P.offsets = P.offsets.unaryExpr(scale);
     if (!P.vertices.allFinite())
         fail(TENDON_E_NUMERICAL, "a polytope vertex exceeds the double range");
 }
@@ -267,14 +260,7 @@ bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st,
     // Js^T, row-major, factored in place (the small kernels above).
     std::vector<double> lu(n * n), col(n), jt(n * n);
     std::vector<int> perm(n);
-    // x 2^-e by one multiplication when 2^-e is a normal double (rounds as
-    // ldexp, a libm call per entry, does); by ldexp otherwise.
-    const auto pow2_scaler = [](int e) {
-        const bool normal = e >= -1022 && e <= 1022;
-        const double f = normal ? std::ldexp(1.0, -e) : 0.0;
-        return [normal, f, e](double v) { return normal ? v * f : std::ldexp(v, -e); };
-    };
-    const auto js = pow2_scaler(ej);
+    const Pow2 js(-ej);
     for (int r = 0; r < n; ++r)
         for (int c = 0; c < n; ++c) jt[r * n + c] = js(J(c, r));
     lu = jt;
@@ -306,7 +292,7 @@ bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st,
     for (int i = 0; i < m; ++i) {
         const double amax = A.row(i).cwiseAbs().maxCoeff();
         const int ea = amax > 0.0 ? std::ilogb(amax) : 0;
-        const auto as = pow2_scaler(ea);
+        const Pow2 as(-ea);
         for (int c = 0; c < n; ++c) col[c] = as(A(i, c));
         lu_solve(lu.data(), perm.data(), n, col.data());
         for (int c = 0; c < n; ++c) Ms(i, c) = col[c];
