@@ -1,6 +1,6 @@
-"""Shared fixtures: the paper's data from ../shared/reference (the machine-
-readable numbers of the paper), falling back to the copies typed in here when
-the shared folder is absent."""
+"""Shared fixtures: the paper's numbers from reports/reference/paper_examples.json,
+the one in-repository source of the paper's data for the C++ tests, pytest and
+the reports."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-REFERENCE = REPO.parent / "shared" / "reference" / "paper_examples.json"
+REFERENCE = REPO / "reports" / "reference" / "paper_examples.json"
 
 S2, S3, S6 = np.sqrt(2), np.sqrt(3), np.sqrt(6)
 
