@@ -30,7 +30,7 @@ add_library(tendon SHARED
   libtendon/src/ellipsoid.cpp
   libtendon/src/polytope.cpp
   libtendon/src/workspace.cpp
-  libtendon/src/design.cpp
+  libtendon/src/isotropic.cpp
   libtendon/src/optimize.cpp
 )
 add_library(tendon::tendon ALIAS tendon)

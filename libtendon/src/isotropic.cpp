@@ -15,7 +15,7 @@
 //
 // Ipopt 3.11 with MUMPS is not thread-safe: every solve holds ipopt_mutex,
 // one of the library's two pieces of global state (optimize.cpp has the other).
-#include "design.hpp"
+#include "routing.hpp"
 
 #include "ellipsoid.hpp"
 #include "kinematics.hpp"
@@ -78,7 +78,7 @@ Routing make_routing(int m, int n, const int *pattern, const int *share, int n_r
 
 namespace {
 
-std::mutex ipopt_mutex;  // Ipopt 3.11 + MUMPS: one solve at a time (TOOLCHAIN.md)
+std::mutex ipopt_mutex;  // Debian's Ipopt 3.11 with sequential MUMPS is not re-entrant: one solve at a time
 
 const char *ipopt_status_name(int s) {
     switch (s) {

@@ -8,7 +8,7 @@
 // the solve returns. NLopt's random generator is process-global (this build has
 // no thread-local state), so the stochastic algorithms (CRS2, ISRES) seed it
 // and run under nlopt_rng_mutex; DIRECT-L and the local polish are deterministic.
-#include "design.hpp"
+#include "routing.hpp"
 #include "ellipsoid.hpp"
 #include "kinematics.hpp"
 #include "polytope.hpp"

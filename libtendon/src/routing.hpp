@@ -1,4 +1,5 @@
-// Isotropic radius synthesis (Ipopt), shared with the NLopt design code.
+// A routing (the sign pattern of A and the radius each entry uses), shared by
+// the isotropic synthesis (Ipopt, isotropic.cpp) and the NLopt optimisers.
 #pragma once
 
 #include "common.hpp"

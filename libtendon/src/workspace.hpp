@@ -10,7 +10,7 @@ namespace tendon {
 inline int square_va_work_size(int n) { return 3 * n * n + n; }
 
 // v_a for a square J (n x n, row-major) by the closed form
-//   v_a = min_i min(hi_i, -lo_i) / ||row_i(A J^-1)||   (DIGEST section 3).
+//   v_a = min_i min(hi_i, -lo_i) / ||row_i(A J^-1)||   (the paper's measure, section 3).
 // A is m x n row-major, lo/hi the m speed limits. J counts as singular (S_v
 // flat, *flat = true, v_a = 0) when its 1-norm reciprocal condition number
 // 1 / (||J||_1 ||J^-1||_1) is not above rank_tol. J and the rows of A of

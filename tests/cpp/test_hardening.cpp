@@ -276,7 +276,7 @@ std::vector<double> solve(const double *M, const double *y, int n) {
     return x;
 }
 
-// fuzz_polytope (this session's mutation run): A with three nearly parallel
+// Found by fuzz_polytope: A with three nearly parallel
 // rows (cond 4.9e11) makes P a sliver 2e10 long and S_v flat. Its vertices
 // were the hull's points projected onto their leading singular subspace,
 // which moved them by the sliver's thickness: tendon 0 ran at 31.95 for a
@@ -310,7 +310,7 @@ TEST(Hardening, FlatSliverVerticesKeepTheLimits) {
     }
 }
 
-// fuzz_polytope (open finding of the previous session): limits of 2.2e-310
+// Found by fuzz_polytope: limits of 2.2e-310
 // (subnormal) beside 2.5. The absolute tolerance floor of 1e-300 exceeded the
 // whole polytope, its vertices merged and S_v was reported flat with v_a = 0
 // although the closed form gives a positive v_a; the floor is gone.
@@ -331,7 +331,7 @@ TEST(Hardening, SubnormalLimitsKeepAFullPolytope) {
     EXPECT_NEAR(b.p.inscribed_radius, va, 1e-6 * va);
 }
 
-// fuzz_polytope (this session): J with two equal rows and a third parallel to
+// Found by fuzz_polytope: J with two equal rows and a third parallel to
 // them up to 3e-12. The adjugate "inverse" of this singular J was rounding
 // noise that passed the rcond test, and the closed form gave v_a = 1.5e-5
 // while S_v is flat. Both paths must now say flat and v_a = 0.
@@ -367,7 +367,7 @@ TEST(Hardening, IllConditionedTaskMatrixFallsBackToJP) {
     EXPECT_GE(b.p.n_vertices, 2);
 }
 
-// fuzz_polytope (this session): limits of 4.9e-324 (the smallest denormal)
+// Found by fuzz_polytope: limits of 4.9e-324 (the smallest denormal)
 // left the enumeration one bit of precision and zero tolerances; S_v came out
 // full-dimensional with 3 facets in 4-D. The polytope scales with its limits,
 // so Example 2 with limits times 2^-1060 (about 1e-319, 14 bits left in the
@@ -399,7 +399,7 @@ TEST(Hardening, DenormalLimitsScaleTheWholePolytope) {
     EXPECT_NEAR(std::ldexp(b.p.inscribed_radius, 1060), paper::exact_va(), 1e-3 * paper::exact_va());
 }
 
-// fuzz_polytope (this session): a binding limit of 2.2e-310 beside a
+// Found by fuzz_polytope: a binding limit of 2.2e-310 beside a
 // far-away constraint (4 / 1e-300): scaling the polytope by its largest limit
 // underflowed the binding one to 0 and S_v (an interval of half-width
 // 4.4e-310) was reported flat while the closed form saw it.
@@ -425,7 +425,7 @@ TEST(Hardening, BindingTinyLimitBesideAHugeOne) {
     EXPECT_NEAR(va, want, 1e-9 * want);
 }
 
-// fuzz_polytope (CI seed run, this session): a row of A of 9.9e-324 carrying
+// Found by fuzz_polytope: a row of A of 9.9e-324 carrying
 // a one-way tendon (s_min = 0) beside rows of 10. Scaling A by its largest
 // entry turned that row into 0, the constraint q <= 0 was lost and S_v came
 // back symmetric with v_a = 3.24; the origin is on a facet, so v_a = 0.
@@ -443,7 +443,7 @@ TEST(Hardening, DenormalRowOfAOneWayTendonIsKept) {
     EXPECT_EQ(b.p.inscribed_radius, 0.0);
 }
 
-// fuzz_polytope (CI seed run, this session): J with sigma ratio ~1e-12 (its
+// Found by fuzz_polytope: J with sigma ratio ~1e-12 (its
 // last row is -3.9375 times its second up to 1e-9) passes the SVD test but
 // not the closed form's 1-norm condition test, and A's near-null direction
 // lines up with J's: the polytope said v_a 0.113, the closed form 0. One test

@@ -8,7 +8,7 @@ import pytest
 
 import tendon
 
-# Exact values for Example 2's structure matrix (DIGEST.md section 3), derived by
+# Exact values for Example 2's structure matrix (the paper's section 3), derived by
 # hand: v_a = 40/(3 sqrt 3) (facet |s_i| = 2 at distance 2/|row_i(A J^-1)|) and
 # v_max = sqrt(800/3).
 EXACT_VA = 40 / (3 * np.sqrt(3))

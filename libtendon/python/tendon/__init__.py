@@ -8,7 +8,7 @@ velocity v_a. Every function raises :class:`TendonError` on bad input.
 """
 
 from . import _ffi
-from .design import (
+from .optimize import (
     BestConfiguration,
     BestRadii,
     IsotropicRadii,

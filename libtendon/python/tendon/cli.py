@@ -22,7 +22,7 @@ from typing import Sequence
 from .errors import TendonError
 
 #: Modules that add subcommands: each defines register(subparsers).
-COMMAND_MODULES: tuple[str, ...] = ("tendon.reporting.command", "tendon.cli_design",
+COMMAND_MODULES: tuple[str, ...] = ("tendon.reporting.command", "tendon.optimize_command",
                                   "tendon.sweeps.command")
 
 

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from .design import best_configuration, isotropic_radii
+from .optimize import best_configuration, isotropic_radii
 from .design_file import load_design
 from .ellipsoid import isotropy
 from .kinematics import jacobian

@@ -1,4 +1,4 @@
-r"""Design tools: isotropic radius sets (Ipopt), the most dexterous configuration
+r"""Optimisers of a routing: isotropic radius sets (Ipopt), the most dexterous configuration
 and the best radii (NLopt).
 
 * :func:`isotropic_radii`: pulley radii :math:`r \in [r_{min}, r_{max}]` for a

@@ -1,4 +1,4 @@
-"""`tendon design ...`: the design tools on a design file.
+"""`tendon design ...`: the optimisers (isotropic radii, best configuration, best radii) run on a design file.
 
     tendon design isotropic DESIGN [--r-min R] [--r-max R] [--share entry|joint]
                                    [--objective nominal|min-max] [--margin M]
@@ -54,7 +54,7 @@ def _emit(result: dict[str, Any], as_json: bool) -> None:
 
 
 def _isotropic(args: argparse.Namespace) -> int:
-    from .design import isotropic_radii
+    from .optimize import isotropic_radii
     from .kinematics import jacobian
 
     d = _load(args.design)
@@ -89,7 +89,7 @@ def _limits(d) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _best_config(args: argparse.Namespace) -> int:
-    from .design import best_configuration
+    from .optimize import best_configuration
 
     d = _load(args.design)
     lo, hi = _limits(d)
@@ -105,7 +105,7 @@ def _best_config(args: argparse.Namespace) -> int:
 
 
 def _best_radii(args: argparse.Namespace) -> int:
-    from .design import best_radii
+    from .optimize import best_radii
 
     d = _load(args.design)
     pattern = np.sign(d.A).astype(int)
