@@ -1,14 +1,11 @@
 cmake_minimum_required(VERSION 3.20)
 project(libtendon VERSION 0.1.0 LANGUAGES C CXX)
 
-# Tests only when libtendon is the top-level project (not inside a wheel build).
-if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT SKBUILD)
-  set(_tendon_top ON)
-else()
-  set(_tendon_top OFF)
-endif()
-option(TENDON_BUILD_TESTS "Build the GoogleTest suite" ${_tendon_top})
-option(TENDON_BUILD_BENCHMARKS "Build the benchmarks" ${_tendon_top})
+# A plain configure builds and installs the library only; the Makefile (make
+# test, make bench) turns the test suite and the benchmarks on, so a user's
+# install build needs neither GoogleTest nor the time to compile them.
+option(TENDON_BUILD_TESTS "Build the GoogleTest suite and the C example" OFF)
+option(TENDON_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 option(TENDON_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(TENDON_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
@@ -72,10 +69,23 @@ if(SKBUILD)
   # Wheel: the shared library sits inside the Python package, found by ctypes.
   install(TARGETS tendon LIBRARY DESTINATION tendon)
 else()
+  # An installed package for C and C++ consumers: find_package(tendon CONFIG)
+  # gives the imported target tendon::tendon, pkg-config gives tendon.pc.
   include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(_tendon_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/tendon)
   install(TARGETS tendon EXPORT tendonTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY libtendon/include/tendon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(EXPORT tendonTargets NAMESPACE tendon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tendon)
+  install(EXPORT tendonTargets NAMESPACE tendon:: DESTINATION ${_tendon_cmake_dir})
+  configure_package_config_file(libtendon/cmake/tendonConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/tendonConfig.cmake INSTALL_DESTINATION ${_tendon_cmake_dir})
+  # 0.x: a minor release may change the API, so only the same minor version is compatible.
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tendonConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tendonConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/tendonConfigVersion.cmake DESTINATION ${_tendon_cmake_dir})
+  configure_file(libtendon/cmake/tendon.pc.in ${CMAKE_CURRENT_BINARY_DIR}/tendon.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tendon.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()
 
 if(TENDON_BUILD_TESTS)

@@ -2,7 +2,7 @@
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
 .PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design bench-sweep clean \
-        test-asan test-valgrind fuzz fuzz-ci test-hardening
+        test-asan test-valgrind fuzz fuzz-ci test-hardening test-package lint
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -25,7 +25,8 @@ nightly: setup
 	@.venv/bin/tendon report nightly --out reports/out
 
 $(BUILD)/build.ninja: CMakeLists.txt tests/CMakeLists.txt
-	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DTENDON_BUILD_TESTS=ON -DTENDON_BUILD_BENCHMARKS=ON >/dev/null
 
 test-cpp: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) >/dev/null
@@ -35,6 +36,16 @@ test-python: setup
 	@$(PY) -m pytest -q
 
 test: test-cpp test-python
+
+# The installed C package: a plain build installed into a fresh prefix, and a
+# separate project built against it with find_package and with pkg-config.
+test-package:
+	@bash tests/package/run.sh
+
+# No function over 80 lines in the library's C++ and Python (lizard measures both).
+lint: setup
+	@.venv/bin/lizard --length 80 --CCN 1000 --arguments 100 --warnings_only libtendon/src libtendon/python \
+	  && echo "lint: no function in libtendon/src or libtendon/python is over 80 lines"
 
 bench: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) >/dev/null
@@ -60,7 +71,7 @@ bench-design: setup
 ASAN_BUILD ?= build-asan
 test-asan: setup
 	@[ -f $(ASAN_BUILD)/build.ninja ] || cmake -S . -B $(ASAN_BUILD) -G Ninja \
-	  -DCMAKE_BUILD_TYPE=Debug -DTENDON_SANITIZE=ON -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
+	  -DCMAKE_BUILD_TYPE=Debug -DTENDON_SANITIZE=ON -DTENDON_BUILD_TESTS=ON -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
 	@cmake --build $(ASAN_BUILD) -j2 --target tendon_tests >/dev/null
 	@ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
