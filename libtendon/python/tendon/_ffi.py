@@ -14,7 +14,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from .errors import TendonError
+from .errors import Status, TendonError
 
 class _ArrayArg:
     """argtype for a ``double*`` / ``int*`` parameter: a C-contiguous ndarray
@@ -272,12 +272,31 @@ def matrix(x: Any, name: str, cols: int | None = None) -> np.ndarray:
     except (TypeError, ValueError) as exc:
         raise TendonError(f"{name} must be a matrix of numbers: {exc}") from None
     if a.ndim != 2:
-        raise TendonError(f"{name} must be a 2-D matrix, got an array of shape {a.shape}")
+        raise TendonError(f"{name} must be a 2-D matrix, got an array of shape {a.shape}", Status.DIMENSION)
     if a.size == 0:
-        raise TendonError(f"{name} is empty (shape {a.shape})")
+        raise TendonError(f"{name} is empty (shape {a.shape})", Status.DIMENSION)
     if cols is not None and a.shape[1] != cols:
-        raise TendonError(f"{name} is {a.shape[0]}x{a.shape[1]} but must have {cols} columns (one per joint)")
+        hint = (f"; it looks transposed: pass its transpose, a {cols}-column matrix"
+                if a.shape[0] == cols else "")
+        raise TendonError(f"{name} is {a.shape[0]}x{a.shape[1]} but must have {cols} columns "
+                          f"(one per joint){hint}", Status.DIMENSION)
     return a
+
+
+def structure_and_jacobian(A: Any, J: Any) -> tuple[np.ndarray, np.ndarray]:
+    """A (m x n) and J (d x n) as C arrays, or TendonError. When J's columns
+    match A's rows instead of its columns, A is the one at fault: it was passed
+    transposed (one row per joint instead of one per tendon)."""
+    a = matrix(A, "A")
+    j = matrix(J, "J")
+    m, n = a.shape
+    if j.shape[1] != n:
+        if j.shape[1] == m and m < n:
+            raise TendonError(f"A is {m}x{n} but J has {j.shape[1]} columns: A looks transposed; "
+                              f"pass the {n}x{m} structure matrix (one row per tendon, one column "
+                              f"per joint), e.g. A.T", Status.DIMENSION)
+        matrix(j, "J", cols=n)  # raises, naming J's shape
+    return a, j
 
 
 def vector(x: Any, name: str, length: int | None = None) -> np.ndarray:
@@ -289,9 +308,9 @@ def vector(x: Any, name: str, length: int | None = None) -> np.ndarray:
     if a.ndim == 0:
         a = a.reshape(1)
     if a.ndim != 1:
-        raise TendonError(f"{name} must be a 1-D vector, got an array of shape {a.shape}")
+        raise TendonError(f"{name} must be a 1-D vector, got an array of shape {a.shape}", Status.DIMENSION)
     if length is not None and a.shape[0] != length:
-        raise TendonError(f"{name} has {a.shape[0]} entries but {length} are expected")
+        raise TendonError(f"{name} has {a.shape[0]} entries but {length} are expected", Status.DIMENSION)
     return a
 
 

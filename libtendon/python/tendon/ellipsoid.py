@@ -11,12 +11,6 @@ from . import _ffi
 from .errors import TendonError
 
 
-def _pair(A: object, J: object) -> tuple[np.ndarray, np.ndarray]:
-    a = _ffi.matrix(A, "A")
-    j = _ffi.matrix(J, "J", cols=a.shape[1])
-    return a, j
-
-
 @dataclass(frozen=True)
 class Ellipsoid:
     r"""Fingertip velocities reachable with :math:`\|\dot s\| \le 1`:
@@ -38,7 +32,7 @@ class Ellipsoid:
 def velocity_ellipsoid(A: object, J: object) -> Ellipsoid:
     r"""The velocity manipulability ellipsoid of eq. (8) for structure matrix A
     (m x n) and Jacobian J (d x n, d <= n): the image of unit tendon-speed norm."""
-    a, j = _pair(A, J)
+    a, j = _ffi.structure_and_jacobian(A, J)
     (m, n), d = a.shape, j.shape[0]
     radii, axes, shape = np.zeros(d), np.zeros((d, d)), np.zeros((d, d))
     s = _ffi.EllipsoidSummary()
@@ -62,7 +56,7 @@ def isotropy(A: object, J: object, tol: float = 1e-9) -> Isotropy:
     ellipsoid is a sphere iff :math:`S = c^2 I`; the residual is then
     :math:`\|S - c^2I\|_F/\|S\|_F`.
     """
-    a, j = _pair(A, J)
+    a, j = _ffi.structure_and_jacobian(A, J)
     (m, n), d = a.shape, j.shape[0]
     if not (np.isfinite(tol) and tol > 0):
         raise TendonError(f"isotropy tolerance tol = {tol} must be finite and > 0")

@@ -147,9 +147,8 @@ def velocity_polytope(A: object, J: object, s_max: object, s_min: object | None 
     r"""Fingertip velocity polytope :math:`S_v = J P` (figure 6, eq. 16) for
     structure matrix A (m x n) and Jacobian J (d x n, d <= n). At a singular
     configuration ``flat`` is True and ``inscribed_radius`` is 0."""
-    a = _ffi.matrix(A, "A")
+    a, j = _ffi.structure_and_jacobian(A, J)
     m, n = a.shape
-    j = _ffi.matrix(J, "J", cols=n)
     d = j.shape[0]
     hi, lo = _limits(s_max, s_min, m)
     bound = comb(m, n) * 2 ** n
@@ -160,9 +159,8 @@ def velocity_polytope(A: object, J: object, s_max: object, s_min: object | None 
 def dexterous_velocity(A: object, J: object, s_max: object, s_min: object | None = None) -> float:
     r""":math:`v_a` alone (eq. 17), without vertices:
     :math:`\min_i \min(s_{max,i}, -s_{min,i}) / \|(AJ^{-1})_i\|` for square J."""
-    a = _ffi.matrix(A, "A")
+    a, j = _ffi.structure_and_jacobian(A, J)
     m, n = a.shape
-    j = _ffi.matrix(J, "J", cols=n)
     hi, lo = _limits(s_max, s_min, m)
     va, flat = C.c_double(), C.c_int()
     _ffi.call("tendon_dexterous_velocity", m, n, a, j.shape[0], j, _ffi.address(lo), hi, None,

@@ -1,0 +1,71 @@
+"""Messages that say what to fix: the exception type, its C status code and
+its text, for each mistake a new user was seen to make."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import tendon
+from tendon import _ffi
+from tendon.errors import STATUS_NAMES, Status
+
+A2 = np.array([[1.8371173070873834, 0, 0], [-0.6123724356957945, 1.7320508075688772, 0],
+               [-0.6123724356957945, -0.8660254037844386, 1.5],
+               [-0.6123724356957945, -0.8660254037844386, -1.5]])
+J2 = -7.0710678118654755 * np.eye(3)
+J_PLANAR = tendon.planar_jacobian([40, 30, 20], np.radians([30, 45, 30]))
+A_PLANAR = np.array([[6, 0, 0], [-5, 4, 0], [-5, -4, 3], [-5, -4, -3]], dtype=float)
+
+
+def test_python_status_mirror_matches_the_c_library():
+    for code in range(-999, 1):
+        name = _ffi.status_string(code)
+        if name != "unknown status":
+            assert code in STATUS_NAMES, f"C status {code} ({name}) missing from tendon.Status"
+            assert STATUS_NAMES[code] == name
+    assert set(STATUS_NAMES) == {int(s) for s in Status}
+
+
+def raised(fn, *args, **kwargs) -> tendon.TendonError:
+    with pytest.raises(tendon.TendonError) as info:
+        fn(*args, **kwargs)
+    return info.value
+
+
+def test_errors_raised_in_python_carry_the_c_status_they_stand_for():
+    e = raised(tendon.velocity_polytope, A2, J2, [2, 2, 2])  # s_max too short
+    assert e.code == Status.DIMENSION and e.status == "dimension error"
+    e = raised(tendon.velocity_polytope, A2, J2, ["x"] * 4)
+    assert e.code == Status.INVALID_ARGUMENT and e.status == "invalid argument"
+    assert e.code != Status.OK
+
+
+@pytest.mark.parametrize("A, J", [(A2, J2), (A_PLANAR, J_PLANAR)], ids=["square", "planar3R"])
+@pytest.mark.parametrize("call", [
+    lambda A, J: tendon.velocity_polytope(A, J, np.full(A.shape[1], 2.0)),
+    lambda A, J: tendon.dexterous_velocity(A, J, np.full(A.shape[1], 2.0)),
+    lambda A, J: tendon.velocity_ellipsoid(A, J),
+    lambda A, J: tendon.isotropy(A, J),
+], ids=["velocity_polytope", "dexterous_velocity", "velocity_ellipsoid", "isotropy"])
+def test_a_transposed_structure_matrix_is_named_as_such(A, J, call):
+    e = raised(call, A.T, J)
+    m, n = A.shape
+    assert e.code == Status.DIMENSION
+    assert f"A is {n}x{m} but J has {n} columns: A looks transposed" in str(e)
+    assert f"pass the {m}x{n} structure matrix" in str(e)
+    assert "J is" not in str(e)  # J is not blamed
+
+
+def test_a_wrong_jacobian_is_still_blamed_on_j():
+    e = raised(tendon.velocity_polytope, A2, np.eye(2), [2, 2, 2, 4])
+    assert e.code == Status.DIMENSION and "J is 2x2 but must have 3 columns (one per joint)" in str(e)
+    assert "transposed" not in str(e)
+    e = raised(tendon.velocity_polytope, A2, np.eye(3, 2), [2, 2, 2, 4])
+    assert "J is 3x2 but must have 3 columns (one per joint); it looks transposed" in str(e)
+
+
+def test_a_transposed_matrix_against_the_joint_count_gets_the_hint():
+    model = ("planar", [40, 30, 20])
+    e = raised(tendon.dexterity_map, model, A_PLANAR.T, [2] * 4, np.zeros((1, 3)))
+    assert e.code == Status.DIMENSION and "it looks transposed" in str(e)
