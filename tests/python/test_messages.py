@@ -69,3 +69,27 @@ def test_a_transposed_matrix_against_the_joint_count_gets_the_hint():
     model = ("planar", [40, 30, 20])
     e = raised(tendon.dexterity_map, model, A_PLANAR.T, [2] * 4, np.zeros((1, 3)))
     assert e.code == Status.DIMENSION and "it looks transposed" in str(e)
+
+
+def test_results_print_as_one_line_with_their_key_numbers():
+    J = tendon.finger3_jacobian([7.0710678118654755, 10, 7.0710678118654755], np.radians([90, 45, 135]))
+    P = tendon.velocity_polytope(A2, J, [2, 2, 2, 4])
+    Q = np.radians([[90, 45, 135], [80, 40, 100]])
+    shown = {
+        "polytope": (repr(P), ["12 vertices", "8 facets", f"v_a={40 / (3 * np.sqrt(3)):.6g}"]),
+        "planar": (repr(tendon.velocity_polytope(A_PLANAR, J_PLANAR, [2] * 4)), ["dim 2"]),
+        "ellipsoid": (repr(tendon.velocity_ellipsoid(A2, J)), ["radii=[3.33333, 3.33333, 3.33333]"]),
+        "isotropy": (repr(tendon.isotropy(A2, J)), ["isotropic", "c=3.33333"]),
+        "structure": (repr(tendon.structure_report(A2)), ["controllable", "rank 3"]),
+        "map": (repr(tendon.dexterity_map(("finger3", [7.07, 10, 7.07]), A2, [2, 2, 2, 4], Q)),
+                ["2 configurations", "max v_a="]),
+    }
+    for name, (text, parts) in shown.items():
+        assert "\n" not in text and len(text) < 200, name
+        for part in parts:
+            assert part in text, (name, text)
+    flat = tendon.velocity_polytope(A2, tendon.finger3_jacobian([7.07, 10, 7.07], [np.pi / 2, 0, 0]),
+                                    [2, 2, 2, 4])
+    assert "flat, affine dim 2" in repr(flat) and "v_a=0" in repr(flat)
+    bad = tendon.structure_report([[1, 0], [0, 1], [1, 1]])
+    assert repr(bad).startswith("StructureReport(not controllable: no strictly positive tension")

@@ -28,6 +28,11 @@ class Ellipsoid:
         """The matrix of eq. (8), :math:`J^{-T}A^TAJ^{-1} = S^{-1}`; None when flat."""
         return None if self.rank < self.shape.shape[0] else np.linalg.inv(self.shape)
 
+    def __repr__(self) -> str:
+        radii = ", ".join(f"{r:.6g}" for r in self.radii)
+        return (f"Ellipsoid(d={len(self.radii)}, rank {self.rank}, radii=[{radii}], "
+                f"volume={self.volume:.6g}, condition={self.condition:.6g})")
+
 
 def velocity_ellipsoid(A: object, J: object) -> Ellipsoid:
     r"""The velocity manipulability ellipsoid of eq. (8) for structure matrix A
@@ -46,6 +51,10 @@ class Isotropy:
     c: float  #: fingertip speed per unit tendon-speed norm
     residual: float  #: relative residual of c^2 A^T A = J^T J
     tol: float
+
+    def __repr__(self) -> str:
+        verdict = "isotropic" if self.isotropic else "not isotropic"
+        return f"Isotropy({verdict}: c={self.c:.6g}, residual={self.residual:.3g}, tol={self.tol:g})"
 
 
 def isotropy(A: object, J: object, tol: float = 1e-9) -> Isotropy:

@@ -36,6 +36,13 @@ class DexterityMap:
     isotropy_residual: np.ndarray
     Q: np.ndarray  #: the configurations, as given (shape (..., n))
 
+    def __repr__(self) -> str:
+        computed = [k for k in ("v_a", "volume", "condition", "isotropy_residual")
+                    if not np.all(np.isnan(getattr(self, k)))]
+        best = f", max v_a={np.nanmax(self.v_a):.6g}" if "v_a" in computed and self.v_a.size else ""
+        return (f"DexterityMap({self.v_a.size} configurations of shape {self.v_a.shape}, "
+                f"measures {', '.join(computed)}{best})")
+
     def argmax(self) -> tuple[np.ndarray, float]:
         """The configuration of largest v_a in the map and that v_a."""
         flat = self.v_a.reshape(-1)

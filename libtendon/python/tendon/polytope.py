@@ -68,6 +68,11 @@ class Polytope:
     def dim(self) -> int:
         return int(self.vertices.shape[1])
 
+    def __repr__(self) -> str:
+        shape = f"flat, affine dim {self.affine_dim}" if self.flat else f"{len(self.offsets)} facets"
+        return (f"Polytope(dim {self.dim}: {len(self.vertices)} vertices, {shape}, "
+                f"v_a={self.inscribed_radius:.6g}, v_max={self.max_speed:.6g})")
+
     def contains(self, x: object, tol: float = 1e-9) -> bool:
         """Whether point x satisfies every facet inequality (full-dimensional only)."""
         p = np.asarray(x, dtype=float)

@@ -29,6 +29,12 @@ class StructureReport:
     reasons: tuple[str, ...]  #: why not controllable (empty when it is)
     reason_flags: int  #: TENDON_REASON_* bits
 
+    def __repr__(self) -> str:
+        if self.controllable:
+            return (f"StructureReport(controllable: rank {self.rank}, "
+                    f"tension margin {self.tension_margin:.4g})")
+        return f"StructureReport(not controllable: {'; '.join(self.reasons)})"
+
 
 def structure_report(A: object) -> StructureReport:
     r"""Check the conditions for full control of an n-joint finger by m tendons.
