@@ -22,3 +22,11 @@ def test_version_single_source():
     assert tendon.__version__ == version("tendon")
     cmake = (REPO / "CMakeLists.txt").read_text()
     assert f"project(libtendon VERSION {tendon.__version__} " in cmake
+
+
+def test_citation_names_this_version_and_the_paper():
+    import yaml
+
+    cff = yaml.safe_load((REPO / "CITATION.cff").read_text())
+    assert cff["version"] == tendon.__version__
+    assert cff["preferred-citation"]["title"].startswith("Dexterity analysis on manipulating velocities")
