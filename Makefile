@@ -29,7 +29,8 @@ $(BUILD)/build.ninja: CMakeLists.txt tests/CMakeLists.txt
 	  -DTENDON_BUILD_TESTS=ON -DTENDON_BUILD_BENCHMARKS=ON >/dev/null
 
 test-cpp: setup $(BUILD)/build.ninja
-	@cmake --build $(BUILD) >/dev/null
+	@echo "test-cpp: building the library and the C++ tests (ninja prints each step)"
+	@cmake --build $(BUILD) -j2
 	@cd $(BUILD) && ctest --output-on-failure
 
 test-python: setup
@@ -48,7 +49,8 @@ lint: setup
 	  && echo "lint: no function in libtendon/src or libtendon/python is over 80 lines"
 
 bench: setup $(BUILD)/build.ninja
-	@cmake --build $(BUILD) >/dev/null
+	@echo "test-cpp: building the library and the C++ tests (ninja prints each step)"
+	@cmake --build $(BUILD) -j2
 	@$(PY) tests/bench/bench_polytope.py
 
 # Sweep throughput on a local Dask cluster of 1 and 2 workers (issue 6).

@@ -18,7 +18,7 @@ for p in "${APT_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing Debian packages: ${missing[*]}"
+  echo "setup: installing Debian packages (a few minutes on a fresh machine): ${missing[*]}"
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
@@ -34,8 +34,19 @@ fi
 stamp=.venv/.tendon-installed
 hash=$( (cat pyproject.toml CMakeLists.txt; find libtendon -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.in' -o -name '*.py' \) -print0 | sort -z | xargs -0 cat) | sha256sum | cut -d' ' -f1)
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$hash" ]; then
-  echo "setup: building libtendon into .venv"
+  echo "setup: building libtendon into .venv (compiles the C++ core: 1-3 min)"
   .venv/bin/pip install -q --upgrade pip >/dev/null
-  .venv/bin/pip install -q ".[reports,test,sweep]"
+  # pip's own lines, one per package fetched or built, are the progress; the
+  # whole output stays in .venv/pip-install.log for when it fails.
+  set +e
+  .venv/bin/pip install --progress-bar off ".[reports,test,sweep]" 2>&1 | tee .venv/pip-install.log \
+    | { grep -E --line-buffered '^ *(Collecting|Building wheel for|Successfully installed)' || true; } | sed -u 's/^ */setup:   /'
+  rc=${PIPESTATUS[0]}
+  set -e
+  if [ "$rc" -ne 0 ]; then
+    echo "setup: pip install failed; its last lines (all of it in .venv/pip-install.log):" >&2
+    tail -n 30 .venv/pip-install.log >&2
+    exit 1
+  fi
   echo "$hash" > "$stamp"
 fi
