@@ -93,3 +93,27 @@ def test_results_print_as_one_line_with_their_key_numbers():
     assert "flat, affine dim 2" in repr(flat) and "v_a=0" in repr(flat)
     bad = tendon.structure_report([[1, 0], [0, 1], [1, 1]])
     assert repr(bad).startswith("StructureReport(not controllable: no strictly positive tension")
+
+
+def test_degrees_passed_as_radians_warn_at_the_callers_line():
+    with pytest.warns(tendon.TendonWarning, match=r"q\[0\] = 90 rad is more than 2\*pi: the Python "
+                      r"API takes radians \(np.radians") as record:
+        tendon.finger3_jacobian([1, 2, 3], [90, 45, 135])
+    assert record[0].filename == __file__
+
+
+def test_non_positive_link_lengths_warn():
+    with pytest.warns(tendon.TendonWarning, match=r"planar link length lengths\[1\] = -2 is not "
+                      r"positive"):
+        tendon.planar_jacobian([1, -2], [0, 0])
+    with pytest.warns(tendon.TendonWarning, match=r"lengths\[0\] = 0 is not positive"):
+        tendon.Model(("finger3", [0, 1, 1]))
+
+
+def test_ordinary_input_does_not_warn():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        tendon.finger3_jacobian([1, 2, 3], np.radians([90, 45, 135]))
+        tendon.planar_jacobian([40, 30, 20], [-6.2, 0, 6.2])

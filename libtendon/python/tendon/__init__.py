@@ -17,7 +17,7 @@ from .optimize import (
     isotropic_radii,
 )
 from .ellipsoid import Ellipsoid, Isotropy, isotropy, velocity_ellipsoid
-from .errors import TendonError
+from .errors import TendonError, TendonWarning
 from .kinematics import (
     Model,
     dh_jacobian,
@@ -34,7 +34,7 @@ from .sweeps import sweep
 __version__: str = _ffi.lib.tendon_version().decode()
 
 __all__ = [
-    "TendonError",
+    "TendonError", "TendonWarning",
     "StructureReport", "structure_report", "CoordinationMatrix", "coordination",
     "Model", "planar_jacobian", "finger3_jacobian", "dh_jacobian", "jacobian", "tip_position",
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",

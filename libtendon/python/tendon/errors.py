@@ -56,3 +56,25 @@ class TendonError(ValueError):
         super().__init__(message)
         self.code = int(code)
         self.status = status if status is not None else STATUS_NAMES.get(self.code, "unknown status")
+
+
+class TendonWarning(UserWarning):
+    """Issued for input that is allowed but probably not what was meant: a
+    non-positive link length, joint angles above 2*pi passed where radians are
+    expected (degrees by mistake), a configuration outside the design's joint
+    limits. Turn them into errors with ``warnings.simplefilter("error",
+    tendon.TendonWarning)``."""
+
+
+def warn(message: str) -> None:
+    """Issue a TendonWarning attributed to the caller's own line: the first
+    frame outside the tendon package, however deep inside it this is called."""
+    import os
+    import sys
+    import warnings
+
+    package = os.path.dirname(os.path.abspath(__file__))
+    level, frame = 2, sys._getframe(1)
+    while frame is not None and os.path.abspath(frame.f_code.co_filename).startswith(package):
+        level, frame = level + 1, frame.f_back
+    warnings.warn(message, TendonWarning, stacklevel=level)

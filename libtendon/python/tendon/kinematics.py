@@ -10,17 +10,36 @@ origin). Angles in radians; lengths in the caller's unit L, so J is in L/rad.
 from __future__ import annotations
 
 import ctypes as C
+import math
 from typing import Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _ffi
-from .errors import TendonError
+from .errors import TendonError, warn
 
 #: ("planar", lengths) | ("finger3", lengths) | ("dh", table)
 KinematicsSpec = Tuple[str, Union[Sequence[float], Sequence[Sequence[float]], np.ndarray]]
 
 _MODELS = {"planar": _ffi.MODEL_PLANAR, "finger3": _ffi.MODEL_FINGER3, "dh": _ffi.MODEL_DH}
+
+
+def _warn_non_positive(lengths: np.ndarray, kind: str) -> None:
+    """A zero or negative link length is a valid number but never a real finger."""
+    bad = np.flatnonzero(~(lengths > 0))
+    if bad.size:
+        i = int(bad[0])
+        warn(f"{kind} link length lengths[{i}] = {lengths[i]:g} is not positive: a real link "
+             f"has a length > 0 (check the design's kinematics)")
+
+
+def _warn_degrees(q: np.ndarray) -> None:
+    """Angles above 2*pi in the radian API are almost always degrees by mistake."""
+    big = np.flatnonzero(np.isfinite(q) & (np.abs(q) > 2 * math.pi))
+    if big.size:
+        i = int(big[0])
+        warn(f"q[{i}] = {q[i]:g} rad is more than 2*pi: the Python API takes radians "
+             f"(np.radians(...) converts degrees)")
 
 
 class Model:
@@ -40,6 +59,7 @@ class Model:
         else:
             self.params = _ffi.vector(params, "link lengths")
             n = self.params.shape[0]
+            _warn_non_positive(self.params, kind)
         self.n = n
         self.c = _ffi.Kinematics(_MODELS[kind], n, self.params.ctypes.data)
         d = C.c_int()
@@ -47,7 +67,10 @@ class Model:
         self.d = d.value
 
     def _q(self, q: object) -> np.ndarray:
-        return _ffi.vector(q, "q (joint angles, rad)", self.n)
+        qa = _ffi.vector(q, "q (joint angles, rad)", self.n)
+        _warn_degrees(qa)
+        return qa
+
 
     def jacobian(self, q: object) -> np.ndarray:
         J = np.zeros((self.d, self.n))
