@@ -37,30 +37,31 @@ DEFAULT_TOLERANCES: dict[str, float] = {
 
 
 def quantities(name: str) -> dict[str, Any]:
-    """The compared quantities of one design (JSON-ready)."""
-    from .. import (coordination, isotropy, jacobian, structure_report, tendon_polytope,
-                    velocity_ellipsoid, velocity_polytope)
+    """The compared quantities of one design (JSON-ready), taken from
+    :func:`tendon.analysis.analyze` so the nightly checks what `tendon analyze`
+    reports."""
+    from ..analysis import analyze
     from . import design
 
-    d = design(name)
-    J = jacobian(d.kinematics, d.q)
-    rep = structure_report(d.A)
-    q: dict[str, Any] = {
-        "controllable": rep.controllable, "rank": rep.rank,
-        "tension_vector": None if rep.tension_vector is None else rep.tension_vector.tolist(),
-    }
-    if rep.rank < d.A.shape[1]:
+    return quantities_of(analyze(design(name)))
+
+
+def quantities_of(result: dict[str, Any]) -> dict[str, Any]:
+    """The golden file's quantities picked out of an :func:`~tendon.analysis.analyze`
+    result; a design with rank(A) < n has only the structure ones."""
+    s = result["structure"]
+    q: dict[str, Any] = {"controllable": s["controllable"], "rank": s["rank"],
+                         "tension_vector": s["tension_vector"]}
+    if "skipped" in result:
         return q
-    Ss = tendon_polytope(d.A, d.s_max, d.s_min, d.independent)
-    Sv = velocity_polytope(d.A, J, d.s_max, d.s_min)
-    iso = isotropy(d.A, J)
+    Ss, Sv = result["tendon_polytope"], result["velocity_polytope"]
     q.update({
-        "coordination": np.asarray(coordination(d.A, d.independent)).tolist(),
-        "ellipsoid_radii": velocity_ellipsoid(d.A, J).radii.tolist(),
-        "c": iso.c, "isotropic": iso.isotropic,
-        "v_a": Sv.v_a, "v_max": Sv.v_max,
-        "Ss_vertices": Ss.vertices.tolist(), "Sv_vertices": Sv.vertices.tolist(),
-        "Sv_facets": len(Sv.offsets),
+        "coordination": result["coordination"]["B"],
+        "ellipsoid_radii": result["ellipsoid"]["radii"],
+        "c": result["isotropy"]["c"], "isotropic": result["isotropy"]["isotropic"],
+        "v_a": Sv["v_a"], "v_max": Sv["v_max"],
+        "Ss_vertices": Ss["vertices"], "Sv_vertices": Sv["vertices"],
+        "Sv_facets": len(Sv["facets"]),
     })
     return q
 
@@ -191,5 +192,5 @@ def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, An
     return data
 
 
-__all__ = ["SUITE", "DEFAULT_TOLERANCES", "quantities", "Check", "difference", "compare",
+__all__ = ["SUITE", "DEFAULT_TOLERANCES", "quantities", "quantities_of", "Check", "difference", "compare",
            "compare_design_tools", "design_tools_golden", "write_golden"]
