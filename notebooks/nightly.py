@@ -16,37 +16,24 @@ golden: str = "reports/golden/nightly.json"  # committed golden values (and tole
 suite: list = ["paper_example1_k1", "paper_example1_k2", "paper_example2", "finger4",
                "uncontrollable"]  # shipped design names checked every night
 design_tools: bool = True  # also check the design tools' results (golden file's design_tools)
-output_dir: str = ""  # set by `tendon report`: where nightly.json (the machine summary) goes
 
 # %%
-import json
 from pathlib import Path
-
-import numpy as np
 
 import tendon
 from tendon.reporting import golden as G
 from tendon.reporting import tables as T
 
-gold = json.loads(Path(golden).read_text())
-design_checks = G.compare(gold, suite)
-tool_checks = G.compare_design_tools(gold) if design_tools else []
-checks = design_checks + tool_checks
-failed = [c for c in checks if not c.passed]
-tols = {**G.DEFAULT_TOLERANCES, **gold.get("tolerances", {})}
+result = G.nightly(golden, suite, design_tools)
+gold, checks, failed = result.golden, result.checks, result.failed
 shown = Path(golden).resolve()
 shown = shown.relative_to(Path.cwd()) if shown.is_relative_to(Path.cwd()) else shown
-if output_dir:
-    Path(output_dir, "nightly.json").write_text(json.dumps({
-        "passed": not failed, "checked": len(checks),
-        "failed": [{**c.__dict__, "difference": float(min(c.difference, 1e300))} for c in failed],
-    }, indent=1))
 
 # %%
 T.md(f"""# Nightly regression report
 
 libtendon {tendon.__version__} against the golden values in `{shown}` (written by libtendon
-{gold.get('libtendon', '?')}). {len(suite)} designs and {len({c.design for c in tool_checks})} design-tool
+{gold.get('libtendon', '?')}). {len(suite)} designs and {result.tool_results} design-tool
 results, {len(checks)} checks.
 
 <div class='verdict{' bad' if failed else ''}'><b>{'REGRESSION: ' + str(len(failed)) + ' of ' + str(len(checks)) + ' checks failed' if failed else 'PASS: all ' + str(len(checks)) + ' checks agree with the golden values'}</b></div>
@@ -62,25 +49,19 @@ location moves more than its value), while seeds, algorithms and feasibility ver
 exactly.""")
 
 # %%
-T.table(["quantity", "tolerance"], [[k, f"{v:g}"] for k, v in tols.items()],
+T.table(["quantity", "tolerance"], [[k, f"{v:g}"] for k, v in result.tolerances.items()],
         caption="Table 1. Stated tolerances of the designs' quantities (from the golden file).")
 
 # %%
-T.table(["design", "quantity", "golden", "computed", "difference", "tol", "result"],
-        [[c.design, c.quantity, c.golden, c.computed,
-          "inf" if not np.isfinite(c.difference) else f"{c.difference:.2e}", f"{c.tol:g}",
-          T.verdict_badge(c.passed)] for c in design_checks],
-        caption="Table 2. Every check of the designs, pass or fail, with its difference.",
-        row_classes=["" if c.passed else "fail" for c in design_checks], css="wrap-text")
+T.check_table(result.design_checks, "design",
+              caption="Table 2. Every check of the designs, pass or fail, with its difference.",
+              css="wrap-text")
 
 # %%
 out = None
-if tool_checks:
-    out = T.table(["design-tool result", "quantity", "golden", "computed", "difference", "tol", "result"],
-                  [[c.design, c.quantity, c.golden, c.computed,
-                    "inf" if not np.isfinite(c.difference) else f"{c.difference:.2e}", f"{c.tol:g}",
-                    T.verdict_badge(c.passed)] for c in tool_checks],
-                  caption="Table 3. Results of the design tools on the paper's examples (seed 0) against "
-                          "their golden values, at the tolerances stated per entry in the golden file.",
-                  row_classes=["" if c.passed else "fail" for c in tool_checks], css="design-tools wrap-text")
+if result.tool_checks:
+    out = T.check_table(result.tool_checks, "design-tool result",
+                        caption="Table 3. Results of the design tools on the paper's examples (seed 0) "
+                                "against their golden values, at the tolerances stated per entry in the "
+                                "golden file.", css="design-tools wrap-text")
 out

@@ -73,3 +73,47 @@ def test_nightly_quantities_of_a_rank_deficient_design_are_the_structure_only(tm
     A = np.array([[1, 1], [-1, -1], [2, 2]])
     np.testing.assert_allclose(A.T @ q["tension_vector"], 0, atol=1e-12)  # A^T t = 0, t > 0
     assert min(q["tension_vector"]) > 0
+
+
+# ---------------------------------------------------------------- nightly verdict
+
+def test_nightly_verdict_on_the_committed_golden_file_passes():
+    res = G.nightly(GOLDEN, G.SUITE)
+    assert res.passed and not res.failed
+    assert len(res.checks) == len(res.design_checks) + len(res.tool_checks)
+    assert res.tool_results == len(json.loads(GOLDEN.read_text())["design_tools"]) == 3
+    s = res.summary()
+    assert s == {"passed": True, "checked": len(res.checks), "failed": []}
+    assert G.nightly(GOLDEN, ["finger4"], design_tools=False).tool_checks == []
+
+
+def test_nightly_verdict_names_each_regression(tmp_path):
+    gold = json.loads(GOLDEN.read_text())
+    gold["designs"]["paper_example2"]["v_a"] += 1e-6  # beyond its tolerance 1e-9
+    gold["designs"]["finger4"]["Sv_facets"] += 1
+    gold["tolerances"]["v_max"] = 0.5
+    gold["designs"]["paper_example2"]["v_max"] += 0.25  # within the loosened tolerance
+    del gold["designs"]["paper_example1_k1"]
+    f = tmp_path / "golden.json"
+    f.write_text(json.dumps(gold))
+    res = G.nightly(f, ["paper_example1_k1", "paper_example2", "finger4"], design_tools=False)
+    assert not res.passed and res.tolerances["v_max"] == 0.5
+    assert [(c.design, c.quantity) for c in res.failed] == [
+        ("paper_example1_k1", "(golden values)"), ("paper_example2", "v_a"), ("finger4", "Sv_facets")]
+    va = res.failed[1]
+    assert va.difference == pytest.approx(1e-6 / max(1.0, gold["designs"]["paper_example2"]["v_a"]),
+                                          rel=1e-6)
+    s = json.loads(json.dumps(res.summary()))  # JSON-ready: the missing design's inf as 1e300
+    assert s["passed"] is False and s["checked"] == len(res.checks)
+    assert s["failed"][0]["difference"] == 1e300
+    assert set(s["failed"][1]) == {"design", "quantity", "golden", "computed", "difference", "tol", "passed"}
+
+
+def test_the_nightly_notebook_writes_no_verdict_file():
+    """`tendon report nightly` decides its exit status from golden.nightly();
+    the notebook only lays the comparison out."""
+    from tendon.reporting.render import notebook_parameters
+
+    src = ROOT / "notebooks" / "nightly.py"
+    assert "output_dir" not in notebook_parameters(src)
+    assert "write_text" not in src.read_text() and "G.nightly(" in src.read_text()

@@ -79,6 +79,53 @@ def _params(args: argparse.Namespace) -> dict[str, Any]:
     return dict(parse_assignment(p) for p in args.param or [])
 
 
+def _nightly_params(args: argparse.Namespace, root: Path, params: dict[str, Any]) -> dict[str, Any]:
+    """The golden file, suite and design-tools switch the notebook will run
+    with (notebook defaults < reports/params/nightly.yaml < --params FILE < -p),
+    stated explicitly so that the notebook and the verdict compare the same
+    things. With --update-golden the golden values are rewritten first."""
+    from . import golden as G
+    from .render import load_params
+
+    merged = load_params(root / "reports" / "params" / "nightly.yaml")
+    if args.params:
+        merged.update(load_params(Path(args.params)))
+    merged.update(params)
+    gpath = Path(merged.get("golden", root / "reports" / "golden" / "nightly.json"))
+    if not gpath.is_absolute():
+        gpath = root / gpath
+    suite = list(merged.get("suite") or G.SUITE)
+    if args.update_golden:
+        G.write_golden(gpath, suite)
+        _say(f"golden values of {len(suite)} designs and the design tools rewritten in {gpath}; review them "
+             "with git diff before committing")
+    return {"golden": str(gpath), "suite": suite, "design_tools": bool(merged.get("design_tools", True))}
+
+
+def _nightly_summary(params: dict[str, Any], out: Path) -> tuple[dict[str, Any], Path]:
+    """The verdict of the nightly report from the comparison itself (the one the
+    notebook laid out), its summary written to OUT/nightly.json."""
+    from . import golden as G
+
+    summary = G.nightly(params["golden"], params["suite"], params["design_tools"]).summary()
+    path = out / "nightly.json"
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(json.dumps(summary, indent=1))
+    os.replace(tmp, path)
+    return summary, path
+
+
+def _nightly_exit(summary: dict[str, Any]) -> int:
+    if not summary["passed"]:
+        for r in summary["failed"]:
+            print(f"REGRESSION {r['design']} {r['quantity']}: golden {r['golden']}, computed "
+                  f"{r['computed']}, difference {r['difference']:.3g} > tol {r['tol']:g}")
+        print(f"nightly: {len(summary['failed'])} of {summary['checked']} checks regressed")
+        return 1
+    print(f"nightly: all {summary['checked']} checks passed")
+    return 0
+
+
 def _run(args: argparse.Namespace) -> int:
     from . import render as R
 
@@ -86,7 +133,6 @@ def _run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else root / "reports" / "out"
     params = _params(args)
     output_name = args.report
-    extra: tuple[str, ...] = ()
     if args.report == "review":
         from ..cli import resolve_design
         from ..design_file import load_design
@@ -96,43 +142,25 @@ def _run(args: argparse.Namespace) -> int:
         params["design"] = str(path)
         output_name = f"review-{path.stem}"
     if args.report == "nightly":
-        from . import golden as G
-
-        gpath = Path(params.get("golden", root / "reports" / "golden" / "nightly.json"))
-        if not gpath.is_absolute():
-            gpath = root / gpath
-        params["golden"] = str(gpath)
-        if args.update_golden:
-            suite = params.get("suite") or list(G.SUITE)
-            G.write_golden(gpath, suite)
-            _say(f"golden values of {len(suite)} designs and the design tools rewritten in {gpath}; review them "
-                 "with git diff before committing")
-        extra = ("nightly.json",)
-
+        params.update(_nightly_params(args, root, params))
     staging: dict[str, Any] = {}
     old = signal.signal(signal.SIGTERM, lambda signum, frame: _terminate_now(staging, out))
     try:
         t0 = time.perf_counter()
         res = R.render(args.report, out, params, param_file=Path(args.params) if args.params else None,
-                       root=root, pdf=not args.no_pdf, extra_outputs=extra, progress=_say,
+                       root=root, pdf=not args.no_pdf, progress=_say,
                        output_name=output_name, progress_bar=sys.stderr.isatty(), staging=staging)
         wall = time.perf_counter() - t0
     finally:
         signal.signal(signal.SIGTERM, old)
-    for kind, p in res.files.items():
+    files, summary = dict(res.files), None
+    if args.report == "nightly":
+        summary, files["nightly.json"] = _nightly_summary(params, out)
+    for kind, p in files.items():
         print(f"{kind:12s} {p}  ({_size(p)})")
     steps = ", ".join(f"{k} {v:.1f} s" for k, v in res.seconds.items())
     print(f"render time {wall:.1f} s ({steps})")
-    if args.report == "nightly":
-        summary = json.loads(res.files["nightly.json"].read_text())
-        if not summary["passed"]:
-            for r in summary["failed"]:
-                print(f"REGRESSION {r['design']} {r['quantity']}: golden {r['golden']}, computed "
-                      f"{r['computed']}, difference {r['difference']:.3g} > tol {r['tol']:g}")
-            print(f"nightly: {len(summary['failed'])} of {summary['checked']} checks regressed")
-            return 1
-        print(f"nightly: all {summary['checked']} checks passed")
-    return 0
+    return 0 if summary is None else _nightly_exit(summary)
 
 
 def _show_params(args: argparse.Namespace) -> int:

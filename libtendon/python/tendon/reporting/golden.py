@@ -18,7 +18,7 @@ seeds, algorithms and verdicts compare exactly.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -161,6 +161,55 @@ def compare_design_tools(golden: dict[str, Any]) -> list[Check]:
     return out
 
 
+@dataclass(frozen=True)
+class Nightly:
+    """One run of the nightly comparison: `tendon report nightly` takes its
+    exit status from it and the nightly notebook lays it out."""
+
+    golden: dict[str, Any]  #: the golden file's content
+    suite: tuple[str, ...]
+    design_checks: list[Check]
+    tool_checks: list[Check]  #: empty when the design tools are not checked
+
+    @property
+    def checks(self) -> list[Check]:
+        return self.design_checks + self.tool_checks
+
+    @property
+    def failed(self) -> list[Check]:
+        return [c for c in self.checks if not c.passed]
+
+    @property
+    def passed(self) -> bool:
+        return not self.failed
+
+    @property
+    def tolerances(self) -> dict[str, float]:
+        """The designs' tolerances in force: the defaults, then the golden file's."""
+        return {**DEFAULT_TOLERANCES, **self.golden.get("tolerances", {})}
+
+    @property
+    def tool_results(self) -> int:
+        """How many design-tool results were checked."""
+        return len({c.design for c in self.tool_checks})
+
+    def summary(self) -> dict[str, Any]:
+        """The machine-readable summary written as ``nightly.json`` (an infinite
+        difference as 1e300, since JSON has no infinity)."""
+        return {"passed": self.passed, "checked": len(self.checks),
+                "failed": [{**asdict(c), "difference": float(min(c.difference, 1e300))}
+                           for c in self.failed]}
+
+
+def nightly(golden_path: str | Path, suite: tuple[str, ...] | list[str],
+            design_tools: bool = True) -> Nightly:
+    """Compare the suite (and, with ``design_tools``, the design tools' results)
+    with the golden file at ``golden_path``."""
+    gold = json.loads(Path(golden_path).read_text())
+    return Nightly(gold, tuple(suite), compare(gold, suite),
+                   compare_design_tools(gold) if design_tools else [])
+
+
 def design_tools_golden(old: dict[str, Any]) -> dict[str, Any]:
     """Fresh design-tool entries, keeping the tolerances stated in ``old``."""
     from ..design_results import golden_entries
@@ -193,4 +242,4 @@ def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, An
 
 
 __all__ = ["SUITE", "DEFAULT_TOLERANCES", "quantities", "quantities_of", "Check", "difference", "compare",
-           "compare_design_tools", "design_tools_golden", "write_golden"]
+           "compare_design_tools", "Nightly", "nightly", "design_tools_golden", "write_golden"]

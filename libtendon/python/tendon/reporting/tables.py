@@ -9,7 +9,7 @@ Labels are the paper's 1-based ones (s1..sm, p1..pk, q1..qn).
 from __future__ import annotations
 
 import html
-from typing import Iterable, Sequence
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 from IPython.display import HTML, Markdown
@@ -184,10 +184,21 @@ def comparison_table(computed: np.ndarray, printed: np.ndarray, labels: Sequence
     return table(header, rows, caption, css="comparison", row_classes=classes, groups=groups)
 
 
+def check_table(checks: Sequence[Any], what: str, caption: str | None = None,
+                css: str = "") -> HTML:
+    """The nightly checks (:class:`tendon.reporting.golden.Check`), one row each,
+    failed rows marked; ``what`` heads the first column."""
+    rows = [[c.design, c.quantity, c.golden, c.computed,
+             f"{c.difference:.2e}" if np.isfinite(c.difference) else "inf", f"{c.tol:g}",
+             verdict_badge(c.passed)] for c in checks]
+    return table([what, "quantity", "golden", "computed", "difference", "tol", "result"], rows,
+                 caption=caption, css=css, row_classes=["" if c.passed else "fail" for c in checks])
+
+
 def verdict_badge(ok: bool, yes: str = "PASS", no: str = "FAIL") -> Raw:
     return Raw(f'<span class="badge {"pass" if ok else "fail"}">{yes if ok else no}</span>')
 
 
 __all__ = ["num", "vec", "linear_combination", "design_name", "latex_matrix", "md", "table", "Raw", "sub", "matrix_table",
            "coordinate_names", "vertex_table", "facet_table", "match_to_printed",
-           "comparison_table", "verdict_badge"]
+           "comparison_table", "check_table", "verdict_badge"]
