@@ -41,6 +41,7 @@ import numpy as np
 import tendon
 from tendon.reporting import design
 from tendon.reporting import figures as F
+from tendon.reporting import paper_results as PR
 from tendon.reporting import tables as T
 
 F.setup()
@@ -267,21 +268,9 @@ F.show(fig, "Not in the paper: the velocity manipulability ellipsoid of Example 
 # bounds admit none.
 
 # %%
-from types import SimpleNamespace
-
-from tendon import design_results as DR
-
-best2 = DR.example2_best_configuration(seed, design=d2)
-q_best, q_paper = np.array(best2["q_rad"]), np.array(best2["q_paper_rad"])
-q_lo, q_hi = np.array(best2["q_min_rad"]), np.array(best2["q_max_rad"])
-# v_a does not depend on the abduction angle q1 (it turns S_v rigidly): measure it.
-q1_grid = np.linspace(q_lo[0], q_hi[0], 91)
-Q1 = np.tile(q_best, (len(q1_grid), 1))
-Q1[:, 0] = q1_grid
-va_q1 = tendon.dexterity_map(d2.kinematics, d2.A, d2.s_max, Q1, s_min=d2.s_min, measures=("v_a",)).v_a
-gain2 = best2["v_a"] - best2["v_a_at_paper_configuration"]
-at_bound = [f"$q_{j + 1}$ at its {'lower' if abs(q_best[j] - q_lo[j]) < 1e-9 else 'upper'} limit"
-            for j in range(1, len(q_best)) if min(abs(q_best[j] - q_lo[j]), abs(q_best[j] - q_hi[j])) < 1e-9]
+best2 = PR.example2_best_configuration(seed, design=d2)
+q_best, q_paper, q_lo, q_hi = best2.q, best2.q_paper, best2.q_min, best2.q_max
+at_bound = [f"$q_{j + 1}$ at its {side} limit" for j, side in best2.joints_at_limit()]
 limits_tex = ", ".join(f"${np.degrees(a):.0f}° \\le q_{j + 1} \\le {np.degrees(b):.0f}°$"
                        for j, (a, b) in enumerate(zip(q_lo, q_hi)))
 deg3 = lambda q: "(" + ", ".join(f"{x:.2f}°" for x in np.degrees(q)) + ")"  # noqa: E731
@@ -289,29 +278,30 @@ T.md(f"""### 6.1 The best configuration of Example 2's finger (NLopt)
 
 Within the joint limits of the design file,
 {limits_tex},
-NLopt's global search followed by a local polish ({best2['algorithm']}, seed {best2['seed']},
-{best2['evaluations']} evaluations of $v_a$) finds the **best configuration q = {deg3(q_best)}
-with v<sub>a</sub> = {best2['v_a']:.6f} {unit2}**, against {best2['v_a_at_paper_configuration']:.6f} {unit2}
-at the paper's configuration {deg3(q_paper)}: {gain2:+.4f} {unit2} ({100 * gain2 / best2['v_a_at_paper_configuration']:+.2f} %).
+NLopt's global search followed by a local polish ({best2.algorithm}, seed {best2.seed},
+{best2.evaluations} evaluations of $v_a$) finds the **best configuration q = {deg3(q_best)}
+with v<sub>a</sub> = {best2.v_a:.6f} {unit2}**, against {best2.v_a_at_paper_configuration:.6f} {unit2}
+at the paper's configuration {deg3(q_paper)}: {best2.gain:+.4f} {unit2} ({best2.gain_percent:+.2f} %).
 {('The optimum lies on the boundary: ' + ', '.join(at_bound) + '. ') if at_bound else ''}The abduction
 angle $q_1$ only turns $S_v$ about the abduction axis, so $v_a$ does not depend on it (over
-$q_1$'s range it varies by {np.ptp(va_q1):.1e} {unit2}); the optimiser's $q_1$ is one of many equally good
+$q_1$'s range it varies by {PR.abduction_spread(d2, q_best):.1e} {unit2}); the optimiser's $q_1$ is one of many equally good
 values, and only $q_2, q_3$ are meaningful.""")
 
 # %%
 T.table(["configuration", "q1 [deg]", "q2 [deg]", "q3 [deg]", f"v_a [{unit2}]"],
-        [["paper (Example 2)", *[f"{x:.2f}" for x in np.degrees(q_paper)], f"{best2['v_a_at_paper_configuration']:.6f}"],
-         [f"best: {best2['algorithm']}, seed {best2['seed']}", *[f"{x:.2f}" for x in np.degrees(q_best)],
-          f"{best2['v_a']:.6f}"],
-         ["difference", "(no effect)", *[f"{round(x, 2) + 0.0:+.2f}" for x in np.degrees(q_best - q_paper)[1:]], f"{gain2:+.6f}"]],
+        [["paper (Example 2)", *[f"{x:.2f}" for x in np.degrees(q_paper)], f"{best2.v_a_at_paper_configuration:.6f}"],
+         [f"best: {best2.algorithm}, seed {best2.seed}", *[f"{x:.2f}" for x in np.degrees(q_best)],
+          f"{best2.v_a:.6f}"],
+         ["difference", "(no effect)", *[f"{round(x, 2) + 0.0:+.2f}" for x in np.degrees(best2.q_change)[1:]],
+          f"{best2.gain:+.6f}"]],
         caption=f"Table R7. Dexterous manipulating velocity v_a of Example 2's finger at the paper's "
                 f"configuration and at the best configuration within the joint limits "
-                f"({best2['evaluations']} evaluations). q1 (abduction) does not change v_a.",
+                f"({best2.evaluations} evaluations). q1 (abduction) does not change v_a.",
         css="beyond-config")
 
 # %%
 vmap2 = F.va_map(d2, points=41, pairs=[(1, 2)])
-F.show(F.va_map_figure(vmap2, unit2, optimum=SimpleNamespace(q=q_best, v_a=best2["v_a"]),
+F.show(F.va_map_figure(vmap2, unit2, optimum=best2,
                        work_label="paper's q", width=4.6,
                        optimum_label=f"optimum (at q1 = {np.degrees(q_best[0]):.1f}°)"),
        f"Not in the paper: v_a of Example 2's finger over the joint limits of q2 and q3 "
@@ -320,15 +310,8 @@ F.show(F.va_map_figure(vmap2, unit2, optimum=SimpleNamespace(q=q_best, v_a=best2
        f"the same v_a since v_a does not depend on q1); star: the best grid point.", "Figure R6")
 
 # %%
-iso1 = DR.example1_isotropic_radii(seed, k1=d_k1, k2=d_k2, bounds=tuple(radius_bounds))
-A_new, t_new = np.array(iso1["A"]), np.array(iso1["tension_vector"])
-c_new = iso1["c"]
-G1 = J1.T @ J1
-# Independent check, with numpy only: the reported c and A, not the library's isotropy test.
-lhs = c_new ** 2 * A_new.T @ A_new
-check_res = np.linalg.norm(lhs - G1) / np.linalg.norm(G1)
-At_t = A_new.T @ t_new
-passes = bool(check_res <= 1e-8 and t_new.min() > 0 and np.abs(At_t).max() <= 1e-9 * np.abs(t_new).max())
+iso1 = PR.example1_isotropic_radii(seed, k1=d_k1, k2=d_k2, bounds=tuple(radius_bounds))
+A_new, t_new, c_new, check = iso1.A, iso1.tension_vector, iso1.c, iso1.check
 ell_new = tendon.velocity_ellipsoid(A_new, J1)
 T.md(f"""### 6.2 An isotropic radius set for Example 1's routing (Ipopt)
 
@@ -336,33 +319,31 @@ Keep Example 1's routing — the sign pattern of $A_{{k1}}$ and $A_{{k2}}$, its 
 Ipopt choose the five pulley radii in [{radius_bounds[0]:g}, {radius_bounds[1]:g}] {d_k1.length_unit} so that
 $c^2A^TA = J^TJ$ at θ = (30°, 135°) with a strictly positive tension vector (margin
 min t / mean t ≥ 0.05), as close as possible to the radii of $A_{{k2}}$ (which are not isotropic:
-residual {iso1['A_k2_residual']:.3f}). From {iso1['n_starts']} starts (seed {iso1['seed']}; Ipopt
-{iso1['solver_status']}) it returns **{'an isotropic set' if iso1['feasible'] else 'no isotropic set'}**:
+residual {iso1.A_k2_residual:.3f}). From {iso1.n_starts} starts (seed {iso1.seed}; Ipopt
+{iso1.solver_status}) it returns **{'an isotropic set' if iso1.feasible else 'no isotropic set'}**:
 
 $$A = {T.latex_matrix(A_new)},\\qquad c = {c_new:.6f}\\ \\text{{{unit1} per unit tendon-speed norm}},
-\\qquad \\text{{relative residual}} = {T.latex_sci(iso1['residual'])}.$$
+\\qquad \\text{{relative residual}} = {T.latex_sci(iso1.residual)}.$$
 
 **Independent check** (numpy, from the returned A and c):
 
-$$c^2A^TA = {T.latex_matrix(lhs)},\\qquad J^TJ = {T.latex_matrix(G1)},\\qquad
-\\frac{{\\|c^2A^TA - J^TJ\\|_F}}{{\\|J^TJ\\|_F}} = {T.latex_sci(check_res)};$$
+$$c^2A^TA = {T.latex_matrix(check.lhs)},\\qquad J^TJ = {T.latex_matrix(check.JtJ)},\\qquad
+\\frac{{\\|c^2A^TA - J^TJ\\|_F}}{{\\|J^TJ\\|_F}} = {T.latex_sci(check.residual)};$$
 
-tension vector $t = {T.vec(t_new)}$ (all positive, margin {iso1['tension_margin']:.3f}) with
-$\\|A^Tt\\|_\\infty = {T.latex_sci(np.abs(At_t).max())}$. Verdict: **{'passes' if passes else 'FAILS'}** the check
+tension vector $t = {T.vec(t_new)}$ (all positive, margin {iso1.tension_margin:.3f}) with
+$\\|A^Tt\\|_\\infty = {T.latex_sci(check.At_t)}$. Verdict: **{'passes' if check.passes else 'FAILS'}** the check
 c²AᵀA = JᵀJ to 1e-8 with a positive tension vector. $A_{{k1}}$ (c = {iso_k1.c:.4f}) is another isotropic
 set of the same routing: isotropic sets are not unique, and this one has radii closer to $A_{{k2}}$'s.""")
 
 # %%
-nz = np.flatnonzero(np.sign(d_k1.A))
-entry = [f"s{k // 2 + 1}, joint {k % 2 + 1}" for k in nz]
 T.table(["pulley (tendon, joint)", f"A_k1 [{d_k1.length_unit}]", f"A_k2 (nominal) [{d_k1.length_unit}]",
          f"Ipopt set [{d_k1.length_unit}]"],
-        [[e, f"{d_k1.A.flat[k]:.4f}", f"{d_k2.A.flat[k]:.4f}", f"{A_new.flat[k]:.4f}"] for e, k in zip(entry, nz)]
+        [[e, f"{d_k1.A.flat[k]:.4f}", f"{d_k2.A.flat[k]:.4f}", f"{A_new.flat[k]:.4f}"] for e, k in PR.pulleys(d_k1.A)]
         + [["c", f"{iso_k1.c:.4f}", f"{iso_k2.c:.4f} (least squares)", f"{c_new:.4f}"],
-           ["isotropy residual", f"{iso_k1.residual:.1e}", f"{iso_k2.residual:.1e}", f"{iso1['check_residual']:.1e}"]],
+           ["isotropy residual", f"{iso_k1.residual:.1e}", f"{iso_k2.residual:.1e}", f"{iso1.check_residual:.1e}"]],
         caption=f"Table R8. Signed pulley radii (entries of A) of the paper's two structures and of the "
                 f"isotropic set found by Ipopt (radii in [{radius_bounds[0]:g}, {radius_bounds[1]:g}] "
-                f"{d_k1.length_unit}, seed {iso1['seed']}, {iso1['n_starts']} starts).", css="beyond-radii")
+                f"{d_k1.length_unit}, seed {iso1.seed}, {iso1.n_starts} starts).", css="beyond-radii")
 
 # %%
 F.show(F.ellipse_figure([("A_k1 (paper)", ell_k1), ("A_k2 (paper)", ell_k2), ("Ipopt set", ell_new)], unit1),
@@ -371,19 +352,19 @@ F.show(F.ellipse_figure([("A_k1 (paper)", ell_k1), ("A_k2 (paper)", ell_k2), ("I
        f"like A_k1's (radius {iso_k1.c:.4f}).", "Figure R7")
 
 # %%
-tight = DR.example1_tight_bounds(seed, k1=d_k1, bounds=tuple(tight_bounds))
+tight = PR.example1_tight_bounds(seed, k1=d_k1, bounds=tuple(tight_bounds))
 T.md(f"""### 6.3 Radius bounds that admit no isotropic set
 
 With every radius in [{tight_bounds[0]:g}, {tight_bounds[1]:g}] {d_k1.length_unit} the tool reports
-**{'infeasible' if not tight['feasible'] else 'FEASIBLE (unexpected)'}** and returns no radius set:
+**{'infeasible' if not tight.feasible else 'FEASIBLE (unexpected)'}** and returns no radius set:
 
-<blockquote>{tight['message']}</blockquote>
+<blockquote>{tight.message}</blockquote>
 
 Since c absorbs the scale of the radii, only their ratios matter: these bounds allow ratios up to
-{tight_bounds[1] / tight_bounds[0]:.2f}, while $A_{{k1}}$'s are 2. Independent evidence: over a grid of
-{tight['grid_points']}⁵ radius sets in the bounds (tension ignored) the smallest residual,
-with the best c for each set, is {tight['grid_smallest_residual']:.3e} — no lower than Ipopt's
-{tight['residual']:.3e}.""")
+{tight.max_ratio:.2f}, while $A_{{k1}}$'s are 2. Independent evidence: over a grid of
+{tight.grid_points}⁵ radius sets in the bounds (tension ignored) the smallest residual,
+with the best c for each set, is {tight.grid_smallest_residual:.3e} — no lower than Ipopt's
+{tight.residual:.3e}.""")
 
 # %%
 T.md(f"<p class='note'>Generated by libtendon {tendon.__version__} from the designs "

@@ -13,6 +13,7 @@ import pytest
 from tendon.analysis import analyze
 from tendon.reporting import design
 from tendon.reporting import golden as G
+from tendon.reporting import paper_results as PR
 
 ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = ROOT / "reports" / "golden" / "nightly.json"
@@ -117,3 +118,68 @@ def test_the_nightly_notebook_writes_no_verdict_file():
     src = ROOT / "notebooks" / "nightly.py"
     assert "output_dir" not in notebook_parameters(src)
     assert "write_text" not in src.read_text() and "G.nightly(" in src.read_text()
+
+
+# ---------------------------------------------------------------- design tools on the paper's examples
+
+def test_best_configuration_result_arithmetic():
+    r = PR.BestConfigurationResult(
+        design="x", q=np.array([0.3, 0.1, 2.0]), v_a=5.0, q_paper=np.array([0.5, 0.5, 1.5]),
+        v_a_at_paper_configuration=4.0, q_min=np.array([0.0, 0.1, 0.0]), q_max=np.array([1.0, 1.0, 2.0]),
+        evaluations=10, algorithm="a", seed=0, message="")
+    assert r.gain == 1.0 and r.gain_percent == 25.0
+    np.testing.assert_allclose(r.q_change, [-0.2, -0.4, 0.5], atol=1e-15)
+    assert r.joints_at_limit() == [(1, "lower"), (2, "upper")]  # joint 0 (abduction) is never reported
+
+
+def test_example2_best_configuration(ref):
+    d = design("paper_example2")
+    best = PR.example2_best_configuration(0, design=d)
+    assert isinstance(best, PR.BestConfigurationResult) and best.seed == 0
+    assert best.v_a_at_paper_configuration == pytest.approx(ref["example2"]["exact_v_a"], abs=1e-12)
+    np.testing.assert_allclose(np.degrees(best.q_paper), ref["example2"]["configuration_deg"], atol=1e-12)
+    assert best.gain > 0 and best.v_a <= G.quantities("paper_example2")["v_max"]
+    assert np.all(best.q >= d.q_min - 1e-12) and np.all(best.q <= d.q_max + 1e-12)
+    # The abduction turns S_v rigidly: v_a does not change along it.
+    assert PR.abduction_spread(d, best.q) < 1e-9
+
+
+def test_independent_isotropy_check_on_example1(ref, ex1):
+    e = ref["example1"]
+    J = np.linalg.cholesky(ex1["JtJ"]).T  # any J with J^T J = 50 I will do
+    ok = PR.independent_isotropy_check(ex1["A_k1"], e["A_k1"]["c"], np.array(e["A_k1"]["tension_vector"]), J)
+    assert ok.passes and ok.residual < 1e-15 and ok.At_t < 1e-15
+    np.testing.assert_allclose(ok.lhs, ex1["JtJ"], atol=1e-12)
+    np.testing.assert_allclose(ok.JtJ, ex1["JtJ"], atol=1e-12)
+    bad = PR.independent_isotropy_check(ex1["A_k2"], e["A_k1"]["c"], np.array(e["A_k2"]["tension_vector"]), J)
+    assert not bad.passes and bad.residual > 0.1
+    negative = PR.independent_isotropy_check(ex1["A_k1"], e["A_k1"]["c"], -np.ones(3), J)
+    assert not negative.passes and negative.residual < 1e-15
+
+
+def test_pulleys_name_tendon_and_joint(ex1):
+    assert PR.pulleys(ex1["A_k1"]) == [("s1, joint 1", 0), ("s2, joint 1", 2), ("s2, joint 2", 3),
+                                      ("s3, joint 1", 4), ("s3, joint 2", 5)]
+    assert PR.pulleys(np.array([[0, 1, 0], [2, 0, -1]])) == [("s1, joint 2", 1), ("s2, joint 1", 3),
+                                                          ("s2, joint 3", 5)]
+
+
+def test_example1_isotropic_radii_and_tight_bounds(ex1):
+    res = PR.example1_isotropic_radii(0)
+    assert res.feasible and res.check.passes and res.tension_positive
+    assert np.array_equal(np.sign(res.A), np.sign(ex1["A_k1"]))  # the routing is kept
+    assert np.all((res.radii >= 0.5 - 1e-12) & (res.radii <= 5.0 + 1e-12))
+    assert res.A_k2_residual > 0.1 and res.check_residual <= PR.CHECK_TOL
+    tight = PR.example1_tight_bounds(0)
+    assert not tight.feasible and tight.max_ratio == pytest.approx(1.2)
+    assert tight.grid_points == 9 and tight.grid_smallest_residual >= tight.residual - 1e-9
+
+
+def test_golden_entries_are_the_golden_files_design_tools_section():
+    computed = json.loads(json.dumps(PR.golden_entries()))  # JSON-ready
+    gold = json.loads(GOLDEN.read_text())["design_tools"]
+    assert list(computed) == list(gold)
+    for name, entry in computed.items():
+        assert list(entry["values"]) == list(gold[name]["values"]) == list(entry["tolerances"])
+    checks = G.compare_design_tools({"design_tools": gold})
+    assert checks and all(c.passed for c in checks)

@@ -278,7 +278,7 @@ def test_nightly_passes_on_the_golden_suite(nightly):
 def test_nightly_checks_the_design_tools(nightly):
     """The golden file holds the design tools' results with per-entry tolerances,
     and the nightly report checks each of them (and they pass)."""
-    from tendon.design_results import golden_entries
+    from tendon.reporting.paper_results import golden_entries
 
     out, proc = nightly
     gold = json.loads((ROOT / "reports/golden/nightly.json").read_text())["design_tools"]

@@ -9,7 +9,7 @@ counts must be equal. ``tendon report nightly --update-golden`` rewrites the
 values from the current library and keeps the tolerances.
 
 The file's ``design_tools`` section holds the results of the design tools on
-the paper's examples (:func:`tendon.design_results.golden_entries`: NLopt's
+the paper's examples (:func:`tendon.reporting.paper_results.golden_entries`: NLopt's
 best configuration, Ipopt's isotropic radius set and a case it must report
 infeasible), each entry with its own ``tolerances`` that fit an optimiser;
 seeds, algorithms and verdicts compare exactly.
@@ -138,7 +138,7 @@ def compare(golden: dict[str, Any], suite: tuple[str, ...] | list[str]) -> list[
 def compare_design_tools(golden: dict[str, Any]) -> list[Check]:
     """The design-tool entries (seed 0) against the golden file's ``design_tools``;
     an entry missing on either side fails."""
-    from ..design_results import golden_entries
+    from .paper_results import golden_entries
 
     computed = golden_entries()
     gold = golden.get("design_tools", {})
@@ -212,7 +212,7 @@ def nightly(golden_path: str | Path, suite: tuple[str, ...] | list[str],
 
 def design_tools_golden(old: dict[str, Any]) -> dict[str, Any]:
     """Fresh design-tool entries, keeping the tolerances stated in ``old``."""
-    from ..design_results import golden_entries
+    from .paper_results import golden_entries
 
     new = golden_entries()
     for name, entry in new.items():

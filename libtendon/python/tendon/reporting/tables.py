@@ -116,10 +116,6 @@ def matrix_table(M: np.ndarray, row_labels: Sequence[str], col_labels: Sequence[
                  caption, css="matrix")
 
 
-def coordinate_names(dim: int, prefix: str) -> list[str]:
-    return [f"{prefix}{i + 1}" for i in range(dim)]
-
-
 def vertex_table(V: np.ndarray, coords: Sequence[str], caption: str | None = None,
                  labels: Sequence[str] | None = None, prec: int = 4) -> HTML:
     """One row per vertex: label, coordinates, norm."""
@@ -200,5 +196,5 @@ def verdict_badge(ok: bool, yes: str = "PASS", no: str = "FAIL") -> Raw:
 
 
 __all__ = ["num", "vec", "linear_combination", "design_name", "latex_matrix", "md", "table", "Raw", "sub", "matrix_table",
-           "coordinate_names", "vertex_table", "facet_table", "match_to_printed",
+           "vertex_table", "facet_table", "match_to_printed",
            "comparison_table", "check_table", "verdict_badge"]
