@@ -41,6 +41,7 @@ import numpy as np
 import tendon
 from tendon.reporting import design
 from tendon.reporting import figures as F
+from tendon.reporting import paper_examples as PE
 from tendon.reporting import paper_results as PR
 from tendon.reporting import tables as T
 
@@ -49,28 +50,17 @@ printed = json.loads(Path(printed_values).read_text())
 P1, P2 = printed["example1"], printed["example2"]
 
 d_k1, d_k2, d2 = design(example1_k1), design(example1_k2), design(example2)
-J1 = tendon.jacobian(d_k1.kinematics, d_k1.q)
-J1b = tendon.jacobian(d_k2.kinematics, d_k2.q)
-iso_k1, iso_k2 = tendon.isotropy(d_k1.A, J1), tendon.isotropy(d_k2.A, J1b)
-ell_k1, ell_k2 = tendon.velocity_ellipsoid(d_k1.A, J1), tendon.velocity_ellipsoid(d_k2.A, J1b)
+k1, k2 = PE.at_configuration(d_k1), PE.at_configuration(d_k2)
+J1, iso_k1, iso_k2, ell_k1, ell_k2 = k1.J, k1.isotropy, k2.isotropy, k1.ellipsoid, k2.ellipsoid
 unit1 = d_k1.speed_unit
 
-J2 = tendon.jacobian(d2.kinematics, d2.q)
+ex2 = PE.at_configuration(d2)
+J2 = ex2.J
 B = tendon.coordination(d2.A, d2.independent)
 Ss = tendon.tendon_polytope(d2.A, d2.s_max, d2.s_min, d2.independent)
 Sv = tendon.velocity_polytope(d2.A, J2, d2.s_max, d2.s_min)
 unit2 = d2.speed_unit
-printed_V = np.array(P2["printed_vertices_p1_to_p12"])
-labels = [f"p{k + 1}" for k in range(len(printed_V))]
-match, match_dist = T.match_to_printed(Sv.vertices, printed_V)
-# Computed vertices in the paper's order (NaN rows where none matched).
-V_paper = np.array([Sv.vertices[i] if i >= 0 else [np.nan] * 3 for i in match])
-# S_v = M S_s with M = J A_I^-1 (eq. 15): label S_s's vertices by their images.
-M = J2 @ np.linalg.inv(d2.A[list(Ss.independent)])
-ss_to_sv, _ = T.match_to_printed(Sv.vertices, Ss.vertices @ M.T)
-sv_label = {int(i): labels[k] for k, i in enumerate(match) if i >= 0}
-Ss_labels = [sv_label.get(int(j), "?") for j in ss_to_sv]
-Sv_labels = [sv_label.get(i, "?") for i in range(len(Sv.vertices))]
+V = PE.label_vertices(d2.A, J2, Ss, Sv, P2["printed_vertices_p1_to_p12"])
 s_names = [f"s{i + 1}" for i in Ss.independent]
 v_names = ["vx", "vy", "vz"]
 
@@ -82,12 +72,12 @@ T.md(f"""The finger has links $l_1 = {d_k1.kinematics[1][0]:.4f}$ and
 $l_2 = {d_k1.kinematics[1][1]:.4f}$ ({d_k1.length_unit}; the paper's $10/\\sqrt{{2}}$) and is
 studied at $\\theta = ({np.degrees(d_k1.q[0]):.0f}°, {np.degrees(d_k1.q[1]):.0f}°)$. There
 
-$$J^TJ = {T.latex_matrix(J1.T @ J1)}\\qquad\\text{{(paper: }} 50\\,I\\text{{)}}.$$
+$$J^TJ = {T.latex_matrix(k1.JtJ)}\\qquad\\text{{(paper: }} 50\\,I\\text{{)}}.$$
 
 Both structures have the same routing and differ in pulley radii:
 
-$$A_{{k1}} = {T.latex_matrix(d_k1.A)},\\quad A_{{k1}}^TA_{{k1}} = {T.latex_matrix(d_k1.A.T @ d_k1.A)};
-\\qquad A_{{k2}} = {T.latex_matrix(d_k2.A)},\\quad A_{{k2}}^TA_{{k2}} = {T.latex_matrix(d_k2.A.T @ d_k2.A)}.$$
+$$A_{{k1}} = {T.latex_matrix(d_k1.A)},\\quad A_{{k1}}^TA_{{k1}} = {T.latex_matrix(k1.AtA)};
+\\qquad A_{{k2}} = {T.latex_matrix(d_k2.A)},\\quad A_{{k2}}^TA_{{k2}} = {T.latex_matrix(k2.AtA)}.$$
 """)
 
 # %%
@@ -113,22 +103,19 @@ F.show(F.ellipse_figure([("A_k1", ell_k1), ("A_k2", ell_k2)], unit1),
 # ## 2. Tendon velocities round the unit circle (paper figure 3)
 
 # %%
-phi = np.linspace(0, 2 * np.pi, circle_points)
-circle = np.vstack([np.cos(phi), np.sin(phi)])
-S1, S2 = d_k1.A @ np.linalg.solve(J1, circle), d_k2.A @ np.linalg.solve(J1b, circle)
+amp1, amp2 = k1.amplitudes(circle_points), k2.amplitudes(circle_points)
 F.show(F.tendon_speed_figure([("structure A_k1 (isotropic)", d_k1.A, J1),
-                              ("structure A_k2", d_k2.A, J1b)], unit1, circle_points),
+                              ("structure A_k2", d_k2.A, k2.J)], unit1, circle_points),
        "Regenerates paper figure 3: the tendon velocities ṡ = A J⁻¹ v of Example 1 while the "
        f"fingertip velocity v (1 {unit1}) turns once round the unit circle. With A_k1 the three "
-       f"curves are sinusoids of one amplitude ({np.abs(S1).max():.4f} {unit1}, the paper's "
-       f"(4/√3)/√50 = {4 / np.sqrt(3) / np.sqrt(50):.4f}); with A_k2 the amplitudes differ and the "
-       f"largest tendon speed is {np.abs(S2).max():.4f} {unit1}. Dashed lines: ± the largest "
+       f"curves are sinusoids of one amplitude ({amp1.max():.4f} {unit1}, the paper's "
+       f"(4/√3)/√50 = {PE.EXACT_K1_AMPLITUDE:.4f}); with A_k2 the amplitudes differ and the "
+       f"largest tendon speed is {amp2.max():.4f} {unit1}. Dashed lines: ± the largest "
        "tendon speed; dot: where it occurs.", "Figure R2")
 
 # %%
 T.table(["structure", "amplitude of s1", "amplitude of s2", "amplitude of s3", "largest tendon speed"],
-        [[name] + [T.num(a) for a in np.abs(S).max(axis=1)] + [T.num(np.abs(S).max())]
-         for name, S in (("A_k1", S1), ("A_k2", S2))],
+        [[name] + [T.num(a) for a in amp] + [T.num(amp.max())] for name, amp in (("A_k1", amp1), ("A_k2", amp2))],
         caption=f"Table R2. Tendon-velocity amplitudes in figure R2 [{unit1}] for |v| = 1 {unit1}.")
 
 # %% [markdown]
@@ -153,70 +140,55 @@ parallel planes that cut corners off the box $|\\dot s_i| \\le {d2.s_max[0]:g}$:
 {len(Ss.vertices)} vertices and {len(Ss.offsets)} facets.""")
 
 # %%
-fig = F.plt.figure(figsize=(5.0, 4.5))
-ax = F.axes3d(fig, 111, [f"tendon velocity $\\dot s_{i + 1}$ [{unit2}]" for i in Ss.independent],
-              "$S_s$: box $|\\dot s_i| \\leq s_{i0}$ cut by $|\\dot s_4| \\leq s_{40}$", view=(16, -32))
-lo, hi = -np.asarray(d2.s_max)[list(Ss.independent)], np.asarray(d2.s_max)[list(Ss.independent)]
-F.box_and_planes_3d(ax, lo, hi, [(B[0], d2.s_max[B.dependent[0]]), (B[0], -d2.s_max[B.dependent[0]])])
-F.polytope_3d(ax, Ss, F.COLORS[0], alpha=0.10, vertex_labels=Ss_labels)
-F.equal_3d(ax, 1.2 * np.vstack([lo, hi]))
-F.show(fig, "Regenerates paper figure 4: the tendon-velocity polytope S_s of Example 2 in the "
+F.show(F.tendon_polytope_figure(Ss, B, d2.s_max, unit2, V.ss_labels),
+       "Regenerates paper figure 4: the tendon-velocity polytope S_s of Example 2 in the "
        "coordinates (ṡ1, ṡ2, ṡ3). Dashed: the box of the speed limits |ṡi| ≤ 2; orange: the two "
        f"cutting planes ṡ1 + ṡ2 + ṡ3 = ±{d2.s_max[3]:g} of the coordination relation; blue: S_s, its "
        f"{len(Ss.vertices)} vertices marked and labelled by the fingertip vertex p_k they map to "
        "(figure R4).", "Figure R3")
 
 # %%
-order = np.argsort([labels.index(x) if x in labels else len(labels) for x in Ss_labels])
-T.vertex_table(Ss.vertices[order], s_names, labels=[Ss_labels[i] for i in order],
+T.vertex_table(Ss.vertices[V.ss_order], s_names, labels=[V.ss_labels[i] for i in V.ss_order],
                caption=f"Table R3. Vertices of S_s [{unit2}], labelled by their images in S_v.")
 
 # %% [markdown]
 # ## 4. The fingertip velocity polytope $S_v$ and $v_a$ (paper figure 6)
 
 # %%
-fig = F.plt.figure(figsize=(8.4, 4.4))
-ax1 = F.axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{unit2}]" for i in Ss.independent],
-               "tendon velocities $S_s$")
-F.polytope_3d(ax1, Ss, F.COLORS[0], vertex_labels=Ss_labels)
-ax2 = F.axes3d(fig, 122, [f"$v_x$ [{unit2}]", f"$v_y$ [{unit2}]", f"$v_z$ [{unit2}]"],
-               f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:.4f}")
-F.sphere_3d(ax2, Sv.v_a)
-F.polytope_3d(ax2, Sv, F.COLORS[2], alpha=0.12, vertex_labels=Sv_labels)
-fig.subplots_adjust(wspace=0.12, left=0.02, right=0.98)
-F.show(fig, "Regenerates paper figure 6: S_s (left) and its image S_v = J A_I⁻¹ S_s (right, eq. 16) "
+F.show(F.velocity_polytopes_figure_3d(Ss, Sv, unit2, V.ss_labels, V.sv_labels, figsize=(8.4, 4.4),
+                                      adjust=dict(wspace=0.12, left=0.02, right=0.98)),
+       "Regenerates paper figure 6: S_s (left) and its image S_v = J A_I⁻¹ S_s (right, eq. 16) "
        "side by side. Vertices of S_v carry the paper's labels p1…p12 (each computed vertex matched "
        "to the nearest printed one); the vertices of S_s carry the label of their image. Orange: "
        f"the largest origin-centred ball inside S_v, radius v_a = {Sv.v_a:.4f} {unit2} (eq. 17).",
        "Figure R4")
 
 # %%
-T.comparison_table(V_paper, printed_V, labels, v_names, tolerance,
+T.comparison_table(V.in_paper_order, V.printed, V.labels, v_names, tolerance,
                    caption=f"Table R4. Vertices of S_v [{unit2}]: computed by libtendon and printed in "
                            "the paper (figure 6), in the paper's order. Each computed vertex is matched to "
                            "the nearest printed one.")
 
 # %%
-va_diff, vm_diff = Sv.v_a - P2["printed_v_a"], Sv.v_max - P2["printed_v_max"]
+va, vm = PE.speeds_against_printed(Sv, P2)
 T.table(["quantity", "computed", "printed", "difference", f"within {tolerance:g}"],
-        [[T.sub("v", "a") , f"{Sv.v_a:.6f}", f"{P2['printed_v_a']:.4f}", f"{va_diff:.1e}",
-          T.verdict_badge(abs(va_diff) <= tolerance, "ok", "differs")],
-         [T.sub("v", "max"), f"{Sv.v_max:.6f}", f"{P2['printed_v_max']:.3f}", f"{vm_diff:.1e}",
-          T.verdict_badge(abs(vm_diff) <= tolerance, "ok", "differs")]],
+        [[T.sub("v", "a"), f"{va.computed:.6f}", f"{va.printed:.4f}", f"{va.difference:.1e}",
+          T.verdict_badge(va.within(tolerance), "ok", "differs")],
+         [T.sub("v", "max"), f"{vm.computed:.6f}", f"{vm.printed:.3f}", f"{vm.difference:.1e}",
+          T.verdict_badge(vm.within(tolerance), "ok", "differs")]],
         caption=f"Table R5. Dexterous manipulating velocity v_a = min_i h_i (eq. 17) and the largest "
                 f"fingertip speed v_max (largest vertex norm) of Example 2 [{unit2}].")
 
 # %%
-all_ok = bool(np.all(np.nan_to_num(match_dist, nan=np.inf) <= tolerance * np.sqrt(3)))
-T.md(f"""Dexterous manipulating velocity v<sub>a</sub> = {Sv.v_a:.6f} {unit2} computed, {P2['printed_v_a']:.4f} printed.<br>
-Largest fingertip speed v<sub>max</sub> = {Sv.v_max:.6f} {unit2} computed, {P2['printed_v_max']:.3f} printed.<br>
-The exact values for this structure are $v_a = 40/(3\\sqrt3) = {40 / (3 * np.sqrt(3)):.6f}$ and
-$v_{{max}} = \\sqrt{{800/3}} = {np.sqrt(800 / 3):.6f}$; the largest vertex distance from its printed
-value is {np.nanmax(match_dist):.1e}, {'within' if all_ok else 'NOT within'} the rounding of the printed
+T.md(f"""Dexterous manipulating velocity v<sub>a</sub> = {va.computed:.6f} {unit2} computed, {va.printed:.4f} printed.<br>
+Largest fingertip speed v<sub>max</sub> = {vm.computed:.6f} {unit2} computed, {vm.printed:.3f} printed.<br>
+The exact values for this structure are $v_a = 40/(3\\sqrt3) = {PE.EXACT_V_A:.6f}$ and
+$v_{{max}} = \\sqrt{{800/3}} = {PE.EXACT_V_MAX:.6f}$; the largest vertex distance from its printed
+value is {V.max_distance:.1e}, {'within' if V.within(tolerance) else 'NOT within'} the rounding of the printed
 figures. $S_v$ has {len(Sv.vertices)} vertices and {len(Sv.offsets)} facets:""")
 
 # %%
-T.facet_table(Sv, v_names, labels=Sv_labels,
+T.facet_table(Sv, v_names, labels=V.sv_labels,
               caption=f"Table R6. Facets of S_v: outward unit normal, distance h from the origin "
                       f"[{unit2}] and the vertices on the facet. Highlighted: the closest facets, "
                       "whose distance is v_a.")
@@ -225,14 +197,12 @@ T.facet_table(Sv, v_names, labels=Sv_labels,
 # ## 5. What the paper does not say
 
 # %%
-iso2 = tendon.isotropy(d2.A, J2)
-ell2 = tendon.velocity_ellipsoid(d2.A, J2)
-AtA2 = d2.A.T @ d2.A
-h = np.asarray(d2.s_max) / np.linalg.norm(d2.A @ np.linalg.inv(J2), axis=1)
+iso2, ell2 = ex2.isotropy, ex2.ellipsoid
+h = PE.facet_pair_distances(d2.A, J2, d2.s_max)
 T.md(f"""**Example 2's structure is isotropic too.** The paper uses Example 2 only for the polytope,
 but at its configuration
 
-$$A_k^TA_k = {T.latex_matrix(AtA2)} = {AtA2[0, 0]:.4f}\\,I,\\qquad J^TJ = {T.latex_matrix(J2.T @ J2)},$$
+$$A_k^TA_k = {T.latex_matrix(ex2.AtA)} = {ex2.AtA[0, 0]:.4f}\\,I,\\qquad J^TJ = {T.latex_matrix(ex2.JtJ)},$$
 
 so eq. (10) holds with $c = {iso2.c:.6f}$ (relative residual {iso2.residual:.1e}): the velocity
 ellipsoid is a sphere of radius {ell2.radii[0]:.4f} {unit2} per unit tendon-speed norm.
@@ -242,20 +212,15 @@ of $S_v$ — here the paper's two criteria (isotropy and a large $v_a$) point th
 **Which limits set $v_a$.** With $S_v = \\{{v : |(AJ^{{-1}}v)_i| \\le s_{{i0}}\\}}$ the distance of tendon $i$'s
 facet pair is $h_i = s_{{i0}} / \\|(AJ^{{-1}})_i\\|$: {', '.join(f'$h_{i + 1} = {x:.4f}$' for i, x in enumerate(h))}.
 Tendons 1–3 set $v_a$; tendon 4's cutting planes lie twice as far away, so a weaker limit on tendon 4
-would not lower $v_a$ until $s_{{40}} < {d2.s_max[3] * h[:3].min() / h[3]:.4f}$.
+would not lower $v_a$ until $s_{{40}} < {PE.limit_keeping_va(h, d2.s_max, 3):.4f}$.
 
-**The printed vertices are rounded.** They differ from the exact ones by up to {np.nanmax(np.abs(V_paper - printed_V)):.1e}
+**The printed vertices are rounded.** They differ from the exact ones by up to {V.max_coordinate_difference:.1e}
 per coordinate, inconsistently (p8's $z$ is printed 9.4282, the other vertices 9.4278; p2's $y$ −8.1649,
 p6's 8.1646): read them as four significant digits.""")
 
 # %%
-fig = F.plt.figure(figsize=(5.6, 5.0))
-ax = F.axes3d(fig, 111, [f"$v_x$ [{unit2}]", f"$v_y$ [{unit2}]", f"$v_z$ [{unit2}]"],
-              "velocity ellipsoid inside $S_v$")
-F.sphere_3d(ax, 0, color=F.COLORS[0], alpha=0.55, shape=ell2.axes @ np.diag(ell2.radii))
-F.sphere_3d(ax, Sv.v_a, alpha=0.12)
-F.polytope_3d(ax, Sv, F.COLORS[2], alpha=0.08, vertex_labels=Sv_labels)
-F.show(fig, "Not in the paper: the velocity manipulability ellipsoid of Example 2 (eq. 8, blue, a "
+F.show(F.ellipsoid_in_polytope_figure(ell2, Sv, unit2, V.sv_labels),
+       "Not in the paper: the velocity manipulability ellipsoid of Example 2 (eq. 8, blue, a "
        f"sphere of radius c = {iso2.c:.4f} {unit2} for unit tendon-speed norm) inside S_v (green), "
        f"with the inscribed ball of radius v_a = {Sv.v_a:.4f} (orange, translucent).", "Figure R5")
 

@@ -37,7 +37,6 @@ full_rank = rep.rank == n
 tendons = [f"s{i + 1}" for i in range(m)]
 joints = [f"q{j + 1}" for j in range(n)]
 v_names = ["vx", "vy", "vz"][:dim]
-s_lo = -np.asarray(d.s_max) if d.s_min is None else np.asarray(d.s_min)
 
 # %%
 T.md(f"""# Design review: {d.name}
@@ -121,11 +120,8 @@ if full_rank and dim == 2:
     out = F.show(fig, "Velocity manipulability ellipse (eq. 8): fingertip velocities reached with "
                  "tendon velocities of unit norm; thin lines are its principal axes.", "Figure 1")
 elif full_rank and dim == 3:
-    fig = F.plt.figure(figsize=(4.6, 4.4))
-    ax = F.axes3d(fig, 111, [f"$v_x$ [{u}]", f"$v_y$ [{u}]", f"$v_z$ [{u}]"], "velocity ellipsoid")
-    F.sphere_3d(ax, 0, color=F.COLORS[0], alpha=0.5, shape=ell.axes @ np.diag(ell.radii))
-    F.equal_3d(ax, np.vstack([-ell.radii.max() * np.ones(3), ell.radii.max() * np.ones(3)]))
-    out = F.show(fig, "Velocity manipulability ellipsoid (eq. 8) for unit tendon-speed norm.", "Figure 1")
+    out = F.show(F.ellipsoid_figure_3d(ell, u),
+                 "Velocity manipulability ellipsoid (eq. 8) for unit tendon-speed norm.", "Figure 1")
 else:
     out = None
 out
@@ -135,7 +131,7 @@ if full_rank:
     Ss = tendon.tendon_polytope(d.A, d.s_max, d.s_min, d.independent)
     Sv = tendon.velocity_polytope(d.A, J, d.s_max, d.s_min)
     s_coords = [f"s{i + 1}" for i in Ss.independent]
-    limits = ", ".join(f"{lo:g} ≤ ṡ{i + 1} ≤ {hi:g}" for i, (lo, hi) in enumerate(zip(s_lo, d.s_max)))
+    limits = T.speed_limits(d.s_min, d.s_max)
     out = T.md(f"""## 4. Tendon and fingertip velocity polytopes (section 4)
 
 Tendon speed limits [{u}]: {limits}. The tendon-velocity polytope $S_s$ (in the coordinates
@@ -149,31 +145,16 @@ out
 # %%
 out = None
 if full_rank and n == 2 and dim == 2:
-    fig, (a1, a2) = F.plt.subplots(1, 2, figsize=(8.0, 3.8))
-    F.polygon_2d(a1, Ss, F.COLORS[0], vertex_labels=[f"t{i + 1}" for i in range(len(Ss.vertices))])
-    a1.set_xlabel(f"tendon velocity $\\dot s_{Ss.independent[0] + 1}$ [{u}]")
-    a1.set_ylabel(f"tendon velocity $\\dot s_{Ss.independent[1] + 1}$ [{u}]")
-    a1.set_title("tendon velocities $S_s$")
-    F.polygon_2d(a2, Sv, F.COLORS[2], vertex_labels=[f"p{i + 1}" for i in range(len(Sv.vertices))])
-    F.circle_2d(a2, Sv.v_a, f"$v_a$ = {Sv.v_a:.4f}", color=F.COLORS[1])
-    a2.set_xlabel(f"fingertip velocity $v_x$ [{u}]")
-    a2.set_ylabel(f"fingertip velocity $v_y$ [{u}]")
-    a2.set_title("fingertip velocities $S_v$")
-    a2.legend(loc="lower center", bbox_to_anchor=(0.5, -0.32), frameon=False)
-    fig.tight_layout()
-    out = F.show(fig, "Tendon-velocity polytope S_s (left, the paper's figure 4 in 2-D) and fingertip "
+    out = F.show(F.velocity_polygons_figure(Ss, Sv, u),
+                 "Tendon-velocity polytope S_s (left, the paper's figure 4 in 2-D) and fingertip "
                  f"velocity polytope S_v (right, figure 6) with the circle of radius v_a = {Sv.v_a:.4f} {u}.",
                  "Figure 2")
 elif full_rank and dim == 3:
     three = n == 3
-    fig = F.plt.figure(figsize=(10.0, 4.8) if three else (5.4, 5.0))
-    if three:
-        a1 = F.axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{u}]" for i in Ss.independent], "tendon velocities $S_s$")
-        F.polytope_3d(a1, Ss, F.COLORS[0], vertex_labels=[f"t{i + 1}" for i in range(len(Ss.vertices))])
-    a2 = F.axes3d(fig, 122 if three else 111, [f"$v_x$ [{u}]", f"$v_y$ [{u}]", f"$v_z$ [{u}]"],
-                  f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:.4g}")
-    F.sphere_3d(a2, Sv.v_a)
-    F.polytope_3d(a2, Sv, F.COLORS[2], alpha=0.12, vertex_labels=[f"p{i + 1}" for i in range(len(Sv.vertices))])
+    fig = F.velocity_polytopes_figure_3d(Ss if three else None, Sv, u,
+                                         [f"t{i + 1}" for i in range(len(Ss.vertices))],
+                                         [f"p{i + 1}" for i in range(len(Sv.vertices))],
+                                         figsize=(10.0, 4.8) if three else (5.4, 5.0), va_format=".4g")
     out = F.show(fig, ("Tendon-velocity polytope S_s (left, figure 4) and fingertip velocity polytope S_v " if three else
                        f"S_s is {n}-dimensional and is given by its vertex table only. Fingertip velocity polytope S_v ")
                  + f"(figure 6) with the inscribed ball of radius v_a = "
@@ -227,14 +208,13 @@ if full_rank:
             "slices through the working configuration, one per pair of adjacent joints (the other joints held at q_work)")
     deg = lambda q: "(" + ", ".join(f"{x:.1f}°" for x in np.degrees(q)) + ")"  # noqa: E731
     if opt is not None:
-        gain = opt.v_a - vmap.best_va
+        vs = F.optimum_against_map(opt, vmap)
         found = (f"**Optimum (NLopt {opt.algorithm}, seed {opt.seed}, {opt.evaluations} evaluations)** "
                  f"within the same joint ranges: q = {deg(opt.q)} with v<sub>a</sub> = {opt.v_a:.6f} {u}, "
-                 + ("equal to the best sampled point (to 1e-9), which lies on the optimum's ridge."
-                    if abs(gain) <= 1e-9 * max(1.0, abs(opt.v_a)) else
-                    f"{gain:.3g} {u} ({100 * gain / vmap.best_va:.2f} %) above the best sampled point."
-                    if gain > 0 else
-                    f"{-gain:.3g} {u} BELOW the best sampled point (the optimiser missed it)."))
+                 + {"equal": "equal to the best sampled point (to 1e-9), which lies on the optimum's ridge.",
+                    "above": f"{vs.gain:.3g} {u} ({vs.percent:.2f} %) above the best sampled point.",
+                    "below": f"{-vs.gain:.3g} {u} BELOW the best sampled point (the optimiser missed it)."
+                    }[vs.verdict])
     else:
         found = f"**Optimum:** the optimiser failed — {opt_error}"
     out = T.md(f"""## 5. v<sub>a</sub> over the configurations
@@ -251,7 +231,7 @@ out = None
 if full_rank:
     rows = [["working configuration", deg(vmap.q_work), f"{vmap.work_va:.6f}", "1"],
             [f"best point of the map ({'grid' if n == 2 else 'slices'}, {map_points} per axis)",
-             deg(vmap.best_q), f"{vmap.best_va:.6f}", str(sum(Z.size for Z in vmap.values))]]
+             deg(vmap.best_q), f"{vmap.best_va:.6f}", str(vmap.evaluations)]]
     if grid is not None:
         rows.append([f"best point of the full grid ({grid.points}³)", deg(grid.q), f"{grid.v_a:.6f}",
                      str(grid.evaluations)])

@@ -6,14 +6,19 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+import tendon
 from tendon.analysis import analyze
 from tendon.reporting import design
+from tendon.reporting import figures as F
 from tendon.reporting import golden as G
+from tendon.reporting import paper_examples as PE
 from tendon.reporting import paper_results as PR
+from tendon.reporting import tables as T
 
 ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = ROOT / "reports" / "golden" / "nightly.json"
@@ -183,3 +188,112 @@ def test_golden_entries_are_the_golden_files_design_tools_section():
         assert list(entry["values"]) == list(gold[name]["values"]) == list(entry["tolerances"])
     checks = G.compare_design_tools({"design_tools": gold})
     assert checks and all(c.passed for c in checks)
+
+
+# ---------------------------------------------------------------- the paper's examples
+
+def _planar_jacobian(lengths, q):
+    """The 2R Jacobian written out, independent of the library's kinematics."""
+    (l1, l2), (q1, q2) = lengths, q
+    return np.array([[-l1 * np.sin(q1) - l2 * np.sin(q1 + q2), -l2 * np.sin(q1 + q2)],
+                     [l1 * np.cos(q1) + l2 * np.cos(q1 + q2), l2 * np.cos(q1 + q2)]])
+
+
+def test_tendon_speeds_round_the_unit_circle(ex1):
+    J = _planar_jacobian(ex1["lengths"], ex1["q"])
+    phi, S = PE.unit_circle_tendon_speeds(ex1["A_k1"], J, 721)
+    assert phi[0] == 0 and phi[-1] == 360 and S.shape == (3, 721)
+    # A_k1 is isotropic: three sinusoids of amplitude (4/sqrt 3)/sqrt 50 (paper, figure 3).
+    np.testing.assert_allclose(np.abs(S).max(axis=1), 4 / np.sqrt(3) / np.sqrt(50), rtol=1e-4)
+    assert PE.EXACT_K1_AMPLITUDE == pytest.approx(4 / np.sqrt(150), rel=1e-15)
+    v = np.array([np.cos(np.radians(phi[100])), np.sin(np.radians(phi[100]))])
+    np.testing.assert_allclose(S[:, 100], ex1["A_k1"] @ np.linalg.solve(J, v), atol=1e-12)
+
+
+def test_example1_at_its_configuration(ref, ex1):
+    e = ref["example1"]
+    k1, k2 = PE.at_configuration(design("paper_example1_k1")), PE.at_configuration(design("paper_example1_k2"))
+    np.testing.assert_allclose(k1.JtJ, e["JtJ"], atol=1e-12)
+    np.testing.assert_allclose(k1.AtA, e["A_k1"]["AtA"], atol=1e-12)
+    np.testing.assert_allclose(k2.AtA, e["A_k2"]["AtA"], atol=1e-12)
+    np.testing.assert_allclose(k1.J, _planar_jacobian(ex1["lengths"], ex1["q"]), atol=1e-12)
+    assert k1.isotropy.isotropic and k1.isotropy.c == pytest.approx(e["A_k1"]["c"], abs=1e-12)
+    assert not k2.isotropy.isotropic
+    np.testing.assert_allclose(k1.amplitudes(721), PE.EXACT_K1_AMPLITUDE, rtol=1e-4)
+    np.testing.assert_allclose(k1.ellipsoid.radii, e["A_k1"]["c"], atol=1e-12)  # a circle of radius c
+
+
+def test_match_to_printed_pairs_one_to_one():
+    printed = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    computed = printed[[2, 0, 1]] + 1e-4
+    idx, dist = PE.match_to_printed(computed, printed)
+    assert idx.tolist() == [1, 2, 0]
+    np.testing.assert_allclose(dist, np.sqrt(2) * 1e-4, rtol=1e-9)
+    idx, dist = PE.match_to_printed(computed[:2], printed)  # one printed vertex left over
+    assert sorted(idx.tolist()) == [-1, 0, 1] and np.isnan(dist[idx == -1]).all()
+
+
+def test_example2_vertices_against_the_printed_ones(ref):
+    e = ref["example2"]
+    d = design("paper_example2")
+    J = np.array(e["jacobian_at_configuration"])
+    Ss = tendon.tendon_polytope(d.A, d.s_max, d.s_min, d.independent)
+    Sv = tendon.velocity_polytope(d.A, J, d.s_max, d.s_min)
+    V = PE.label_vertices(d.A, J, Ss, Sv, e["printed_vertices_p1_to_p12"])
+    printed = np.array(e["printed_vertices_p1_to_p12"])
+    assert V.labels == [f"p{k}" for k in range(1, 13)] and sorted(V.match.tolist()) == list(range(12))
+    assert V.within(1e-3) and not V.within(1e-6)  # the printed values are rounded to 4 digits
+    assert V.max_coordinate_difference <= 1e-3 and V.max_distance <= 1e-3 * np.sqrt(3)
+    np.testing.assert_allclose(V.in_paper_order, printed, atol=1e-3)
+    for k, label in enumerate(V.sv_labels):
+        np.testing.assert_allclose(Sv.vertices[k], printed[V.labels.index(label)], atol=1e-3)
+    # S_s's vertex carries the label of its image J A_I^-1 s (eq. 15).
+    M = J @ np.linalg.inv(d.A[list(Ss.independent)])
+    for s, label in zip(Ss.vertices, V.ss_labels):
+        np.testing.assert_allclose(M @ s, printed[V.labels.index(label)], atol=1e-3)
+    assert [V.ss_labels[i] for i in V.ss_order] == V.labels
+
+
+def test_example2_speeds_against_the_printed_ones(ref):
+    e = ref["example2"]
+    d = design("paper_example2")
+    Sv = tendon.velocity_polytope(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
+    va, vm = PE.speeds_against_printed(Sv, e)
+    assert (va.printed, vm.printed) == (e["printed_v_a"], e["printed_v_max"])
+    assert va.computed == pytest.approx(PE.EXACT_V_A, abs=1e-12) == pytest.approx(e["exact_v_a"])
+    assert vm.computed == pytest.approx(PE.EXACT_V_MAX, abs=1e-12) == pytest.approx(e["exact_v_max"])
+    assert va.difference == va.computed - e["printed_v_a"] and va.within(1e-3) and not va.within(1e-6)
+    assert PE.PrintedValue(2.0, 1.5).difference == 0.5 and not PE.PrintedValue(2.0, 1.5).within(0.4)
+
+
+def test_example2_facet_distances(ref):
+    e = ref["example2"]
+    A, J, s_max = np.array(e["A_k"]["value"]), np.array(e["jacobian_at_configuration"]), e["tendon_speed_limits"]
+    h = PE.facet_pair_distances(A, J, s_max)
+    exact = 40 / (3 * np.sqrt(3))
+    np.testing.assert_allclose(h, [exact, exact, exact, 2 * exact], rtol=1e-9)  # tendons 1-3 set v_a
+    assert PE.limit_keeping_va(h, s_max, 3) == pytest.approx(2.0, rel=1e-9)  # s_40 = 4 halved
+    assert PE.limit_keeping_va(np.array([1.0, 2.0, 4.0]), [3.0, 3.0, 3.0], 0) == 6.0
+
+
+# ---------------------------------------------------------------- tables and maps
+
+def test_speed_limits_text():
+    assert T.speed_limits(None, [2, 4.5]) == "-2 ≤ ṡ1 ≤ 2, -4.5 ≤ ṡ2 ≤ 4.5"
+    assert T.speed_limits([-1, 0], [2, 3]) == "-1 ≤ ṡ1 ≤ 2, 0 ≤ ṡ2 ≤ 3"
+
+
+def test_check_table_marks_the_failed_rows():
+    checks = [G.Check("d", "v_a", "1", "1", 0.0, 1e-9, True), G.Check("d", "Sv", "2", "-", np.inf, 0, False)]
+    html = T.check_table(checks, "design", caption="c").data
+    assert html.count('<tr class="fail">') == 1 and ">inf<" in html and ">0.00e+00<" in html
+
+
+def test_optimum_against_map_and_map_evaluations():
+    d = design("paper_example2")
+    M = F.va_map(d, points=5)
+    assert M.evaluations == 2 * 25  # two slices of 5 x 5
+    for v_a, verdict in ((M.best_va, "equal"), (M.best_va + 0.5, "above"), (M.best_va - 0.5, "below")):
+        r = F.optimum_against_map(SimpleNamespace(v_a=v_a), M)
+        assert r.verdict == verdict and r.gain == pytest.approx(v_a - M.best_va, abs=1e-15)
+    assert F.optimum_against_map(SimpleNamespace(v_a=2 * M.best_va), M).percent == pytest.approx(100)

@@ -24,6 +24,7 @@ from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noq
 
 from ..ellipsoid import Ellipsoid  # noqa: E402
 from ..polytope import Polytope  # noqa: E402
+from .paper_examples import unit_circle_tendon_speeds  # noqa: E402
 
 COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"]
 STYLES = ["-", "--", "-.", ":"]
@@ -86,13 +87,11 @@ def tendon_speed_figure(cases: Sequence[tuple[str, np.ndarray, np.ndarray]], uni
     """Paper figure 3: tendon velocities s = A J^-1 v while the fingertip
     velocity v runs once round the unit circle, one panel per structure, the
     largest tendon speed marked."""
-    phi = np.linspace(0.0, 360.0, k)
-    V = np.vstack([np.cos(np.radians(phi)), np.sin(np.radians(phi))])
     fig, axes = plt.subplots(1, len(cases), figsize=(3.4 * len(cases), 3.0), sharey=True,
                              squeeze=False)
-    peak = max(np.abs(A @ np.linalg.solve(J, V)).max() for _, A, J in cases)
-    for ax, (title, A, J) in zip(axes[0], cases):
-        S = A @ np.linalg.solve(J, V)
+    speeds = [unit_circle_tendon_speeds(A, J, k) for _, A, J in cases]
+    peak = max(np.abs(S).max() for _, S in speeds)
+    for ax, (title, _, _), (phi, S) in zip(axes[0], cases, speeds):
         for i, s in enumerate(S):
             ax.plot(phi, s, color=COLORS[i], ls=STYLES[i % 4], lw=1.4, label=f"$\\dot s_{i + 1}$")
         smax = np.abs(S).max()
@@ -276,6 +275,11 @@ class VaMap:
     ranges: tuple[np.ndarray, np.ndarray]  #: lower/upper joint value sampled [rad]
     from_limits: bool  #: ranges are the design's joint limits
 
+    @property
+    def evaluations(self) -> int:
+        """Configurations sampled, over all slices."""
+        return sum(Z.size for Z in self.values)
+
 
 def va_map(design: object, points: int = 41, span_deg: float = 60.0,
            evaluate: Callable[[np.ndarray], float] | None = None, threads: int = 1,
@@ -392,8 +396,114 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
     return fig
 
 
+# ---------------------------------------------------------------- report figures
+
+def velocity_labels(unit: str) -> list[str]:
+    """Axis labels of fingertip velocity space."""
+    return [f"$v_x$ [{unit}]", f"$v_y$ [{unit}]", f"$v_z$ [{unit}]"]
+
+
+def ellipsoid_3d(ax: plt.Axes, E: Ellipsoid, alpha: float) -> None:
+    """A 3-D velocity ellipsoid: the unit sphere mapped by its axes and radii."""
+    sphere_3d(ax, 0, color=COLORS[0], alpha=alpha, shape=E.axes @ np.diag(E.radii))
+
+
+def ellipsoid_figure_3d(E: Ellipsoid, unit: str) -> plt.Figure:
+    """The velocity ellipsoid (eq. 8) alone, on equal axes."""
+    fig = plt.figure(figsize=(4.6, 4.4))
+    ax = axes3d(fig, 111, velocity_labels(unit), "velocity ellipsoid")
+    ellipsoid_3d(ax, E, 0.5)
+    r = E.radii.max()
+    equal_3d(ax, np.vstack([-r * np.ones(3), r * np.ones(3)]))
+    return fig
+
+
+def ellipsoid_in_polytope_figure(E: Ellipsoid, Sv: Polytope, unit: str,
+                                 vertex_labels: Sequence[str]) -> plt.Figure:
+    """The velocity ellipsoid inside S_v, with S_v's inscribed ball."""
+    fig = plt.figure(figsize=(5.6, 5.0))
+    ax = axes3d(fig, 111, velocity_labels(unit), "velocity ellipsoid inside $S_v$")
+    ellipsoid_3d(ax, E, 0.55)
+    sphere_3d(ax, Sv.v_a, alpha=0.12)
+    polytope_3d(ax, Sv, COLORS[2], alpha=0.08, vertex_labels=vertex_labels)
+    return fig
+
+
+def tendon_polytope_figure(Ss: Polytope, B: object, s_max: Sequence[float], unit: str,
+                           vertex_labels: Sequence[str]) -> plt.Figure:
+    """Paper figure 4: S_s in the coordinates of the independent tendons, the
+    box of their speed limits and the two planes where the dependent
+    tendon's relation (row 0 of the coordination matrix ``B``) meets its limit."""
+    fig = plt.figure(figsize=(5.0, 4.5))
+    ax = axes3d(fig, 111, [f"tendon velocity $\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
+                "$S_s$: box $|\\dot s_i| \\leq s_{i0}$ cut by $|\\dot s_4| \\leq s_{40}$", view=(16, -32))
+    hi = np.asarray(s_max)[list(Ss.independent)]
+    limit = s_max[B.dependent[0]]
+    box_and_planes_3d(ax, -hi, hi, [(B[0], limit), (B[0], -limit)])
+    polytope_3d(ax, Ss, COLORS[0], alpha=0.10, vertex_labels=vertex_labels)
+    equal_3d(ax, 1.2 * np.vstack([-hi, hi]))
+    return fig
+
+
+def velocity_polytopes_figure_3d(Ss: Polytope | None, Sv: Polytope, unit: str,
+                                 ss_labels: Sequence[str] | None, sv_labels: Sequence[str],
+                                 figsize: tuple[float, float], va_format: str = ".4f",
+                                 adjust: dict | None = None) -> plt.Figure:
+    """S_s (left, when given: a 3-D S_s) and S_v (right) with S_v's inscribed
+    ball of radius v_a. ``adjust``: keyword arguments of ``subplots_adjust``."""
+    fig = plt.figure(figsize=figsize)
+    if Ss is not None:
+        a1 = axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
+                    "tendon velocities $S_s$")
+        polytope_3d(a1, Ss, COLORS[0], vertex_labels=ss_labels)
+    a2 = axes3d(fig, 122 if Ss is not None else 111, velocity_labels(unit),
+                f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:{va_format}}")
+    sphere_3d(a2, Sv.v_a)
+    polytope_3d(a2, Sv, COLORS[2], alpha=0.12, vertex_labels=sv_labels)
+    if adjust:
+        fig.subplots_adjust(**adjust)
+    return fig
+
+
+def velocity_polygons_figure(Ss: Polytope, Sv: Polytope, unit: str) -> plt.Figure:
+    """A planar design's S_s (left, vertices t1..) and S_v (right, p1..) with
+    the circle of radius v_a."""
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.0, 3.8))
+    polygon_2d(a1, Ss, COLORS[0], vertex_labels=[f"t{i + 1}" for i in range(len(Ss.vertices))])
+    a1.set_xlabel(f"tendon velocity $\\dot s_{Ss.independent[0] + 1}$ [{unit}]")
+    a1.set_ylabel(f"tendon velocity $\\dot s_{Ss.independent[1] + 1}$ [{unit}]")
+    a1.set_title("tendon velocities $S_s$")
+    polygon_2d(a2, Sv, COLORS[2], vertex_labels=[f"p{i + 1}" for i in range(len(Sv.vertices))])
+    circle_2d(a2, Sv.v_a, f"$v_a$ = {Sv.v_a:.4f}", color=COLORS[1])
+    a2.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
+    a2.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+    a2.set_title("fingertip velocities $S_v$")
+    a2.legend(loc="lower center", bbox_to_anchor=(0.5, -0.32), frameon=False)
+    fig.tight_layout()
+    return fig
+
+
+@dataclass(frozen=True)
+class OptimumAgainstMap:
+    """The optimiser's v_a against the best sampled point of a v_a map."""
+
+    gain: float  #: optimum's v_a minus the map's best
+    percent: float  #: gain in percent of the map's best
+    verdict: str  #: "equal" (to 1e-9), "above" or "below"
+
+
+def optimum_against_map(opt: object, M: VaMap) -> OptimumAgainstMap:
+    gain = opt.v_a - M.best_va
+    verdict = ("equal" if abs(gain) <= 1e-9 * max(1.0, abs(opt.v_a)) else
+               "above" if gain > 0 else "below")
+    return OptimumAgainstMap(gain, 100 * gain / M.best_va, verdict)
+
+
 __all__ = ["setup", "show", "ellipse_figure", "tendon_speed_figure", "facet_polygons",
            "polygon_2d", "circle_2d", "axes3d", "polytope_3d", "equal_3d", "sphere_3d",
            "box_edges", "plane_in_box", "box_and_planes_3d", "VaMap", "va_map", "va_map_figure",
-           "joint_ranges", "GridBest", "grid_search",
+           "joint_ranges", "GridBest", "grid_search", "velocity_labels", "ellipsoid_3d",
+           "ellipsoid_figure_3d", "ellipsoid_in_polytope_figure", "tendon_polytope_figure",
+           "velocity_polytopes_figure_3d", "velocity_polygons_figure", "OptimumAgainstMap",
+           "optimum_against_map",
            "COLORS", "STYLES"]

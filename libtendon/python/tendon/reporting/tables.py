@@ -66,6 +66,13 @@ def design_name(source: str) -> str:
     return p.stem if "site-packages" in p.parts or "designs" in p.parts else source
 
 
+def speed_limits(s_min: Sequence[float] | None, s_max: Sequence[float]) -> str:
+    """"lo ≤ ṡ1 ≤ hi, ..." of each tendon; without ``s_min`` the limits are
+    symmetric, -s_max ≤ ṡi ≤ s_max."""
+    lo = [-float(x) for x in s_max] if s_min is None else [float(x) for x in s_min]
+    return ", ".join(f"{a:g} ≤ ṡ{i + 1} ≤ {b:g}" for i, (a, b) in enumerate(zip(lo, s_max)))
+
+
 def md(text: str) -> Markdown:
     """Prose with computed numbers (Markdown, maths in $...$)."""
     return Markdown(text)
@@ -140,26 +147,6 @@ def facet_table(P: Polytope, coords: Sequence[str], caption: str | None = None,
     return table(header, rows, caption, css="facets", row_classes=classes)
 
 
-def match_to_printed(computed: np.ndarray, printed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Pair each printed vertex with the nearest computed one, one to one
-    (greedy on the globally smallest distances). Returns, per printed vertex,
-    the computed index (-1 when there are fewer computed vertices) and the
-    distance (nan when unmatched)."""
-    C = np.asarray(computed, dtype=float).reshape(-1, np.shape(printed)[1])
-    Pr = np.asarray(printed, dtype=float)
-    dist = np.linalg.norm(Pr[:, None, :] - C[None, :, :], axis=2)
-    idx = np.full(len(Pr), -1)
-    out = np.full(len(Pr), np.nan)
-    free_p, free_c = set(range(len(Pr))), set(range(len(C)))
-    for flat in np.argsort(dist, axis=None):
-        k, i = np.unravel_index(flat, dist.shape)
-        if k in free_p and i in free_c:
-            idx[k], out[k] = i, dist[k, i]
-            free_p.discard(k)
-            free_c.discard(i)
-    return idx, out
-
-
 def comparison_table(computed: np.ndarray, printed: np.ndarray, labels: Sequence[str],
                      coords: Sequence[str], tol: float, caption: str | None = None,
                      prec: int = 4) -> HTML:
@@ -195,6 +182,6 @@ def verdict_badge(ok: bool, yes: str = "PASS", no: str = "FAIL") -> Raw:
     return Raw(f'<span class="badge {"pass" if ok else "fail"}">{yes if ok else no}</span>')
 
 
-__all__ = ["num", "vec", "linear_combination", "design_name", "latex_matrix", "md", "table", "Raw", "sub", "matrix_table",
-           "vertex_table", "facet_table", "match_to_printed",
+__all__ = ["num", "vec", "linear_combination", "design_name", "speed_limits", "latex_matrix", "md", "table", "Raw", "sub", "matrix_table",
+           "vertex_table", "facet_table",
            "comparison_table", "check_table", "verdict_badge"]
