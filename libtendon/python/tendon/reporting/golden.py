@@ -9,7 +9,7 @@ counts must be equal. ``tendon report nightly --update-golden`` rewrites the
 values from the current library and keeps the tolerances.
 
 The file's ``design_tools`` section holds the results of the design tools on
-the paper's examples (:func:`tendon.design_results.golden_entries`: NLopt's
+the paper's examples (:func:`tendon.reporting.paper_results.golden_entries`: NLopt's
 best configuration, Ipopt's isotropic radius set and a case it must report
 infeasible), each entry with its own ``tolerances`` that fit an optimiser;
 seeds, algorithms and verdicts compare exactly.
@@ -18,7 +18,7 @@ seeds, algorithms and verdicts compare exactly.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -37,30 +37,31 @@ DEFAULT_TOLERANCES: dict[str, float] = {
 
 
 def quantities(name: str) -> dict[str, Any]:
-    """The compared quantities of one design (JSON-ready)."""
-    from .. import (coordination, isotropy, jacobian, structure_report, tendon_polytope,
-                    velocity_ellipsoid, velocity_polytope)
+    """The compared quantities of one design (JSON-ready), taken from
+    :func:`tendon.analysis.analyze` so the nightly checks what `tendon analyze`
+    reports."""
+    from ..analysis import analyze
     from . import design
 
-    d = design(name)
-    J = jacobian(d.kinematics, d.q)
-    rep = structure_report(d.A)
-    q: dict[str, Any] = {
-        "controllable": rep.controllable, "rank": rep.rank,
-        "tension_vector": None if rep.tension_vector is None else rep.tension_vector.tolist(),
-    }
-    if rep.rank < d.A.shape[1]:
+    return quantities_of(analyze(design(name)))
+
+
+def quantities_of(result: dict[str, Any]) -> dict[str, Any]:
+    """The golden file's quantities picked out of an :func:`~tendon.analysis.analyze`
+    result; a design with rank(A) < n has only the structure ones."""
+    s = result["structure"]
+    q: dict[str, Any] = {"controllable": s["controllable"], "rank": s["rank"],
+                         "tension_vector": s["tension_vector"]}
+    if "skipped" in result:
         return q
-    Ss = tendon_polytope(d.A, d.s_max, d.s_min, d.independent)
-    Sv = velocity_polytope(d.A, J, d.s_max, d.s_min)
-    iso = isotropy(d.A, J)
+    Ss, Sv = result["tendon_polytope"], result["velocity_polytope"]
     q.update({
-        "coordination": np.asarray(coordination(d.A, d.independent)).tolist(),
-        "ellipsoid_radii": velocity_ellipsoid(d.A, J).radii.tolist(),
-        "c": iso.c, "isotropic": iso.isotropic,
-        "v_a": Sv.v_a, "v_max": Sv.v_max,
-        "Ss_vertices": Ss.vertices.tolist(), "Sv_vertices": Sv.vertices.tolist(),
-        "Sv_facets": len(Sv.offsets),
+        "coordination": result["coordination"]["B"],
+        "ellipsoid_radii": result["ellipsoid"]["radii"],
+        "c": result["isotropy"]["c"], "isotropic": result["isotropy"]["isotropic"],
+        "v_a": Sv["v_a"], "v_max": Sv["v_max"],
+        "Ss_vertices": Ss["vertices"], "Sv_vertices": Sv["vertices"],
+        "Sv_facets": len(Sv["facets"]),
     })
     return q
 
@@ -137,7 +138,7 @@ def compare(golden: dict[str, Any], suite: tuple[str, ...] | list[str]) -> list[
 def compare_design_tools(golden: dict[str, Any]) -> list[Check]:
     """The design-tool entries (seed 0) against the golden file's ``design_tools``;
     an entry missing on either side fails."""
-    from ..design_results import golden_entries
+    from .paper_results import golden_entries
 
     computed = golden_entries()
     gold = golden.get("design_tools", {})
@@ -160,9 +161,58 @@ def compare_design_tools(golden: dict[str, Any]) -> list[Check]:
     return out
 
 
+@dataclass(frozen=True)
+class Nightly:
+    """One run of the nightly comparison: `tendon report nightly` takes its
+    exit status from it and the nightly notebook lays it out."""
+
+    golden: dict[str, Any]  #: the golden file's content
+    suite: tuple[str, ...]
+    design_checks: list[Check]
+    tool_checks: list[Check]  #: empty when the design tools are not checked
+
+    @property
+    def checks(self) -> list[Check]:
+        return self.design_checks + self.tool_checks
+
+    @property
+    def failed(self) -> list[Check]:
+        return [c for c in self.checks if not c.passed]
+
+    @property
+    def passed(self) -> bool:
+        return not self.failed
+
+    @property
+    def tolerances(self) -> dict[str, float]:
+        """The designs' tolerances in force: the defaults, then the golden file's."""
+        return {**DEFAULT_TOLERANCES, **self.golden.get("tolerances", {})}
+
+    @property
+    def tool_results(self) -> int:
+        """How many design-tool results were checked."""
+        return len({c.design for c in self.tool_checks})
+
+    def summary(self) -> dict[str, Any]:
+        """The machine-readable summary written as ``nightly.json`` (an infinite
+        difference as 1e300, since JSON has no infinity)."""
+        return {"passed": self.passed, "checked": len(self.checks),
+                "failed": [{**asdict(c), "difference": float(min(c.difference, 1e300))}
+                           for c in self.failed]}
+
+
+def nightly(golden_path: str | Path, suite: tuple[str, ...] | list[str],
+            design_tools: bool = True) -> Nightly:
+    """Compare the suite (and, with ``design_tools``, the design tools' results)
+    with the golden file at ``golden_path``."""
+    gold = json.loads(Path(golden_path).read_text())
+    return Nightly(gold, tuple(suite), compare(gold, suite),
+                   compare_design_tools(gold) if design_tools else [])
+
+
 def design_tools_golden(old: dict[str, Any]) -> dict[str, Any]:
     """Fresh design-tool entries, keeping the tolerances stated in ``old``."""
-    from ..design_results import golden_entries
+    from .paper_results import golden_entries
 
     new = golden_entries()
     for name, entry in new.items():
@@ -191,5 +241,5 @@ def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, An
     return data
 
 
-__all__ = ["SUITE", "DEFAULT_TOLERANCES", "quantities", "Check", "difference", "compare",
-           "compare_design_tools", "design_tools_golden", "write_golden"]
+__all__ = ["SUITE", "DEFAULT_TOLERANCES", "quantities", "quantities_of", "Check", "difference", "compare",
+           "compare_design_tools", "Nightly", "nightly", "design_tools_golden", "write_golden"]
