@@ -5,6 +5,9 @@ finger mechanisms": validity of the structure matrix A, the coordination
 relation, the velocity manipulability ellipsoid and isotropy, and the exact
 tendon- and fingertip-velocity polytopes with the dexterous manipulating
 velocity v_a. Every function raises :class:`TendonError` on bad input.
+
+``import tendon`` loads this core only; :func:`tendon.sweep` loads the sweeps
+(and with them Dask, pyarrow, ...) on first use.
 """
 
 from . import _ffi
@@ -29,7 +32,6 @@ from .kinematics import (
 from .maps import DexterityMap, dexterity_map
 from .polytope import Polytope, dexterous_velocity, tendon_polytope, velocity_polytope
 from .structure import CoordinationMatrix, StructureReport, coordination, structure_report
-from .sweeps import sweep
 
 __version__: str = _ffi.lib.tendon_version().decode()
 
@@ -45,3 +47,19 @@ __all__ = [
     "BestRadii", "best_radii",
     "__version__",
 ]
+
+
+def __getattr__(name: str) -> object:
+    """``tendon.sweep`` on first use: the sweeps sit a layer above this core
+    (they import it), so importing them here would load them, and what they
+    need, into every program that only wants the analysis."""
+    if name == "sweep":
+        from .sweeps import sweep
+
+        globals()["sweep"] = sweep
+        return sweep
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})

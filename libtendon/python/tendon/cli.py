@@ -15,10 +15,9 @@ import argparse
 import importlib
 import json
 import sys
-from importlib import resources
-from pathlib import Path
 from typing import Sequence
 
+from .design_file import builtin_designs, load_design, resolve_design
 from .errors import TendonError
 
 #: Modules that add subcommands: each defines register(subparsers).
@@ -26,26 +25,8 @@ COMMAND_MODULES: tuple[str, ...] = ("tendon.reporting.command", "tendon.optimize
                                   "tendon.sweeps.command")
 
 
-def builtin_designs() -> dict[str, Path]:
-    root = resources.files("tendon") / "designs"
-    return {Path(str(p)).stem: Path(str(p)) for p in root.iterdir() if str(p).endswith(".yaml")}
-
-
-def resolve_design(arg: str) -> Path:
-    """A path, or the name of a shipped design."""
-    p = Path(arg)
-    if p.exists() or p.suffix:
-        return p
-    shipped = builtin_designs()
-    if arg in shipped:
-        return shipped[arg]
-    raise TendonError(f"{arg}: no such design file, and no shipped design of that name "
-                      f"(shipped: {', '.join(sorted(shipped))})")
-
-
 def _analyze(args: argparse.Namespace) -> int:
     from .analysis import analyze, format_text
-    from .design_file import load_design
 
     design = load_design(resolve_design(args.design))
     try:

@@ -14,6 +14,7 @@ import json
 import math
 import operator
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -325,3 +326,21 @@ def read_document(path: str | Path, what: str = "design file") -> Any:
 def load_design(path: str | Path) -> Design:
     """Read and validate a YAML (.yaml/.yml) or JSON (.json) design file."""
     return parse_design(read_document(path, "design file"), str(path))
+
+
+def builtin_designs() -> dict[str, Path]:
+    """The designs shipped with the package (tendon/designs/*.yaml), by name."""
+    root = resources.files("tendon") / "designs"
+    return {Path(str(p)).stem: Path(str(p)) for p in root.iterdir() if str(p).endswith(".yaml")}
+
+
+def resolve_design(arg: str) -> Path:
+    """A path, or the name of a shipped design."""
+    p = Path(arg)
+    if p.exists() or p.suffix:
+        return p
+    shipped = builtin_designs()
+    if arg in shipped:
+        return shipped[arg]
+    raise TendonError(f"{arg}: no such design file, and no shipped design of that name "
+                      f"(shipped: {', '.join(sorted(shipped))})")

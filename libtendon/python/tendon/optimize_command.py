@@ -30,8 +30,7 @@ def _progress(msg: str) -> None:
 
 
 def _load(arg: str):
-    from .cli import resolve_design
-    from .design_file import load_design
+    from .design_file import load_design, resolve_design
 
     return load_design(resolve_design(arg))
 

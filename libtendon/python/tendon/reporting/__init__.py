@@ -14,13 +14,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..design_file import Design, load_design
+from ..design_file import Design, load_design, resolve_design
 
 
 def design(name_or_path: str | Path) -> Design:
     """Load a design file, or a design shipped with the package by name."""
-    from ..cli import resolve_design
-
     return load_design(resolve_design(str(name_or_path)))
 
 

@@ -19,8 +19,9 @@ import signal
 import sys
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
+from ..design_file import load_design, resolve_design
 from ..errors import TendonError
 
 REPORTS = ("paper", "review", "nightly")
@@ -73,36 +74,39 @@ def _size(p: Path) -> str:
     return f"{n / 1e6:.1f} MB" if n >= 1e6 else f"{n / 1e3:.0f} kB"
 
 
-def _params(args: argparse.Namespace) -> dict[str, Any]:
-    from .render import parse_assignment
-
-    return dict(parse_assignment(p) for p in args.param or [])
-
-
 def _run(args: argparse.Namespace) -> int:
+    return render_report(args.report, args.out, design=getattr(args, "design", None),
+                         assignments=args.param or (), param_file=args.params,
+                         pdf=not args.no_pdf, update_golden=args.update_golden)
+
+
+def render_report(report: str, out: str | Path | None = None, *, design: str | None = None,
+                  assignments: Sequence[str] = (), param_file: str | Path | None = None,
+                  pdf: bool = True, update_golden: bool = False) -> int:
+    """Render one report (``report`` in REPORTS; ``design`` for the review),
+    print where its files went and return the exit status. This is all of
+    ``tendon report REPORT``, callable by other commands (``tendon sweep
+    --review-best``) without going through the argument parser."""
     from . import render as R
 
     root = R.find_repo_root()
-    out = Path(args.out) if args.out else root / "reports" / "out"
-    params = _params(args)
-    output_name = args.report
+    out = Path(out) if out else root / "reports" / "out"
+    params = dict(R.parse_assignment(p) for p in assignments)
+    output_name = report
     extra: tuple[str, ...] = ()
-    if args.report == "review":
-        from ..cli import resolve_design
-        from ..design_file import load_design
-
-        path = resolve_design(args.design).resolve()
+    if report == "review":
+        path = resolve_design(design).resolve()
         load_design(path)  # a broken design fails here, in one line, before any output
         params["design"] = str(path)
         output_name = f"review-{path.stem}"
-    if args.report == "nightly":
+    if report == "nightly":
         from . import golden as G
 
         gpath = Path(params.get("golden", root / "reports" / "golden" / "nightly.json"))
         if not gpath.is_absolute():
             gpath = root / gpath
         params["golden"] = str(gpath)
-        if args.update_golden:
+        if update_golden:
             suite = params.get("suite") or list(G.SUITE)
             G.write_golden(gpath, suite)
             _say(f"golden values of {len(suite)} designs and the design tools rewritten in {gpath}; review them "
@@ -113,8 +117,8 @@ def _run(args: argparse.Namespace) -> int:
     old = signal.signal(signal.SIGTERM, lambda signum, frame: _terminate_now(staging, out))
     try:
         t0 = time.perf_counter()
-        res = R.render(args.report, out, params, param_file=Path(args.params) if args.params else None,
-                       root=root, pdf=not args.no_pdf, extra_outputs=extra, progress=_say,
+        res = R.render(report, out, params, param_file=Path(param_file) if param_file else None,
+                       root=root, pdf=pdf, extra_outputs=extra, progress=_say,
                        output_name=output_name, progress_bar=sys.stderr.isatty(), staging=staging)
         wall = time.perf_counter() - t0
     finally:
@@ -123,7 +127,7 @@ def _run(args: argparse.Namespace) -> int:
         print(f"{kind:12s} {p}  ({_size(p)})")
     steps = ", ".join(f"{k} {v:.1f} s" for k, v in res.seconds.items())
     print(f"render time {wall:.1f} s ({steps})")
-    if args.report == "nightly":
+    if report == "nightly":
         summary = json.loads(res.files["nightly.json"].read_text())
         if not summary["passed"]:
             for r in summary["failed"]:
@@ -175,4 +179,4 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(update_golden=False)
 
 
-__all__ = ["register", "REPORTS", "TendonError"]
+__all__ = ["register", "render_report", "REPORTS", "TendonError"]

@@ -22,7 +22,9 @@ from pathlib import Path
 
 import yaml
 
+from ..design_file import load_design
 from ..errors import TendonError
+from ..reporting.command import render_report
 
 
 class Terminated(BaseException):
@@ -37,23 +39,7 @@ def _say(text: str) -> None:
     print(f"tendon sweep: {text}", file=sys.stderr, flush=True)
 
 
-def has_review_report() -> bool:
-    """Whether this package has the ``tendon report review`` command."""
-    from ..cli import build_parser
-
-    def sub(p: argparse.ArgumentParser) -> dict:
-        for a in p._actions:
-            if isinstance(a, argparse._SubParsersAction):
-                return a.choices
-        return {}
-
-    report = sub(build_parser()).get("report")
-    return report is not None and "review" in sub(report)
-
-
 def _review_best(spec, table, out: Path, rows: list[int], pdf: bool = True) -> int:
-    from ..design_file import load_design
-
     if not rows:
         _say("no design to review: none is controllable and error-free")
         return 1
@@ -66,13 +52,7 @@ def _review_best(spec, table, out: Path, rows: list[int], pdf: bool = True) -> i
     path.write_text(text)
     load_design(path)  # what we wrote must be a valid design file
     print(f"best design: {path}")
-    if not has_review_report():
-        _say("this installation has no 'tendon report review' command; the design file is written")
-        return 0
-    from ..cli import main as cli_main
-
-    return cli_main(["report", "review", str(path), "--out", str(out / "review")]
-                    + ([] if pdf else ["--no-pdf"]))
+    return render_report("review", out / "review", design=str(path), pdf=pdf)
 
 
 def _run(args: argparse.Namespace) -> int:

@@ -20,7 +20,12 @@ from typing import Any, Callable
 
 import numpy as np
 
+from ..ellipsoid import isotropy
 from ..errors import TendonError
+from ..kinematics import Model
+from ..maps import dexterity_map
+from ..optimize import best_configuration
+from ..structure import structure_report
 from .spec import SweepSpec, result_columns
 
 CHUNK = 1 << 18  #: configurations per dexterity_map call (6 MB of Q for n = 3)
@@ -46,13 +51,11 @@ def _grid_chunk(spec: SweepSpec, start: int) -> np.ndarray:
 
 def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
     """All result columns of one design (raises TendonError on a bad design)."""
-    import tendon
-
     kin, A, s_max, s_min = spec.design(design)
-    model = tendon.Model(kin)
+    model = Model(kin)
     n = model.n
     row: dict[str, Any] = {}
-    rep = tendon.structure_report(A)
+    rep = structure_report(A)
     row["controllable"] = bool(rep.controllable)
     row["tension_margin"] = float(rep.tension_margin)
 
@@ -60,7 +63,7 @@ def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
     va_min, va_max, total, above, arg = math.inf, -math.inf, 0.0, 0, 0
     for start in range(0, k, CHUNK):
         Q = _grid_chunk(spec, start)
-        va = tendon.dexterity_map(model, A, s_max, Q, s_min=s_min, threads=1, measures=("v_a",)).v_a
+        va = dexterity_map(model, A, s_max, Q, s_min=s_min, threads=1, measures=("v_a",)).v_a
         i = int(np.argmax(va))
         if va[i] > va_max:
             va_max, arg = float(va[i]), start + i
@@ -75,15 +78,15 @@ def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
     if spec.threshold is not None:
         row["share_above"] = above / k
 
-    work = tendon.dexterity_map(model, A, s_max, spec.q_work.reshape(1, n), s_min=s_min, threads=1)
+    work = dexterity_map(model, A, s_max, spec.q_work.reshape(1, n), s_min=s_min, threads=1)
     row["va_work"] = float(work.v_a[0])
     row["condition_work"] = float(work.condition[0])
-    iso = tendon.isotropy(A, model.jacobian(spec.q_work))
+    iso = isotropy(A, model.jacobian(spec.q_work))
     row["isotropy_residual"] = float(iso.residual)
     row["c"] = float(iso.c)
 
     if spec.best_configuration:
-        best = tendon.best_configuration(kin, A, s_max, spec.grid.lower, spec.grid.upper,
+        best = best_configuration(kin, A, s_max, spec.grid.lower, spec.grid.upper,
                                          s_min=s_min, seed=spec.seed)
         row["va_best"] = float(best.v_a)
         row["best_evaluations"] = int(best.evaluations)
@@ -138,9 +141,6 @@ def evaluate_block(spec: SweepSpec, block: int) -> dict[str, np.ndarray]:
             out[c] = np.array(vals, dtype=np.float64)
     out["_seconds"] = np.array([time.perf_counter() - t0])
     return out
-
-
-Runner = Callable[[SweepSpec, list, Callable[[int, dict], None], Callable[[int, str], None]], None]
 
 
 def run_serial(spec: SweepSpec, blocks: list[int], done: Callable[[int, dict], None],

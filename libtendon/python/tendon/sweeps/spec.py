@@ -19,7 +19,8 @@ from typing import Any
 
 import numpy as np
 
-from ..design_file import Design, _Reader, load_design, parse_design, read_document
+from .. import __version__
+from ..design_file import Design, _Reader, builtin_designs, load_design, parse_design, read_document
 from ..errors import TendonError
 
 TOP_KEYS = {"name", "description", "base", "parameters", "combine", "grid", "compute", "rank",
@@ -310,16 +311,12 @@ def _grid(r: _Reader, g: Any, base: Design) -> Grid:
 
 
 def _digest(spec_data: dict) -> str:
-    from .. import __version__
-
     blob = json.dumps({"spec": spec_data, "tendon": __version__}, sort_keys=True, default=float)
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
 def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None) -> SweepSpec:
     """Validate a sweep given as a dict (as loaded from YAML/JSON)."""
-    from ..cli import builtin_designs
-
     r = _Reader(source)
     if data is None:
         raise TendonError(f"{source}: the sweep file is empty")
@@ -378,12 +375,6 @@ def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None
     best = c.get("best_configuration", False)
     if not isinstance(best, bool):
         raise r.fail("compute.best_configuration", f"expected true or false, got {best!r}")
-    if best:
-        import tendon
-
-        if not hasattr(tendon, "best_configuration"):
-            raise r.fail("compute.best_configuration", "needs tendon.best_configuration (the NLopt "
-                                                       "optimiser), which this build does not have")
     seed = c.get("seed", 0)
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
         raise r.fail("compute.seed", f"expected a non-negative integer, got {seed!r}")

@@ -1,0 +1,102 @@
+"""The package's layers point down only: the core (``import tendon``) <-
+reporting and sweeps <- the command line (cli.py and the *command* modules).
+
+A library module that reached up into the command line would drag argparse
+and every subcommand (Dask, papermill, ...) into programs that only want the
+numbers, and the cycles it makes are what forces imports inside functions.
+"""
+
+from __future__ import annotations
+
+import ast
+import fnmatch
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[2] / "libtendon" / "python" / "tendon"
+
+#: Modules `import tendon` must not load: the layers above the core and the
+#: heavy optional dependencies they use.
+NOT_ON_IMPORT = ("tendon.sweeps*", "tendon.reporting*", "tendon.cli*", "tendon.*command*",
+                 "dask*", "distributed*", "matplotlib*", "papermill*", "pandas*", "pyarrow*")
+
+
+def _is_command_line(module: str) -> bool:
+    """cli.py and the *command* modules are the command line."""
+    parts = module.split(".")
+    return parts[0] == "tendon" and (parts[1:2] == ["cli"] or any("command" in p for p in parts[1:]))
+
+
+def _library_modules() -> list[tuple[str, Path]]:
+    """(dotted name, file) of every module under tendon/ except the command line."""
+    out = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = ["tendon", *path.relative_to(PACKAGE).with_suffix("").parts]
+        if parts[-1] == "__init__":
+            parts.pop()
+        name = ".".join(parts)
+        if not _is_command_line(name):
+            out.append((name, path))
+    return out
+
+
+def _imported(module: str, path: Path) -> list[tuple[int, str]]:
+    """(line, absolute module name) of every import in the file, at any depth
+    (imports inside functions too). ``from X import y`` counts as X and X.y,
+    since y may be a submodule; ``importlib.import_module("...")`` counts too."""
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), str(path))):
+        if isinstance(node, ast.Import):
+            found += [(node.lineno, a.name) for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")[: len(package.split(".")) - (node.level - 1)]
+                base = ".".join(base + ([node.module] if node.module else []))
+            else:
+                base = node.module or ""
+            found.append((node.lineno, base))
+            found += [(node.lineno, f"{base}.{a.name}") for a in node.names]
+        elif (isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "import_module"
+              and node.args and isinstance(node.args[0], ast.Constant)
+              and isinstance(node.args[0].value, str)):
+            found.append((node.lineno, node.args[0].value))
+    return found
+
+
+def test_import_tendon_loads_only_the_core():
+    code = "import sys, tendon; print('\\n'.join(sorted(sys.modules)))"
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    loaded = proc.stdout.split()
+    assert "tendon" in loaded
+    upward = [m for m in loaded if any(fnmatch.fnmatchcase(m, p) for p in NOT_ON_IMPORT)]
+    assert upward == [], f"import tendon loads {upward}"
+
+
+def test_sweep_is_still_reachable_from_the_package():
+    code = ("import sys, tendon; assert 'sweep' in tendon.__all__; "
+            "assert 'tendon.sweeps' not in sys.modules; "
+            "from tendon import sweep; import tendon.sweeps.api as api; "
+            "assert sweep is api.sweep is tendon.sweep; assert 'sweep' in dir(tendon)")
+    subprocess.run([sys.executable, "-c", code], check=True)
+    import tendon
+
+    with pytest.raises(AttributeError, match="no_such_name"):
+        tendon.no_such_name  # noqa: B018
+
+
+def test_the_walk_sees_the_whole_package():
+    names = {name for name, _ in _library_modules()}
+    assert {"tendon", "tendon.design_file", "tendon.sweeps.spec", "tendon.reporting.render"} <= names
+    assert not names & {"tendon.cli", "tendon.optimize_command", "tendon.sweeps.command",
+                        "tendon.reporting.command"}
+
+
+@pytest.mark.parametrize("module,path", _library_modules(), ids=lambda x: x if isinstance(x, str) else "")
+def test_library_modules_do_not_import_the_command_line(module, path):
+    upward = [f"{path.name}:{line}: {name}" for line, name in _imported(module, path)
+              if _is_command_line(name)]
+    assert upward == [], f"{module} imports the command line: {upward}"
