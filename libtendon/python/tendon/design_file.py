@@ -206,21 +206,17 @@ class _Reader:
         return x
 
 
-def parse_design(data: Any, source: str = "<design>") -> Design:
-    """Validate a design given as a dict (as loaded from YAML/JSON)."""
-    r = _Reader(source)
-    d = r.mapping(data, "", {"kinematics", "configuration", "structure_matrix", "limits"},
-                  TOP_KEYS - {"kinematics", "configuration", "structure_matrix", "limits"})
-
-    kin = r.mapping(d["kinematics"], "kinematics", {"model"}, {"lengths", "table", "angle_unit"})
+def _kinematics(r: _Reader, x: Any) -> tuple[KinematicsSpec, int]:
+    """The ``kinematics`` section and the joint count n it fixes, which every
+    later section is checked against."""
+    kin = r.mapping(x, "kinematics", {"model"}, {"lengths", "table", "angle_unit"})
     model = kin["model"]
     if model in ("planar", "finger3"):
         if "lengths" not in kin:
             raise r.fail("kinematics.lengths", f"is missing (model {model} needs link lengths)")
         lengths = r.vector(kin["lengths"], "kinematics.lengths", 3 if model == "finger3" else None)
-        spec: KinematicsSpec = (model, lengths)
-        n = len(lengths)
-    elif model == "dh":
+        return (model, lengths), len(lengths)
+    if model == "dh":
         if "table" not in kin:
             raise r.fail("kinematics.table", "is missing (model dh needs rows [a, alpha, d, theta0])")
         if "angle_unit" not in kin:
@@ -229,53 +225,66 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
         table = r.matrix(kin["table"], "kinematics.table", 4)
         table[:, 1] *= scale
         table[:, 3] *= scale
-        spec = ("dh", table)
-        n = table.shape[0]
-    else:
-        raise r.fail("kinematics.model", f"must be 'planar', 'finger3' or 'dh', got {_short(model)}")
+        return ("dh", table), table.shape[0]
+    raise r.fail("kinematics.model", f"must be 'planar', 'finger3' or 'dh', got {_short(model)}")
 
-    conf = r.mapping(d["configuration"], "configuration", {"unit", "q"}, set())
-    q = r.vector(conf["q"], "configuration.q", n) * r.unit(conf["unit"], "configuration.unit")
 
-    A = r.matrix(d["structure_matrix"], "structure_matrix", n)
-    m = A.shape[0]
-
-    lim = r.mapping(d["limits"], "limits", {"s_max"}, {"s_min"})
+def _limits(r: _Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray | None]:
+    """(s_max, s_min) of the ``limits`` section. The library's rule (every
+    interval contains 0 and has positive width) is checked here so the
+    message names the file and the key."""
+    lim = r.mapping(x, "limits", {"s_max"}, {"s_min"})
     s_max = r.vector(lim["s_max"], "limits.s_max", m)
     s_min = r.vector(lim["s_min"], "limits.s_min", m) if "s_min" in lim else None
-    # The library's rule (every interval contains 0 and has positive width),
-    # checked here so the message names the file and the key.
     for i in range(m):
         if s_min is None and not s_max[i] > 0:
             raise r.fail(f"limits.s_max[{i}]", f"{s_max[i]:g} must be > 0 (s_min is -s_max when not given)")
         if s_min is not None and not (s_min[i] <= 0 <= s_max[i] and s_min[i] < s_max[i]):
             raise r.fail(f"limits.s_min[{i}]", f"interval [{s_min[i]:g}, {s_max[i]:g}] must contain 0 "
                                                f"and have s_min < s_max")
+    return s_max, s_min
 
-    independent = None
-    if "independent" in d:
-        ind = d["independent"]
-        if not (isinstance(ind, list) and all(isinstance(i, int) and not isinstance(i, bool) for i in ind)):
-            raise r.fail("independent", f"expected a list of {n} tendon indices, got {_short(ind)}")
-        if len(ind) != n:
-            raise r.fail("independent", f"expected {n} tendon indices (one per joint), got {len(ind)}")
-        for a, i in enumerate(ind):
-            if not 0 <= i < m:
-                raise r.fail(f"independent[{a}]", f"{_short(i)} is not a tendon index in 0..{m - 1}")
-            if i in ind[:a]:
-                raise r.fail(f"independent[{a}]", f"{i} repeats a tendon already chosen")
-        independent = tuple(ind)
 
-    q_min = q_max = None
-    if "joint_limits" in d:
-        jl = r.mapping(d["joint_limits"], "joint_limits", {"unit", "lower", "upper"}, set())
-        s = r.unit(jl["unit"], "joint_limits.unit")
-        q_min = r.vector(jl["lower"], "joint_limits.lower", n) * s
-        q_max = r.vector(jl["upper"], "joint_limits.upper", n) * s
-        bad = np.nonzero(q_min >= q_max)[0]
-        if bad.size:
-            i = int(bad[0])
-            raise r.fail(f"joint_limits.lower[{i}]", f"must be below joint_limits.upper[{i}]")
+def _independent(r: _Reader, ind: Any, n: int, m: int) -> tuple[int, ...]:
+    """The ``independent`` tendons: n distinct indices into the m tendons."""
+    if not (isinstance(ind, list) and all(isinstance(i, int) and not isinstance(i, bool) for i in ind)):
+        raise r.fail("independent", f"expected a list of {n} tendon indices, got {_short(ind)}")
+    if len(ind) != n:
+        raise r.fail("independent", f"expected {n} tendon indices (one per joint), got {len(ind)}")
+    for a, i in enumerate(ind):
+        if not 0 <= i < m:
+            raise r.fail(f"independent[{a}]", f"{_short(i)} is not a tendon index in 0..{m - 1}")
+        if i in ind[:a]:
+            raise r.fail(f"independent[{a}]", f"{i} repeats a tendon already chosen")
+    return tuple(ind)
+
+
+def _joint_limits(r: _Reader, x: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(q_min, q_max) [rad] of the ``joint_limits`` section, each lower below its upper."""
+    jl = r.mapping(x, "joint_limits", {"unit", "lower", "upper"}, set())
+    s = r.unit(jl["unit"], "joint_limits.unit")
+    q_min = r.vector(jl["lower"], "joint_limits.lower", n) * s
+    q_max = r.vector(jl["upper"], "joint_limits.upper", n) * s
+    bad = np.nonzero(q_min >= q_max)[0]
+    if bad.size:
+        i = int(bad[0])
+        raise r.fail(f"joint_limits.lower[{i}]", f"must be below joint_limits.upper[{i}]")
+    return q_min, q_max
+
+
+def parse_design(data: Any, source: str = "<design>") -> Design:
+    """Validate a design given as a dict (as loaded from YAML/JSON)."""
+    r = _Reader(source)
+    d = r.mapping(data, "", {"kinematics", "configuration", "structure_matrix", "limits"},
+                  TOP_KEYS - {"kinematics", "configuration", "structure_matrix", "limits"})
+    spec, n = _kinematics(r, d["kinematics"])
+    conf = r.mapping(d["configuration"], "configuration", {"unit", "q"}, set())
+    q = r.vector(conf["q"], "configuration.q", n) * r.unit(conf["unit"], "configuration.unit")
+    A = r.matrix(d["structure_matrix"], "structure_matrix", n)
+    m = A.shape[0]
+    s_max, s_min = _limits(r, d["limits"], m)
+    independent = _independent(r, d["independent"], n, m) if "independent" in d else None
+    q_min, q_max = _joint_limits(r, d["joint_limits"], n) if "joint_limits" in d else (None, None)
 
     units = r.mapping(d.get("units", {}), "units", set(), {"length", "time"})
     name = d.get("name", Path(source).stem)

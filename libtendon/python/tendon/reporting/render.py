@@ -174,6 +174,76 @@ def print_pdf(html_path: Path, pdf_path: Path, budget_ms: int = 15000) -> None:
         raise ReportError(f"chromium could not print {html_path.name} to PDF: {tail}")
 
 
+def _parameters(name: str, root: Path, src: Path, parameters: dict[str, Any] | None,
+                param_file: Path | None) -> tuple[dict[str, Any], dict[str, str]]:
+    """(parameters, the notebook's own parameters): notebook defaults <
+    reports/params/NAME.yaml < ``param_file`` < ``parameters``. A name the
+    notebook does not declare is an error here, before anything runs:
+    papermill would inject it and the notebook would silently ignore it."""
+    params = load_params(root / "reports" / "params" / f"{name}.yaml")
+    if param_file is not None:
+        if not param_file.exists():
+            raise ReportError(f"{param_file}: no such parameter file")
+        params.update(load_params(param_file))
+    params.update(parameters or {})
+    known = notebook_parameters(src)
+    unknown = sorted(set(params) - set(known))
+    if unknown:
+        raise ReportError(f"{name}: unknown parameter {unknown[0]!r} "
+                          f"(parameters: {', '.join(sorted(known))})")
+    return params, known
+
+
+def _execute(name: str, source_nb: Path, executed: Path, out_dir: Path, params: dict[str, Any],
+             root: Path, progress_bar: bool) -> None:
+    """Run the notebook with papermill. A failing cell keeps the executed
+    notebook in OUT/failed/ (it shows the traceback) and says which cell."""
+    import papermill as pm
+    from papermill.exceptions import PapermillExecutionError
+
+    try:
+        pm.execute_notebook(str(source_nb), str(executed), parameters=params,
+                            cwd=str(root), kernel_name="python3", language="python",
+                            progress_bar=progress_bar, log_output=False,
+                            extra_arguments=["--IPKernelApp.log_level=ERROR"])
+    except PapermillExecutionError as exc:
+        failed = out_dir / "failed"
+        failed.mkdir(exist_ok=True)
+        kept = failed / executed.name
+        if executed.exists():
+            os.replace(executed, kept)
+        raise ReportError(f"{name} report failed: {_cell_error(exc, kept)}; the executed "
+                          f"notebook is in {kept}; the previous report (if any) is "
+                          f"unchanged") from None
+
+
+def _commit(staged: dict[str, Path], out_dir: Path, result: Rendered,
+            staging: dict[str, Any] | None) -> None:
+    """Move the staged files into ``out_dir`` (each os.replace is atomic) and
+    drop what a previous failed run kept. SIGTERM waits until all moves are
+    done, so a terminated run never leaves a new HTML beside an old PDF."""
+    block = hasattr(signal, "pthread_sigmask")
+    if block:
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM})
+    try:
+        for kind, p in staged.items():
+            final = out_dir / p.name
+            os.replace(p, final)
+            result.files[kind] = final
+        if staging is not None:
+            staging["committed"] = True
+    finally:
+        if block:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGTERM})
+    stale = out_dir / "failed" / f"{result.name}.ipynb"
+    if stale.exists():
+        stale.unlink()
+        try:
+            stale.parent.rmdir()
+        except OSError:
+            pass
+
+
 def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *,
            param_file: Path | None = None, root: Path | None = None, pdf: bool = True,
            extra_outputs: tuple[str, ...] = (), progress: Callable[[str], None] | None = None,
@@ -190,25 +260,14 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
     handler can clean up and exit without unwinding through papermill.
     """
     import jupytext
-    import papermill as pm
-    from papermill.exceptions import PapermillExecutionError
+    import papermill  # noqa: F401  (without the reports extra, fail before any output)
 
     say = progress or (lambda s: None)
     root = root or find_repo_root()
     src = root / "notebooks" / f"{name}.py"
     if not src.exists():
         raise ReportError(f"no notebook {src}")
-    params = load_params(root / "reports" / "params" / f"{name}.yaml")
-    if param_file is not None:
-        if not param_file.exists():
-            raise ReportError(f"{param_file}: no such parameter file")
-        params.update(load_params(param_file))
-    params.update(parameters or {})
-    known = notebook_parameters(src)
-    unknown = sorted(set(params) - set(known))
-    if unknown:
-        raise ReportError(f"{name}: unknown parameter {unknown[0]!r} "
-                          f"(parameters: {', '.join(sorted(known))})")
+    params, known = _parameters(name, root, src, parameters, param_file)
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -224,20 +283,7 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
         params = dict(params, output_dir=str(tmp)) if "output_dir" in known else params
         say(f"[1/3] executing {src.relative_to(root)}")
         t0 = time.perf_counter()
-        try:
-            pm.execute_notebook(str(source_nb), str(executed), parameters=params,
-                                cwd=str(root), kernel_name="python3", language="python",
-                                progress_bar=progress_bar, log_output=False,
-                                extra_arguments=["--IPKernelApp.log_level=ERROR"])
-        except PapermillExecutionError as exc:
-            failed = out_dir / "failed"
-            failed.mkdir(exist_ok=True)
-            kept = failed / f"{base}.ipynb"
-            if executed.exists():
-                os.replace(executed, kept)
-            raise ReportError(f"{name} report failed: {_cell_error(exc, kept)}; the executed "
-                              f"notebook is in {kept}; the previous report (if any) is "
-                              f"unchanged") from None
+        _execute(name, source_nb, executed, out_dir, params, root, progress_bar)
         result.seconds["execute"] = time.perf_counter() - t0
 
         say("[2/3] exporting HTML")
@@ -260,29 +306,7 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
                 raise ReportError(f"{name}: the notebook did not write {extra}")
             staged[extra] = p
         source_nb.unlink()
-        # Everything succeeded: move into place (each os.replace is atomic;
-        # SIGTERM waits until all of them are done, so a terminated run never
-        # leaves a new HTML beside an old PDF).
-        block = hasattr(signal, "pthread_sigmask")
-        if block:
-            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM})
-        try:
-            for kind, p in staged.items():
-                final = out_dir / p.name
-                os.replace(p, final)
-                result.files[kind] = final
-            if staging is not None:
-                staging["committed"] = True
-        finally:
-            if block:
-                signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGTERM})
-        stale = out_dir / "failed" / f"{base}.ipynb"
-        if stale.exists():
-            stale.unlink()
-            try:
-                stale.parent.rmdir()
-            except OSError:
-                pass
+        _commit(staged, out_dir, result, staging)
         return result
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

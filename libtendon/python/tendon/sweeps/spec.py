@@ -41,6 +41,14 @@ TARGET_HELP = ("structure_matrix[i][j], structure_matrix[i] (a whole row), radiu
                "dh[i].a, dh[i].d, s_max[i] / s_max[*], s_min[i] / s_min[*]")
 
 
+def _n_designs(parameters: tuple[Parameter, ...], combine: str) -> int:
+    """Designs of a sweep: the product of the value counts, or (zip) the common count."""
+    if not parameters:
+        return 1
+    lens = [len(p.values) for p in parameters]
+    return int(np.prod(lens)) if combine == "product" else lens[0]
+
+
 @dataclass(frozen=True)
 class Parameter:
     """One varied quantity: ``target`` and its candidate ``values``.
@@ -107,10 +115,7 @@ class SweepSpec:
 
     @property
     def n_designs(self) -> int:
-        if not self.parameters:
-            return 1
-        lens = [len(p.values) for p in self.parameters]
-        return int(np.prod(lens)) if self.combine == "product" else lens[0]
+        return _n_designs(self.parameters, self.combine)
 
     @property
     def n_blocks(self) -> int:
@@ -189,8 +194,8 @@ class SweepSpec:
         return d
 
 
-def _parameter(r: _Reader, entry: Any, key: str, base: Design) -> Parameter:
-    e = r.mapping(entry, key, {"target"}, {"values", "range"})
+def _target(r: _Reader, e: dict, key: str) -> tuple[str, str, tuple[str | None, ...]]:
+    """(target without spaces, its kind, the bracket contents) of a parameter entry."""
     target = e["target"]
     if not isinstance(target, str):
         raise r.fail(f"{key}.target", f"expected text such as 'radius[0][1]', got {target!r}")
@@ -198,81 +203,97 @@ def _parameter(r: _Reader, entry: Any, key: str, base: Design) -> Parameter:
     if kind is None:
         raise r.fail(f"{key}.target", f"{target!r} is not a parameter (use {TARGET_HELP})")
     target = target.replace(" ", "")
-    g = _TARGETS[kind].match(target).groups()
+    return target, kind, _TARGETS[kind].match(target).groups()
+
+
+def _index(r: _Reader, key: str, target: str, s: str, size: int, what: str) -> list[int]:
+    """The indices one bracket of ``target`` names: ``*`` is all of 0..size-1."""
+    if s == "*":
+        return list(range(size))
+    i = int(s)
+    if i >= size:
+        raise r.fail(f"{key}.target", f"{target}: index {i} is out of range ({what} has {size})")
+    return [i]
+
+
+def _cells(r: _Reader, key: str, target: str, kind: str, g: tuple[str | None, ...],
+           base: Design) -> tuple[list[tuple[int, ...]], list[float], bool]:
+    """(cells, signs, whole row) of a target in the base design. The cells are
+    indices into the array the kind writes to (A, the kinematics parameters,
+    s_max or s_min). A radius is |A[i, j]|: it keeps the base design's sign, so
+    it needs a nonzero entry there. A whole row of A takes rows as values."""
     A = base.A
     m, n = A.shape
     model, kparams = base.kinematics
-
-    def index(s: str, size: int, what: str) -> list[int]:
-        if s == "*":
-            return list(range(size))
-        i = int(s)
-        if i >= size:
-            raise r.fail(f"{key}.target", f"{target}: index {i} is out of range ({what} has {size})")
-        return [i]
-
-    row = False
+    rows_what, cols_what = "the structure matrix has rows", "the structure matrix has columns"
     if kind == "structure_matrix":
-        i = index(g[0], m, "the structure matrix has rows")[0]
+        i = _index(r, key, target, g[0], m, rows_what)[0]
         if g[1] is None:
-            row = True
             cells = [(i, j) for j in range(n)]
-        else:
-            cells = [(i, index(g[1], n, "the structure matrix has columns")[0])]
-        signs = [1.0] * len(cells)
-    elif kind == "radius":
-        rows = index(g[0], m, "the structure matrix has rows")
-        cols = index(g[1], n, "the structure matrix has columns")
+            return cells, [1.0] * len(cells), True
+        return [(i, _index(r, key, target, g[1], n, cols_what)[0])], [1.0], False
+    if kind == "radius":
+        rows = _index(r, key, target, g[0], m, rows_what)
+        cols = _index(r, key, target, g[1], n, cols_what)
         if len(rows) == 1 and len(cols) == 1 and A[rows[0], cols[0]] == 0:
             raise r.fail(f"{key}.target", f"{target}: the base design's entry is 0 (no pulley); "
                                           "vary it as structure_matrix[i][j] instead")
         cells = [(i, j) for i in rows for j in cols if A[i, j] != 0]
         if not cells:
             raise r.fail(f"{key}.target", f"{target}: no nonzero entries there in the base design")
-        signs = [float(np.sign(A[c])) for c in cells]
-    elif kind == "lengths":
+        return cells, [float(np.sign(A[c])) for c in cells], False
+    if kind == "lengths":
         if model not in ("planar", "finger3"):
             raise r.fail(f"{key}.target", f"{target}: the base design's model is {model}; "
                                           "vary dh[i].a or dh[i].d")
-        cells = [(index(g[0], len(kparams), "the finger has links")[0],)]
-        signs = [1.0]
-    elif kind == "dh":
+        return [(_index(r, key, target, g[0], len(kparams), "the finger has links")[0],)], [1.0], False
+    if kind == "dh":
         if model != "dh":
             raise r.fail(f"{key}.target", f"{target}: the base design's model is {model}, not dh")
-        i = index(g[0], np.asarray(kparams).shape[0], "the DH table has rows")[0]
-        cells = [(i, 0 if g[1] == "a" else 2)]
-        signs = [1.0]
-    else:
-        cells = [(i,) for i in index(g[0], m, "the finger has tendons")]
-        signs = [1.0] * len(cells)
+        i = _index(r, key, target, g[0], np.asarray(kparams).shape[0], "the DH table has rows")[0]
+        return [(i, 0 if g[1] == "a" else 2)], [1.0], False
+    cells = [(i,) for i in _index(r, key, target, g[0], m, "the finger has tendons")]
+    return cells, [1.0] * len(cells), False
 
+
+def _range(r: _Reader, x: Any, key: str) -> np.ndarray:
+    """The values of ``range``: {from, to, num} (ends included) or {from, to,
+    step}; a step that lands on ``to`` up to rounding includes it."""
+    rg = r.mapping(x, f"{key}.range", {"from", "to"}, {"num", "step"})
+    a = r.number(rg["from"], f"{key}.range.from")
+    b = r.number(rg["to"], f"{key}.range.to")
+    if ("num" in rg) == ("step" in rg):
+        raise r.fail(f"{key}.range", "give exactly one of 'num' (points, ends included) or 'step'")
+    if "num" in rg:
+        num = rg["num"]
+        if not isinstance(num, int) or isinstance(num, bool) or num < 1:
+            raise r.fail(f"{key}.range.num", f"expected a positive integer, got {num!r}")
+        return np.linspace(a, b, num) if num > 1 else np.array([a])
+    step = r.number(rg["step"], f"{key}.range.step")
+    if step <= 0 or b < a:
+        raise r.fail(f"{key}.range.step", f"need step > 0 and to >= from (got from {a:g}, "
+                                          f"to {b:g}, step {step:g})")
+    count = int(math.floor((b - a) / step * (1 + 1e-12))) + 1
+    return a + step * np.arange(count)
+
+
+def _values(r: _Reader, e: dict, key: str, row: bool, n: int) -> np.ndarray:
+    """A parameter's candidate values, shape (v,), or (v, n) for a whole row of A."""
     if ("values" in e) == ("range" in e):
         raise r.fail(key, "give either 'values' (a list) or 'range' ({from, to, num} or {from, to, step})")
     if "values" in e:
-        if row:
-            values = r.matrix(e["values"], f"{key}.values", n)
-        else:
-            values = r.vector(e["values"], f"{key}.values")
-    else:
-        if row:
-            raise r.fail(f"{key}.range", "a whole row takes a list of rows in 'values'")
-        rg = r.mapping(e["range"], f"{key}.range", {"from", "to"}, {"num", "step"})
-        a = r.number(rg["from"], f"{key}.range.from")
-        b = r.number(rg["to"], f"{key}.range.to")
-        if ("num" in rg) == ("step" in rg):
-            raise r.fail(f"{key}.range", "give exactly one of 'num' (points, ends included) or 'step'")
-        if "num" in rg:
-            num = rg["num"]
-            if not isinstance(num, int) or isinstance(num, bool) or num < 1:
-                raise r.fail(f"{key}.range.num", f"expected a positive integer, got {num!r}")
-            values = np.linspace(a, b, num) if num > 1 else np.array([a])
-        else:
-            step = r.number(rg["step"], f"{key}.range.step")
-            if step <= 0 or b < a:
-                raise r.fail(f"{key}.range.step", f"need step > 0 and to >= from (got from {a:g}, "
-                                                  f"to {b:g}, step {step:g})")
-            count = int(math.floor((b - a) / step * (1 + 1e-12))) + 1
-            values = a + step * np.arange(count)
+        return r.matrix(e["values"], f"{key}.values", n) if row else r.vector(e["values"], f"{key}.values")
+    if row:
+        raise r.fail(f"{key}.range", "a whole row takes a list of rows in 'values'")
+    return _range(r, e["range"], key)
+
+
+def _parameter(r: _Reader, entry: Any, key: str, base: Design) -> Parameter:
+    """One entry of ``parameters``: where its target is in the base design, then its values."""
+    e = r.mapping(entry, key, {"target"}, {"values", "range"})
+    target, kind, g = _target(r, e, key)
+    cells, signs, row = _cells(r, key, target, kind, g, base)
+    values = _values(r, e, key, row, base.A.shape[1])
     if kind == "radius" and np.any(values <= 0):
         bad = float(values[values <= 0][0])
         raise r.fail(f"{key}.values", f"a pulley radius must be > 0 (got {bad:g}); the sign comes "
@@ -315,31 +336,30 @@ def _digest(spec_data: dict) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
-def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None) -> SweepSpec:
-    """Validate a sweep given as a dict (as loaded from YAML/JSON)."""
-    r = _Reader(source)
-    if data is None:
-        raise TendonError(f"{source}: the sweep file is empty")
-    d = r.mapping(data, "", {"base", "parameters"}, TOP_KEYS - {"base", "parameters"})
+def _base(r: _Reader, x: Any, source: str, base_dir: Path | None) -> Design:
+    """The base design: a mapping in the sweep file, a design file (a relative
+    path is looked up beside the sweep file first, then from the cwd) or the
+    name of a shipped design."""
+    if isinstance(x, dict):
+        return parse_design(x, f"{source}: base")
+    if not isinstance(x, str):
+        raise r.fail("base", f"expected a design file path, a shipped design name or a mapping, got {x!r}")
+    p = Path(x)
+    if not p.is_absolute() and base_dir is not None and (base_dir / p).exists():
+        p = base_dir / p
+    shipped = builtin_designs()
+    if not p.exists() and not p.suffix and x in shipped:
+        p = shipped[x]
+    if not p.exists():
+        raise r.fail("base", f"{x!r} is neither a design file nor a shipped design "
+                             f"(shipped: {', '.join(sorted(shipped))})")
+    return load_design(p)
 
-    base_arg = d["base"]
-    if isinstance(base_arg, dict):
-        base = parse_design(base_arg, f"{source}: base")
-    elif isinstance(base_arg, str):
-        p = Path(base_arg)
-        if not p.is_absolute() and base_dir is not None and (base_dir / p).exists():
-            p = base_dir / p
-        shipped = builtin_designs()
-        if not p.exists() and not p.suffix and base_arg in shipped:
-            p = shipped[base_arg]
-        if not p.exists():
-            raise r.fail("base", f"{base_arg!r} is neither a design file nor a shipped design "
-                                 f"(shipped: {', '.join(sorted(shipped))})")
-        base = load_design(p)
-    else:
-        raise r.fail("base", f"expected a design file path, a shipped design name or a mapping, got {base_arg!r}")
 
-    plist = d["parameters"]
+def _parameters(r: _Reader, plist: Any, base: Design) -> tuple[Parameter, ...]:
+    """The ``parameters`` list. No two may write the same cell (radius[i][j]
+    and structure_matrix[i][j] are the same entry of A): the later would
+    silently win."""
     if not isinstance(plist, list):
         raise r.fail("parameters", f"expected a list of {{target, values|range}}, got {plist!r}")
     params = tuple(_parameter(r, e, f"parameters[{i}]", base) for i, e in enumerate(plist))
@@ -351,26 +371,31 @@ def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None
                 raise r.fail(f"parameters[{i}].target", f"{p.target} changes a quantity that "
                                                         f"parameters[{seen[key]}] already varies")
             seen[key] = i
+    return params
 
-    combine = d.get("combine", "product")
+
+def _combine(r: _Reader, combine: Any, params: tuple[Parameter, ...]) -> str:
+    """``product`` (every combination) or ``zip`` (the i-th value of each
+    parameter together, so they need equally many)."""
     if combine not in ("product", "zip"):
         raise r.fail("combine", f"must be 'product' or 'zip', got {combine!r}")
     if combine == "zip" and len({len(p.values) for p in params}) > 1:
         raise r.fail("combine", "zip needs every parameter to have the same number of values, got "
                                 + ", ".join(str(len(p.values)) for p in params))
+    return combine
 
-    grid = _grid(r, d.get("grid"), base)
-    n = base.A.shape[1]
 
-    c = r.mapping(d.get("compute", {}), "compute", set(),
-                  {"threshold", "working_configuration", "best_configuration", "seed"})
+def _compute(r: _Reader, x: Any, base: Design) -> tuple[float | None, np.ndarray, bool, int]:
+    """(threshold, working configuration [rad], best_configuration, seed) of
+    the ``compute`` section."""
+    c = r.mapping(x, "compute", set(), {"threshold", "working_configuration", "best_configuration", "seed"})
     threshold = r.number(c["threshold"], "compute.threshold") if "threshold" in c else None
     wc = c.get("working_configuration", "design")
     if wc == "design":
         q_work = base.q.copy()
     else:
         w = r.mapping(wc, "compute.working_configuration", {"unit", "q"}, set())
-        q_work = r.vector(w["q"], "compute.working_configuration.q", n) * r.unit(
+        q_work = r.vector(w["q"], "compute.working_configuration.q", base.A.shape[1]) * r.unit(
             w["unit"], "compute.working_configuration.unit")
     best = c.get("best_configuration", False)
     if not isinstance(best, bool):
@@ -378,9 +403,13 @@ def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None
     seed = c.get("seed", 0)
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
         raise r.fail("compute.seed", f"expected a non-negative integer, got {seed!r}")
+    return threshold, q_work, best, seed
 
-    rk = r.mapping(d.get("rank", {}), "rank", set(), {"by", "order", "top"})
-    numeric = set(result_columns(threshold, best, n)) - {"error", "block", "design"}
+
+def _rank(r: _Reader, x: Any, numeric: set[str]) -> tuple[str, str, int]:
+    """(by, order, top) of the ``rank`` section; ``by`` is one of the numeric
+    result columns, and the isotropy residual ranks smallest first."""
+    rk = r.mapping(x, "rank", set(), {"by", "order", "top"})
     rank_by = rk.get("by", "va_min")
     if rank_by not in numeric:
         raise r.fail("rank.by", f"{rank_by!r} is not a result column (choose from "
@@ -391,18 +420,35 @@ def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None
     top = rk.get("top", 10)
     if not isinstance(top, int) or isinstance(top, bool) or top < 1:
         raise r.fail("rank.top", f"expected a positive integer, got {top!r}")
+    return rank_by, order, top
 
-    spec_tmp = SweepSpec(name="", source=source, base=base, parameters=params, combine=combine,
-                         grid=grid, q_work=q_work, threshold=threshold, best_configuration=best,
-                         seed=seed, rank_by=rank_by, rank_order=order, top=top, block_size=1)
-    bs = d.get("block_size", "auto")
+
+def _block_size(r: _Reader, bs: Any, grid: Grid, n_designs: int) -> int:
+    """Designs per block. ``auto``: about 2e6 configurations per task (a
+    second or so), at most 256 designs, and at least 8 tasks when possible so
+    that every worker gets some."""
     if bs == "auto":
-        # About 2e6 configurations per task (a second or so), at most 256 designs.
         bs = max(1, min(256, (2 * 10**6) // max(grid.size, 1)))
-        bs = min(bs, max(1, -(-spec_tmp.n_designs // 8)))  # and at least 8 tasks when possible
-    elif not isinstance(bs, int) or isinstance(bs, bool) or bs < 1:
+        return min(bs, max(1, -(-n_designs // 8)))
+    if not isinstance(bs, int) or isinstance(bs, bool) or bs < 1:
         raise r.fail("block_size", f"expected a positive integer or 'auto', got {bs!r}")
+    return bs
 
+
+def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None) -> SweepSpec:
+    """Validate a sweep given as a dict (as loaded from YAML/JSON)."""
+    r = _Reader(source)
+    if data is None:
+        raise TendonError(f"{source}: the sweep file is empty")
+    d = r.mapping(data, "", {"base", "parameters"}, TOP_KEYS - {"base", "parameters"})
+    base = _base(r, d["base"], source, base_dir)
+    params = _parameters(r, d["parameters"], base)
+    combine = _combine(r, d.get("combine", "product"), params)
+    grid = _grid(r, d.get("grid"), base)
+    threshold, q_work, best, seed = _compute(r, d.get("compute", {}), base)
+    numeric = set(result_columns(threshold, best, base.A.shape[1])) - {"error", "block", "design"}
+    rank_by, order, top = _rank(r, d.get("rank", {}), numeric)
+    bs = _block_size(r, d.get("block_size", "auto"), grid, _n_designs(params, combine))
     name = d.get("name", Path(source).stem)
     if not isinstance(name, str):
         raise r.fail("name", f"expected text, got {name!r}")
