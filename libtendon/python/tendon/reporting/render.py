@@ -117,10 +117,6 @@ class Rendered:
     files: dict[str, Path]  #: kind ("html", "pdf", "ipynb", ...) -> final path
     seconds: dict[str, float] = field(default_factory=dict)  #: step -> wall time
 
-    @property
-    def total(self) -> float:
-        return sum(self.seconds.values())
-
 
 def _cell_error(exc: Exception, nb_path: Path) -> str:
     """'cell 7 ("fig = ...")' for a papermill execution error."""

@@ -6,7 +6,6 @@ import math
 import os
 import sys
 import time
-from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
@@ -201,8 +200,4 @@ def format_ranking(table: dict[str, np.ndarray], spec: SweepSpec, top: int | Non
     return "\n".join(lines)
 
 
-def failures(table: dict[str, np.ndarray]) -> list[str]:
-    return [str(e) for e in table.get("error", []) if e]
-
-
-__all__ = ["sweep", "run", "ranking", "format_ranking", "failures", "to_frame", "Path"]
+__all__ = ["sweep", "run", "ranking", "format_ranking", "to_frame"]
