@@ -30,8 +30,9 @@ _CONSTS = {"pi": math.pi}
 _OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
         ast.Div: operator.truediv, ast.Pow: operator.pow}
 
-#: Longest expression accepted (the parser recurses; a 100 000-character
-#: "----1" used to end in MemoryError with a traceback).
+#: Longest expression accepted: the parser recurses, so a very long one (say
+#: 100 000 characters of "----1") would exhaust the memory instead of failing
+#: in one line.
 MAX_EXPRESSION = 200
 
 
@@ -196,7 +197,7 @@ class _Reader:
         return x
 
     def unit(self, x: Any, key: str) -> float:
-        if not isinstance(x, str) or x not in _UNITS:  # a list here used to raise TypeError
+        if not isinstance(x, str) or x not in _UNITS:  # a list is unhashable: check the type first
             raise self.fail(key, f"angle unit must be 'deg' or 'rad', got {_short(x)}")
         return _UNITS[x]
 
