@@ -30,17 +30,24 @@ def _is_command_line(module: str) -> bool:
     return parts[0] == "tendon" and (parts[1:2] == ["cli"] or any("command" in p for p in parts[1:]))
 
 
-def _library_modules() -> list[tuple[str, Path]]:
-    """(dotted name, file) of every module under tendon/ except the command line."""
+def _modules() -> list[tuple[str, Path]]:
+    """(dotted name, file) of every module under tendon/."""
     out = []
     for path in sorted(PACKAGE.rglob("*.py")):
         parts = ["tendon", *path.relative_to(PACKAGE).with_suffix("").parts]
         if parts[-1] == "__init__":
             parts.pop()
-        name = ".".join(parts)
-        if not _is_command_line(name):
-            out.append((name, path))
+        out.append((".".join(parts), path))
     return out
+
+
+def _library_modules() -> list[tuple[str, Path]]:
+    return [(name, path) for name, path in _modules() if not _is_command_line(name)]
+
+
+def _command_modules() -> list[tuple[str, Path]]:
+    """The modules that add subcommands (cli.py imports them)."""
+    return [(name, path) for name, path in _modules() if _is_command_line(name) and name != "tendon.cli"]
 
 
 def _imported(module: str, path: Path) -> list[tuple[int, str]]:
@@ -95,8 +102,39 @@ def test_the_walk_sees_the_whole_package():
                         "tendon.reporting.command"}
 
 
-@pytest.mark.parametrize("module,path", _library_modules(), ids=lambda x: x if isinstance(x, str) else "")
+@pytest.mark.parametrize("module,path", _library_modules(), ids=[m for m, _ in _library_modules()])
 def test_library_modules_do_not_import_the_command_line(module, path):
     upward = [f"{path.name}:{line}: {name}" for line, name in _imported(module, path)
               if _is_command_line(name)]
     assert upward == [], f"{module} imports the command line: {upward}"
+
+
+@pytest.mark.parametrize("module,path", _command_modules(), ids=[m for m, _ in _command_modules()])
+def test_command_modules_do_not_go_back_through_the_cli(module, path):
+    """cli.py imports the command modules; one that imported cli (to call
+    main, or to build the parser) would close a cycle. A command that needs
+    another one's work calls that module's function."""
+    back = [f"{path.name}:{line}: {name}" for line, name in _imported(module, path)
+            if name == "tendon.cli" or name.startswith("tendon.cli.")]
+    assert back == [], f"{module} imports the cli: {back}"
+
+
+def test_review_best_calls_the_review_renderer(tmp_path, monkeypatch, capsys):
+    import yaml
+
+    from tendon.cli import main
+    from tendon.sweeps import command
+
+    calls = []
+    monkeypatch.setattr(command, "render_report",
+                        lambda *a, **k: calls.append((a, k)) or 0)
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text(yaml.safe_dump({
+        "base": "paper_example1_k1",
+        "parameters": [{"target": "radius[0][0]", "values": [1.8, 2.0]}],
+        "grid": {"unit": "deg", "lower": [-30, 10], "upper": [90, 170], "steps": [3, 3]}}))
+    out = tmp_path / "out"
+    assert main(["sweep", str(sweep), "--workers", "0", "--out", str(out), "--review-best",
+                 "--no-pdf"]) == 0
+    assert calls == [(("review", out / "review"), {"design": str(out / "best.yaml"), "pdf": False})]
+    assert f"best design: {out / 'best.yaml'}" in capsys.readouterr().out
