@@ -19,8 +19,9 @@ import signal
 import sys
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
+from ..design_file import load_design, resolve_design
 from ..errors import TendonError
 
 REPORTS = ("paper", "review", "nightly")
@@ -73,13 +74,8 @@ def _size(p: Path) -> str:
     return f"{n / 1e6:.1f} MB" if n >= 1e6 else f"{n / 1e3:.0f} kB"
 
 
-def _params(args: argparse.Namespace) -> dict[str, Any]:
-    from .render import parse_assignment
-
-    return dict(parse_assignment(p) for p in args.param or [])
-
-
-def _nightly_params(args: argparse.Namespace, root: Path, params: dict[str, Any]) -> dict[str, Any]:
+def _nightly_params(root: Path, params: dict[str, Any], param_file: str | Path | None,
+                    update_golden: bool) -> dict[str, Any]:
     """The golden file, suite and design-tools switch the notebook will run
     with (notebook defaults < reports/params/nightly.yaml < --params FILE < -p),
     stated explicitly so that the notebook and the verdict compare the same
@@ -88,14 +84,14 @@ def _nightly_params(args: argparse.Namespace, root: Path, params: dict[str, Any]
     from .render import load_params
 
     merged = load_params(root / "reports" / "params" / "nightly.yaml")
-    if args.params:
-        merged.update(load_params(Path(args.params)))
+    if param_file:
+        merged.update(load_params(Path(param_file)))
     merged.update(params)
     gpath = Path(merged.get("golden", root / "reports" / "golden" / "nightly.json"))
     if not gpath.is_absolute():
         gpath = root / gpath
     suite = list(merged.get("suite") or G.SUITE)
-    if args.update_golden:
+    if update_golden:
         G.write_golden(gpath, suite)
         _say(f"golden values of {len(suite)} designs and the design tools rewritten in {gpath}; review them "
              "with git diff before committing")
@@ -127,34 +123,43 @@ def _nightly_exit(summary: dict[str, Any]) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    return render_report(args.report, args.out, design=getattr(args, "design", None),
+                         assignments=args.param or (), param_file=args.params,
+                         pdf=not args.no_pdf, update_golden=args.update_golden)
+
+
+def render_report(report: str, out: str | Path | None = None, *, design: str | None = None,
+                  assignments: Sequence[str] = (), param_file: str | Path | None = None,
+                  pdf: bool = True, update_golden: bool = False) -> int:
+    """Render one report (``report`` in REPORTS; ``design`` for the review),
+    print where its files went and return the exit status. This is all of
+    ``tendon report REPORT``, callable by other commands (``tendon sweep
+    --review-best``) without going through the argument parser."""
     from . import render as R
 
     root = R.find_repo_root()
-    out = Path(args.out) if args.out else root / "reports" / "out"
-    params = _params(args)
-    output_name = args.report
-    if args.report == "review":
-        from ..cli import resolve_design
-        from ..design_file import load_design
-
-        path = resolve_design(args.design).resolve()
+    out = Path(out) if out else root / "reports" / "out"
+    params = dict(R.parse_assignment(p) for p in assignments)
+    output_name = report
+    if report == "review":
+        path = resolve_design(design).resolve()
         load_design(path)  # a broken design fails here, in one line, before any output
         params["design"] = str(path)
         output_name = f"review-{path.stem}"
-    if args.report == "nightly":
-        params.update(_nightly_params(args, root, params))
+    if report == "nightly":
+        params.update(_nightly_params(root, params, param_file, update_golden))
     staging: dict[str, Any] = {}
     old = signal.signal(signal.SIGTERM, lambda signum, frame: _terminate_now(staging, out))
     try:
         t0 = time.perf_counter()
-        res = R.render(args.report, out, params, param_file=Path(args.params) if args.params else None,
-                       root=root, pdf=not args.no_pdf, progress=_say,
+        res = R.render(report, out, params, param_file=Path(param_file) if param_file else None,
+                       root=root, pdf=pdf, progress=_say,
                        output_name=output_name, progress_bar=sys.stderr.isatty(), staging=staging)
         wall = time.perf_counter() - t0
     finally:
         signal.signal(signal.SIGTERM, old)
     files, summary = dict(res.files), None
-    if args.report == "nightly":
+    if report == "nightly":
         summary, files["nightly.json"] = _nightly_summary(params, out)
     for kind, p in files.items():
         print(f"{kind:12s} {p}  ({_size(p)})")
@@ -203,4 +208,4 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(update_golden=False)
 
 
-__all__ = ["register", "REPORTS", "TendonError"]
+__all__ = ["register", "render_report", "REPORTS", "TendonError"]
