@@ -68,6 +68,13 @@ void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &
     for (int i = 0; i < m; ++i) {
         hi[i] = s_max[i];
         lo[i] = s_min ? s_min[i] : -s_max[i];
+        // Without s_min the only limit given is s_max: name it, not the s_min
+        // the caller never wrote.
+        if (!s_min && !(hi[i] > 0.0))
+            fail(TENDON_E_LIMITS,
+                 format("tendon speed limit s_max[%d] = %g must be > 0 (no s_min given: the limits "
+                        "are [-s_max, s_max])",
+                        i, hi[i]));
         if (!(lo[i] < hi[i]))
             fail(TENDON_E_LIMITS,
                  format("tendon speed limit s_min[%d] = %g must be < s_max[%d] = %g", i, lo[i], i, hi[i]));

@@ -41,7 +41,7 @@ TEST(Errors, InputChecks) {
                   TENDON_E_NOT_FINITE, "A[1][2]");
     const double bad[4] = {2, 2, 0, 4};
     EXPECT_STATUS(tendon_velocity_polytope(4, 3, paper::A_k.data(), 3, J, nullptr, bad, nullptr, &b.p, err),
-                  TENDON_E_LIMITS, "s_min[2] = -0 must be < s_max[2] = 0");
+                  TENDON_E_LIMITS, "s_max[2] = 0 must be > 0 (no s_min given");
     const double smin[4] = {-1, 0.5, -1, -1};
     EXPECT_STATUS(tendon_velocity_polytope(4, 3, paper::A_k.data(), 3, J, smin, smax, nullptr, &b.p, err),
                   TENDON_E_LIMITS, "must contain 0");

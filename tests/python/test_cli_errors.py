@@ -54,7 +54,7 @@ CASES = {
     # --- missing and unknown keys
     "missing_key": ("d.yaml", variant(("limits",), DELETE), ["key 'limits': is missing"]),
     "missing_nested_key": ("d.yaml", variant(("limits", "s_max"), DELETE), ["key 'limits.s_max': is missing"]),
-    "unknown_key": ("d.yaml", {**GOOD, "limit": {"s_max": [1, 1, 1]}}, ["key 'limit': unknown key (allowed:"]),
+    "unknown_key": ("d.yaml", {**GOOD, "limit": {"s_max": [1, 1, 1]}}, ["key 'limit': unknown key (did you mean 'limits'? allowed:"]),
     "unknown_nested_key": ("d.yaml", variant(("kinematics", "length"), [1, 2]),
                            ["key 'kinematics.length': unknown key"]),
     "missing_lengths": ("d.yaml", variant(("kinematics", "lengths"), DELETE),

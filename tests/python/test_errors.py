@@ -74,7 +74,7 @@ def test_not_finite(bad):
 def test_limits():
     raises(r"s_min\[2\] = 2 must be < s_max\[2\] = 2", tendon.tendon_polytope, A2, S2,
            [-2, -2, 2, -4])  # zero-width interval
-    raises(r"s_min\[0\] = -0 must be < s_max\[0\] = 0", tendon.velocity_polytope, A2, J2,
+    raises(r"s_max\[0\] = 0 must be > 0 \(no s_min given", tendon.velocity_polytope, A2, J2,
            [0, 2, 2, 4])
     raises(r"tendon speed limits \[0.5, 2\] of tendon 1 must contain 0", tendon.velocity_polytope,
            A2, J2, S2, [-2, 0.5, -2, -4])

@@ -117,3 +117,83 @@ def test_ordinary_input_does_not_warn():
         warnings.simplefilter("error")
         tendon.finger3_jacobian([1, 2, 3], np.radians([90, 45, 135]))
         tendon.planar_jacobian([40, 30, 20], [-6.2, 0, 6.2])
+
+
+def _design(tmp_path, text: str):
+    path = tmp_path / "d.yaml"
+    path.write_text(text)
+    return path
+
+
+EX2 = """kinematics: {model: finger3, lengths: [10/sqrt(2), 10, 10/sqrt(2)]}
+configuration: {unit: deg, q: [90, 45, 135]}
+structure_matrix:
+  - [3*sqrt(6)/4, 0, 0]
+  - [-sqrt(6)/4, sqrt(3), 0]
+  - [-sqrt(6)/4, -sqrt(3)/2, 3/2]
+  - [-sqrt(6)/4, -sqrt(3)/2, -3/2]
+limits: {s_max: [2, 2, 2, 4]}
+"""
+
+
+@pytest.mark.parametrize("typo, key, meant", [
+    ("structure_matrix:", "structure_matrx", "structure_matrix"),
+    ("s_max:", "smax", "s_max"),
+    ("configuration:", "configuraton", "configuration"),
+])
+def test_a_misspelt_key_is_named_with_a_suggestion(tmp_path, typo, key, meant):
+    e = raised(tendon.load_design, _design(tmp_path, EX2.replace(typo, f"{key}:")))
+    assert e.code == Status.INVALID_ARGUMENT
+    assert f"'{key}" in str(e) or f".{key}'" in str(e)
+    assert f"unknown key (did you mean '{meant}'?" in str(e)
+    assert "is missing" not in str(e)
+
+
+def test_a_link_count_that_disagrees_with_a_blames_the_kinematics(tmp_path):
+    text = EX2.replace("model: finger3, lengths: [10/sqrt(2), 10, 10/sqrt(2)]",
+                       "model: planar, lengths: [10, 10, 10, 10]")
+    e = raised(tendon.load_design, _design(tmp_path, text))
+    assert "key 'kinematics.lengths': 4 link lengths give 4 joints, but structure_matrix has 3 " \
+           "columns (one per joint)" in str(e)
+    assert "configuration" not in str(e)
+
+
+def test_no_units_key_reads_as_length_units(tmp_path):
+    d = tendon.load_design(_design(tmp_path, EX2))
+    assert d.speed_unit == "length units/s"
+
+
+def test_a_configuration_outside_the_joint_limits_warns_in_the_files_unit(tmp_path):
+    text = EX2 + "joint_limits: {unit: deg, lower: [45, 50, 30], upper: [135, 80, 150]}\n"
+    with pytest.warns(tendon.TendonWarning, match=r"configuration.q\[1\] = 45 deg is outside "
+                      r"joint_limits \[50, 80\] deg"):
+        tendon.load_design(_design(tmp_path, text))
+
+
+SWEEP = {"name": "t", "base": "paper_example2", "grid": {"steps": 3},
+         "parameters": [{"target": "s_max[0]", "values": [2, 3]}]}
+
+
+def _sweep_error(tmp_path, **changes) -> tendon.TendonError:
+    from tendon.sweeps import parse_sweep
+
+    return raised(parse_sweep, {**SWEEP, **changes}, str(tmp_path / "s.yaml"))
+
+
+def test_sweep_index_messages_read_as_sentences(tmp_path):
+    e = _sweep_error(tmp_path, parameters=[{"target": "structure_matrix[0][5]", "values": [1]}])
+    assert "structure_matrix[0][5]: index 5 is out of range (the structure matrix has 3 columns)" in str(e)
+    e = _sweep_error(tmp_path, parameters=[{"target": "s_max[9]", "values": [1]}])
+    assert "index 9 is out of range (the finger has 4 tendons)" in str(e)
+
+
+def test_sweep_rank_of_the_wrong_type_is_a_tendon_error(tmp_path):
+    e = _sweep_error(tmp_path, rank={"by": ["va_min"]})
+    assert "key 'rank.by'" in str(e) and "is not a result column" in str(e)
+
+
+def test_a_negative_s_max_without_s_min_blames_s_max():
+    e = raised(tendon.velocity_polytope, A2, J2, [-1, 2, 2, 4])
+    assert e.code == Status.LIMITS
+    assert "s_max[0] = -1 must be > 0 (no s_min given: the limits are [-s_max, s_max])" in str(e)
+    assert "s_min[0]" not in str(e)

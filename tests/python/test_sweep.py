@@ -345,7 +345,7 @@ def test_failing_designs_reported_others_finish(tmp_path, dask_cluster):
     assert r.returncode == 1, r.stderr
     for d, radius in ((2, 2), (3, 2.5)):
         assert (f"FAILED design {d} (s_max[0]=-1, radius[0][0]={radius:g}): tendon speed limit "
-                "s_min[0] = 1 must be < s_max[0] = -1") in r.stderr
+                "s_max[0] = -1 must be > 0 (no s_min given: the limits are [-s_max, s_max])") in r.stderr
     assert "2 design(s) and 0 block(s) failed" in r.stderr
     cols = read_results(out)
     assert cols["design"].tolist() == list(range(6))

@@ -10,6 +10,7 @@ naming the file, the key and what is wrong.
 from __future__ import annotations
 
 import ast
+import difflib
 import json
 import math
 import operator
@@ -21,7 +22,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .errors import TendonError
+from .errors import TendonError, warn
 from .kinematics import KinematicsSpec
 
 _UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
@@ -190,16 +191,22 @@ class _Reader:
         return np.array(rows)
 
     def mapping(self, x: Any, key: str, required: set[str], optional: set[str]) -> dict:
+        """A mapping with these keys. Unknown keys are reported first, with the
+        allowed key they most resemble: a misspelt required key would otherwise
+        be reported as missing, without a word about the typo."""
         if not isinstance(x, dict):
             raise self.fail(key, f"expected a mapping, got {_short(x)}")
+        allowed = required | optional
+        for k in x:
+            if k not in allowed:
+                name = f"{key}.{k}" if key else str(k)
+                close = difflib.get_close_matches(str(k), sorted(allowed), n=1, cutoff=0.6)
+                hint = f"did you mean '{close[0]}'? " if close else ""
+                raise self.fail(_short(name, 40).strip("'"),
+                                f"unknown key ({hint}allowed: {', '.join(sorted(allowed))})")
         for k in sorted(required):
             if k not in x:
                 raise self.fail(f"{key}.{k}" if key else k, "is missing")
-        for k in x:
-            if k not in required | optional:
-                allowed = ", ".join(sorted(required | optional))
-                name = f"{key}.{k}" if key else str(k)
-                raise self.fail(_short(name, 40).strip("'"), f"unknown key (allowed: {allowed})")
         return x
 
     def unit(self, x: Any, key: str) -> float:
@@ -279,25 +286,50 @@ def _joint_limits(r: _Reader, x: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
     return q_min, q_max
 
 
+def _structure_matrix(r: _Reader, x: Any, spec: KinematicsSpec, n: int) -> np.ndarray:
+    """The m x n structure matrix. When its column count disagrees with the
+    joints of the kinematics, both are named: either may be the wrong one."""
+    A = r.matrix(x, "structure_matrix")
+    if A.shape[1] != n:
+        key = "kinematics.table" if spec[0] == "dh" else "kinematics.lengths"
+        what = "DH rows" if spec[0] == "dh" else "link lengths"
+        raise r.fail(key, f"{n} {what} give {n} joints, but structure_matrix has {A.shape[1]} "
+                          f"columns (one per joint): make the two agree")
+    return A
+
+
+def _warn_outside_joint_limits(source: str, q: np.ndarray, q_min: np.ndarray, q_max: np.ndarray,
+                               unit: str) -> None:
+    """A working configuration outside the design's own joint limits is legal
+    but is rarely meant: say so, in the file's angle unit."""
+    out = np.flatnonzero((q < q_min) | (q > q_max))
+    if out.size:
+        i, scale = int(out[0]), 1.0 / _UNITS[unit]
+        warn(f"{source}: configuration.q[{i}] = {q[i] * scale:g} {unit} is outside "
+             f"joint_limits [{q_min[i] * scale:g}, {q_max[i] * scale:g}] {unit}")
+
+
 def parse_design(data: Any, source: str = "<design>") -> Design:
     """Validate a design given as a dict (as loaded from YAML/JSON)."""
     r = _Reader(source)
     d = r.mapping(data, "", {"kinematics", "configuration", "structure_matrix", "limits"},
                   TOP_KEYS - {"kinematics", "configuration", "structure_matrix", "limits"})
     spec, n = _kinematics(r, d["kinematics"])
+    A = _structure_matrix(r, d["structure_matrix"], spec, n)
+    m = A.shape[0]
     conf = r.mapping(d["configuration"], "configuration", {"unit", "q"}, set())
     q = r.vector(conf["q"], "configuration.q", n) * r.unit(conf["unit"], "configuration.unit")
-    A = r.matrix(d["structure_matrix"], "structure_matrix", n)
-    m = A.shape[0]
     s_max, s_min = _limits(r, d["limits"], m)
     independent = _independent(r, d["independent"], n, m) if "independent" in d else None
     q_min, q_max = _joint_limits(r, d["joint_limits"], n) if "joint_limits" in d else (None, None)
+    if q_min is not None:
+        _warn_outside_joint_limits(source, q, q_min, q_max, d["configuration"]["unit"])
 
     units = r.mapping(d.get("units", {}), "units", set(), {"length", "time"})
     name = d.get("name", Path(source).stem)
     if not isinstance(name, str):
         raise r.fail("name", f"expected text, got {_short(name)}")
-    length_unit = r.text(units["length"], "units.length") if "length" in units else "L"
+    length_unit = r.text(units["length"], "units.length") if "length" in units else "length units"
     time_unit = r.text(units["time"], "units.time") if "time" in units else "s"
     return Design(name=name, kinematics=spec, q=q, A=A, s_max=s_max, s_min=s_min,
                   independent=independent, q_min=q_min, q_max=q_max,

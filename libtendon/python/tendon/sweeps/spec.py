@@ -207,12 +207,13 @@ def _target(r: _Reader, e: dict, key: str) -> tuple[str, str, tuple[str | None, 
 
 
 def _index(r: _Reader, key: str, target: str, s: str, size: int, what: str) -> list[int]:
-    """The indices one bracket of ``target`` names: ``*`` is all of 0..size-1."""
+    """The indices one bracket of ``target`` names: ``*`` is all of 0..size-1.
+    ``what`` says what the bracket counts, with ``{}`` for the size."""
     if s == "*":
         return list(range(size))
     i = int(s)
     if i >= size:
-        raise r.fail(f"{key}.target", f"{target}: index {i} is out of range ({what} has {size})")
+        raise r.fail(f"{key}.target", f"{target}: index {i} is out of range ({what.format(size)})")
     return [i]
 
 
@@ -225,7 +226,7 @@ def _cells(r: _Reader, key: str, target: str, kind: str, g: tuple[str | None, ..
     A = base.A
     m, n = A.shape
     model, kparams = base.kinematics
-    rows_what, cols_what = "the structure matrix has rows", "the structure matrix has columns"
+    rows_what, cols_what = "the structure matrix has {} rows", "the structure matrix has {} columns"
     if kind == "structure_matrix":
         i = _index(r, key, target, g[0], m, rows_what)[0]
         if g[1] is None:
@@ -246,13 +247,13 @@ def _cells(r: _Reader, key: str, target: str, kind: str, g: tuple[str | None, ..
         if model not in ("planar", "finger3"):
             raise r.fail(f"{key}.target", f"{target}: the base design's model is {model}; "
                                           "vary dh[i].a or dh[i].d")
-        return [(_index(r, key, target, g[0], len(kparams), "the finger has links")[0],)], [1.0], False
+        return [(_index(r, key, target, g[0], len(kparams), "the finger has {} links")[0],)], [1.0], False
     if kind == "dh":
         if model != "dh":
             raise r.fail(f"{key}.target", f"{target}: the base design's model is {model}, not dh")
-        i = _index(r, key, target, g[0], np.asarray(kparams).shape[0], "the DH table has rows")[0]
+        i = _index(r, key, target, g[0], np.asarray(kparams).shape[0], "the DH table has {} rows")[0]
         return [(i, 0 if g[1] == "a" else 2)], [1.0], False
-    cells = [(i,) for i in _index(r, key, target, g[0], m, "the finger has tendons")]
+    cells = [(i,) for i in _index(r, key, target, g[0], m, "the finger has {} tendons")]
     return cells, [1.0] * len(cells), False
 
 
@@ -411,11 +412,11 @@ def _rank(r: _Reader, x: Any, numeric: set[str]) -> tuple[str, str, int]:
     result columns, and the isotropy residual ranks smallest first."""
     rk = r.mapping(x, "rank", set(), {"by", "order", "top"})
     rank_by = rk.get("by", "va_min")
-    if rank_by not in numeric:
+    if not isinstance(rank_by, str) or rank_by not in numeric:  # a list is unhashable
         raise r.fail("rank.by", f"{rank_by!r} is not a result column (choose from "
                                 f"{', '.join(sorted(numeric))})")
     order = rk.get("order", "ascending" if rank_by == "isotropy_residual" else "descending")
-    if order not in RANK_ORDERS:
+    if not isinstance(order, str) or order not in RANK_ORDERS:
         raise r.fail("rank.order", f"must be 'descending' or 'ascending', got {order!r}")
     top = rk.get("top", 10)
     if not isinstance(top, int) or isinstance(top, bool) or top < 1:
