@@ -152,6 +152,17 @@ def test_local_cluster_matches_serial_loop(tmp_path):
     assert_same(columns(tendon.sweep(write(tmp_path, SMALL), workers=0)), cols)
 
 
+def test_the_sweep_extra_gives_a_dataframe(tmp_path):
+    """pandas is in the sweep extra, so the README's promise holds: a DataFrame,
+    one row per design, in design order."""
+    import pandas as pd
+
+    res = tendon.sweep(write(tmp_path, SMALL), workers=0)
+    assert isinstance(res, pd.DataFrame)
+    assert res["design"].tolist() == list(range(12))
+    check_small(columns(res))
+
+
 def test_isotropic_design_is_found(tmp_path):
     """A_k1 (radius 4/sqrt(3), 2) at (30, 135) deg is isotropic with c = 2.5."""
     cols = columns(tendon.sweep(write(tmp_path, SMALL), workers=0))
