@@ -126,15 +126,17 @@ StructureAnalysis analyze_structure(const CMap &A, const tendon_settings &st) {
         if (s.count == 0) {
             out.contiguous = false;
             prefixes = false;
-            reason(TENDON_REASON_ZERO_TENDON, format("tendon %d (row A[%d]) wraps no joint", i, i));
+            // Reasons are read by people: the paper's 1-based labels, with the row index.
+            reason(TENDON_REASON_ZERO_TENDON, format("tendon s%d (row A[%d]) wraps no joint", i + 1, i));
             continue;
         }
         if (s.last - s.first + 1 != s.count) {
             out.contiguous = false;
             reason(TENDON_REASON_NONCONTIGUOUS,
-                   format("tendon %d (row A[%d]) wraps joints %d..%d but skips %d of them: a tendon "
-                          "must pass the joint axes in sequence",
-                          i, i, s.first, s.last, s.last - s.first + 1 - s.count));
+                   format("tendon s%d (row A[%d]) wraps joints %d..%d (columns %d..%d) but skips %d "
+                          "of them: a tendon must pass the joint axes in sequence",
+                          i + 1, i, s.first + 1, s.last + 1, s.first, s.last,
+                          s.last - s.first + 1 - s.count));
         }
         if (s.first != 0) prefixes = false;
         prefix_lengths.push_back(s.count);

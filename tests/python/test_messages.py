@@ -197,3 +197,18 @@ def test_a_negative_s_max_without_s_min_blames_s_max():
     assert e.code == Status.LIMITS
     assert "s_max[0] = -1 must be > 0 (no s_min given: the limits are [-s_max, s_max])" in str(e)
     assert "s_min[0]" not in str(e)
+
+
+def test_human_facing_output_uses_the_papers_1_based_labels(tmp_path):
+    from tendon.analysis import format_text
+
+    text = format_text(tendon.analyze(tendon.load_design("paper_example2")))
+    assert "q = ( 90.0000,  45.0000,  135.0000) deg" in text  # the file's unit
+    assert "independent tendons s1, s2, s3" in text
+    assert "s4 = -1.0000*s1 -1.0000*s2 -1.0000*s3" in text
+    assert "coordinates (s1, s2, s3)" in text and "\n  t1  (" in text and "\n  p12 (" in text
+    assert "s0" not in text
+    rep = tendon.structure_report([[1, 0, 1], [-1, 1, 1], [0, 0, 0], [-1, -1, -1]])
+    assert any("tendon s1 (row A[0]) wraps joints 1..3 (columns 0..2) but skips 1" in r
+               for r in rep.reasons), rep.reasons
+    assert any("tendon s3 (row A[2]) wraps no joint" in r for r in rep.reasons), rep.reasons

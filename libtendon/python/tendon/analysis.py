@@ -16,6 +16,14 @@ from .polytope import Polytope, tendon_polytope, velocity_polytope
 from .structure import coordination, structure_report
 
 
+_ANGLE_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
+
+
+def _labels(prefix: str, indices: Any) -> str:
+    """0-based indices as the paper's 1-based labels: [0, 1] -> 's1, s2'."""
+    return ", ".join(f"{prefix}{i + 1}" for i in indices)
+
+
 def _num(x: float) -> float | str:
     """JSON has no infinity: +inf becomes the string "inf"."""
     return "inf" if math.isinf(x) else float(x)
@@ -48,6 +56,8 @@ def analyze(design: Design) -> dict[str, Any]:
         "m": int(design.A.shape[0]),
         "n": int(design.A.shape[1]),
         "q": design.q.tolist(),
+        "configuration": {"unit": design.angle_unit,
+                          "q": (design.q / _ANGLE_UNITS[design.angle_unit]).tolist()},
         "tip": model.tip(design.q).tolist(),
         "jacobian": J.tolist(),
         "structure": {
@@ -89,7 +99,8 @@ def format_text(r: dict[str, Any]) -> str:
     speed = f"{u['length']}/{u['time']}"
     s = r["structure"]
     lines = [f"{r['name']}  ({r['source']})",
-             f"  {r['n']} joints, {r['m']} tendons; q = {_fmt_vec(r['q'])} rad",
+             f"  {r['n']} joints, {r['m']} tendons; q = {_fmt_vec(r['configuration']['q'])} "
+             f"{r['configuration']['unit']}",
              "",
              "Structure matrix (paper section 2)",
              f"  rank {s['rank']}, contiguous routing: {'yes' if s['contiguous'] else 'no'}, "
@@ -103,10 +114,10 @@ def format_text(r: dict[str, Any]) -> str:
         lines += ["", f"  {r['skipped']}"]
         return "\n".join(lines)
     c = r["coordination"]
-    lines += ["", f"Coordination relation (eq. 5), independent tendons {c['independent']}"]
+    lines += ["", f"Coordination relation (eq. 5), independent tendons {_labels('s', c['independent'])}"]
     for k, row in zip(c["dependent"], c["B"]):
-        terms = " ".join(f"{b:+.4f}*s{i}" for b, i in zip(row, c["independent"]))
-        lines.append(f"  s{k} = {terms}")
+        terms = " ".join(f"{b:+.4f}*s{i + 1}" for b, i in zip(row, c["independent"]))
+        lines.append(f"  s{k + 1} = {terms}")
     e, iso = r["ellipsoid"], r["isotropy"]
     cond = e["condition"] if isinstance(e["condition"], str) else f"{e['condition']:.4f}"
     lines += ["", "Velocity manipulability ellipsoid (eq. 8), per unit tendon-speed norm",
@@ -114,14 +125,16 @@ def format_text(r: dict[str, Any]) -> str:
               f"condition {cond}",
               f"  isotropic (eq. 10): {'YES' if iso['isotropic'] else 'no'}; c = {iso['c']:.6f}, "
               f"relative residual {iso['residual']:.2e} (tol {iso['tol']:.0e})"]
-    for title, key in (("Tendon-velocity polytope S_s (figure 4), coordinates "
-                        f"s{r['tendon_polytope']['independent']}", "tendon_polytope"),
-                       ("Fingertip velocity polytope S_v (figure 6)", "velocity_polytope")):
+    # Vertex labels as in the review report: t1.. for S_s, p1.. for S_v.
+    for title, key, label in (("Tendon-velocity polytope S_s (figure 4), coordinates "
+                               f"({_labels('s', r['tendon_polytope']['independent'])})",
+                               "tendon_polytope", "t"),
+                              ("Fingertip velocity polytope S_v (figure 6)", "velocity_polytope", "p")):
         P = r[key]
         lines += ["", f"{title}: {len(P['vertices'])} vertices, {len(P['facets'])} facets"
                   + (" - FLAT (singular configuration)" if P["flat"] else "")]
         for i, v in enumerate(P["vertices"]):
-            lines.append(f"  p{i + 1:<3d}{_fmt_vec(v)}")
+            lines.append(f"  {label + str(i + 1):<4s}{_fmt_vec(v)}")
     v = r["velocity_polytope"]
     lines += ["", f"Dexterous manipulating velocity v_a (eq. 17) = {v['v_a']:.6f} {speed}",
               f"Largest fingertip speed v_max            = {v['v_max']:.6f} {speed}"]

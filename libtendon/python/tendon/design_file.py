@@ -105,6 +105,13 @@ class Design:
     def speed_unit(self) -> str:
         return f"{self.length_unit}/{self.time_unit}"
 
+    @property
+    def angle_unit(self) -> str:
+        """The unit the file gave its configuration in ('deg' or 'rad'), for
+        human-facing output; the arrays are always in radians."""
+        conf = self.raw.get("configuration") if isinstance(self.raw, dict) else None
+        return conf.get("unit", "rad") if isinstance(conf, dict) else "rad"
+
     def __repr__(self) -> str:
         m, n = self.A.shape
         d = 2 if self.kinematics[0] == "planar" else 3
