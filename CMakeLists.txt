@@ -30,6 +30,7 @@ add_library(tendon SHARED
   libtendon/src/ellipsoid.cpp
   libtendon/src/polytope.cpp
   libtendon/src/workspace.cpp
+  libtendon/src/routing.cpp
   libtendon/src/isotropic.cpp
   libtendon/src/optimize.cpp
 )

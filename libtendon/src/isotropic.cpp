@@ -1,6 +1,6 @@
-// Isotropic radius sets (issue 4, part 1): pulley radii within bounds, with
-// the routing's sign pattern fixed, such that c^2 A^T A = J^T J (eq. 10) for
-// some c > 0 while a strictly positive tension vector keeps every tendon taut.
+// Isotropic radius sets: pulley radii within bounds, with the routing's sign
+// pattern fixed, such that c^2 A^T A = J^T J (eq. 10) for some c > 0 while a
+// strictly positive tension vector keeps every tendon taut.
 //
 // Nonlinear programme solved by Ipopt (TNLP interface), unknowns
 //   x = [ r (radii) | L (link lengths, optional) | w = c^2 | t (m tensions) | z (min-max only) ]
@@ -33,77 +33,50 @@
 
 namespace tendon {
 
-Routing make_routing(int m, int n, const int *pattern, const int *share, int n_radii) {
-    require_dims(m, n);
-    require_ptr(pattern, "pattern");
-    Routing R;
-    R.m = m;
-    R.n = n;
-    R.sign.assign(pattern, pattern + m * n);
-    R.group.assign(m * n, -1);
-    int nnz = 0;
-    for (int e = 0; e < m * n; ++e) {
-        if (R.sign[e] < -1 || R.sign[e] > 1)
-            fail(TENDON_E_INVALID_ARGUMENT, format("pattern[%d][%d] = %d must be -1, 0 or +1", e / n,
-                                                   e % n, R.sign[e]));
-        if (R.sign[e]) R.group[e] = share ? share[e] : nnz++;
-    }
-    if (share) {
-        if (n_radii < 1 || n_radii > m * n)
-            fail(TENDON_E_DIMENSION, format("n_radii = %d must be in 1..m*n = %d", n_radii, m * n));
-        std::vector<char> used(n_radii, 0);
-        for (int e = 0; e < m * n; ++e) {
-            if (!R.sign[e]) continue;
-            if (share[e] < 0 || share[e] >= n_radii)
-                fail(TENDON_E_INVALID_ARGUMENT,
-                     format("share[%d][%d] = %d must be a radius index in 0..n_radii-1 = %d", e / n,
-                            e % n, share[e], n_radii - 1));
-            used[share[e]] = 1;
-        }
-        for (int p = 0; p < n_radii; ++p)
-            if (!used[p])
-                fail(TENDON_E_INVALID_ARGUMENT,
-                     format("radius %d is used by no non-zero entry of the pattern", p));
-        R.n_radii = n_radii;
-    } else {
-        if (n_radii != nnz)
-            fail(TENDON_E_DIMENSION,
-                 format("without share, n_radii = %d must equal the %d non-zero entries of pattern",
-                        n_radii, nnz));
-        R.n_radii = nnz;
-    }
-    if (nnz == 0 && !share) fail(TENDON_E_INVALID_ARGUMENT, "pattern has no non-zero entry");
-    return R;
-}
-
 namespace {
 
 std::mutex ipopt_mutex;  // Debian's Ipopt 3.11 with sequential MUMPS is not re-entrant: one solve at a time
 
-const char *ipopt_status_name(int s) {
-    switch (s) {
-        case 0: return "Solve_Succeeded";
-        case 1: return "Solved_To_Acceptable_Level";
-        case 2: return "Infeasible_Problem_Detected";
-        case 3: return "Search_Direction_Becomes_Too_Small";
-        case 4: return "Diverging_Iterates";
-        case 5: return "User_Requested_Stop";
-        case 6: return "Feasible_Point_Found";
-        case -1: return "Maximum_Iterations_Exceeded";
-        case -2: return "Restoration_Failed";
-        case -3: return "Error_In_Step_Computation";
-        case -4: return "Maximum_CpuTime_Exceeded";
-        case -10: return "Not_Enough_Degrees_Of_Freedom";
-        case -11: return "Invalid_Problem_Definition";
-        case -12: return "Invalid_Option";
-        case -13: return "Invalid_Number_Detected";
-        case -100: return "Unrecoverable_Exception";
-        case -101: return "NonIpopt_Exception_Thrown";
-        case -102: return "Insufficient_Memory";
-        case -199: return "Internal_Error";
-        default: return "unknown Ipopt status";
+// Every ApplicationReturnStatus of Ipopt 3.11 (IpReturnCodes_inc.h) by its
+// enumerator name. The switch has no default, so -Wswitch (in -Wall) names
+// any enumerator a newer Ipopt adds; the range check keeps the cast defined.
+constexpr const char *ipopt_status_name(int s) {
+    if (s < int(Ipopt::Internal_Error) || s > int(Ipopt::Feasible_Point_Found)) return "unknown";
+    switch (static_cast<Ipopt::ApplicationReturnStatus>(s)) {
+        case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+        case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+        case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+        case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+        case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+        case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+        case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+        case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+        case Ipopt::Restoration_Failed: return "Restoration_Failed";
+        case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+        case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+        case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+        case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+        case Ipopt::Invalid_Option: return "Invalid_Option";
+        case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+        case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+        case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+        case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+        case Ipopt::Internal_Error: return "Internal_Error";
     }
+    return "unknown";
 }
+
+constexpr std::size_t longest_ipopt_status_name() {
+    std::size_t longest = 0;
+    for (int s = int(Ipopt::Internal_Error); s <= int(Ipopt::Feasible_Point_Found); ++s) {
+        std::size_t len = 0;
+        for (const char *c = ipopt_status_name(s); *c; ++c) ++len;
+        if (len > longest) longest = len;
+    }
+    return longest;
+}
+static_assert(longest_ipopt_status_name() < TENDON_SOLVER_STATUS_NAME_SIZE,
+              "tendon_isotropic_result.solver_status_name must hold every Ipopt status name");
 
 // The kinematic part: J = J(q; L). With free lengths, J is linear in L for the
 // planar and finger3 models, J = sum_l L_l B_l, with B_l = J at unit length l.
@@ -341,6 +314,263 @@ Candidate verify(const Problem &p, const Vec &x, double residual_tol, const tend
     return c;
 }
 
+tendon_isotropic_options read_options(const tendon_isotropic_options *options) {
+    tendon_isotropic_options opt;
+    tendon_isotropic_options_default(&opt);
+    if (options) opt = *options;
+    if (opt.objective != TENDON_ISO_NOMINAL && opt.objective != TENDON_ISO_MIN_MAX_RADIUS)
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("options.objective = %d must be TENDON_ISO_NOMINAL (0) or "
+                    "TENDON_ISO_MIN_MAX_RADIUS (1)", opt.objective));
+    if (!(opt.tension_margin > 0.0 && opt.tension_margin < 1.0))
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("options.tension_margin = %g must be in (0, 1): min(t)/mean(t)", opt.tension_margin));
+    if (opt.n_starts < 1 || opt.n_starts > 10000)
+        fail(TENDON_E_INVALID_ARGUMENT, format("options.n_starts = %d must be in 1..10000", opt.n_starts));
+    if (opt.max_iter < 1)
+        fail(TENDON_E_INVALID_ARGUMENT, format("options.max_iter = %d must be >= 1", opt.max_iter));
+    if (!(opt.residual_tol > 0.0 && opt.residual_tol < 1.0))
+        fail(TENDON_E_INVALID_ARGUMENT, format("options.residual_tol = %g must be in (0, 1)", opt.residual_tol));
+    return opt;
+}
+
+// Radius bounds (the rule shared with tendon_best_radii) and the nominal radii.
+void read_radii(Problem &p, const tendon_isotropic_problem &pr) {
+    const int P = p.R.n_radii;
+    check_bounds(P, pr.r_min, pr.r_max, "r_min", "r_max");
+    p.rmin = Eigen::Map<const Vec>(pr.r_min, P);
+    p.rmax = Eigen::Map<const Vec>(pr.r_max, P);
+    if (pr.r_nominal) {
+        require_finite(pr.r_nominal, P, "r_nominal");
+        p.rnom = Eigen::Map<const Vec>(pr.r_nominal, P);
+        for (int k = 0; k < P; ++k)
+            if (!(p.rnom[k] > 0.0))
+                fail(TENDON_E_INVALID_ARGUMENT, format("r_nominal[%d] = %g must be > 0", k, p.rnom[k]));
+    } else {
+        p.rnom = 0.5 * (p.rmin + p.rmax);
+    }
+    p.rscale = p.rmax.maxCoeff();
+}
+
+// Free link lengths: J is linear in them, J = sum_l L_l B_l with B_l the
+// Jacobian at unit length l and the others zero.
+void read_free_lengths(JacobianModel &K, const tendon_kinematics &kin, const double *q,
+                       const double *length_min, const double *length_max) {
+    const int n = K.n;
+    require_ptr(length_min, "length_min");
+    require_ptr(length_max, "length_max");
+    if (kin.model == TENDON_MODEL_DH)
+        fail(TENDON_E_INVALID_ARGUMENT, "free link lengths are supported for the planar and finger3 models, not DH");
+    K.free_lengths = true;
+    K.n_len = kin.model == TENDON_MODEL_FINGER3 ? 3 : n;
+    const int nl = K.n_len;
+    check_bounds(nl, length_min, length_max, "length_min", "length_max");
+    K.L0 = Eigen::Map<const Vec>(kin.params, nl);
+    K.Lmin = Eigen::Map<const Vec>(length_min, nl);
+    K.Lmax = Eigen::Map<const Vec>(length_max, nl);
+    std::vector<double> unit(nl, 0.0);
+    for (int l = 0; l < nl; ++l) {
+        std::fill(unit.begin(), unit.end(), 0.0);
+        unit[l] = 1.0;
+        tendon_kinematics k1 = kin;
+        k1.params = unit.data();
+        RowMat B(n, n);
+        evaluate_kinematics(k1, q, nullptr, B.data());
+        K.B.push_back(B);
+    }
+}
+
+// The kinematic part: a fixed J, or J(kin, q) with optional free link lengths.
+JacobianModel read_jacobian(const tendon_isotropic_problem &pr, int n) {
+    JacobianModel K;
+    K.n = n;
+    if (!pr.kin) {
+        require_ptr(pr.J, "J (or kinematics and q)");
+        require_finite(pr.J, n * n, "J", n);
+        K.J0 = Eigen::Map<const RowMat>(pr.J, n, n);
+        return K;
+    }
+    const tendon_kinematics &kin = *pr.kin;
+    check_kinematics(&kin);
+    if (kin.n_joints != n || task_dim(kin) != n)
+        fail(TENDON_E_DIMENSION,
+             format("kinematics has %d joints and a %d-dimensional task space; isotropy "
+                    "synthesis needs a square %dx%d Jacobian", kin.n_joints, task_dim(kin), n, n));
+    require_ptr(pr.q, "q");
+    require_finite(pr.q, n, "q");
+    K.J0.resize(n, n);
+    evaluate_kinematics(kin, pr.q, nullptr, K.J0.data());
+    if (pr.length_min || pr.length_max) {
+        read_free_lengths(K, kin, pr.q, pr.length_min, pr.length_max);
+    } else {
+        K.n_len = kin.model == TENDON_MODEL_FINGER3 ? 3 : (kin.model == TENDON_MODEL_PLANAR ? n : 0);
+        K.L0 = K.n_len ? Vec(Eigen::Map<const Vec>(kin.params, K.n_len)) : Vec();
+    }
+    return K;
+}
+
+Problem read_problem(const tendon_isotropic_problem &pr, const tendon_isotropic_options &opt) {
+    Problem p;
+    p.R = make_routing(pr.routing);
+    const int m = p.R.m, n = p.R.n;
+    if (m < n + 1)
+        fail(TENDON_E_DIMENSION, format("m = %d tendons cannot control n = %d joints: m >= n + 1 needed", m, n));
+    read_radii(p, pr);
+    p.margin = opt.tension_margin;
+    p.objective = opt.objective;
+    p.K = read_jacobian(pr, n);
+    p.layout();
+    const RowMat J0 =
+        p.K.free_lengths ? p.K.at(p.K.L0.cwiseMax(p.K.Lmin).cwiseMin(p.K.Lmax).eval().data()) : p.K.J0;
+    p.gscale = (J0.transpose() * J0).norm();
+    if (!(p.gscale > 0.0))
+        fail(TENDON_E_INVALID_ARGUMENT, "J^T J is zero: the fingertip cannot move, no c > 0 exists");
+    return p;
+}
+
+// Start 0 from the nominal radii (and lengths), start s > 0 from a point drawn
+// by std::mt19937_64 seeded with seed + s; w is the least-squares c^2 there.
+Vec start_point(const Problem &p, int s, unsigned seed) {
+    const int P = p.P, m = p.R.m, n = p.R.n;
+    std::mt19937_64 rng(std::uint64_t(seed) + std::uint64_t(s));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Vec x0 = Vec::Zero(p.nvar);
+    for (int k = 0; k < P; ++k)
+        x0[k] = s == 0 ? std::min(std::max(p.rnom[k], p.rmin[k]), p.rmax[k])
+                       : p.rmin[k] + u(rng) * (p.rmax[k] - p.rmin[k]);
+    for (int l = 0; l < p.nL; ++l)
+        x0[P + l] = s == 0 ? std::min(std::max(p.K.L0[l], p.K.Lmin[l]), p.K.Lmax[l])
+                           : p.K.Lmin[l] + u(rng) * (p.K.Lmax[l] - p.K.Lmin[l]);
+    RowMat A0(m, n);
+    p.R.build(x0.data(), A0.data());
+    const RowMat J0 = p.K.at(x0.data() + P);
+    const Mat W = A0.transpose() * A0, G = J0.transpose() * J0;
+    x0[p.iw] = std::max(1e-6, (W.array() * G.array()).sum() / (W.array() * W.array()).sum());
+    for (int i = 0; i < m; ++i) x0[p.it + i] = 1.0;
+    if (p.iz >= 0) x0[p.iz] = x0.head(P).maxCoeff();
+    return x0;
+}
+
+// One Ipopt solve under ipopt_mutex; returns its ApplicationReturnStatus and
+// adds its iterations to *iterations.
+int solve(const Ipopt::SmartPtr<IsoNLP> &nlp, int max_iter, int *iterations) {
+    std::lock_guard<std::mutex> lock(ipopt_mutex);
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    Ipopt::SmartPtr<Ipopt::OptionsList> o = app->Options();
+    o->SetIntegerValue("print_level", 0);
+    o->SetStringValue("sb", "yes");
+    o->SetStringValue("hessian_approximation", "limited-memory");
+    o->SetNumericValue("tol", 1e-10);
+    o->SetNumericValue("constr_viol_tol", 1e-12);
+    // "Acceptable" must not mean a loose isotropy residual.
+    o->SetNumericValue("acceptable_tol", 1e-9);
+    // Radii exactly within their bounds: no relaxation that clamping would undo.
+    o->SetNumericValue("bound_relax_factor", 0.0);
+    o->SetNumericValue("acceptable_constr_viol_tol", 1e-12);
+    o->SetIntegerValue("max_iter", max_iter);
+    // A NaN or inf derivative ends the solve with a status (the start is
+    // skipped) instead of reaching the linear solver, which does not check
+    // its input.
+    o->SetStringValue("check_derivatives_for_naninf", "yes");
+    std::istringstream no_options_file;  // never read ./ipopt.opt
+    int status = int(app->Initialize(no_options_file));
+    if (status == int(Ipopt::Solve_Succeeded)) {
+        status = int(app->OptimizeTNLP(nlp));
+        Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+        if (IsValid(stats)) *iterations += stats->IterationCount();
+    }
+    return status;
+}
+
+// The outcome of the multi-start: the best feasible set and the set of
+// smallest residual.
+struct Search {
+    Candidate best, closest;
+    int iterations = 0, ok_solves = 0;
+    std::string last_error;
+};
+
+// Runs start s and files its verified end point into *search. Ipopt statuses
+// <= -10 (invalid problem and worse) skip the start; a callback error fails.
+void run_start(const Problem &p, const tendon_isotropic_options &opt, const tendon_settings &st, int s,
+               Search *search) {
+    Ipopt::SmartPtr<IsoNLP> nlp = new IsoNLP(p, start_point(p, s, opt.seed));
+    const int status = solve(nlp, opt.max_iter, &search->iterations);
+    if (!nlp->callback_error.empty())
+        fail(TENDON_E_OPTIMIZER, format("Ipopt stopped (%s) because a callback failed: %s",
+                                        ipopt_status_name(status), nlp->callback_error.c_str()));
+    if (status <= -10) {
+        search->last_error =
+            format("Ipopt failed with status %d (%s) at start %d", status, ipopt_status_name(status), s);
+        // Too few unknowns for the equality constraints is left to Ipopt to
+        // find: its status then comes back as TENDON_E_OPTIMIZER, with a hint.
+        if (status == int(Ipopt::Not_Enough_Degrees_Of_Freedom))
+            search->last_error += format(": %d equality constraints (isotropy, A^T t = 0, sum t = m) "
+                                         "for %d unknowns; share fewer radii",
+                                         p.R.n * (p.R.n + 1) / 2 + p.R.n + 1, p.nvar);
+        return;
+    }
+    ++search->ok_solves;
+    if (nlp->x_final.size() != p.nvar) return;
+    Candidate c = verify(p, nlp->x_final, opt.residual_tol, st);
+    c.start = s;
+    c.status = status;
+    if (c.feasible && (!search->best.feasible || c.objective < search->best.objective - 1e-12))
+        search->best = c;
+    if (c.residual < search->closest.residual) search->closest = c;
+}
+
+void write_message(tendon_isotropic_result *r, const Candidate &out, bool feasible, const Problem &p,
+                   const tendon_isotropic_options &opt) {
+    if (feasible) {
+        std::snprintf(r->message, sizeof r->message,
+                      "isotropic radius set found (start %d of %d, seed %u, Ipopt %s): residual "
+                      "%.2e, c = %.6g, tension margin %.3g",
+                      out.start, opt.n_starts, opt.seed, ipopt_status_name(out.status), out.residual, out.c,
+                      out.margin);
+    } else if (out.start >= 0) {
+        std::snprintf(r->message, sizeof r->message,
+                      "no isotropic radius set in these bounds (with tension margin %.3g) from %d "
+                      "starts, seed %u: smallest residual found %.3e (start %d, Ipopt %s)",
+                      p.margin, opt.n_starts, opt.seed, out.residual, out.start, ipopt_status_name(out.status));
+    } else {
+        std::snprintf(r->message, sizeof r->message,
+                      "no isotropic radius set in these bounds from %d starts, seed %u: no start "
+                      "gave a full-rank structure matrix", opt.n_starts, opt.seed);
+    }
+}
+
+void write_result(tendon_isotropic_result *r, const Search &search, const Problem &p,
+                  const tendon_isotropic_options &opt) {
+    const bool feasible = search.best.feasible;
+    const Candidate &out = feasible ? search.best : search.closest;
+    r->feasible = feasible ? 1 : 0;
+    r->n_starts = opt.n_starts;
+    r->seed = opt.seed;
+    r->iterations = search.iterations;
+    r->best_start = out.start;
+    r->solver_status = out.status;
+    std::snprintf(r->solver_status_name, sizeof r->solver_status_name, "%s", ipopt_status_name(out.status));
+    r->residual = out.residual;
+    r->c = out.c;
+    r->tension_margin = out.margin;
+    r->objective = out.objective;
+    write_message(r, out, feasible, p, opt);
+}
+
+// Copies the returned set into the caller's optional outputs (nothing when no
+// start gave a usable set).
+void write_outputs(const Candidate &out, const Problem &p, double *A_out, double *radii_out,
+                   double *lengths_out, double *tension_out) {
+    if (out.start < 0) return;
+    const int m = p.R.m, n = p.R.n;
+    if (A_out) std::copy(out.A.data(), out.A.data() + m * n, A_out);
+    if (radii_out) std::copy(out.radii.data(), out.radii.data() + p.P, radii_out);
+    if (lengths_out && out.lengths.size())
+        std::copy(out.lengths.data(), out.lengths.data() + out.lengths.size(), lengths_out);
+    if (tension_out) std::copy(out.tension.data(), out.tension.data() + m, tension_out);
+}
+
 }  // namespace
 
 }  // namespace tendon
@@ -359,253 +589,36 @@ TENDON_API void tendon_isotropic_options_default(tendon_isotropic_options *o) {
     o->residual_tol = 1e-8;
 }
 
-TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const int *share,
-                                      int n_radii, const double *J,
-                                      const tendon_kinematics *kin, const double *q,
-                                      const double *length_min, const double *length_max,
-                                      const double *r_min, const double *r_max,
-                                      const double *r_nominal,
+TENDON_API void tendon_isotropic_problem_default(tendon_isotropic_problem *p) {
+    if (!p) return;
+    p->routing = routing_default();
+    p->J = nullptr;
+    p->kin = nullptr;
+    p->q = nullptr;
+    p->length_min = nullptr;
+    p->length_max = nullptr;
+    p->r_min = nullptr;
+    p->r_max = nullptr;
+    p->r_nominal = nullptr;
+}
+
+TENDON_API int tendon_isotropic_radii(const tendon_isotropic_problem *problem,
                                       const tendon_isotropic_options *options, double *A_out,
-                                      double *radii_out, double *lengths_out,
-                                      double *tension_out, tendon_isotropic_result *result,
-                                      tendon_error *err) {
+                                      double *radii_out, double *lengths_out, double *tension_out,
+                                      tendon_isotropic_result *result, tendon_error *err) {
     if (result) *result = tendon_isotropic_result{};
     return guard(err, [&] {
+        require_ptr(problem, "problem");
         require_ptr(result, "result");
-        tendon_isotropic_options opt;
-        tendon_isotropic_options_default(&opt);
-        if (options) opt = *options;
-        if (opt.objective != TENDON_ISO_NOMINAL && opt.objective != TENDON_ISO_MIN_MAX_RADIUS)
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("options.objective = %d must be TENDON_ISO_NOMINAL (0) or "
-                        "TENDON_ISO_MIN_MAX_RADIUS (1)", opt.objective));
-        if (!(opt.tension_margin > 0.0 && opt.tension_margin < 1.0))
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("options.tension_margin = %g must be in (0, 1): min(t)/mean(t)",
-                        opt.tension_margin));
-        if (opt.n_starts < 1 || opt.n_starts > 10000)
-            fail(TENDON_E_INVALID_ARGUMENT, format("options.n_starts = %d must be in 1..10000", opt.n_starts));
-        if (opt.max_iter < 1)
-            fail(TENDON_E_INVALID_ARGUMENT, format("options.max_iter = %d must be >= 1", opt.max_iter));
-        if (!(opt.residual_tol > 0.0 && opt.residual_tol < 1.0))
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("options.residual_tol = %g must be in (0, 1)", opt.residual_tol));
+        const tendon_isotropic_options opt = read_options(options);
         const tendon_settings st = settings_or_default(nullptr);
-
-        Problem p;
-        p.R = make_routing(m, n, pattern, share, n_radii);
-        if (m < n + 1)
-            fail(TENDON_E_DIMENSION,
-                 format("m = %d tendons cannot control n = %d joints: m >= n + 1 needed", m, n));
-        const int P = p.R.n_radii;
-        require_ptr(r_min, "r_min");
-        require_ptr(r_max, "r_max");
-        require_finite(r_min, P, "r_min");
-        require_finite(r_max, P, "r_max");
-        p.rmin = Eigen::Map<const Vec>(r_min, P);
-        p.rmax = Eigen::Map<const Vec>(r_max, P);
-        for (int k = 0; k < P; ++k)
-            if (!(p.rmin[k] > 0.0 && p.rmin[k] <= p.rmax[k]))
-                fail(TENDON_E_INVALID_ARGUMENT,
-                     format("radius bounds r_min[%d] = %g, r_max[%d] = %g must satisfy 0 < r_min <= r_max",
-                            k, p.rmin[k], k, p.rmax[k]));
-            else if (!(p.rmax[k] <= 1e100 && p.rmin[k] >= 1e-100))
-                // Start points are drawn across the box and A^T A squares the
-                // radii: r_max = 1e300 overflowed the Hessian and Ipopt handed
-                // NaN to MUMPS, which crashed (SEGV in dmumps_mtransw; found
-                // by fuzzing). The same limit as tendon_best_radii.
-                fail(TENDON_E_INVALID_ARGUMENT,
-                     format("radius bounds r_min[%d] = %g, r_max[%d] = %g must lie in [1e-100, 1e100] "
-                            "(only radius ratios matter, so a different length unit does the same)",
-                            k, p.rmin[k], k, p.rmax[k]));
-        if (r_nominal) {
-            require_finite(r_nominal, P, "r_nominal");
-            p.rnom = Eigen::Map<const Vec>(r_nominal, P);
-            for (int k = 0; k < P; ++k)
-                if (!(p.rnom[k] > 0.0))
-                    fail(TENDON_E_INVALID_ARGUMENT, format("r_nominal[%d] = %g must be > 0", k, p.rnom[k]));
-        } else {
-            p.rnom = 0.5 * (p.rmin + p.rmax);
-        }
-        p.rscale = p.rmax.maxCoeff();
-        p.margin = opt.tension_margin;
-        p.objective = opt.objective;
-
-        // Kinematics: a fixed J, or J(kin, q) with optional free link lengths.
-        p.K.n = n;
-        if (kin) {
-            check_kinematics(kin);
-            if (kin->n_joints != n || task_dim(*kin) != n)
-                fail(TENDON_E_DIMENSION,
-                     format("kinematics has %d joints and a %d-dimensional task space; isotropy "
-                            "synthesis needs a square %dx%d Jacobian", kin->n_joints,
-                            task_dim(*kin), n, n));
-            require_ptr(q, "q");
-            require_finite(q, n, "q");
-            p.K.J0.resize(n, n);
-            evaluate_kinematics(*kin, q, nullptr, p.K.J0.data());
-            if (length_min || length_max) {
-                require_ptr(length_min, "length_min");
-                require_ptr(length_max, "length_max");
-                if (kin->model == TENDON_MODEL_DH)
-                    fail(TENDON_E_INVALID_ARGUMENT,
-                         "free link lengths are supported for the planar and finger3 models, not DH");
-                p.K.free_lengths = true;
-                p.K.n_len = kin->model == TENDON_MODEL_FINGER3 ? 3 : n;
-                const int nl = p.K.n_len;
-                require_finite(length_min, nl, "length_min");
-                require_finite(length_max, nl, "length_max");
-                p.K.L0 = Eigen::Map<const Vec>(kin->params, nl);
-                p.K.Lmin = Eigen::Map<const Vec>(length_min, nl);
-                p.K.Lmax = Eigen::Map<const Vec>(length_max, nl);
-                for (int l = 0; l < nl; ++l)
-                    if (!(p.K.Lmin[l] > 0.0 && p.K.Lmin[l] <= p.K.Lmax[l]))
-                        fail(TENDON_E_INVALID_ARGUMENT,
-                             format("length bounds length_min[%d] = %g, length_max[%d] = %g must satisfy "
-                                    "0 < min <= max", l, p.K.Lmin[l], l, p.K.Lmax[l]));
-                    else if (!(p.K.Lmax[l] <= 1e100 && p.K.Lmin[l] >= 1e-100))
-                        fail(TENDON_E_INVALID_ARGUMENT,
-                             format("length bounds length_min[%d] = %g, length_max[%d] = %g must lie in "
-                                    "[1e-100, 1e100]", l, p.K.Lmin[l], l, p.K.Lmax[l]));
-                std::vector<double> unit(nl, 0.0);
-                for (int l = 0; l < nl; ++l) {
-                    std::fill(unit.begin(), unit.end(), 0.0);
-                    unit[l] = 1.0;
-                    tendon_kinematics k1 = *kin;
-                    k1.params = unit.data();
-                    RowMat B(n, n);
-                    evaluate_kinematics(k1, q, nullptr, B.data());
-                    p.K.B.push_back(B);
-                }
-            } else {
-                p.K.n_len = kin->model == TENDON_MODEL_FINGER3 ? 3 : (kin->model == TENDON_MODEL_PLANAR ? n : 0);
-                p.K.L0 = p.K.n_len ? Vec(Eigen::Map<const Vec>(kin->params, p.K.n_len)) : Vec();
-            }
-        } else {
-            require_ptr(J, "J (or kinematics and q)");
-            require_finite(J, n * n, "J", n);
-            p.K.J0 = Eigen::Map<const RowMat>(J, n, n);
-        }
-        p.layout();
-        {
-            const RowMat J0 = p.K.free_lengths ? p.K.at(p.K.L0.cwiseMax(p.K.Lmin).cwiseMin(p.K.Lmax).eval().data())
-                                               : p.K.J0;
-            p.gscale = (J0.transpose() * J0).norm();
-            if (!(p.gscale > 0.0))
-                fail(TENDON_E_INVALID_ARGUMENT, "J^T J is zero: the fingertip cannot move, no c > 0 exists");
-        }
-        // Too few unknowns for the equality constraints is left to Ipopt, whose
-        // Not_Enough_Degrees_Of_Freedom comes back as TENDON_E_OPTIMIZER (with a hint).
-        const int n_eq = p.R.n * (p.R.n + 1) / 2 + p.R.n + 1;
-        // Multi-start: start 0 from the nominal radii (and lengths), the others
-        // from points drawn by std::mt19937_64 seeded with seed + start.
-        Candidate best, closest;
-        int total_iter = 0, ok_solves = 0;
-        std::string last_error;
-        for (int s = 0; s < opt.n_starts; ++s) {
-            std::mt19937_64 rng(std::uint64_t(opt.seed) + std::uint64_t(s));
-            std::uniform_real_distribution<double> u(0.0, 1.0);
-            Vec x0 = Vec::Zero(p.nvar);
-            for (int k = 0; k < P; ++k)
-                x0[k] = s == 0 ? std::min(std::max(p.rnom[k], p.rmin[k]), p.rmax[k])
-                               : p.rmin[k] + u(rng) * (p.rmax[k] - p.rmin[k]);
-            for (int l = 0; l < p.nL; ++l)
-                x0[P + l] = s == 0 ? std::min(std::max(p.K.L0[l], p.K.Lmin[l]), p.K.Lmax[l])
-                                   : p.K.Lmin[l] + u(rng) * (p.K.Lmax[l] - p.K.Lmin[l]);
-            {
-                RowMat A0(m, n);
-                p.R.build(x0.data(), A0.data());
-                const RowMat J0 = p.K.at(x0.data() + P);
-                const Mat W = A0.transpose() * A0, G = J0.transpose() * J0;
-                x0[p.iw] = std::max(1e-6, (W.array() * G.array()).sum() / (W.array() * W.array()).sum());
-            }
-            for (int i = 0; i < m; ++i) x0[p.it + i] = 1.0;
-            if (p.iz >= 0) x0[p.iz] = x0.head(P).maxCoeff();
-
-            Ipopt::SmartPtr<IsoNLP> nlp = new IsoNLP(p, x0);
-            int status;
-            {
-                std::lock_guard<std::mutex> lock(ipopt_mutex);
-                Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-                app->Options()->SetIntegerValue("print_level", 0);
-                app->Options()->SetStringValue("sb", "yes");
-                app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-                app->Options()->SetNumericValue("tol", 1e-10);
-                app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
-                // "Acceptable" must not mean a loose isotropy residual.
-                app->Options()->SetNumericValue("acceptable_tol", 1e-9);
-                // Radii exactly within their bounds: no relaxation that clamping would undo.
-                app->Options()->SetNumericValue("bound_relax_factor", 0.0);
-                app->Options()->SetNumericValue("acceptable_constr_viol_tol", 1e-12);
-                app->Options()->SetIntegerValue("max_iter", opt.max_iter);
-                // A NaN or inf derivative ends the solve with a status (the
-                // start is skipped) instead of reaching the linear solver,
-                // which does not check its input.
-                app->Options()->SetStringValue("check_derivatives_for_naninf", "yes");
-                std::istringstream no_options_file;  // never read ./ipopt.opt
-                status = int(app->Initialize(no_options_file));
-                if (status == int(Ipopt::Solve_Succeeded)) {
-                    status = int(app->OptimizeTNLP(nlp));
-                    Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
-                    if (IsValid(stats)) total_iter += stats->IterationCount();
-                }
-            }
-            if (!nlp->callback_error.empty())
-                fail(TENDON_E_OPTIMIZER, format("Ipopt stopped (%s) because a callback failed: %s",
-                                                ipopt_status_name(status), nlp->callback_error.c_str()));
-            if (status <= -10) {
-                last_error = format("Ipopt failed with status %d (%s) at start %d", status,
-                                    ipopt_status_name(status), s);
-                if (status == int(Ipopt::Not_Enough_Degrees_Of_Freedom))
-                    last_error += format(": %d equality constraints (isotropy, A^T t = 0, sum t = m) "
-                                         "for %d unknowns; share fewer radii", n_eq, p.nvar);
-                continue;
-            }
-            ++ok_solves;
-            if (nlp->x_final.size() != p.nvar) continue;
-            Candidate c = verify(p, nlp->x_final, opt.residual_tol, st);
-            c.start = s;
-            c.status = status;
-            if (c.feasible && (!best.feasible || c.objective < best.objective - 1e-12)) best = c;
-            if (c.residual < closest.residual) closest = c;
-        }
-        if (ok_solves == 0) fail(TENDON_E_OPTIMIZER, last_error);
-
-        const Candidate &out = best.feasible ? best : closest;
-        result->feasible = best.feasible ? 1 : 0;
-        result->n_starts = opt.n_starts;
-        result->seed = opt.seed;
-        result->iterations = total_iter;
-        result->best_start = out.start;
-        result->solver_status = out.status;
-        result->residual = out.residual;
-        result->c = out.c;
-        result->tension_margin = out.margin;
-        result->objective = out.objective;
-        if (best.feasible) {
-            std::snprintf(result->message, sizeof result->message,
-                          "isotropic radius set found (start %d of %d, seed %u, Ipopt %s): residual "
-                          "%.2e, c = %.6g, tension margin %.3g",
-                          out.start, opt.n_starts, opt.seed, ipopt_status_name(out.status),
-                          out.residual, out.c, out.margin);
-        } else if (out.start >= 0) {
-            std::snprintf(result->message, sizeof result->message,
-                          "no isotropic radius set in these bounds (with tension margin %.3g) from %d "
-                          "starts, seed %u: smallest residual found %.3e (start %d, Ipopt %s)",
-                          p.margin, opt.n_starts, opt.seed, out.residual, out.start,
-                          ipopt_status_name(out.status));
-        } else {
-            std::snprintf(result->message, sizeof result->message,
-                          "no isotropic radius set in these bounds from %d starts, seed %u: no start "
-                          "gave a full-rank structure matrix", opt.n_starts, opt.seed);
-        }
-        if (out.start >= 0) {
-            if (A_out) std::copy(out.A.data(), out.A.data() + m * n, A_out);
-            if (radii_out) std::copy(out.radii.data(), out.radii.data() + P, radii_out);
-            if (lengths_out && out.lengths.size())
-                std::copy(out.lengths.data(), out.lengths.data() + out.lengths.size(), lengths_out);
-            if (tension_out) std::copy(out.tension.data(), out.tension.data() + m, tension_out);
-        }
+        const Problem p = read_problem(*problem, opt);
+        Search search;
+        for (int s = 0; s < opt.n_starts; ++s) run_start(p, opt, st, s, &search);
+        if (search.ok_solves == 0) fail(TENDON_E_OPTIMIZER, search.last_error);
+        write_result(result, search, p, opt);
+        write_outputs(search.best.feasible ? search.best : search.closest, p, A_out, radii_out, lengths_out,
+                      tension_out);
     });
 }
 

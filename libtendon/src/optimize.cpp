@@ -1,4 +1,4 @@
-// Dexterous configurations and radii (issue 4, parts 2 and 3), with NLopt.
+// Dexterous configurations and radii, with NLopt.
 // v_a is a minimum over facets, so not smooth: a global derivative-free search
 // (GN_DIRECT_L by default) followed by a local derivative-free polish
 // (LN_SBPLX by default; LN_COBYLA when isotropy is imposed as a constraint).
@@ -193,7 +193,7 @@ OptResult maximise(Objective &obj, const std::vector<double> &lo, const std::vec
     }
     out.global_evaluations = obj.evaluations;
     // DIRECT works in scaled coordinates and can return a point one rounding
-    // error outside [lo, hi] (seen at an upper bound); NLopt then refuses to
+    // error outside [lo, hi] (at an optimum on a bound); NLopt then refuses to
     // start the polish there with NLOPT_INVALID_ARGS. Clamp it back.
     for (unsigned i = 0; i < n; ++i) x[i] = std::min(std::max(x[i], lo[i]), hi[i]);
     out.x = x;
@@ -283,6 +283,171 @@ struct VaEvaluator {
     }
 };
 
+// The checked inputs of tendon_best_radii.
+struct RadiiProblem {
+    const tendon_kinematics *kin = nullptr;
+    Routing R;
+    int m = 0, n = 0, P = 0, k = 0, aggregate = TENDON_AGGREGATE_MIN, isotropic_at = -1;
+    Vec lo, hi;                  // tendon speed limits
+    std::vector<double> rl, rh;  // radius bounds, the NLopt search box
+    const double *Q = nullptr;
+    double margin = 0.05;
+};
+
+void read_configurations(RadiiProblem &p, const tendon_best_radii_problem &pr) {
+    const int n = p.n, k = pr.k;
+    if (k < 1) fail(TENDON_E_DIMENSION, format("k = %d configurations: at least one needed", k));
+    if (k > std::numeric_limits<int>::max() / n)
+        fail(TENDON_E_DIMENSION, format("k = %d configurations exceed the int range", k));
+    require_ptr(pr.Q, "Q");
+    require_finite(pr.Q, k * n, "Q", n);
+    p.k = k;
+    p.Q = pr.Q;
+}
+
+void read_design_goal(RadiiProblem &p, const tendon_best_radii_problem &pr) {
+    if (pr.aggregate != TENDON_AGGREGATE_MIN && pr.aggregate != TENDON_AGGREGATE_MEAN)
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("aggregate = %d must be TENDON_AGGREGATE_MIN (0) or TENDON_AGGREGATE_MEAN (1)",
+                    pr.aggregate));
+    if (!(pr.tension_margin > 0.0 && pr.tension_margin < 1.0))
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("tension_margin = %g must be in (0, 1): min(t)/mean(t)", pr.tension_margin));
+    if (pr.isotropic_at < -1 || pr.isotropic_at >= p.k)
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("isotropic_at = %d must be -1 (no isotropy) or a configuration index 0..%d",
+                    pr.isotropic_at, p.k - 1));
+    if (pr.isotropic_at >= 0 && task_dim(*p.kin) != p.n)
+        fail(TENDON_E_DIMENSION, "isotropy at a configuration needs a square Jacobian (d = n)");
+    p.aggregate = pr.aggregate;
+    p.margin = pr.tension_margin;
+    p.isotropic_at = pr.isotropic_at;
+}
+
+RadiiProblem read_radii_problem(const tendon_best_radii_problem &pr, const double *radii_out,
+                                const tendon_optimum *result) {
+    RadiiProblem p;
+    check_kinematics(pr.kin);
+    p.kin = pr.kin;
+    p.R = make_routing(pr.routing);
+    p.m = p.R.m;
+    p.n = p.R.n;
+    p.P = p.R.n_radii;
+    if (p.n != pr.kin->n_joints)
+        fail(TENDON_E_DIMENSION, format("routing.n = %d columns but the kinematics has %d joints", p.n,
+                                        pr.kin->n_joints));
+    require_task_dim(task_dim(*pr.kin), p.n);  // as in tendon_best_configuration
+    require_ptr(radii_out, "radii_out");
+    require_ptr(result, "result");
+    read_limits(p.m, pr.s_min, pr.s_max, p.lo, p.hi);
+    check_bounds(p.P, pr.r_min, pr.r_max, "r_min", "r_max");
+    read_box(p.P, pr.r_min, pr.r_max, "r_min", "r_max", p.rl, p.rh);
+    read_configurations(p, pr);
+    read_design_goal(p, pr);
+    return p;
+}
+
+// The design measures of a radius set: v_a aggregated over the configurations
+// (after scaling the set down to its bounds), the tension margin and the
+// isotropy residual. Scratch buffers are members: one evaluator per call.
+struct RadiiDesign {
+    const RadiiProblem &p;
+    tendon_settings st;
+    VaEvaluator va;
+    RowMat A, Jiso;
+    std::vector<double> scaled;
+
+    RadiiDesign(const RadiiProblem &p_, const tendon_settings &s)
+        : p(p_), st(s), va(p_.kin, p_.m, p_.lo, p_.hi, s), A(p_.m, p_.n), scaled(p_.P) {
+        if (p.isotropic_at >= 0) {
+            Jiso.resize(p.n, p.n);
+            evaluate_kinematics(*p.kin, p.Q + p.isotropic_at * p.n, nullptr, Jiso.data());
+        }
+    }
+
+    // v_a(alpha r) = v_a(r) / alpha while isotropy and the tension margin are
+    // scale-free: the candidate is scaled down until one radius meets its
+    // lower bound (alpha = min_p r_p / r_min_p >= 1 inside the box). The
+    // quotient r_p / (r_p / r_min_p) can round one ulp below r_min_p, so the
+    // radius that defines alpha is set to its bound exactly and the others are
+    // kept inside theirs: the result lies in the box and a second rescale
+    // leaves it unchanged (alpha = 1).
+    const double *rescale(const double *r) {
+        double alpha = std::numeric_limits<double>::infinity();
+        int tight = 0;
+        for (int q = 0; q < p.P; ++q)
+            if (r[q] / p.rl[q] < alpha) alpha = r[q] / p.rl[q], tight = q;
+        if (!(alpha > 1.0)) {
+            std::copy(r, r + p.P, scaled.begin());
+            return scaled.data();
+        }
+        for (int q = 0; q < p.P; ++q) scaled[q] = std::min(std::max(r[q] / alpha, p.rl[q]), p.rh[q]);
+        scaled[tight] = p.rl[tight];
+        return scaled.data();
+    }
+
+    // The design value: the aggregate of v_a over the configurations.
+    double value(const double *r) {
+        p.R.build(rescale(r), A.data());
+        const bool worst = p.aggregate == TENDON_AGGREGATE_MIN;
+        double agg = worst ? std::numeric_limits<double>::infinity() : 0.0;
+        for (int c = 0; c < p.k; ++c) {
+            const double v = va(A.data(), p.Q + c * p.n);
+            agg = worst ? std::min(agg, v) : agg + v / p.k;
+        }
+        return agg;
+    }
+
+    // Controllability: margin of the best positive tension vector (0 when none).
+    double margin(const double *r) {
+        p.R.build(r, A.data());
+        const CMap Am(A.data(), p.m, p.n);
+        if (numerical_rank(Mat(A), st.rank_tol) < p.n) return 0.0;
+        const TensionResult t = positive_tension(Am, st);
+        return t.exists ? t.margin : 0.0;
+    }
+
+    double iso_residual(const double *r) {
+        p.R.build(r, A.data());
+        return isotropy(CMap(A.data(), p.m, p.n), CMap(Jiso.data(), p.n, p.n), st).residual;
+    }
+};
+
+// Global phase: infeasible radii score below every feasible design. With
+// isotropy imposed, the polish is LN_COBYLA under residual <= 1e-9 and
+// margin >= tension_margin.
+OptResult search_radii(RadiiDesign &d, const tendon_optimize_options &opt) {
+    const RadiiProblem &p = d.p;
+    const double scale = d.value(p.rh.data()) + 1.0;
+    Objective obj;
+    obj.f = [&](const double *r) {
+        const double mg = d.margin(r);
+        double f = mg >= p.margin ? d.value(r) : -scale * (1.0 + p.margin - mg);
+        if (p.isotropic_at >= 0) f -= scale * 10.0 * d.iso_residual(r);
+        return f;
+    };
+    Constraint iso_c{[&](const double *r) { return d.iso_residual(r) - 1e-9; }, &obj};
+    Constraint tension_c{[&](const double *r) { return p.margin - d.margin(r); }, &obj};
+    const bool constrained = p.isotropic_at >= 0;
+    return maximise(obj, p.rl, p.rh, opt,
+                    constrained ? std::vector<Constraint *>{&iso_c, &tension_c} : std::vector<Constraint *>{});
+}
+
+void write_radii_result(tendon_optimum *r, RadiiDesign &d, const double *radii, const OptResult &o) {
+    const RadiiProblem &p = d.p;
+    r->v_a = d.value(radii);
+    r->tension_margin = d.margin(radii);
+    r->isotropy_residual = p.isotropic_at >= 0 ? d.iso_residual(radii) : -1.0;
+    r->feasible = r->tension_margin >= p.margin * (1.0 - 1e-9) &&
+                  (p.isotropic_at < 0 || r->isotropy_residual <= 1e-8);
+    const std::string iso =
+        p.isotropic_at >= 0 ? format(", isotropy residual %.2e", r->isotropy_residual) : std::string();
+    std::snprintf(r->message, sizeof r->message,
+                  "%s radii: %s v_a = %.10g, tension margin %.3g%s after %d evaluations (%s, %s)",
+                  r->feasible ? "best" : "no feasible", p.aggregate == TENDON_AGGREGATE_MIN ? "worst-case" : "mean",
+                  r->v_a, r->tension_margin, iso.c_str(), o.evaluations, r->global_algorithm, r->local_algorithm);
+}
+
 }  // namespace
 
 }  // namespace tendon
@@ -311,8 +476,8 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
         check_kinematics(kin);
         const int n = kin->n_joints;
         require_dims(m, n);
-        // d <= n, as tendon_dexterous_velocity requires (found by fuzzing: a
-        // planar chain of 1 joint, d = 2, went into the polytope with d > n).
+        // d <= n, as tendon_dexterous_velocity requires (its polytope path
+        // projects an n-dimensional P into d <= n dimensions).
         require_task_dim(task_dim(*kin), n);
         require_ptr(A, "A");
         require_ptr(q_out, "q_out");
@@ -330,7 +495,7 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
         obj.f = [&](const double *q) { return va(A, q); };
         const OptResult o = maximise(obj, ql, qh, opt, {});
         // NLopt's local polish can end one ulp outside the box (q = -3.8750000000000004
-        // for q_min = -3.875, found by fuzzing): the answer is inside it, always.
+        // for q_min = -3.875): the answer is inside it, always.
         for (int j = 0; j < n; ++j) q_out[j] = std::min(std::max(o.x[j], ql[j]), qh[j]);
         write_result(result, o, opt, false);
         // Re-evaluate at the returned point: the reported v_a is exactly v_a(q_out).
@@ -342,146 +507,40 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
     });
 }
 
-TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int *pattern,
-                                 const int *share, int n_radii, const double *r_min,
-                                 const double *r_max, const double *s_min, const double *s_max,
-                                 int k, const double *Q, int aggregate, double tension_margin,
-                                 int isotropic_at, const tendon_optimize_options *options,
-                                 double *radii_out, double *A_out, tendon_optimum *result,
-                                 tendon_error *err) {
+TENDON_API void tendon_best_radii_problem_default(tendon_best_radii_problem *p) {
+    if (!p) return;
+    p->kin = nullptr;
+    p->routing = routing_default();
+    p->r_min = nullptr;
+    p->r_max = nullptr;
+    p->s_min = nullptr;
+    p->s_max = nullptr;
+    p->k = 0;
+    p->Q = nullptr;
+    p->aggregate = TENDON_AGGREGATE_MIN;
+    p->tension_margin = 0.05;
+    p->isotropic_at = -1;
+}
+
+TENDON_API int tendon_best_radii(const tendon_best_radii_problem *problem,
+                                 const tendon_optimize_options *options, double *radii_out,
+                                 double *A_out, tendon_optimum *result, tendon_error *err) {
     if (result) *result = tendon_optimum{};
     return guard(err, [&] {
-        check_kinematics(kin);
-        const int n = kin->n_joints;
-        const Routing R = make_routing(m, n, pattern, share, n_radii);
-        require_task_dim(task_dim(*kin), n);  // as in tendon_best_configuration
-        const int P = R.n_radii;
-        require_ptr(radii_out, "radii_out");
-        require_ptr(result, "result");
+        require_ptr(problem, "problem");
         const tendon_settings st = settings_or_default(nullptr);
-        Vec lo, hi;
-        read_limits(m, s_min, s_max, lo, hi);
-        std::vector<double> rl, rh;
-        read_box(P, r_min, r_max, "r_min", "r_max", rl, rh);
-        for (int p = 0; p < P; ++p)
-            if (!(rl[p] > 0.0))
-                fail(TENDON_E_INVALID_ARGUMENT, format("r_min[%d] = %g must be > 0", p, rl[p]));
-        // NLopt's LN_COBYLA (the polish under isotropy) squares steps of the
-        // size of the box: with r_max = 1e200 they overflow and it never
-        // returns, whatever the evaluation budget (found by fuzzing; NLopt
-        // issues 118, 370). Radii matter only as ratios here.
-        for (int p = 0; p < P; ++p)
-            if (!(rh[p] <= 1e100))
-                fail(TENDON_E_INVALID_ARGUMENT,
-                     format("r_max[%d] = %g must be <= 1e100 (larger boxes overflow the optimiser; "
-                            "only radius ratios matter, so a larger length unit does the same)",
-                            p, rh[p]));
-        if (k < 1) fail(TENDON_E_DIMENSION, format("k = %d configurations: at least one needed", k));
-        if (k > std::numeric_limits<int>::max() / n)
-            fail(TENDON_E_DIMENSION, format("k = %d configurations exceed the int range", k));
-        require_ptr(Q, "Q");
-        require_finite(Q, k * n, "Q", n);
-        if (aggregate != TENDON_AGGREGATE_MIN && aggregate != TENDON_AGGREGATE_MEAN)
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("aggregate = %d must be TENDON_AGGREGATE_MIN (0) or TENDON_AGGREGATE_MEAN (1)",
-                        aggregate));
-        if (!(tension_margin > 0.0 && tension_margin < 1.0))
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("tension_margin = %g must be in (0, 1): min(t)/mean(t)", tension_margin));
-        if (isotropic_at < -1 || isotropic_at >= k)
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("isotropic_at = %d must be -1 (no isotropy) or a configuration index 0..%d",
-                        isotropic_at, k - 1));
-        if (isotropic_at >= 0 && task_dim(*kin) != n)
-            fail(TENDON_E_DIMENSION, "isotropy at a configuration needs a square Jacobian (d = n)");
+        const RadiiProblem p = read_radii_problem(*problem, radii_out, result);
         const tendon_optimize_options opt = read_options(options);
-
-        VaEvaluator va(kin, m, lo, hi, st);
-        RowMat A(m, n);
-        RowMat Jiso;
-        if (isotropic_at >= 0) {
-            Jiso.resize(n, n);
-            evaluate_kinematics(*kin, Q + isotropic_at * n, nullptr, Jiso.data());
-        }
-        // v_a(alpha r) = v_a(r) / alpha while isotropy and the tension margin are
-        // scale-free: every candidate is first scaled down until one radius
-        // meets its lower bound (alpha = min_p r_p / r_min_p >= 1 inside the box).
-        std::vector<double> scaled(P);
-        // r_p / (r_p / r_min_p) rounds to one ulp below r_min_p at times
-        // (3.8749999999999996 for 3.875, found by fuzzing): the radius that
-        // defines alpha is set to its bound exactly and the others are kept
-        // inside their bounds, so the result lies in the box and a second
-        // rescale leaves it unchanged (alpha = 1).
-        auto rescale = [&](const double *r) {
-            double alpha = std::numeric_limits<double>::infinity();
-            int tight = 0;
-            for (int p = 0; p < P; ++p)
-                if (r[p] / rl[p] < alpha) alpha = r[p] / rl[p], tight = p;
-            if (!(alpha > 1.0)) {
-                std::copy(r, r + P, scaled.begin());
-                return scaled.data();
-            }
-            for (int p = 0; p < P; ++p) scaled[p] = std::min(std::max(r[p] / alpha, rl[p]), rh[p]);
-            scaled[tight] = rl[tight];
-            return scaled.data();
-        };
-        // The design value: the aggregate of v_a over the configurations.
-        auto value = [&](const double *r) {
-            R.build(rescale(r), A.data());
-            double agg = aggregate == TENDON_AGGREGATE_MIN ? std::numeric_limits<double>::infinity() : 0.0;
-            for (int c = 0; c < k; ++c) {
-                const double v = va(A.data(), Q + c * n);
-                agg = aggregate == TENDON_AGGREGATE_MIN ? std::min(agg, v) : agg + v / k;
-            }
-            return agg;
-        };
-        // Controllability: margin of the best positive tension vector (0 when none).
-        auto margin = [&](const double *r) {
-            R.build(r, A.data());
-            const CMap Am(A.data(), m, n);
-            if (numerical_rank(Mat(A), st.rank_tol) < n) return 0.0;
-            const TensionResult t = positive_tension(Am, st);
-            return t.exists ? t.margin : 0.0;
-        };
-        auto iso_residual = [&](const double *r) {
-            R.build(r, A.data());
-            return isotropy(CMap(A.data(), m, n), CMap(Jiso.data(), n, n), st).residual;
-        };
-        // Global phase: infeasible radii score below every feasible design.
-        const double scale = value(rh.data()) + 1.0;
-        Objective obj;
-        obj.f = [&](const double *r) {
-            const double mg = margin(r);
-            double f = mg >= tension_margin ? value(r) : -scale * (1.0 + tension_margin - mg);
-            if (isotropic_at >= 0) f -= scale * 10.0 * iso_residual(r);
-            return f;
-        };
-        // With isotropy imposed, the polish is LN_COBYLA under residual <= 1e-9
-        // and margin >= tension_margin.
-        Constraint iso_c{[&](const double *r) { return iso_residual(r) - 1e-9; }, &obj};
-        Constraint tension_c{[&](const double *r) { return tension_margin - margin(r); }, &obj};
-        const bool constrained = isotropic_at >= 0;
-        OptResult o = maximise(obj, rl, rh, opt,
-                               constrained ? std::vector<Constraint *>{&iso_c, &tension_c}
-                                           : std::vector<Constraint *>{});
-        for (int p = 0; p < P; ++p) o.x[p] = std::min(std::max(o.x[p], rl[p]), rh[p]);
-        const double *best = rescale(o.x.data());
-        std::copy(best, best + P, radii_out);
-        R.build(radii_out, A.data());
-        if (A_out) std::copy(A.data(), A.data() + m * n, A_out);
+        RadiiDesign d(p, st);
+        const bool constrained = p.isotropic_at >= 0;
+        OptResult o = search_radii(d, opt);
+        for (int r = 0; r < p.P; ++r) o.x[r] = std::min(std::max(o.x[r], p.rl[r]), p.rh[r]);
+        const double *best = d.rescale(o.x.data());
+        std::copy(best, best + p.P, radii_out);
+        p.R.build(radii_out, d.A.data());
+        if (A_out) std::copy(d.A.data(), d.A.data() + p.m * p.n, A_out);
         write_result(result, o, opt, constrained);
-        result->v_a = value(radii_out);
-        result->tension_margin = margin(radii_out);
-        result->isotropy_residual = isotropic_at >= 0 ? iso_residual(radii_out) : -1.0;
-        result->feasible = result->tension_margin >= tension_margin * (1.0 - 1e-9) &&
-                           (isotropic_at < 0 || result->isotropy_residual <= 1e-8);
-        std::snprintf(result->message, sizeof result->message,
-                      "%s radii: %s v_a = %.10g, tension margin %.3g%s after %d evaluations (%s, %s)",
-                      result->feasible ? "best" : "no feasible",
-                      aggregate == TENDON_AGGREGATE_MIN ? "worst-case" : "mean", result->v_a,
-                      result->tension_margin,
-                      isotropic_at >= 0 ? format(", isotropy residual %.2e", result->isotropy_residual).c_str() : "",
-                      o.evaluations, result->global_algorithm, result->local_algorithm);
+        write_radii_result(result, d, radii_out, o);
     });
 }
 

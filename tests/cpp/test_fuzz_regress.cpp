@@ -7,6 +7,29 @@
 #include <cmath>
 #include <vector>
 
+namespace {
+
+tendon_best_radii_problem radii_problem(const tendon_kinematics &kin, int m, const int *pattern, const int *share,
+                                        int n_radii, const double *r_min, const double *r_max,
+                                        const double *s_max, int k, const double *Q, double margin,
+                                        int isotropic_at) {
+    tendon_best_radii_problem p;
+    tendon_best_radii_problem_default(&p);
+    p.kin = &kin;
+    p.routing = {m, kin.n_joints, pattern, share, n_radii};
+    p.r_min = r_min;
+    p.r_max = r_max;
+    p.s_max = s_max;
+    p.k = k;
+    p.Q = Q;
+    p.aggregate = TENDON_AGGREGATE_MIN;
+    p.tension_margin = margin;
+    p.isotropic_at = isotropic_at;
+    return p;
+}
+
+}  // namespace
+
 // A planar chain of one joint has d = 2 > n = 1: every per-configuration call
 // rejects it, but the map ran and read past the ellipsoid's n singular
 // values (heap-buffer-overflow under ASan; corpus/map/regress_task_dim_above_n).
@@ -33,9 +56,10 @@ TEST(FuzzRegress, OptimisersRejectTaskDimensionAboveJoints) {
     const double r_min[1] = {4.0}, r_max[1] = {7.0}, s_max[1] = {1.0}, Q[1] = {-16.0};
     double radii[1], q[1];
     tendon_optimum res{};
-    EXPECT_STATUS(tendon_best_radii(&planar1, 1, pattern, nullptr, 1, r_min, r_max, nullptr, s_max, 1, Q,
-                                    TENDON_AGGREGATE_MIN, 0.05, -1, nullptr, radii, nullptr, &res, err),
-                  TENDON_E_DIMENSION, "rows but must have 1..n = 1");
+    const tendon_best_radii_problem p = radii_problem(planar1, 1, pattern, nullptr, 1, r_min, r_max, s_max, 1, Q,
+                                                      0.05, -1);
+    EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &res, err), TENDON_E_DIMENSION,
+                  "rows but must have 1..n = 1");
     const double A[2] = {1.0, -1.0}, s2[2] = {1.0, 1.0}, qmin[1] = {0.0}, qmax[1] = {1.0};
     EXPECT_STATUS(tendon_best_configuration(&planar1, 2, A, nullptr, s2, qmin, qmax, nullptr, q, &res, err),
                   TENDON_E_DIMENSION, "rows but must have 1..n = 1");
@@ -56,9 +80,9 @@ TEST(FuzzRegress, BestRadiiStayInsideTheirBounds) {
     double radii[1] = {-7}, A[2];
     tendon_optimum res{};
     tendon_error err{};
-    ASSERT_EQ(tendon_best_radii(&planar, 1, pattern, share, 1, r_min, r_max, nullptr, s_max, 2, Q,
-                                TENDON_AGGREGATE_MIN, 0.05, -1, &o, radii, A, &res, &err),
-              TENDON_OK)
+    const tendon_best_radii_problem p = radii_problem(planar, 1, pattern, share, 1, r_min, r_max, s_max, 2, Q,
+                                                      0.05, -1);
+    ASSERT_EQ(tendon_best_radii(&p, &o, radii, A, &res, &err), TENDON_OK)
         << err.message;
     EXPECT_GE(radii[0], r_min[0]);
     EXPECT_LE(radii[0], r_max[0]);
@@ -73,9 +97,8 @@ TEST(FuzzRegress, BestRadiiStayInsideTheirBounds) {
     for (int evals : {3, 7, 20, 60}) {
         o.global_evaluations = evals;
         o.local_evaluations = evals;
-        ASSERT_EQ(tendon_best_radii(&ex1, 3, p1, nullptr, 5, lo, hi, nullptr, s1, 1, Q1, TENDON_AGGREGATE_MIN,
-                                    0.05, -1, &o, r5, nullptr, &res, &err),
-                  TENDON_OK)
+        const tendon_best_radii_problem p5 = radii_problem(ex1, 3, p1, nullptr, 5, lo, hi, s1, 1, Q1, 0.05, -1);
+        ASSERT_EQ(tendon_best_radii(&p5, &o, r5, nullptr, &res, &err), TENDON_OK)
             << err.message;
         for (int p = 0; p < 5; ++p) {
             EXPECT_GE(r5[p], lo[p]) << evals;
@@ -102,25 +125,25 @@ TEST(FuzzRegress, BestRadiiRejectsBoundsThatHangCobyla) {
     o.seed = 1;
     double radii[2], A[3];
     tendon_optimum res{};
-    EXPECT_STATUS(tendon_best_radii(&finger3, 1, pattern, share, 2, r_min, r_max, nullptr, s_max, 1, Q,
-                                    TENDON_AGGREGATE_MIN, 0.5, 0, &o, radii, A, &res, err),
-                  TENDON_E_INVALID_ARGUMENT, "r_max[0] = 1e+300 must be <= 1e100");
+    const tendon_best_radii_problem p = radii_problem(finger3, 1, pattern, share, 2, r_min, r_max, s_max, 1, Q,
+                                                      0.5, 0);
+    EXPECT_STATUS(tendon_best_radii(&p, &o, radii, A, &res, err), TENDON_E_INVALID_ARGUMENT,
+                  "r_max[0] = 1e+300 must be <= 1e100");
     r_max[0] = 1e100;
     const auto t0 = std::chrono::steady_clock::now();
     tendon_error err{};
-    EXPECT_EQ(tendon_best_radii(&finger3, 1, pattern, share, 2, r_min, r_max, nullptr, s_max, 1, Q,
-                                TENDON_AGGREGATE_MIN, 0.5, 0, &o, radii, A, &res, &err),
-              TENDON_OK)
+    EXPECT_EQ(tendon_best_radii(&p, &o, radii, A, &res, &err), TENDON_OK)
         << err.message;
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
     EXPECT_GE(radii[0], r_min[0]);
     EXPECT_LE(radii[0], r_max[0]);
 }
 
-// fuzz_design (CI seed run): isotropic radii with r_max = 1e300 started Ipopt
-// from radii near 1e299; A^T A overflowed, the NaN Hessian reached MUMPS and
-// it crashed (SEGV in dmumps_mtransw_). Bounds outside [1e-100, 1e100] are
-// now rejected with a message, like tendon_best_radii's.
+// Isotropic radii with r_max = 1e300 started Ipopt from radii near 1e299;
+// A^T A overflowed, the NaN Hessian reached MUMPS and it crashed (SEGV in
+// dmumps_mtransw_; corpus/design/regress_isotropic_radii_huge_bound). Bounds
+// outside [1e-100, 1e100] are now rejected by the rule tendon_best_radii
+// shares, with a message naming the bound.
 TEST(FuzzRegress, IsotropicRadiiRejectsBoundsThatOverflow) {
     const int pattern[6] = {1, 0, -1, 1, -1, -1};
     const double J[4] = {-8.125, -15.875, -16, -15.875};
@@ -130,10 +153,15 @@ TEST(FuzzRegress, IsotropicRadiiRejectsBoundsThatOverflow) {
         else rmin[2] = lo_hi;
         tendon_isotropic_result res{};
         tendon_error err{};
-        const int rc = tendon_isotropic_radii(3, 2, pattern, nullptr, 5, J, nullptr, nullptr, nullptr,
-                                              nullptr, rmin.data(), rmax.data(), nullptr, nullptr, A.data(),
-                                              radii.data(), nullptr, t.data(), &res, &err);
+        tendon_isotropic_problem p;
+        tendon_isotropic_problem_default(&p);
+        p.routing = {3, 2, pattern, nullptr, 5};
+        p.J = J;
+        p.r_min = rmin.data();
+        p.r_max = rmax.data();
+        const int rc = tendon_isotropic_radii(&p, nullptr, A.data(), radii.data(), nullptr, t.data(), &res, &err);
         EXPECT_EQ(rc, TENDON_E_INVALID_ARGUMENT);
-        EXPECT_NE(std::string(err.message).find("must lie in [1e-100, 1e100]"), std::string::npos) << err.message;
+        const char *want = lo_hi > 1 ? "r_max[2] = 1e+300 must be <= 1e100" : "r_min[2] = 1e-300 must be >= 1e-100";
+        EXPECT_NE(std::string(err.message).find(want), std::string::npos) << err.message;
     }
 }

@@ -21,6 +21,18 @@ struct IsoRun {
     std::vector<double> A, radii, t;
 };
 
+// A problem with a fixed J and its own radius per entry (share NULL).
+tendon_isotropic_problem iso_problem(int m, int n, const int *pattern, const int *share, int n_radii,
+                                     const double *J, const double *r_min, const double *r_max) {
+    tendon_isotropic_problem p;
+    tendon_isotropic_problem_default(&p);
+    p.routing = {m, n, pattern, share, n_radii};
+    p.J = J;
+    p.r_min = r_min;
+    p.r_max = r_max;
+    return p;
+}
+
 IsoRun run_iso(int m, int n, const int *pattern, const double *J, double lo, double hi,
                const tendon_isotropic_options *opt = nullptr) {
     int nnz = 0;
@@ -30,9 +42,8 @@ IsoRun run_iso(int m, int n, const int *pattern, const double *J, double lo, dou
     r.radii.resize(nnz);
     r.t.resize(m);
     std::vector<double> rmin(nnz, lo), rmax(nnz, hi);
-    r.rc = tendon_isotropic_radii(m, n, pattern, nullptr, nnz, J, nullptr, nullptr, nullptr, nullptr,
-                                  rmin.data(), rmax.data(), nullptr, opt, r.A.data(), r.radii.data(),
-                                  nullptr, r.t.data(), &r.res, &r.err);
+    const tendon_isotropic_problem p = iso_problem(m, n, pattern, nullptr, nnz, J, rmin.data(), rmax.data());
+    r.rc = tendon_isotropic_radii(&p, opt, r.A.data(), r.radii.data(), nullptr, r.t.data(), &r.res, &r.err);
     return r;
 }
 
@@ -61,6 +72,28 @@ void expect_isotropic(const IsoRun &r, int m, int n, const int *pattern, const d
     EXPECT_GE(rep.tension_margin, 0.05 - 1e-12);
     for (int i = 0; i < m; ++i) EXPECT_NEAR(t[i], r.t[i], 1e-9);
 }
+
+// A struct with 0xDE in every byte: a field its _default function leaves
+// alone keeps the pattern.
+template <class T>
+T sentinel_filled() {
+    T t;
+    std::memset(&t, 0xDE, sizeof t);
+    return t;
+}
+#define EXPECT_FIELD_SET(obj, f)                                                   \
+    do {                                                                           \
+        const auto s_ = sentinel_filled<decltype(obj)>();                          \
+        EXPECT_NE(std::memcmp(&(obj).f, &s_.f, sizeof(obj).f), 0) << #f " kept the sentinel"; \
+    } while (0)
+#define EXPECT_ROUTING_SET(obj)              \
+    do {                                     \
+        EXPECT_FIELD_SET(obj, routing.m);       \
+        EXPECT_FIELD_SET(obj, routing.n);       \
+        EXPECT_FIELD_SET(obj, routing.pattern); \
+        EXPECT_FIELD_SET(obj, routing.share);   \
+        EXPECT_FIELD_SET(obj, routing.n_radii); \
+    } while (0)
 
 std::vector<double> jacobian(const tendon_kinematics &kin, const std::vector<double> &q, int d) {
     std::vector<double> J(d * kin.n_joints);
@@ -97,6 +130,8 @@ TEST(IsotropicRadii, Example1RoutingAt30And135) {
         o.objective = objective;
         IsoRun r = run_iso(3, 2, pattern1, J.data(), 0.5, 5.0, &o);
         expect_isotropic(r, 3, 2, pattern1, J.data(), 0.5, 5.0);
+        EXPECT_EQ(r.res.solver_status, 0);
+        EXPECT_STREQ(r.res.solver_status_name, "Solve_Succeeded");
         EXPECT_EQ(r.res.seed, 0u);
         EXPECT_EQ(r.res.n_starts, 8);
     }
@@ -134,9 +169,8 @@ TEST(IsotropicRadii, SharedRadiiAndFreeLinkLengths) {
     std::vector<double> A(6), radii(2), t(3);
     tendon_isotropic_result res{};
     tendon_error err{};
-    ASSERT_EQ(tendon_isotropic_radii(3, 2, pattern1, share, 2, J.data(), nullptr, nullptr, nullptr,
-                                     nullptr, rmin, rmax, nullptr, nullptr, A.data(), radii.data(),
-                                     nullptr, t.data(), &res, &err),
+    const tendon_isotropic_problem shared = iso_problem(3, 2, pattern1, share, 2, J.data(), rmin, rmax);
+    ASSERT_EQ(tendon_isotropic_radii(&shared, nullptr, A.data(), radii.data(), nullptr, t.data(), &res, &err),
               TENDON_OK)
         << err.message;
     ASSERT_EQ(res.feasible, 1) << res.message;
@@ -148,9 +182,13 @@ TEST(IsotropicRadii, SharedRadiiAndFreeLinkLengths) {
     const double lmin[2] = {5, 5}, lmax[2] = {15, 15};
     std::vector<double> radii5(5), lengths(2);
     const double r5min[5] = {0.5, 0.5, 0.5, 0.5, 0.5}, r5max[5] = {5, 5, 5, 5, 5};
-    ASSERT_EQ(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, nullptr, &kin, q.data(), lmin, lmax,
-                                     r5min, r5max, nullptr, nullptr, A.data(), radii5.data(),
-                                     lengths.data(), t.data(), &res, &err),
+    tendon_isotropic_problem free = iso_problem(3, 2, pattern1, nullptr, 5, nullptr, r5min, r5max);
+    free.kin = &kin;
+    free.q = q.data();
+    free.length_min = lmin;
+    free.length_max = lmax;
+    ASSERT_EQ(tendon_isotropic_radii(&free, nullptr, A.data(), radii5.data(), lengths.data(), t.data(), &res,
+                                     &err),
               TENDON_OK)
         << err.message;
     ASSERT_EQ(res.feasible, 1) << res.message;
@@ -184,38 +222,104 @@ TEST(IsotropicRadii, BadInputs) {
     double A[6], r[5], t[3];
     tendon_isotropic_result res{};
     const int bad[6] = {1, 0, 2, 1, -1, -1};
-    EXPECT_STATUS(tendon_isotropic_radii(3, 2, bad, nullptr, 5, J, nullptr, nullptr, nullptr, nullptr,
-                                         lo, hi, nullptr, nullptr, A, r, nullptr, t, &res, err),
-                  TENDON_E_INVALID_ARGUMENT, "pattern[1][0] = 2");
+    auto call = [&](const tendon_isotropic_problem &p, const tendon_isotropic_options *o, tendon_error *err) {
+        return tendon_isotropic_radii(&p, o, A, r, nullptr, t, &res, err);
+    };
+    EXPECT_STATUS(call(iso_problem(3, 2, bad, nullptr, 5, J, lo, hi), nullptr, err), TENDON_E_INVALID_ARGUMENT,
+                  "pattern[1][0] = 2");
     const double hi_bad[5] = {2, 0.5, 2, 2, 2};
-    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, J, nullptr, nullptr, nullptr,
-                                         nullptr, lo, hi_bad, nullptr, nullptr, A, r, nullptr, t, &res,
-                                         err),
+    EXPECT_STATUS(call(iso_problem(3, 2, pattern1, nullptr, 5, J, lo, hi_bad), nullptr, err),
                   TENDON_E_INVALID_ARGUMENT, "r_max[1] = 0.5");
-    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 4, J, nullptr, nullptr, nullptr,
-                                         nullptr, lo, hi, nullptr, nullptr, A, r, nullptr, t, &res, err),
-                  TENDON_E_DIMENSION, "n_radii = 4");
+    EXPECT_STATUS(call(iso_problem(3, 2, pattern1, nullptr, 4, J, lo, hi), nullptr, err), TENDON_E_DIMENSION,
+                  "n_radii = 4");
     const int share[6] = {0, 0, 0, 7, 0, 1};
-    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, share, 2, J, nullptr, nullptr, nullptr,
-                                         nullptr, lo, hi, nullptr, nullptr, A, r, nullptr, t, &res, err),
+    EXPECT_STATUS(call(iso_problem(3, 2, pattern1, share, 2, J, lo, hi), nullptr, err),
                   TENDON_E_INVALID_ARGUMENT, "share[1][1] = 7");
-    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, nullptr, nullptr, nullptr,
-                                         nullptr, nullptr, lo, hi, nullptr, nullptr, A, r, nullptr, t,
-                                         &res, err),
+    EXPECT_STATUS(call(iso_problem(3, 2, pattern1, nullptr, 5, nullptr, lo, hi), nullptr, err),
                   TENDON_E_NULL_ARGUMENT, "J");
     tendon_isotropic_options o;
     tendon_isotropic_options_default(&o);
     o.tension_margin = 1.5;
-    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, nullptr, 5, J, nullptr, nullptr, nullptr,
-                                         nullptr, lo, hi, nullptr, &o, A, r, nullptr, t, &res, err),
-                  TENDON_E_INVALID_ARGUMENT, "tension_margin");
+    EXPECT_STATUS(call(iso_problem(3, 2, pattern1, nullptr, 5, J, lo, hi), &o, err), TENDON_E_INVALID_ARGUMENT,
+                  "tension_margin");
     // One radius for 3 + 2 + 1 equality constraints: Ipopt's own status comes back.
     const int share1[6] = {0, 0, 0, 0, 0, 0};
     const double one[1] = {1}, two[1] = {2};
-    EXPECT_STATUS(tendon_isotropic_radii(3, 2, pattern1, share1, 1, J, nullptr, nullptr, nullptr,
-                                         nullptr, one, two, nullptr, nullptr, A, r, nullptr, t, &res,
-                                         err),
-                  TENDON_E_OPTIMIZER, "Not_Enough_Degrees_Of_Freedom");
+    EXPECT_STATUS(call(iso_problem(3, 2, pattern1, share1, 1, J, one, two), nullptr, err), TENDON_E_OPTIMIZER,
+                  "Not_Enough_Degrees_Of_Freedom");
+}
+
+TEST(IsotropicRadii, NullProblemIsAnErrorNotACrash) {
+    double A[6], r[5], t[3];
+    tendon_isotropic_result res{};
+    EXPECT_STATUS(tendon_isotropic_radii(nullptr, nullptr, A, r, nullptr, t, &res, err), TENDON_E_NULL_ARGUMENT,
+                  "problem is NULL");
+    // The defaults alone are not a problem: the routing must be set.
+    tendon_isotropic_problem p;
+    tendon_isotropic_problem_default(&p);
+    EXPECT_STATUS(tendon_isotropic_radii(&p, nullptr, A, r, nullptr, t, &res, err), TENDON_E_DIMENSION,
+                  "n = 0");
+    tendon_isotropic_problem_default(nullptr);  // a no-op, like the options' default
+}
+
+TEST(IsotropicRadii, RadiusBoundsFollowTheSharedRule) {
+    const double J[4] = {1, 0, 0, 1};
+    double A[6], r[5], t[3];
+    tendon_isotropic_result res{};
+    std::vector<double> lo(5, 1.0), hi(5, 2.0);
+    auto call = [&](tendon_error *err) {
+        const tendon_isotropic_problem p = iso_problem(3, 2, pattern1, nullptr, 5, J, lo.data(), hi.data());
+        return tendon_isotropic_radii(&p, nullptr, A, r, nullptr, t, &res, err);
+    };
+    lo[2] = 0;
+    EXPECT_STATUS(call(err), TENDON_E_INVALID_ARGUMENT, "r_min[2] = 0 must be >= 1e-100");
+    lo[2] = 1;
+    hi[4] = 1e101;
+    EXPECT_STATUS(call(err), TENDON_E_INVALID_ARGUMENT, "r_max[4] = 1e+101 must be <= 1e100");
+    hi[4] = std::nan("");
+    EXPECT_STATUS(call(err), TENDON_E_NOT_FINITE, "r_max[4] = nan");
+    hi[4] = 2;
+    lo[3] = 3;
+    EXPECT_STATUS(call(err), TENDON_E_INVALID_ARGUMENT, "r_min[3] = 3 must be <= r_max[3] = 2");
+}
+
+TEST(IsotropicRadii, ProblemDefaultSetsEveryField) {
+    tendon_isotropic_problem p = sentinel_filled<tendon_isotropic_problem>();
+    tendon_isotropic_problem_default(&p);
+    EXPECT_ROUTING_SET(p);
+    EXPECT_FIELD_SET(p, J);
+    EXPECT_FIELD_SET(p, kin);
+    EXPECT_FIELD_SET(p, q);
+    EXPECT_FIELD_SET(p, length_min);
+    EXPECT_FIELD_SET(p, length_max);
+    EXPECT_FIELD_SET(p, r_min);
+    EXPECT_FIELD_SET(p, r_max);
+    EXPECT_FIELD_SET(p, r_nominal);
+    EXPECT_EQ(p.routing.pattern, nullptr);
+    EXPECT_EQ(p.r_nominal, nullptr);
+}
+
+TEST(IsotropicRadii, ResultCarriesIpoptStatusName) {
+    tendon_kinematics kin{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()};
+    const auto J = jacobian(kin, paper::ex1_q, 2);
+    // A start stopped by its iteration cap: status -1 by its name.
+    tendon_isotropic_options o;
+    tendon_isotropic_options_default(&o);
+    o.max_iter = 1;
+    o.n_starts = 1;
+    IsoRun capped = run_iso(3, 2, pattern1, J.data(), 0.5, 5.0, &o);
+    ASSERT_EQ(capped.rc, TENDON_OK) << capped.err.message;
+    EXPECT_EQ(capped.res.solver_status, -1);
+    EXPECT_STREQ(capped.res.solver_status_name, "Maximum_Iterations_Exceeded");
+    // On an error nothing is claimed.
+    const double one[1] = {1}, two[1] = {2};
+    const int share1[6] = {0, 0, 0, 0, 0, 0};
+    const tendon_isotropic_problem p = iso_problem(3, 2, pattern1, share1, 1, J.data(), one, two);
+    tendon_isotropic_result res;
+    std::memset(&res, 0xDE, sizeof res);
+    EXPECT_EQ(tendon_isotropic_radii(&p, nullptr, nullptr, nullptr, nullptr, nullptr, &res, nullptr),
+              TENDON_E_OPTIMIZER);
+    EXPECT_STREQ(res.solver_status_name, "");
 }
 
 // ---------------------------------------------------------------- NLopt --
@@ -322,10 +426,18 @@ TEST(BestRadii, Example2BeatsThePaperRadiiAndKeepsConstraints) {
     tendon_error err{};
     // A_k's radii lie in the box, with tension margin 1 and isotropy at ex2_q.
     for (int iso : {-1, 0}) {
-        ASSERT_EQ(tendon_best_radii(&kin, 4, pattern2, nullptr, 9, lo, hi, nullptr,
-                                    paper::ex2_smax.data(), 1, paper::ex2_q.data(),
-                                    TENDON_AGGREGATE_MIN, 0.2, iso, nullptr, radii, A, &r, &err),
-                  TENDON_OK)
+        tendon_best_radii_problem p;
+        tendon_best_radii_problem_default(&p);
+        p.kin = &kin;
+        p.routing = {4, 3, pattern2, nullptr, 9};
+        p.r_min = lo;
+        p.r_max = hi;
+        p.s_max = paper::ex2_smax.data();
+        p.k = 1;
+        p.Q = paper::ex2_q.data();
+        p.tension_margin = 0.2;
+        p.isotropic_at = iso;
+        ASSERT_EQ(tendon_best_radii(&p, nullptr, radii, A, &r, &err), TENDON_OK)
             << err.message;
         EXPECT_EQ(r.feasible, 1) << r.message;
         EXPECT_GE(r.v_a, paper::exact_va()) << r.message;
@@ -341,4 +453,76 @@ TEST(BestRadii, Example2BeatsThePaperRadiiAndKeepsConstraints) {
             EXPECT_STREQ(r.local_algorithm, "LN_COBYLA");
         }
     }
+}
+
+TEST(BestRadii, ProblemDefaultSetsEveryField) {
+    tendon_best_radii_problem p = sentinel_filled<tendon_best_radii_problem>();
+    tendon_best_radii_problem_default(&p);
+    EXPECT_FIELD_SET(p, kin);
+    EXPECT_ROUTING_SET(p);
+    EXPECT_FIELD_SET(p, r_min);
+    EXPECT_FIELD_SET(p, r_max);
+    EXPECT_FIELD_SET(p, s_min);
+    EXPECT_FIELD_SET(p, s_max);
+    EXPECT_FIELD_SET(p, k);
+    EXPECT_FIELD_SET(p, Q);
+    EXPECT_FIELD_SET(p, aggregate);
+    EXPECT_FIELD_SET(p, tension_margin);
+    EXPECT_FIELD_SET(p, isotropic_at);
+    EXPECT_EQ(p.aggregate, TENDON_AGGREGATE_MIN);
+    EXPECT_EQ(p.tension_margin, 0.05);
+    EXPECT_EQ(p.isotropic_at, -1);
+    EXPECT_EQ(p.s_min, nullptr);
+}
+
+TEST(BestRadii, OptionsDefaultSetsEveryField) {
+    tendon_optimize_options o = sentinel_filled<tendon_optimize_options>();
+    tendon_optimize_options_default(&o);
+    EXPECT_FIELD_SET(o, global_algorithm);
+    EXPECT_FIELD_SET(o, local_algorithm);
+    EXPECT_FIELD_SET(o, global_evaluations);
+    EXPECT_FIELD_SET(o, local_evaluations);
+    EXPECT_FIELD_SET(o, xtol_rel);
+    EXPECT_FIELD_SET(o, seed);
+}
+
+TEST(BestRadii, BadInputs) {
+    tendon_kinematics kin{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()};
+    const double smax[3] = {1, 1, 1};
+    std::vector<double> lo(5, 0.5), hi(5, 3.0);
+    double radii[5];
+    tendon_optimum r{};
+    tendon_best_radii_problem p;
+    tendon_best_radii_problem_default(&p);
+    p.kin = &kin;
+    p.routing = {3, 2, pattern1, nullptr, 5};
+    p.r_min = lo.data();
+    p.r_max = hi.data();
+    p.s_max = smax;
+    p.k = 1;
+    p.Q = paper::ex1_q.data();
+    EXPECT_STATUS(tendon_best_radii(nullptr, nullptr, radii, nullptr, &r, err), TENDON_E_NULL_ARGUMENT,
+                  "problem is NULL");
+    // The shared radius-bound rule, then NLopt's box of positive width.
+    lo[2] = 0;
+    EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "r_min[2] = 0 must be >= 1e-100");
+    lo[2] = 4;
+    EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "r_min[2] = 4 must be <= r_max[2] = 3");
+    lo[2] = 3;
+    EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "r_min[2] = 3 must be < r_max[2] = 3");
+    lo[2] = 0.5;
+    const int pattern3[9] = {1, 0, 0, -1, 1, 0, -1, -1, 1};  // 3 x 3, for a 2-joint finger
+    p.routing = {3, 3, pattern3, nullptr, 6};
+    EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &r, err), TENDON_E_DIMENSION,
+                  "routing.n = 3 columns but the kinematics has 2 joints");
+    p.routing = {3, 2, pattern1, nullptr, 5};
+    p.isotropic_at = 1;
+    EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "isotropic_at = 1");
+    p.isotropic_at = -1;
+    p.k = 0;
+    EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &r, err), TENDON_E_DIMENSION, "k = 0");
 }

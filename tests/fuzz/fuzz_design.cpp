@@ -223,15 +223,27 @@ void fuzz_isotropic(Bytes &in) {
         lengths(static_cast<size_t>(std::max(f.np, 1)), -7.0), t_out(static_cast<size_t>(m), -7.0);
     tendon_isotropic_result res;
     tendon_error err{};
-    const int rc = tendon_isotropic_radii(
-        m, n, R.pattern.data(), R.use_share ? R.share.data() : nullptr, R.n_radii, J.data(),
-        use_kin ? &f.kin : nullptr, q.data(), free_lengths ? lmin.data() : nullptr,
-        free_lengths ? lmax.data() : nullptr, rmin.data(), rmax.data(), use_nom ? rnom.data() : nullptr,
-        &o, A_out.data(), radii.data(), lengths.data(), t_out.data(), &res, &err);
+    tendon_isotropic_problem prob;
+    tendon_isotropic_problem_default(&prob);
+    prob.routing = {m, n, R.pattern.data(), R.use_share ? R.share.data() : nullptr, R.n_radii};
+    prob.J = J.data();
+    prob.kin = use_kin ? &f.kin : nullptr;
+    prob.q = q.data();
+    prob.length_min = free_lengths ? lmin.data() : nullptr;
+    prob.length_max = free_lengths ? lmax.data() : nullptr;
+    prob.r_min = rmin.data();
+    prob.r_max = rmax.data();
+    prob.r_nominal = use_nom ? rnom.data() : nullptr;
+    const int rc = tendon_isotropic_radii(&prob, &o, A_out.data(), radii.data(), lengths.data(), t_out.data(),
+                                          &res, &err);
     check_design_status(rc, err, "tendon_isotropic_radii");
     if (rc != TENDON_OK) return;
     if (verbose()) std::fprintf(stderr, "result: %s\n", res.message);
     FUZZ_CHECK(terminated(res.message, sizeof res.message) && res.message[0], "result message empty");
+    FUZZ_CHECK(terminated(res.solver_status_name, sizeof res.solver_status_name) && res.solver_status_name[0] &&
+                   std::strcmp(res.solver_status_name, "unknown") != 0,
+               "solver_status_name '%.*s' for status %d", int(sizeof res.solver_status_name),
+               res.solver_status_name, res.solver_status);
     FUZZ_CHECK(res.feasible == 0 || res.feasible == 1, "feasible = %d", res.feasible);
     FUZZ_CHECK(res.n_starts == o.n_starts && res.best_start >= -1 && res.best_start < o.n_starts,
                "best_start %d of %d", res.best_start, res.n_starts);
@@ -355,9 +367,20 @@ void fuzz_best_radii(Bytes &in) {
     std::vector<double> radii(static_cast<size_t>(P), -7.0), A_out(static_cast<size_t>(m) * n, -7.0);
     tendon_optimum res;
     tendon_error err{};
-    const int rc = tendon_best_radii(&f.kin, m, R.pattern.data(), R.use_share ? R.share.data() : nullptr,
-                                     R.n_radii, rmin.data(), rmax.data(), s_min, hi.data(), k, Q.data(),
-                                     aggregate, margin, iso_at, &o, radii.data(), A_out.data(), &res, &err);
+    tendon_best_radii_problem prob;
+    tendon_best_radii_problem_default(&prob);
+    prob.kin = &f.kin;
+    prob.routing = {m, n, R.pattern.data(), R.use_share ? R.share.data() : nullptr, R.n_radii};
+    prob.r_min = rmin.data();
+    prob.r_max = rmax.data();
+    prob.s_min = s_min;
+    prob.s_max = hi.data();
+    prob.k = k;
+    prob.Q = Q.data();
+    prob.aggregate = aggregate;
+    prob.tension_margin = margin;
+    prob.isotropic_at = iso_at;
+    const int rc = tendon_best_radii(&prob, &o, radii.data(), A_out.data(), &res, &err);
     check_design_status(rc, err, "tendon_best_radii");
     if (rc != TENDON_OK) return;
     if (verbose()) std::fprintf(stderr, "result: %s\n", res.message);

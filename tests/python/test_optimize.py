@@ -4,6 +4,7 @@ radii, thread safety, and errors as TendonError."""
 
 from __future__ import annotations
 
+import re
 import threading
 
 import numpy as np
@@ -50,6 +51,15 @@ def test_example1_isotropic_set_passes_independent_check(ex1):
         independent_check(res, J, PATTERN1, 0.5, 5.0)
     # The paper's A_k1 is one of the isotropic sets of this routing.
     assert tendon.isotropy(ex1["A_k1"], J).residual < 1e-12
+
+
+def test_solver_status_name_comes_from_the_library(ex1):
+    """The Ipopt status name is the C result's, for any status (no table in Python)."""
+    J = tendon.planar_jacobian(ex1["lengths"], ex1["q"])
+    res = tendon.isotropic_radii(J, PATTERN1, 0.5, 5.0, n_starts=1, max_iter=1)
+    assert res.solver_status == -1
+    assert res.solver_status_name == "Maximum_Iterations_Exceeded"
+    assert not hasattr(tendon.optimize, "_IPOPT_STATUS")
 
 
 def test_nominal_objective_returns_nominal_when_it_is_isotropic(ex1):
@@ -181,6 +191,9 @@ def test_concurrent_threads_match_serial(ex1, ex2):
 @pytest.mark.parametrize("call, message", [
     (lambda J: tendon.isotropic_radii(J, [[1, 0], [2, 1], [-1, -1]], 0.5, 5), "pattern"),
     (lambda J: tendon.isotropic_radii(J, PATTERN1, 2.0, 1.0), "r_min[0] = 2"),
+    (lambda J: tendon.isotropic_radii(J, PATTERN1, 1e-101, 1.0), "r_min[0] = 1e-101 must be >= 1e-100"),
+    (lambda J: tendon.best_radii(("planar", [10, 7]), PATTERN1, 0.5, 1e101, [1, 1, 1], [[0.5, 2]]),
+     "r_max[0] = 1e+101 must be <= 1e100"),
     (lambda J: tendon.isotropic_radii(J, PATTERN1, [0.5, 0.5], 5), "r_min has 2 entries"),
     (lambda J: tendon.isotropic_radii(J, PATTERN1, 0.5, 5, objective="fast"), "objective"),
     (lambda J: tendon.isotropic_radii(J, PATTERN1, 0.5, 5, share="tendon"), "share"),
@@ -203,7 +216,7 @@ def test_concurrent_threads_match_serial(ex1, ex2):
 def test_bad_inputs_raise_tendon_error(ex1, call, message):
     """Input errors name the problem; Ipopt's failures carry its status name."""
     J = tendon.planar_jacobian(ex1["lengths"], ex1["q"])
-    with pytest.raises(tendon.TendonError, match=message.replace("[", r"\[").replace("]", r"\]")):
+    with pytest.raises(tendon.TendonError, match=re.escape(message)):
         call(J)
 
 

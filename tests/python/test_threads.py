@@ -107,8 +107,9 @@ def test_every_public_function_is_exercised():
         "tendon_structure_analyze", "tendon_coordination", "tendon_task_dim", "tendon_jacobian",
         "tendon_tip_position", "tendon_velocity_ellipsoid", "tendon_isotropy",
         "tendon_tendon_polytope", "tendon_velocity_polytope", "tendon_dexterous_velocity",
-        "tendon_isotropic_options_default", "tendon_isotropic_radii",
-        "tendon_optimize_options_default", "tendon_best_configuration", "tendon_best_radii",
+        "tendon_isotropic_problem_default", "tendon_isotropic_options_default",
+        "tendon_isotropic_radii", "tendon_optimize_options_default", "tendon_best_configuration",
+        "tendon_best_radii_problem_default", "tendon_best_radii",
         "tendon_dexterity_map",
     }
     missing = set(_ffi.SIGNATURES) - exercised

@@ -311,11 +311,69 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
                                     double *isotropy_residual, tendon_error *err);
 
 /* ------------------------------------------------------------------------ */
+/* Routing: shared by the isotropic synthesis and the best radii            */
+/* ------------------------------------------------------------------------ */
+
+/**
+ * A routing: which joints each tendon wraps, in which sense, and which pulley
+ * radius each wrap uses. A is then built from radii r as
+ * A[i][j] = pattern[i][j] * r[share[i][j]] (0 where pattern[i][j] == 0).
+ * The caller owns pattern and share; they are read during the call only.
+ */
+typedef struct tendon_routing {
+    int m;              /**< number of tendons (rows of A), 1..64; default 0 (must be set) */
+    int n;              /**< number of joints (columns of A), 1..64; default 0 (must be set) */
+    const int *pattern; /**< m x n ints, row-major: the sign of each entry of A, +1/-1/0
+                             (zeros stay zero); default NULL (must be set) */
+    const int *share;   /**< NULL (default): each non-zero entry has its own radius, numbered
+                             row-major; or m x n ints, row-major, radius indices 0..n_radii-1
+                             (entries sharing a pulley share an index; ignored at zeros) */
+    int n_radii;        /**< number of distinct radii: the non-zeros of pattern when share is
+                             NULL, otherwise every index 0..n_radii-1 must be used; default 0 */
+} tendon_routing;
+
+/* ------------------------------------------------------------------------ */
 /* Isotropic radius synthesis (Ipopt)                                       */
 /* ------------------------------------------------------------------------ */
 
 #define TENDON_ISO_NOMINAL 0        /**< minimise sum_p ((r_p - r_nominal_p) / r_nominal_p)^2 */
 #define TENDON_ISO_MIN_MAX_RADIUS 1 /**< minimise the largest radius max_p r_p */
+
+/**
+ * Radius bounds, in both tendon_isotropic_radii and tendon_best_radii:
+ * finite, 1e-100 <= r_min[p] <= r_max[p] <= 1e100 [L] (the best radii also
+ * need r_min[p] < r_max[p]: NLopt searches a box of positive width). Only
+ * radius ratios matter, so a different length unit brings any design inside.
+ */
+#define TENDON_RADIUS_MIN 1e-100
+#define TENDON_RADIUS_MAX 1e100
+
+/**
+ * The isotropic synthesis problem. Fill it with
+ * tendon_isotropic_problem_default, then set the routing, the radius bounds
+ * and either J or kin and q. Every pointer is caller-owned and read during
+ * the call only.
+ */
+typedef struct tendon_isotropic_problem {
+    tendon_routing routing;          /**< the routing; routing.m >= routing.n + 1 */
+    const double *J;                 /**< n x n Jacobian, row-major [L/rad]; used when kin is NULL;
+                                          default NULL */
+    const tendon_kinematics *kin;    /**< NULL (default: J is used), or the model giving
+                                          J = J(kin, q); its task dimension must equal n */
+    const double *q;                 /**< n joint angles [rad] when kin is given; default NULL */
+    const double *length_min;        /**< NULL (default: link lengths fixed at kin->params), or
+                                          the lower bounds of free link lengths [L]: 3 for
+                                          finger3, n for planar (not DH); with length_max */
+    const double *length_max;        /**< upper bounds of the free link lengths [L]; default NULL;
+                                          length bounds follow the radius bounds' rule */
+    const double *r_min;             /**< n_radii lower radius bounds [L]; default NULL (must be set) */
+    const double *r_max;             /**< n_radii upper radius bounds [L]; default NULL (must be set) */
+    const double *r_nominal;         /**< NULL (default: the midpoints of the bounds), or n_radii
+                                          radii > 0 [L] that TENDON_ISO_NOMINAL stays close to */
+} tendon_isotropic_problem;
+
+/** Fill every field of *p with its default (zero sizes, NULL pointers). */
+TENDON_API void tendon_isotropic_problem_default(tendon_isotropic_problem *p);
 
 typedef struct tendon_isotropic_options {
     int objective;          /**< TENDON_ISO_NOMINAL (default) or TENDON_ISO_MIN_MAX_RADIUS */
@@ -329,6 +387,8 @@ typedef struct tendon_isotropic_options {
 /** Fill every field of *o with its default. */
 TENDON_API void tendon_isotropic_options_default(tendon_isotropic_options *o);
 
+#define TENDON_SOLVER_STATUS_NAME_SIZE 64
+
 typedef struct tendon_isotropic_result {
     int feasible;           /**< 1: the returned set passed the independent check; 0: none found */
     double c;               /**< fingertip speed per unit tendon-speed norm of the returned set */
@@ -339,40 +399,33 @@ typedef struct tendon_isotropic_result {
     int n_starts;           /**< starts run */
     unsigned seed;          /**< seed used */
     int solver_status;      /**< Ipopt ApplicationReturnStatus of that start (0 = Solve_Succeeded) */
+    char solver_status_name[TENDON_SOLVER_STATUS_NAME_SIZE]; /**< its enumerator name, e.g.
+                                 "Solve_Succeeded", "Infeasible_Problem_Detected"; "unknown" for a
+                                 value that is not an ApplicationReturnStatus of Ipopt 3.11 */
     int iterations;         /**< Ipopt iterations over all starts */
     char message[TENDON_MESSAGE_SIZE]; /**< what happened, e.g. "no isotropic radius set in these bounds ..." */
 } tendon_isotropic_result;
 
 /**
- * Pulley radii r (in [r_min, r_max]) for a fixed routing such that
- * c^2 A^T A = J^T J (eq. 10) for some c > 0 and some tension vector t > 0 with
- * A^T t = 0 has min(t)/mean(t) >= options.tension_margin.
- *   pattern: m x n ints (row-major) of +1/-1/0, the signs of A (zeros stay zero).
- *   share: NULL (each non-zero entry its own radius, numbered row-major; then
- *     n_radii must equal the number of non-zeros) or m x n radius indices
- *     0..n_radii-1 (entries sharing a pulley share an index; ignored at zeros).
- *   J: n x n row-major Jacobian, used when kin is NULL. Otherwise J = J(kin, q)
- *     (task dimension must equal n), and when length_min/length_max are given
- *     (3 for finger3, n for planar; not DH) the link lengths are unknowns too,
- *     started from kin->params.
- *   r_min, r_max, r_nominal: n_radii each [L], bounds within [1e-100, 1e100]; r_nominal NULL = midpoints.
- * Outputs (each optional): A_out (m x n), radii_out (n_radii), lengths_out
- * (the link lengths used), tension_out (m, tendon_structure_analyze's vector,
+ * Pulley radii r (in [r_min, r_max]) for the fixed routing of *problem such
+ * that c^2 A^T A = J^T J (eq. 10) for some c > 0 and some tension vector t > 0
+ * with A^T t = 0 has min(t)/mean(t) >= options.tension_margin. With
+ * problem->length_min/length_max the link lengths are unknowns too, started
+ * from kin->params. problem NULL fails with TENDON_E_NULL_ARGUMENT; options
+ * NULL means the defaults.
+ * Outputs (each optional): A_out (m x n, row-major), radii_out (n_radii),
+ * lengths_out (the link lengths used: 3 for finger3, n for planar, none for
+ * DH or a given J), tension_out (m, tendon_structure_analyze's vector,
  * smallest entry 1). When no set is feasible they hold the start of smallest
  * residual and result->feasible = 0: "none in these bounds" is an outcome, not
  * an error. Every returned set is verified independently (tendon_isotropy,
  * positive tension analysis) before feasible is set. Ipopt failures (invalid
- * problem, callback errors) return TENDON_E_OPTIMIZER with Ipopt's status.
+ * problem, callback errors) return TENDON_E_OPTIMIZER with Ipopt's status name.
  * Ipopt 3.11 with MUMPS is not thread-safe: solves are serialised by one
  * internal mutex, so concurrent calls are safe but their Ipopt solves do not
  * run in parallel.
  */
-TENDON_API int tendon_isotropic_radii(int m, int n, const int *pattern, const int *share,
-                                      int n_radii, const double *J,
-                                      const tendon_kinematics *kin, const double *q,
-                                      const double *length_min, const double *length_max,
-                                      const double *r_min, const double *r_max,
-                                      const double *r_nominal,
+TENDON_API int tendon_isotropic_radii(const tendon_isotropic_problem *problem,
                                       const tendon_isotropic_options *options, double *A_out,
                                       double *radii_out, double *lengths_out,
                                       double *tension_out, tendon_isotropic_result *result,
@@ -435,25 +488,46 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
 #define TENDON_AGGREGATE_MEAN 1 /**< mean v_a over the configurations */
 
 /**
- * Radii (routing pattern/share as in tendon_isotropic_radii, bounds
- * 0 < r_min < r_max <= 1e100: n_radii each [L]) maximising the worst-case or mean v_a over the k
- * configurations Q (k x n row-major, rad), keeping a positive tension vector
- * with min(t)/mean(t) >= tension_margin and, when isotropic_at >= 0, isotropy
- * at configuration Q[isotropic_at] (residual <= 1e-8; the polish is then
- * LN_COBYLA with both as constraints). radii_out: n_radii; A_out (m x n) optional.
+ * The best radii problem. Fill it with tendon_best_radii_problem_default,
+ * then set kin, the routing (routing.n = kin->n_joints), the radius bounds,
+ * the speed limits and the configurations. Every pointer is caller-owned and
+ * read during the call only.
+ */
+typedef struct tendon_best_radii_problem {
+    const tendon_kinematics *kin; /**< the finger's model, task dimension d <= n; default NULL */
+    tendon_routing routing;       /**< the routing; routing.n must equal kin->n_joints */
+    const double *r_min;          /**< n_radii lower radius bounds [L]; default NULL (must be set) */
+    const double *r_max;          /**< n_radii upper radius bounds [L], each > r_min; default NULL */
+    const double *s_min;          /**< NULL (default: -s_max) or m lower tendon speed limits [L/s] */
+    const double *s_max;          /**< m upper tendon speed limits [L/s]; default NULL (must be set) */
+    int k;                        /**< number of configurations, >= 1; default 0 (must be set) */
+    const double *Q;              /**< k x n joint angles, row-major [rad]; default NULL */
+    int aggregate;                /**< TENDON_AGGREGATE_MIN (default) or TENDON_AGGREGATE_MEAN */
+    double tension_margin;        /**< required min(t)/mean(t) of a tension vector, in (0,1);
+                                       default 0.05 */
+    int isotropic_at;             /**< -1 (default): no isotropy; otherwise a configuration index
+                                       0..k-1 at which isotropy is imposed (needs d = n) */
+} tendon_best_radii_problem;
+
+/** Fill every field of *p with its default (zero sizes, NULL pointers, see the fields). */
+TENDON_API void tendon_best_radii_problem_default(tendon_best_radii_problem *p);
+
+/**
+ * Radii within the bounds (the rule of TENDON_RADIUS_MIN, with r_min < r_max)
+ * maximising the worst-case or mean v_a over the k configurations Q, keeping
+ * a positive tension vector with min(t)/mean(t) >= tension_margin and, when
+ * isotropic_at >= 0, isotropy at configuration Q[isotropic_at] (residual <=
+ * 1e-8; the polish is then LN_COBYLA with both as constraints).
+ * problem NULL fails with TENDON_E_NULL_ARGUMENT; options NULL means the
+ * defaults. radii_out: n_radii; A_out (m x n, row-major) optional.
  * result->feasible tells whether the constraints hold at the returned radii.
  * v_a scales as 1/r while isotropy and the tension margin do not depend on the
  * scale of r, so every candidate is scaled down until a radius meets its
- * lower bound: the optimiser searches over radius ratios. The kinematics
- * must have d <= n (as for tendon_dexterous_velocity).
+ * lower bound: the optimiser searches over radius ratios.
  */
-TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int *pattern,
-                                 const int *share, int n_radii, const double *r_min,
-                                 const double *r_max, const double *s_min, const double *s_max,
-                                 int k, const double *Q, int aggregate, double tension_margin,
-                                 int isotropic_at, const tendon_optimize_options *options,
-                                 double *radii_out, double *A_out, tendon_optimum *result,
-                                 tendon_error *err);
+TENDON_API int tendon_best_radii(const tendon_best_radii_problem *problem,
+                                 const tendon_optimize_options *options, double *radii_out,
+                                 double *A_out, tendon_optimum *result, tendon_error *err);
 
 #ifdef __cplusplus
 }

@@ -111,6 +111,30 @@ class Polytope(C.Structure):
     ]
 
 
+class Routing(C.Structure):
+    _fields_ = [
+        ("m", C.c_int),
+        ("n", C.c_int),
+        ("pattern", C.c_void_p),
+        ("share", C.c_void_p),
+        ("n_radii", C.c_int),
+    ]
+
+
+class IsotropicProblem(C.Structure):
+    _fields_ = [
+        ("routing", Routing),
+        ("J", C.c_void_p),
+        ("kin", C.c_void_p),
+        ("q", C.c_void_p),
+        ("length_min", C.c_void_p),
+        ("length_max", C.c_void_p),
+        ("r_min", C.c_void_p),
+        ("r_max", C.c_void_p),
+        ("r_nominal", C.c_void_p),
+    ]
+
+
 class IsotropicOptions(C.Structure):
     _fields_ = [
         ("objective", C.c_int),
@@ -133,6 +157,7 @@ class IsotropicResult(C.Structure):
         ("n_starts", C.c_int),
         ("seed", C.c_uint),
         ("solver_status", C.c_int),
+        ("solver_status_name", C.c_char * 64),
         ("iterations", C.c_int),
         ("message", C.c_char * 256),
     ]
@@ -146,6 +171,22 @@ class OptimizeOptions(C.Structure):
         ("local_evaluations", C.c_int),
         ("xtol_rel", C.c_double),
         ("seed", C.c_uint),
+    ]
+
+
+class BestRadiiProblem(C.Structure):
+    _fields_ = [
+        ("kin", C.c_void_p),
+        ("routing", Routing),
+        ("r_min", C.c_void_p),
+        ("r_max", C.c_void_p),
+        ("s_min", C.c_void_p),
+        ("s_max", C.c_void_p),
+        ("k", C.c_int),
+        ("Q", C.c_void_p),
+        ("aggregate", C.c_int),
+        ("tension_margin", C.c_double),
+        ("isotropic_at", C.c_int),
     ]
 
 
@@ -198,19 +239,19 @@ SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "tendon_dexterous_velocity": (
         C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
                   C.POINTER(C.c_double), C.POINTER(C.c_int), _ERR]),
+    "tendon_isotropic_problem_default": (None, [C.POINTER(IsotropicProblem)]),
     "tendon_isotropic_options_default": (None, [C.POINTER(IsotropicOptions)]),
     "tendon_isotropic_radii": (
-        C.c_int, [C.c_int, C.c_int, _int_p, _opt_int, C.c_int, _opt_dbl, C.c_void_p, _opt_dbl,
-                  _opt_dbl, _opt_dbl, _dbl_p, _dbl_p, _opt_dbl, C.POINTER(IsotropicOptions),
-                  _dbl_p, _dbl_p, _opt_dbl, _dbl_p, C.POINTER(IsotropicResult), _ERR]),
+        C.c_int, [C.POINTER(IsotropicProblem), C.POINTER(IsotropicOptions), _dbl_p, _dbl_p,
+                  _opt_dbl, _dbl_p, C.POINTER(IsotropicResult), _ERR]),
     "tendon_optimize_options_default": (None, [C.POINTER(OptimizeOptions)]),
     "tendon_best_configuration": (
         C.c_int, [C.POINTER(Kinematics), C.c_int, _dbl_p, _opt_dbl, _dbl_p, _dbl_p, _dbl_p,
                   C.POINTER(OptimizeOptions), _dbl_p, C.POINTER(Optimum), _ERR]),
+    "tendon_best_radii_problem_default": (None, [C.POINTER(BestRadiiProblem)]),
     "tendon_best_radii": (
-        C.c_int, [C.POINTER(Kinematics), C.c_int, _int_p, _opt_int, C.c_int, _dbl_p, _dbl_p,
-                  _opt_dbl, _dbl_p, C.c_int, _dbl_p, C.c_int, C.c_double, C.c_int,
-                  C.POINTER(OptimizeOptions), _dbl_p, _dbl_p, C.POINTER(Optimum), _ERR]),
+        C.c_int, [C.POINTER(BestRadiiProblem), C.POINTER(OptimizeOptions), _dbl_p, _dbl_p,
+                  C.POINTER(Optimum), _ERR]),
     "tendon_dexterity_map": (
         C.c_int, [C.POINTER(Kinematics), C.c_int, _dbl_p, _opt_dbl, _opt_dbl, C.c_int, _opt_dbl,
                   C.c_int, _SET, _opt_dbl, _opt_dbl, _opt_dbl, _opt_dbl, _ERR]),

@@ -28,12 +28,6 @@ from . import _ffi
 from .errors import TendonError
 from .kinematics import KinematicsSpec, Model
 
-_IPOPT_STATUS = {
-    0: "Solve_Succeeded", 1: "Solved_To_Acceptable_Level", 2: "Infeasible_Problem_Detected",
-    3: "Search_Direction_Becomes_Too_Small", 4: "Diverging_Iterates", 5: "User_Requested_Stop",
-    6: "Feasible_Point_Found", -1: "Maximum_Iterations_Exceeded", -2: "Restoration_Failed",
-    -3: "Error_In_Step_Computation", -4: "Maximum_CpuTime_Exceeded",
-}
 _OBJECTIVES = {"nominal": 0, "min-max": 1}
 _GLOBAL = {"DIRECT_L": 0, "CRS2": 1, "ISRES": 2}
 _LOCAL = {"SBPLX": 0, "NELDERMEAD": 1, "BOBYQA": 2, "none": 3}
@@ -82,6 +76,12 @@ def _routing(pattern: object, share: object | None) -> tuple[np.ndarray, np.ndar
     return pat, sh, int(nz.max()) + 1 if nz.size else 0
 
 
+def _routing_struct(pat: np.ndarray, sh: np.ndarray | None, n_radii: int) -> _ffi.Routing:
+    """The C routing of (pattern, share); the arrays must outlive the call."""
+    m, n = pat.shape
+    return _ffi.Routing(m, n, _ffi.address(pat), _ffi.address(sh), n_radii)
+
+
 def _per_radius(x: object, count: int, name: str) -> np.ndarray:
     a = np.asarray(x, dtype=np.float64)
     if a.ndim == 0:
@@ -106,7 +106,7 @@ class IsotropicRadii:
     n_starts: int
     best_start: int
     solver_status: int  #: Ipopt ApplicationReturnStatus of the returned start
-    solver_status_name: str
+    solver_status_name: str  #: its name, from libtendon (e.g. "Solve_Succeeded")
     iterations: int  #: Ipopt iterations over all starts
     message: str
 
@@ -141,14 +141,7 @@ def isotropic_radii(J: object | None, pattern: object, r_min: object, r_max: obj
     rmin = _per_radius(r_min, n_radii, "r_min")
     rmax = _per_radius(r_max, n_radii, "r_max")
     rnom = None if r_nominal is None else _per_radius(r_nominal, n_radii, "r_nominal")
-    opts = _ffi.IsotropicOptions()
-    _ffi.lib.tendon_isotropic_options_default(C.byref(opts))
-    opts.objective = _choice(objective, _OBJECTIVES, "objective")
-    opts.tension_margin = float(tension_margin)
-    opts.n_starts = int(n_starts)
-    opts.seed = int(seed)
-    opts.max_iter = int(max_iter)
-    opts.residual_tol = float(residual_tol)
+    opts = _isotropic_options(objective, tension_margin, n_starts, seed, max_iter, residual_tol)
     model = None
     jm = None
     if kinematics is not None:
@@ -170,24 +163,40 @@ def isotropic_radii(J: object | None, pattern: object, r_min: object, r_max: obj
                 raise TendonError("give both length_min and length_max to make link lengths unknowns")
             lmin = _per_radius(length_min, n_len, "length_min")
             lmax = _per_radius(length_max, n_len, "length_max")
+    prob = _ffi.IsotropicProblem()
+    _ffi.lib.tendon_isotropic_problem_default(C.byref(prob))
+    prob.routing = _routing_struct(pat, sh, n_radii)
+    prob.J, prob.q = _ffi.address(jm), _ffi.address(qv)
+    prob.kin = C.addressof(model.c) if model is not None else None
+    prob.length_min, prob.length_max = _ffi.address(lmin), _ffi.address(lmax)
+    prob.r_min, prob.r_max, prob.r_nominal = _ffi.address(rmin), _ffi.address(rmax), _ffi.address(rnom)
     A = np.zeros((m, n))
     radii = np.zeros(max(n_radii, 1))
     lengths = np.zeros(max(n_len, 1))
     t = np.zeros(m)
     res = _ffi.IsotropicResult()
-    _ffi.call("tendon_isotropic_radii", m, n, pat, _ffi.address(sh), n_radii, _ffi.address(jm),
-              C.byref(model.c) if model is not None else None, _ffi.address(qv),
-              _ffi.address(lmin), _ffi.address(lmax), rmin, rmax, _ffi.address(rnom),
-              C.byref(opts), A, radii, lengths.ctypes.data if model is not None else None, t,
-              C.byref(res))
+    _ffi.call("tendon_isotropic_radii", C.byref(prob), C.byref(opts), A, radii,
+              lengths.ctypes.data if model is not None else None, t, C.byref(res))
     return IsotropicRadii(
         feasible=bool(res.feasible), A=A, radii=radii[:n_radii], c=res.c, residual=res.residual,
         tension_vector=t, tension_margin=res.tension_margin,
         lengths=lengths[:n_len] if model is not None and n_len else None, objective=res.objective,
         seed=res.seed, n_starts=res.n_starts, best_start=res.best_start,
-        solver_status=res.solver_status,
-        solver_status_name=_IPOPT_STATUS.get(res.solver_status, str(res.solver_status)),
+        solver_status=res.solver_status, solver_status_name=res.solver_status_name.decode(),
         iterations=res.iterations, message=res.message.decode(errors="replace"))
+
+
+def _isotropic_options(objective: str, tension_margin: float, n_starts: int, seed: int,
+                       max_iter: int, residual_tol: float) -> _ffi.IsotropicOptions:
+    opts = _ffi.IsotropicOptions()
+    _ffi.lib.tendon_isotropic_options_default(C.byref(opts))
+    opts.objective = _choice(objective, _OBJECTIVES, "objective")
+    opts.tension_margin = float(tension_margin)
+    opts.n_starts = int(n_starts)
+    opts.seed = int(seed)
+    opts.max_iter = int(max_iter)
+    opts.residual_tol = float(residual_tol)
+    return opts
 
 
 def _optimize_options(seed: int, global_algorithm: str, local_algorithm: str,
@@ -289,13 +298,20 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: object, r_min: objec
     Qa = _ffi.matrix(np.atleast_2d(np.asarray(Q, dtype=float)), "Q", cols=n)
     opts = _optimize_options(seed, global_algorithm, local_algorithm, global_evaluations,
                              local_evaluations)
+    prob = _ffi.BestRadiiProblem()
+    _ffi.lib.tendon_best_radii_problem_default(C.byref(prob))
+    prob.kin = C.addressof(model.c)
+    prob.routing = _routing_struct(pat, sh, n_radii)
+    prob.r_min, prob.r_max = _ffi.address(rmin), _ffi.address(rmax)
+    prob.s_min, prob.s_max = _ffi.address(lo), _ffi.address(hi)
+    prob.k, prob.Q = Qa.shape[0], _ffi.address(Qa)
+    prob.aggregate = _choice(aggregate, _AGGREGATE, "aggregate")
+    prob.tension_margin = float(tension_margin)
+    prob.isotropic_at = -1 if isotropic_at is None else int(isotropic_at)
     radii = np.zeros(n_radii)
     A = np.zeros((m, n))
     r = _ffi.Optimum()
-    _ffi.call("tendon_best_radii", C.byref(model.c), m, pat, _ffi.address(sh), n_radii, rmin, rmax,
-              _ffi.address(lo), hi, Qa.shape[0], Qa, _choice(aggregate, _AGGREGATE, "aggregate"),
-              float(tension_margin), -1 if isotropic_at is None else int(isotropic_at),
-              C.byref(opts), radii, A, C.byref(r))
+    _ffi.call("tendon_best_radii", C.byref(prob), C.byref(opts), radii, A, C.byref(r))
     return BestRadii(
         radii=radii, A=A, v_a=r.v_a, feasible=bool(r.feasible), tension_margin=r.tension_margin,
         isotropy_residual=None if isotropic_at is None else r.isotropy_residual,
