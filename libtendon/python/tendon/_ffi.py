@@ -52,11 +52,16 @@ _opt_dbl = C.c_void_p  # optional double* (None or an address)
 _opt_int = C.c_void_p
 
 
+# The C API's structs, field for field in the order of tendon.h; _c_name_ is
+# the C type (tests/python/test_layout.py checks every size, offset and field
+# type against the C compiler).
 class Error(C.Structure):
+    _c_name_ = "tendon_error"
     _fields_ = [("code", C.c_int), ("message", C.c_char * 256)]
 
 
 class Settings(C.Structure):
+    _c_name_ = "tendon_settings"
     _fields_ = [
         ("rank_tol", C.c_double),
         ("vertex_tol", C.c_double),
@@ -66,6 +71,7 @@ class Settings(C.Structure):
 
 
 class StructureReport(C.Structure):
+    _c_name_ = "tendon_structure_report"
     _fields_ = [
         ("rank", C.c_int),
         ("has_tension_vector", C.c_int),
@@ -79,18 +85,22 @@ class StructureReport(C.Structure):
 
 
 class Kinematics(C.Structure):
+    _c_name_ = "tendon_kinematics"
     _fields_ = [("model", C.c_int), ("n_joints", C.c_int), ("params", C.c_void_p)]
 
 
 class EllipsoidSummary(C.Structure):
+    _c_name_ = "tendon_ellipsoid_summary"
     _fields_ = [("rank", C.c_int), ("volume", C.c_double), ("condition", C.c_double)]
 
 
 class IsotropyResult(C.Structure):
+    _c_name_ = "tendon_isotropy_result"
     _fields_ = [("isotropic", C.c_int), ("c", C.c_double), ("residual", C.c_double)]
 
 
 class Polytope(C.Structure):
+    _c_name_ = "tendon_polytope"
     _fields_ = [
         ("cap_vertices", C.c_int),
         ("cap_facets", C.c_int),
@@ -112,6 +122,7 @@ class Polytope(C.Structure):
 
 
 class Routing(C.Structure):
+    _c_name_ = "tendon_routing"
     _fields_ = [
         ("m", C.c_int),
         ("n", C.c_int),
@@ -122,6 +133,7 @@ class Routing(C.Structure):
 
 
 class IsotropicProblem(C.Structure):
+    _c_name_ = "tendon_isotropic_problem"
     _fields_ = [
         ("routing", Routing),
         ("J", C.c_void_p),
@@ -136,6 +148,7 @@ class IsotropicProblem(C.Structure):
 
 
 class IsotropicOptions(C.Structure):
+    _c_name_ = "tendon_isotropic_options"
     _fields_ = [
         ("objective", C.c_int),
         ("tension_margin", C.c_double),
@@ -147,6 +160,7 @@ class IsotropicOptions(C.Structure):
 
 
 class IsotropicResult(C.Structure):
+    _c_name_ = "tendon_isotropic_result"
     _fields_ = [
         ("feasible", C.c_int),
         ("c", C.c_double),
@@ -164,6 +178,7 @@ class IsotropicResult(C.Structure):
 
 
 class OptimizeOptions(C.Structure):
+    _c_name_ = "tendon_optimize_options"
     _fields_ = [
         ("global_algorithm", C.c_int),
         ("local_algorithm", C.c_int),
@@ -175,6 +190,7 @@ class OptimizeOptions(C.Structure):
 
 
 class BestRadiiProblem(C.Structure):
+    _c_name_ = "tendon_best_radii_problem"
     _fields_ = [
         ("kin", C.c_void_p),
         ("routing", Routing),
@@ -191,6 +207,7 @@ class BestRadiiProblem(C.Structure):
 
 
 class Optimum(C.Structure):
+    _c_name_ = "tendon_optimum"
     _fields_ = [
         ("v_a", C.c_double),
         ("evaluations", C.c_int),
