@@ -76,7 +76,7 @@ TEST(Structure, NonContiguousAndTooFew) {
     EXPECT_TRUE(r.reasons & TENDON_REASON_TOO_FEW_TENDONS);
     EXPECT_TRUE(r.reasons & TENDON_REASON_NONCONTIGUOUS);
     EXPECT_TRUE(r.reasons & TENDON_REASON_RANK_DEFICIENT);
-    EXPECT_NE(std::string(r.reason_text).find("tendon 0"), std::string::npos);
+    EXPECT_NE(std::string(r.reason_text).find("tendon s1 (row A[0])"), std::string::npos);
 }
 
 TEST(Coordination, Example2IsMinusSum) {

@@ -212,3 +212,22 @@ def test_human_facing_output_uses_the_papers_1_based_labels(tmp_path):
     assert any("tendon s1 (row A[0]) wraps joints 1..3 (columns 0..2) but skips 1" in r
                for r in rep.reasons), rep.reasons
     assert any("tendon s3 (row A[2]) wraps no joint" in r for r in rep.reasons), rep.reasons
+
+
+def test_design_tools_refuse_an_uncontrollable_design_with_its_reasons(tmp_path):
+    import contextlib
+    import io
+
+    from tendon.cli import main
+
+    skipping = EX2.replace("- [-sqrt(6)/4, sqrt(3), 0]", "- [-sqrt(6)/4, 0, 1]")
+    for argv, expect in (
+        (["design", "best-config", "uncontrollable"], "no strictly positive tension vector"),
+        (["design", "best-radii", str(_design(tmp_path, skipping))], "skips 1 of them"),
+    ):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            rc = main(argv)
+        assert rc == 2, err.getvalue()
+        assert "not controllable, so the design tools cannot run on it" in err.getvalue()
+        assert expect in err.getvalue()

@@ -52,11 +52,16 @@ _opt_dbl = C.c_void_p  # optional double* (None or an address)
 _opt_int = C.c_void_p
 
 
+# The C API's structs, field for field in the order of tendon.h; _c_name_ is
+# the C type (tests/python/test_layout.py checks every size, offset and field
+# type against the C compiler).
 class Error(C.Structure):
+    _c_name_ = "tendon_error"
     _fields_ = [("code", C.c_int), ("message", C.c_char * 256)]
 
 
 class Settings(C.Structure):
+    _c_name_ = "tendon_settings"
     _fields_ = [
         ("rank_tol", C.c_double),
         ("vertex_tol", C.c_double),
@@ -66,6 +71,7 @@ class Settings(C.Structure):
 
 
 class StructureReport(C.Structure):
+    _c_name_ = "tendon_structure_report"
     _fields_ = [
         ("rank", C.c_int),
         ("has_tension_vector", C.c_int),
@@ -79,18 +85,22 @@ class StructureReport(C.Structure):
 
 
 class Kinematics(C.Structure):
+    _c_name_ = "tendon_kinematics"
     _fields_ = [("model", C.c_int), ("n_joints", C.c_int), ("params", C.c_void_p)]
 
 
 class EllipsoidSummary(C.Structure):
+    _c_name_ = "tendon_ellipsoid_summary"
     _fields_ = [("rank", C.c_int), ("volume", C.c_double), ("condition", C.c_double)]
 
 
 class IsotropyResult(C.Structure):
+    _c_name_ = "tendon_isotropy_result"
     _fields_ = [("isotropic", C.c_int), ("c", C.c_double), ("residual", C.c_double)]
 
 
 class Polytope(C.Structure):
+    _c_name_ = "tendon_polytope"
     _fields_ = [
         ("cap_vertices", C.c_int),
         ("cap_facets", C.c_int),
@@ -111,7 +121,34 @@ class Polytope(C.Structure):
     ]
 
 
+class Routing(C.Structure):
+    _c_name_ = "tendon_routing"
+    _fields_ = [
+        ("m", C.c_int),
+        ("n", C.c_int),
+        ("pattern", C.c_void_p),
+        ("share", C.c_void_p),
+        ("n_radii", C.c_int),
+    ]
+
+
+class IsotropicProblem(C.Structure):
+    _c_name_ = "tendon_isotropic_problem"
+    _fields_ = [
+        ("routing", Routing),
+        ("J", C.c_void_p),
+        ("kin", C.c_void_p),
+        ("q", C.c_void_p),
+        ("length_min", C.c_void_p),
+        ("length_max", C.c_void_p),
+        ("r_min", C.c_void_p),
+        ("r_max", C.c_void_p),
+        ("r_nominal", C.c_void_p),
+    ]
+
+
 class IsotropicOptions(C.Structure):
+    _c_name_ = "tendon_isotropic_options"
     _fields_ = [
         ("objective", C.c_int),
         ("tension_margin", C.c_double),
@@ -123,6 +160,7 @@ class IsotropicOptions(C.Structure):
 
 
 class IsotropicResult(C.Structure):
+    _c_name_ = "tendon_isotropic_result"
     _fields_ = [
         ("feasible", C.c_int),
         ("c", C.c_double),
@@ -133,12 +171,14 @@ class IsotropicResult(C.Structure):
         ("n_starts", C.c_int),
         ("seed", C.c_uint),
         ("solver_status", C.c_int),
+        ("solver_status_name", C.c_char * 64),
         ("iterations", C.c_int),
         ("message", C.c_char * 256),
     ]
 
 
 class OptimizeOptions(C.Structure):
+    _c_name_ = "tendon_optimize_options"
     _fields_ = [
         ("global_algorithm", C.c_int),
         ("local_algorithm", C.c_int),
@@ -149,7 +189,25 @@ class OptimizeOptions(C.Structure):
     ]
 
 
+class BestRadiiProblem(C.Structure):
+    _c_name_ = "tendon_best_radii_problem"
+    _fields_ = [
+        ("kin", C.c_void_p),
+        ("routing", Routing),
+        ("r_min", C.c_void_p),
+        ("r_max", C.c_void_p),
+        ("s_min", C.c_void_p),
+        ("s_max", C.c_void_p),
+        ("k", C.c_int),
+        ("Q", C.c_void_p),
+        ("aggregate", C.c_int),
+        ("tension_margin", C.c_double),
+        ("isotropic_at", C.c_int),
+    ]
+
+
 class Optimum(C.Structure):
+    _c_name_ = "tendon_optimum"
     _fields_ = [
         ("v_a", C.c_double),
         ("evaluations", C.c_int),
@@ -198,19 +256,19 @@ SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "tendon_dexterous_velocity": (
         C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
                   C.POINTER(C.c_double), C.POINTER(C.c_int), _ERR]),
+    "tendon_isotropic_problem_default": (None, [C.POINTER(IsotropicProblem)]),
     "tendon_isotropic_options_default": (None, [C.POINTER(IsotropicOptions)]),
     "tendon_isotropic_radii": (
-        C.c_int, [C.c_int, C.c_int, _int_p, _opt_int, C.c_int, _opt_dbl, C.c_void_p, _opt_dbl,
-                  _opt_dbl, _opt_dbl, _dbl_p, _dbl_p, _opt_dbl, C.POINTER(IsotropicOptions),
-                  _dbl_p, _dbl_p, _opt_dbl, _dbl_p, C.POINTER(IsotropicResult), _ERR]),
+        C.c_int, [C.POINTER(IsotropicProblem), C.POINTER(IsotropicOptions), _dbl_p, _dbl_p,
+                  _opt_dbl, _dbl_p, C.POINTER(IsotropicResult), _ERR]),
     "tendon_optimize_options_default": (None, [C.POINTER(OptimizeOptions)]),
     "tendon_best_configuration": (
         C.c_int, [C.POINTER(Kinematics), C.c_int, _dbl_p, _opt_dbl, _dbl_p, _dbl_p, _dbl_p,
                   C.POINTER(OptimizeOptions), _dbl_p, C.POINTER(Optimum), _ERR]),
+    "tendon_best_radii_problem_default": (None, [C.POINTER(BestRadiiProblem)]),
     "tendon_best_radii": (
-        C.c_int, [C.POINTER(Kinematics), C.c_int, _int_p, _opt_int, C.c_int, _dbl_p, _dbl_p,
-                  _opt_dbl, _dbl_p, C.c_int, _dbl_p, C.c_int, C.c_double, C.c_int,
-                  C.POINTER(OptimizeOptions), _dbl_p, _dbl_p, C.POINTER(Optimum), _ERR]),
+        C.c_int, [C.POINTER(BestRadiiProblem), C.POINTER(OptimizeOptions), _dbl_p, _dbl_p,
+                  C.POINTER(Optimum), _ERR]),
     "tendon_dexterity_map": (
         C.c_int, [C.POINTER(Kinematics), C.c_int, _dbl_p, _opt_dbl, _opt_dbl, C.c_int, _opt_dbl,
                   C.c_int, _SET, _opt_dbl, _opt_dbl, _opt_dbl, _opt_dbl, _ERR]),

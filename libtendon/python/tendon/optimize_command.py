@@ -29,10 +29,32 @@ def _progress(msg: str) -> None:
     print(f"tendon design: {msg}", file=sys.stderr, flush=True)
 
 
-def _load(arg: str):
-    from .design_file import load_design, resolve_design
+#: Reasons no choice of radii can mend: the routing itself (its sign pattern) is at fault.
+_ROUTING_REASONS = 0x01 | 0x08 | 0x10  # too few tendons, non-contiguous, a tendon on no joint
 
-    return load_design(resolve_design(arg))
+
+def _load(arg: str, radii_free: bool):
+    """The design, refused with the structure analysis' reasons when the tool
+    cannot help it: best-config keeps the design's radii, so they must give a
+    controllable finger; the radius tools choose new radii (with a tension
+    margin), so only a routing that no radii can make controllable is refused."""
+    from .design_file import load_design, resolve_design
+    from .structure import structure_report
+
+    d = load_design(resolve_design(arg))
+    rep = structure_report(d.A)
+    flags = rep.reason_flags & _ROUTING_REASONS if radii_free else rep.reason_flags
+    if flags:
+        why = "; ".join(rep.reasons)
+        fix = ("change the routing" if radii_free else
+               "fix the design first (tendon analyze shows why), or choose radii with "
+               "tendon design isotropic / best-radii")
+        raise TendonError(f"{d.name}: not controllable, so the design tools cannot run on it: "
+                          f"{why}; {fix}")
+    if not rep.controllable:
+        _progress(f"note: the design's own radii are not controllable ({'; '.join(rep.reasons)}); "
+                  "the radii the search returns keep a positive tension vector")
+    return d
 
 
 def _bounds(args: argparse.Namespace, d) -> tuple[float, float]:
@@ -56,7 +78,7 @@ def _isotropic(args: argparse.Namespace) -> int:
     from .optimize import isotropic_radii
     from .kinematics import jacobian
 
-    d = _load(args.design)
+    d = _load(args.design, radii_free=True)
     J = jacobian(d.kinematics, d.q)
     if J.shape[0] != J.shape[1]:
         raise TendonError(f"{d.name}: isotropy synthesis needs a square Jacobian, this finger's is "
@@ -90,7 +112,7 @@ def _limits(d) -> tuple[np.ndarray, np.ndarray]:
 def _best_config(args: argparse.Namespace) -> int:
     from .optimize import best_configuration
 
-    d = _load(args.design)
+    d = _load(args.design, radii_free=False)
     lo, hi = _limits(d)
     _progress(f"NLopt {args.global_algorithm} then {args.local}, seed {args.seed}")
     t0 = time.perf_counter()
@@ -106,7 +128,7 @@ def _best_config(args: argparse.Namespace) -> int:
 def _best_radii(args: argparse.Namespace) -> int:
     from .optimize import best_radii
 
-    d = _load(args.design)
+    d = _load(args.design, radii_free=True)
     pattern = np.sign(d.A).astype(int)
     lo, hi = _bounds(args, d)
     if args.grid > 0:
