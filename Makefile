@@ -53,7 +53,7 @@ bench: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) -j2
 	@$(PY) tests/bench/bench_polytope.py
 
-# Sweep throughput on a local Dask cluster of 1 and 2 workers (issue 6).
+# Sweep throughput on a local Dask cluster of 1 and 2 workers.
 bench-sweep: setup
 	@$(PY) tests/bench/bench_sweep.py
 
@@ -68,7 +68,7 @@ bench-map: $(BUILD)/build.ninja
 bench-design: setup
 	@$(PY) tests/bench/bench_design.py
 
-# --- Hardening (issue 5) ---------------------------------------------------
+# --- Hardening -------------------------------------------------------------
 # The C/C++ suite under ASan + UBSan (GCC, TENDON_SANITIZE=ON, own build tree).
 ASAN_BUILD ?= build-asan
 test-asan: setup

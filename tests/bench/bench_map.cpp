@@ -1,4 +1,4 @@
-// Workspace-map benchmark (issue 4): throughput of tendon_dexterity_map
+// Workspace-map benchmark: throughput of tendon_dexterity_map
 // against a minimal hand-written loop computing the same v_a for the paper's
 // Example 2 finger, the scaling over k = 1e3 .. 1e7, and 1 vs 2 threads.
 // Not a test: it prints a table. Usage: bench_map [max_k] (default 1e7).

@@ -1,4 +1,4 @@
-"""Design sweeps on Dask (issue 6): same numbers as a serial loop, resume
+"""Design sweeps on Dask: same numbers as a serial loop, resume
 after a kill, failed designs reported while the rest finishes, and the CLI
 against a scheduler and two workers started here as separate processes."""
 

@@ -64,7 +64,7 @@ CALLS = {
     "velocity_polytope_flat": lambda: tendon.velocity_polytope(A1, [[1, 2], [2, 4]], [1, 1, 1]),
     "dexterous_velocity": lambda: [tendon.dexterous_velocity(A2, J2, SMAX2),
                                    tendon.dexterous_velocity(A4, J4, [1, 1, 1, 1, 1])],
-    # Design tools (issue 4): Ipopt and NLopt solves are serialised inside the
+    # Design tools: Ipopt and NLopt solves are serialised inside the
     # library; results must still be those of a serial call.
     "isotropic_radii": lambda: tendon.isotropic_radii(J1, np.sign(A1), 0.5, 5.0, n_starts=2),
     "best_configuration": lambda: tendon.best_configuration(
