@@ -55,6 +55,7 @@ list(JOIN PAPER_PRINTED ", " PAPER_PRINTED)
 _paper_values(PAPER_PRINTED_VA example2 printed_v_a)
 _paper_values(PAPER_PRINTED_VMAX example2 printed_v_max)
 configure_file(cpp/paper_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_data.hpp @ONLY)
-target_include_directories(tendon_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(tendon_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
+                           ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(tendon_tests PRIVATE tendon::tendon GTest::gtest_main tendon_warnings)
 gtest_discover_tests(tendon_tests DISCOVERY_TIMEOUT 30)

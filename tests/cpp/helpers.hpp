@@ -3,25 +3,17 @@
 #include <gtest/gtest.h>
 #include <tendon/tendon.h>
 
+#include "polytope_buffers.hpp"
+
 #include <string>
 #include <vector>
 
-struct PolyBuf {
-    std::vector<double> vertices, normals, offsets;
-    std::vector<int> start, incid;
-    tendon_polytope p{};
-    explicit PolyBuf(int cap_v = 512, int cap_f = 512, int cap_i = 8192, int dim = 4)
-        : vertices(cap_v * dim), normals(cap_f * dim), offsets(cap_f), start(cap_f + 1), incid(cap_i) {
-        p.cap_vertices = cap_v;
-        p.cap_facets = cap_f;
-        p.cap_incidences = cap_i;
-        p.vertices = vertices.data();
-        p.normals = normals.data();
-        p.offsets = offsets.data();
-        p.facet_start = start.data();
-        p.facet_vertices = incid.data();
+// Polytope storage (tests/common) with capacities ample for every test
+// polytope unless a test asks for others.
+struct PolyBuf : tendon_test::PolytopeBuffers {
+    explicit PolyBuf(int cap_v = 512, int cap_f = 512, int cap_i = 8192, int dim = 4) {
+        reserve(dim, cap_v, cap_f, cap_i);
     }
-    double v(int i, int k) const { return p.vertices[i * p.dim + k]; }
 };
 
 #define EXPECT_STATUS(call, want, substr)                                        \

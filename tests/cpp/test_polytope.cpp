@@ -4,6 +4,7 @@
 #include "paper.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace {
 
@@ -158,6 +159,39 @@ TEST(Polytope, BufferTooSmallReportsSizes) {
     EXPECT_EQ(b.p.n_vertices, 12);
     EXPECT_EQ(b.p.n_facets, 8);
     EXPECT_NE(std::string(e.message).find("12 vertices"), std::string::npos);
+}
+
+// The buffer-too-small protocol end to end (the helper the fuzz targets use):
+// Example 2's S_v with capacities of 1 is too small; repeated with exactly
+// the counts reported it succeeds, and equals a call with ample buffers bit
+// for bit.
+TEST(Polytope, RetryWithReportedSizesGivesTheSamePolytope) {
+    auto J = ex2_J();
+    auto call = [&](tendon_polytope *p, tendon_error *err) {
+        return tendon_velocity_polytope(4, 3, paper::A_k.data(), 3, J.data(), nullptr,
+                                        paper::ex2_smax.data(), nullptr, p, err);
+    };
+    tendon_test::PolytopeBuffers b;
+    tendon_error e{};
+    std::vector<int> statuses;
+    const tendon_test::PolytopeCalls c =
+        tendon_test::call_polytope(call, 3, b, e, 1, [&](int rc, const tendon_error &) { statuses.push_back(rc); });
+    EXPECT_EQ(statuses, (std::vector<int>{TENDON_E_BUFFER_TOO_SMALL, TENDON_OK}));
+    ASSERT_EQ(c.rc, TENDON_OK) << e.message;
+    EXPECT_TRUE(c.retried);
+    EXPECT_TRUE(c.plausible);
+    EXPECT_TRUE(c.counts_kept);
+    EXPECT_EQ(b.p.n_vertices, 12);
+    EXPECT_EQ(b.p.n_facets, 8);
+    EXPECT_EQ(b.facet_vertices.size(), size_t(b.p.n_incidences));
+    PolyBuf ref;
+    ASSERT_EQ(call(&ref.p, &e), TENDON_OK) << e.message;
+    ASSERT_EQ(ref.p.n_incidences, b.p.n_incidences);
+    EXPECT_EQ(std::memcmp(ref.p.vertices, b.p.vertices, sizeof(double) * 12 * 3), 0);
+    EXPECT_EQ(std::memcmp(ref.p.normals, b.p.normals, sizeof(double) * 8 * 3), 0);
+    EXPECT_EQ(std::memcmp(ref.p.offsets, b.p.offsets, sizeof(double) * 8), 0);
+    EXPECT_EQ(std::memcmp(ref.p.facet_start, b.p.facet_start, sizeof(int) * 9), 0);
+    EXPECT_EQ(std::memcmp(ref.p.facet_vertices, b.p.facet_vertices, sizeof(int) * ref.p.n_incidences), 0);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 // tests/fuzz/CMakeLists.txt.
 #pragma once
 
+#include "polytope_buffers.hpp"
 #include "tendon/tendon.h"
 
 #include <cmath>
@@ -181,51 +182,25 @@ inline bool all_finite(const double *x, size_t count) {
     return true;
 }
 
-// Caller-owned polytope storage with the capacities the buffer-too-small
-// protocol asks for.
-struct PolytopeBuf {
-    std::vector<double> vertices, normals, offsets;
-    std::vector<int> start, inc;
-    tendon_polytope p{};
-    void reserve(int dim, int nv, int nf, int ni) {
-        vertices.assign(static_cast<size_t>(nv) * dim + 1, 0.0);
-        normals.assign(static_cast<size_t>(nf) * dim + 1, 0.0);
-        offsets.assign(static_cast<size_t>(nf) + 1, 0.0);
-        start.assign(static_cast<size_t>(nf) + 1, -1);
-        inc.assign(static_cast<size_t>(ni) + 1, -1);
-        std::memset(&p, 0, sizeof p);
-        p.cap_vertices = nv;
-        p.cap_facets = nf;
-        p.cap_incidences = ni;
-        p.vertices = vertices.data();
-        p.normals = normals.data();
-        p.offsets = offsets.data();
-        p.facet_start = start.data();
-        p.facet_vertices = inc.data();
-    }
-};
+// Polytope storage and the buffer-too-small protocol (tests/common).
+using PolytopeBuf = tendon_test::PolytopeBuffers;
 
 // Calls fn(&buf.p, &err) once with small capacities, and, on
 // BUFFER_TOO_SMALL, once more with exactly the counts it reported; checks
-// that the second call then succeeds with the same counts.
+// every status, that the counts asked for are plausible, and that the second
+// call then succeeds with the same counts.
 template <class F>
 int call_polytope(F &&fn, int dim, PolytopeBuf &buf, tendon_error &err, const char *name,
                   int first_cap) {
-    buf.reserve(dim, first_cap, first_cap, first_cap);
-    int rc = fn(&buf.p, &err);
-    check_status(rc, err, name);
-    if (rc != TENDON_E_BUFFER_TOO_SMALL) return rc;
-    const int nv = buf.p.n_vertices, nf = buf.p.n_facets, ni = buf.p.n_incidences;
-    FUZZ_CHECK(nv >= 0 && nf >= 0 && ni >= 0 && nv < 1000000 && nf < 1000000 && ni < 100000000,
-               "%s: BUFFER_TOO_SMALL asks for %d vertices %d facets %d incidences", name, nv, nf, ni);
-    buf.reserve(dim, nv, nf, ni);
-    rc = fn(&buf.p, &err);
-    check_status(rc, err, name);
-    FUZZ_CHECK(rc == TENDON_OK, "%s: second call with the reported capacities gave %d: %s", name,
-               rc, err.message);
-    FUZZ_CHECK(buf.p.n_vertices == nv && buf.p.n_facets == nf && buf.p.n_incidences == ni,
-               "%s: counts changed between calls", name);
-    return rc;
+    const tendon_test::PolytopeCalls c = tendon_test::call_polytope(
+        fn, dim, buf, err, first_cap, [name](int rc, const tendon_error &e) { check_status(rc, e, name); });
+    FUZZ_CHECK(c.plausible, "%s: BUFFER_TOO_SMALL asks for %d vertices %d facets %d incidences", name,
+               c.nv, c.nf, c.ni);
+    if (!c.retried) return c.rc;
+    FUZZ_CHECK(c.rc == TENDON_OK, "%s: second call with the reported capacities gave %d: %s", name,
+               c.rc, err.message);
+    FUZZ_CHECK(c.counts_kept, "%s: counts changed between calls", name);
+    return c.rc;
 }
 
 // Invariants of a successful polytope { x : lo <= M x <= hi } (M is r x dim,
