@@ -11,6 +11,7 @@
 // images of P's vertices, computed by `point_hull`.
 #include "polytope.hpp"
 
+#include "dense.hpp"
 #include "ellipsoid.hpp"
 #include "structure.hpp"
 #include "workspace.hpp"
@@ -41,132 +42,6 @@ bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, 
     return (a - b).cwiseAbs().maxCoeff() <= tol;
 }
 
-// The small dense kernels below run once per basis (C(m,n) times) or once per
-// candidate vertex (2^n C(m,n) times) on n x n matrices with n of 2..6: raw
-// loops on caller buffers, so a polytope costs a few allocations in total
-// instead of several per basis (Eigen's dynamic-size LU, rcond estimate and
-// FullPivLU allocate on every call, which was most of the time).
-
-// In-place LU with partial pivoting of the row-major n x n matrix a (the
-// unblocked LAPACK getf2 order): P a = L U, perm[k] the row swapped with k.
-void lu_factor(double *a, int *perm, int n) {
-    for (int k = 0; k < n; ++k) {
-        int p = k;
-        for (int i = k + 1; i < n; ++i)
-            if (std::abs(a[i * n + k]) > std::abs(a[p * n + k])) p = i;
-        perm[k] = p;
-        if (p != k)
-            for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
-        const double piv = a[k * n + k];
-        if (piv == 0.0) continue;  // singular: the pivot test rejects it
-        for (int i = k + 1; i < n; ++i) {
-            const double l = a[i * n + k] /= piv;
-            for (int j = k + 1; j < n; ++j) a[i * n + j] -= l * a[k * n + j];
-        }
-    }
-}
-
-// Solves (L U) x = P b in place in b.
-void lu_solve(const double *lu, const int *perm, int n, double *b) {
-    for (int k = 0; k < n; ++k)
-        if (perm[k] != k) std::swap(b[k], b[perm[k]]);
-    for (int i = 1; i < n; ++i)
-        for (int j = 0; j < i; ++j) b[i] -= lu[i * n + j] * b[j];
-    for (int i = n - 1; i >= 0; --i) {
-        for (int j = i + 1; j < n; ++j) b[i] -= lu[i * n + j] * b[j];
-        b[i] /= lu[i * n + i];
-    }
-}
-
-// Matrix 1-norm (largest absolute column sum) of a row-major n x n matrix.
-double norm1(const double *a, int n) {
-    double best = 0.0;
-    for (int j = 0; j < n; ++j) {
-        double col = 0.0;
-        for (int i = 0; i < n; ++i) col += std::abs(a[i * n + j]);
-        best = std::max(best, col);
-    }
-    return best;
-}
-
-// Whether the factored basis (rows b, LU in lu) is well enough conditioned to
-// define a vertex. Two tests: the pivots of U (an exactly singular basis has a
-// zero pivot), and the exact reciprocal 1-norm condition number
-// 1 / (|B|_1 |B^-1|_1) > rank_tol, with B^-1 formed column by column (Eigen's
-// rcond() only estimates |B^-1|_1 from below, so it can accept a basis this
-// rejects; forming B^-1 is cheaper than the estimate at these sizes).
-bool well_conditioned(const double *b, const double *lu, const int *perm, int n, double rank_tol,
-                      double *col) {
-    double pmin = std::numeric_limits<double>::infinity(), pmax = 0.0;
-    for (int k = 0; k < n; ++k) {
-        pmin = std::min(pmin, std::abs(lu[k * n + k]));
-        pmax = std::max(pmax, std::abs(lu[k * n + k]));
-    }
-    if (!(pmin > rank_tol * pmax)) return false;
-    double inv_norm = 0.0;
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) col[i] = i == j ? 1.0 : 0.0;
-        lu_solve(lu, perm, n, col);
-        double sum = 0.0;
-        for (int i = 0; i < n; ++i) sum += std::abs(col[i]);
-        inv_norm = std::max(inv_norm, sum);
-    }
-    const double cond = norm1(b, n) * inv_norm;
-    return std::isfinite(cond) && 1.0 / cond > rank_tol;
-}
-
-// Affine dimension of the points V.row(idx[k]): the rank of their differences
-// from the first by Gaussian elimination with complete pivoting, counting the
-// pivots above rel_tol times the largest (the rule of Eigen's
-// FullPivLU::rank() with setThreshold(rel_tol), relative so that the rank
-// does not depend on the polytope's size). D is a caller buffer reused across
-// calls: this runs once per candidate facet.
-int affine_rank(const RowMat &V, const int *idx, int count, double rel_tol, std::vector<double> &D) {
-    const int rows = count - 1, cols = int(V.cols());
-    if (rows <= 0) return 0;
-    const int steps = std::min(rows, cols);
-    D.resize(size_t(rows) * cols + steps);  // the differences, then the pivots
-    double *piv = D.data() + size_t(rows) * cols;
-    for (int k = 0; k < rows; ++k)
-        for (int c = 0; c < cols; ++c) D[k * cols + c] = V(idx[k + 1], c) - V(idx[0], c);
-    double maxpivot = 0.0;
-    int nonzero = steps;
-    for (int s = 0; s < steps; ++s) {
-        int pr = s, pc = s;
-        double big = 0.0;
-        for (int i = s; i < rows; ++i)
-            for (int j = s; j < cols; ++j)
-                if (std::abs(D[i * cols + j]) > big) {
-                    big = std::abs(D[i * cols + j]);
-                    pr = i;
-                    pc = j;
-                }
-        if (big == 0.0) {
-            nonzero = s;
-            break;
-        }
-        maxpivot = std::max(maxpivot, big);
-        if (pr != s)
-            for (int j = 0; j < cols; ++j) std::swap(D[s * cols + j], D[pr * cols + j]);
-        if (pc != s)
-            for (int i = 0; i < rows; ++i) std::swap(D[i * cols + s], D[i * cols + pc]);
-        const double p = D[s * cols + s];
-        piv[s] = p;
-        for (int i = s + 1; i < rows; ++i) {
-            const double l = D[i * cols + s] / p;
-            for (int j = s + 1; j < cols; ++j) D[i * cols + j] -= l * D[s * cols + j];
-        }
-    }
-    int r = 0;
-    for (int s = 0; s < nonzero; ++s) r += std::abs(piv[s]) > maxpivot * rel_tol;
-    return r;
-}
-
-int affine_rank(const RowMat &V, const std::vector<int> &idx, double rel_tol) {
-    std::vector<double> D;
-    return affine_rank(V, idx.data(), int(idx.size()), rel_tol, D);
-}
-
 // Facets of a full-dimensional polytope given its vertices and candidate
 // halfspaces (all valid): a halfspace is a facet when its tight vertices
 // have affine rank dim-1; duplicate hyperplanes collapse to one facet.
@@ -185,7 +60,8 @@ void collect_facets(Polytope &P, const Halfspaces &hs, double tol, double rel_to
             if (std::abs(dot - hs.offsets[h]) <= tol) tight.push_back(v);
         }
         if (int(tight.size()) < dim) continue;
-        if (affine_rank(P.vertices, tight.data(), int(tight.size()), rel_tol, D) != dim - 1) continue;
+        if (affine_rank(P.vertices.data(), dim, tight.data(), int(tight.size()), rel_tol, D) != dim - 1)
+            continue;
         if (std::find(seen.begin(), seen.end(), tight) != seen.end()) continue;
         seen.push_back(tight);
         chosen.push_back(h);
@@ -242,50 +118,33 @@ void finish_measures(Polytope &P) {
 
 }  // namespace
 
-// For square J: false when J is singular (1-norm condition number at or
-// above 1/rank_tol, the closed form's and the maps' test); otherwise Ms and k with
-// row i of A J^-1 = row i of Ms times 2^-k[i]. Each row of A and J as a whole
-// are scaled by powers of two and Ms is an LU solve (J_s^T Ms^T = A_s^T), so
-// neither a denormal nor a 1e300 J overflows. Rows of A are scaled one by
-// one: scaling A by its largest entry turned a row of 9.9e-324 beside one of
-// 10 into 0, and the one-way tendon it carried was lost (v_a 3.24 where the
-// origin is on a facet; found by fuzzing). PartialPivLU's rcond estimate
-// called an exactly singular J invertible and its inverse filled M with NaN.
+// For square J: false when J is singular (square_jacobian_singular) or the
+// result leaves the double range; otherwise Ms and k with row i of A J^-1 =
+// row i of Ms times 2^-k[i]. Each row of A and J as a whole are scaled by
+// powers of two and Ms is an LU solve (J_s^T Ms^T = A_s^T), so neither a
+// denormal nor a 1e300 J overflows. Rows of A are scaled one by one: scaling
+// A by its largest entry turns a row of 9.9e-324 beside one of 10 into 0, and
+// the one-way tendon it carries is lost. (Raw LU kernels rather than
+// PartialPivLU, whose rcond estimate can call an exactly singular J
+// invertible.)
 bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st, Mat &Ms,
                         std::vector<int> &k) {
     const int m = int(A.rows()), n = int(A.cols());
     const double jmax = J.cwiseAbs().maxCoeff();
     if (!(jmax > 0.0)) return false;
     const int ej = std::ilogb(jmax);
-    // Js^T, row-major, factored in place (the small kernels above).
-    std::vector<double> lu(n * n), col(n), jt(n * n);
+    // Js, and Js^T factored in place: the LU that solves for the rows of Ms,
+    // which also gives Js^-1 for the singularity test.
+    std::vector<double> js(n * n), lu(n * n), inv(n * n), col(n);
     std::vector<int> perm(n);
-    const Pow2 js(-ej);
+    const Pow2 jscale(-ej);
     for (int r = 0; r < n; ++r)
-        for (int c = 0; c < n; ++c) jt[r * n + c] = js(J(c, r));
-    lu = jt;
+        for (int c = 0; c < n; ++c) js[r * n + c] = jscale(J(r, c));
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) lu[r * n + c] = js[c * n + r];
     lu_factor(lu.data(), perm.data(), n);
-    // The closed-form v_a (tendon_dexterous_velocity, the maps) calls J
-    // singular when its 1-norm condition number reaches 1/rank_tol; the same
-    // test here (it replaced a singular-value test), so that the two never
-    // disagree on whether S_v is flat (J of sigma ratio 2e-12 but cond_1
-    // above 1e13 gave v_a 0.113 here and 0 there; found by fuzzing). An
-    // exactly singular J has a zero pivot: inf or NaN, which fail the test.
-    // |Js|_1 = |Js^T|_inf and |Js^-1|_1 = |Js^-T|_inf (largest row sums).
-    double nj = 0.0, ni = 0.0;
-    std::vector<double> inv_rows(n, 0.0);
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) col[i] = i == j ? 1.0 : 0.0;
-        lu_solve(lu.data(), perm.data(), n, col.data());  // column j of Js^-T
-        for (int i = 0; i < n; ++i) inv_rows[i] += std::abs(col[i]);
-    }
-    for (int r = 0; r < n; ++r) {
-        double sum = 0.0;
-        for (int c = 0; c < n; ++c) sum += std::abs(jt[r * n + c]);
-        nj = std::max(nj, sum);
-        ni = std::max(ni, inv_rows[r]);
-    }
-    if (!(nj * ni * st.rank_tol < 1.0)) return false;
+    lu_inverse_of_transpose(lu.data(), perm.data(), n, inv.data());
+    if (square_jacobian_singular(n, js.data(), inv.data(), st.rank_tol)) return false;
     // Row i of Ms solves Js^T y = (row i of A / 2^ea_i)^T.
     Ms.resize(m, n);
     k.assign(m, 0);
@@ -439,7 +298,7 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
         LU = B;
         lu_factor(LU.data(), perm.data(), n);
         // A (nearly) singular basis has (nearly) parallel rows: no vertex.
-        if (!well_conditioned(B.data(), LU.data(), perm.data(), n, st.rank_tol, col.data())) continue;
+        if (!lu_well_conditioned(B.data(), LU.data(), perm.data(), n, st.rank_tol, col.data())) continue;
         for (unsigned sides = 0; sides < (1u << n); ++sides) {
             for (int a = 0; a < n; ++a) x[a] = (sides >> a & 1u) ? blo[idx[a]] : bhi[idx[a]];
             lu_solve(LU.data(), perm.data(), n, x.data());
@@ -493,7 +352,8 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     {
         std::vector<int> all(nv);
         for (int v = 0; v < nv; ++v) all[v] = v;
-        const int r = affine_rank(P.vertices, all, st.vertex_tol);
+        std::vector<double> D;
+        const int r = affine_rank(P.vertices.data(), n, all.data(), nv, st.vertex_tol, D);
         if (r < n) {
             P.flat = true;
             P.affine_dim = r;

@@ -9,6 +9,7 @@
 // are those of ellipsoid.cpp), so a map equals those calls bit for bit.
 #include "workspace.hpp"
 
+#include "dense.hpp"
 #include "ellipsoid.hpp"
 #include "kinematics.hpp"
 #include "polytope.hpp"
@@ -22,97 +23,6 @@ namespace tendon {
 
 namespace {
 
-// J^-1 (n x n, row-major) into inv; returns false when J is exactly singular.
-// n = 2, 3 by the adjugate (the fingers of the paper); larger n by
-// Gauss-Jordan elimination with partial pivoting in `lu` (n x n scratch).
-// *doubtful is set when the 3x3 determinant is below 2^-30 of the magnitude
-// of the products it is made of: then it may be rounding noise (J exactly
-// singular, e.g. two equal rows, found by fuzzing), the adjugate "inverse"
-// noise over noise, and the caller inverts again by Gauss-Jordan elimination
-// with partial pivoting (a zero pivot for such a J). Above that bound the
-// adjugate is accurate to ~2^30 eps and is used as it is.
-inline bool invert_gauss_jordan(int n, const double *J, double *inv, double *lu);
-
-inline bool invert(int n, const double *J, double *inv, double *lu, bool *doubtful) {
-    *doubtful = false;
-    if (n == 1) {
-        if (J[0] == 0.0) return false;
-        inv[0] = 1.0 / J[0];
-        return true;
-    }
-    if (n == 2) {
-        const double det = J[0] * J[3] - J[1] * J[2];
-        if (det == 0.0) return false;
-        const double r = 1.0 / det;
-        inv[0] = J[3] * r;
-        inv[1] = -J[1] * r;
-        inv[2] = -J[2] * r;
-        inv[3] = J[0] * r;
-        return true;
-    }
-    if (n == 3) {
-        const double c00 = J[4] * J[8] - J[5] * J[7];
-        const double c01 = J[5] * J[6] - J[3] * J[8];
-        const double c02 = J[3] * J[7] - J[4] * J[6];
-        const double det = J[0] * c00 + J[1] * c01 + J[2] * c02;
-        if (det == 0.0) return false;
-        const double size = std::abs(J[0]) * (std::abs(J[4] * J[8]) + std::abs(J[5] * J[7])) +
-                            std::abs(J[1]) * (std::abs(J[5] * J[6]) + std::abs(J[3] * J[8])) +
-                            std::abs(J[2]) * (std::abs(J[3] * J[7]) + std::abs(J[4] * J[6]));
-        *doubtful = !(std::abs(det) > 0x1p-30 * size);
-        const double r = 1.0 / det;
-        inv[0] = c00 * r;
-        inv[1] = (J[2] * J[7] - J[1] * J[8]) * r;
-        inv[2] = (J[1] * J[5] - J[2] * J[4]) * r;
-        inv[3] = c01 * r;
-        inv[4] = (J[0] * J[8] - J[2] * J[6]) * r;
-        inv[5] = (J[2] * J[3] - J[0] * J[5]) * r;
-        inv[6] = c02 * r;
-        inv[7] = (J[1] * J[6] - J[0] * J[7]) * r;
-        inv[8] = (J[0] * J[4] - J[1] * J[3]) * r;
-        return true;
-    }
-    return invert_gauss_jordan(n, J, inv, lu);
-}
-
-inline bool invert_gauss_jordan(int n, const double *J, double *inv, double *lu) {
-    std::copy(J, J + n * n, lu);
-    for (int i = 0; i < n * n; ++i) inv[i] = 0.0;
-    for (int i = 0; i < n; ++i) inv[i * n + i] = 1.0;
-    for (int c = 0; c < n; ++c) {
-        int p = c;
-        for (int r = c + 1; r < n; ++r)
-            if (std::abs(lu[r * n + c]) > std::abs(lu[p * n + c])) p = r;
-        if (lu[p * n + c] == 0.0) return false;
-        if (p != c)
-            for (int j = 0; j < n; ++j) {
-                std::swap(lu[p * n + j], lu[c * n + j]);
-                std::swap(inv[p * n + j], inv[c * n + j]);
-            }
-        const double r = 1.0 / lu[c * n + c];
-        for (int j = 0; j < n; ++j) {
-            lu[c * n + j] *= r;
-            inv[c * n + j] *= r;
-        }
-        for (int i = 0; i < n; ++i) {
-            if (i == c) continue;
-            const double f = lu[i * n + c];
-            if (f == 0.0) continue;
-            for (int j = 0; j < n; ++j) {
-                lu[i * n + j] -= f * lu[c * n + j];
-                inv[i * n + j] -= f * inv[c * n + j];
-            }
-        }
-    }
-    return true;
-}
-
-}  // namespace
-
-namespace {
-
-// Rows of A J^-1 and their norms: the shared tail of the closed form.
-// NN > 0 fixes n at compile time (unrolled loops for the paper's fingers).
 // ||a J'^-1|| for one row a of A, with a scaled by a power of two first: the
 // slow path for rows whose squared norm would over- or underflow. Returns the
 // norm of (a / 2^ea) J'^-1 and sets ea; 0 for a zero row.
@@ -140,20 +50,7 @@ inline double closed_form(int m, int n_rt, const double *A, const double *J, con
                           int eJ, const double *lo, const double *hi, double rank_tol, bool *flat,
                           double *row) {
     const int n = NN > 0 ? NN : n_rt;
-    // rcond = 1 / (||J||_1 ||J^-1||_1) (scale-free); the NaN/inf of a
-    // near-singular inverse fails the test too.
-    double nj = 0.0, ni = 0.0;
-    for (int j = 0; j < n; ++j) {
-        double sj = 0.0, si = 0.0;
-        for (int i = 0; i < n; ++i) {
-            sj += std::abs(J[i * n + j]);
-            si += std::abs(inv[i * n + j]);
-        }
-        nj = std::max(nj, sj);
-        ni = std::max(ni, si);
-    }
-    // rcond > rank_tol, written without a division; NaN or inf fail it.
-    if (!(nj * ni * rank_tol < 1.0)) {
+    if (square_jacobian_singular(n, J, inv, rank_tol)) {
         if (flat) *flat = true;
         return 0.0;
     }
@@ -205,7 +102,7 @@ double square_va(int m, int n, const double *A, const double *J, const double *l
         Jw = Js;
     }
     bool doubtful = false;
-    if (!invert(nn, Jw, inv, lu, &doubtful) || (doubtful && !invert_gauss_jordan(nn, Jw, inv, lu))) {
+    if (!invert_small(nn, Jw, inv, lu, &doubtful) || (doubtful && !invert_gauss_jordan(nn, Jw, inv, lu))) {
         if (flat) *flat = true;
         return 0.0;
     }
