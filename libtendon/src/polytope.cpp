@@ -76,7 +76,7 @@ void collect_facets(Polytope &P, const Halfspaces &hs, double tol, double rel_to
 }
 
 // Euclidean norm of row v, scaled by its largest entry: vertices of ~1e200
-// (huge J) are finite but their plain norm overflowed to v_max = inf.
+// (huge J) are finite but their plain norm overflows to v_max = inf.
 double row_norm(const RowMat &V, int v) {
     double big = 0.0;
     for (int c = 0; c < V.cols(); ++c) big = std::max(big, std::abs(V(v, c)));
@@ -110,13 +110,11 @@ void finish_measures(Polytope &P) {
         // The origin lies inside (0 is within every speed limit), so every
         // offset is >= 0; tolerance noise below zero is clipped. The ball
         // cannot reach past a vertex either: with the origin itself a vertex
-        // (lower limits 0), rounding left v_a = 1.1e-16 instead of 0.
+        // (lower limits 0), rounding would leave v_a = 1.1e-16 instead of 0.
         P.inscribed_radius = std::max(0.0, P.offsets.minCoeff());
         if (P.vertices.rows()) P.inscribed_radius = std::min(P.inscribed_radius, vmin);
     }
 }
-
-}  // namespace
 
 // For square J: false when J is singular (square_jacobian_singular) or the
 // result leaves the double range; otherwise Ms and k with row i of A J^-1 =
@@ -160,133 +158,133 @@ bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st,
     return Ms.allFinite();
 }
 
-Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
-                      const tendon_settings &st, const int *k) {
-    const int m = int(M.rows()), n = int(M.cols());
-    // Scale each row to unit norm so tolerances mean distances. A zero row
-    // constrains nothing (0 is within its limits) and is dropped.
-    RowMat U(m, n);
-    std::vector<double> blo(m), bhi(m);
+// The non-zero rows of M scaled to unit norm (so that tolerances mean
+// distances), with their limits as an O(1) mantissa (lo, hi) and a
+// power-of-two exponent E, limit / |row| = mantissa 2^E: neither limits of
+// 4.9e-324 nor rows of 1e-300 round or overflow on the way. box_polytope
+// brings the rows to one scale and scales the result back.
+struct UnitRows {
+    RowMat U;
+    std::vector<double> lo, hi;
+    std::vector<int> E, row_of;  // row_of: the row of M each kept row is
     int kept = 0;
-    // Each row's limits are kept as an O(1) mantissa (blo, bhi) and a
-    // power-of-two exponent E, limit / |row| = mantissa 2^E, so that neither
-    // limits of 4.9e-324 nor rows of 1e-300 round or overflow on the way; the
-    // rows are brought to one scale 2^-el below and the result scaled back.
-    std::vector<int> E(m), row_of(m);
+};
+
+// The UnitRows of M (k: box_polytope's row exponents, or null). A zero row
+// constrains nothing (0 is within its limits) and is dropped.
+UnitRows unit_rows(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi, const int *k) {
+    const int m = int(M.rows()), n = int(M.cols());
+    UnitRows R;
+    R.U.resize(m, n);
+    R.lo.resize(m);
+    R.hi.resize(m);
+    R.E.resize(m);
+    R.row_of.resize(m);
+    int kept = 0;
     for (int i = 0; i < m; ++i) {
         // Norm of the row pre-scaled by its largest entry: a plain norm()
-        // overflows to inf for entries above ~1e154 (the row then became 0 and
-        // its limits 0, a false constraint) and underflows to 0 for denormal
-        // rows (silently dropping a real constraint).
+        // overflows to inf for entries above ~1e154 (the row would become 0
+        // and its limits 0, a false constraint) and underflows to 0 for
+        // denormal rows (silently dropping a real constraint).
         const double big = M.row(i).cwiseAbs().maxCoeff();
         if (!(big > 0.0)) continue;
         double rho = 0.0;  // in [1, sqrt(n)]
         for (int c = 0; c < n; ++c) rho += (M(i, c) / big) * (M(i, c) / big);
         rho = std::sqrt(rho);
-        for (int c = 0; c < n; ++c) U(kept, c) = M(i, c) / big / rho;
+        for (int c = 0; c < n; ++c) R.U(kept, c) = M(i, c) / big / rho;
         const int e = std::ilogb(big);
         const int ex = std::ilogb(std::max(std::abs(lo[i]), std::abs(hi[i])));  // > 0: positive width
         const double d = rho * std::ldexp(big, -e);                               // in [1, 2 sqrt(n))
-        blo[kept] = std::ldexp(lo[i], -ex) / d;
-        bhi[kept] = std::ldexp(hi[i], -ex) / d;
-        E[kept] = ex + (k ? k[i] : 0) - e;
-        row_of[kept] = i;
+        R.lo[kept] = std::ldexp(lo[i], -ex) / d;
+        R.hi[kept] = std::ldexp(hi[i], -ex) / d;
+        R.E[kept] = ex + (k ? k[i] : 0) - e;
+        R.row_of[kept] = i;
         ++kept;
     }
-    if (kept < n)
-        fail(TENDON_E_RANK_DEFICIENT,
-             format("only %d non-zero constraint rows for %d dimensions: the polytope is unbounded",
-                    kept, n));
-    if (n > 30 || binomial(kept, n) * std::ldexp(1.0, n) > st.max_combinations)
-        fail(TENDON_E_TOO_LARGE,
-             format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
-                    kept, n, n, st.max_combinations));
+    R.kept = kept;
+    return R;
+}
 
-    Polytope P;
-    P.dim = n;
-    // One scale for all rows, 2^-el: the smallest row extent (the binding
-    // constraints, where precision matters) near 1, unless that puts the
-    // largest above 2^960 (vertices lie up to 1/rcond beyond the limits and
-    // must not overflow). Scaling by the largest underflowed a binding limit
-    // of 4.4e-310 beside one of 1.3e302 to 0; working in raw units left limits
-    // of 4.9e-324 one bit of precision and every tolerance 0 (S_v had 3
-    // facets in 4-D). Both found by fuzzing.
-    const int emin = *std::min_element(E.begin(), E.begin() + kept);
-    const int emax = *std::max_element(E.begin(), E.begin() + kept);
-    if (emax - emin > 1900) {
-        // On the common scale below the largest distance goes to 2^960, so
-        // the smallest keeps full precision while the span is below about
-        // 2^1980. Wider spans (found by fuzzing: 1.2 % error, facets lost)
-        // first try without the far rows (often redundant: a constraint
-        // 2^1900 beyond the others rarely touches the polytope).
-        // The polytope of the near rows contains this one; when its vertices
-        // satisfy every far row, the two are equal (convexity), and the near
-        // rows are computed on a scale of their own.
-        std::vector<int> near, far;
-        for (int r = 0; r < kept; ++r) (E[r] - emin <= 1900 ? near : far).push_back(r);
-        if (int(near.size()) >= n) {
-            Mat Mn(near.size(), n);
-            Vec lon(near.size()), hin(near.size());
-            std::vector<int> kn(near.size());
-            for (size_t a = 0; a < near.size(); ++a) {
-                const int i = row_of[near[a]];
-                Mn.row(a) = M.row(i);
-                lon[a] = lo[i];
-                hin[a] = hi[i];
-                kn[a] = k ? k[i] : 0;
-            }
-            try {
-                Polytope Pn = box_polytope(Mn, lon, hin, st, kn.data());
-                bool redundant = true;
-                for (int r : far) {
-                    const double l = std::ldexp(blo[r], E[r]), h = std::ldexp(bhi[r], E[r]);
-                    for (int v = 0; v < Pn.vertices.rows() && redundant; ++v) {
-                        double ux = 0.0, size = 0.0;
-                        for (int c = 0; c < n; ++c) {
-                            ux += U(r, c) * Pn.vertices(v, c);
-                            size = std::max(size, std::abs(Pn.vertices(v, c)));
-                        }
-                        const double tol = st.vertex_tol * size;
-                        redundant = ux <= h + tol && ux >= l - tol;
-                    }
-                    if (!redundant) break;
-                }
-                if (redundant) return Pn;
-            } catch (const Error &) {
-                // The near rows alone do not bound a polytope (or fail
-                // otherwise): all rows on one scale below.
-            }
-        }
+// Rows whose limits lie more than 2^1900 beyond the nearest one cannot share
+// a scale with it (1.2 % error, lost facets), but are often redundant: a
+// constraint that far out rarely touches the polytope. The polytope of the
+// near rows contains this one; when its vertices satisfy every far row, the
+// two are equal (convexity), and the near rows are computed on a scale of
+// their own. Returns false (out untouched) when that does not apply.
+bool polytope_without_far_rows(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
+                               const tendon_settings &st, const int *k, const UnitRows &R,
+                               int emin, Polytope &out) {
+    const int n = int(M.cols());
+    std::vector<int> near, far;
+    for (int r = 0; r < R.kept; ++r) (R.E[r] - emin <= 1900 ? near : far).push_back(r);
+    if (int(near.size()) < n) return false;
+    Mat Mn(near.size(), n);
+    Vec lon(near.size()), hin(near.size());
+    std::vector<int> kn(near.size());
+    for (size_t a = 0; a < near.size(); ++a) {
+        const int i = R.row_of[near[a]];
+        Mn.row(a) = M.row(i);
+        lon[a] = lo[i];
+        hin[a] = hi[i];
+        kn[a] = k ? k[i] : 0;
     }
-    const int el = std::max(emin, emax - 960);
-    // Noise floor for tolerances: the smallest row extent. (The largest one
-    // let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
-    // of every row to 1e292 and S_s vertices broke other limits.)
+    try {
+        Polytope Pn = box_polytope(Mn, lon, hin, st, kn.data());
+        bool redundant = true;
+        for (int r : far) {
+            const double l = std::ldexp(R.lo[r], R.E[r]), h = std::ldexp(R.hi[r], R.E[r]);
+            for (int v = 0; v < Pn.vertices.rows() && redundant; ++v) {
+                double ux = 0.0, size = 0.0;
+                for (int c = 0; c < n; ++c) {
+                    ux += R.U(r, c) * Pn.vertices(v, c);
+                    size = std::max(size, std::abs(Pn.vertices(v, c)));
+                }
+                const double tol = st.vertex_tol * size;
+                redundant = ux <= h + tol && ux >= l - tol;
+            }
+            if (!redundant) break;
+        }
+        if (!redundant) return false;
+        out = std::move(Pn);
+        return true;
+    } catch (const Error &) {
+        // The near rows alone do not bound a polytope (or fail otherwise):
+        // the caller puts all rows on one scale.
+        return false;
+    }
+}
+
+// Brings every row's limits to the common scale 2^-el, in place, and returns
+// the noise floor for tolerances: the smallest row extent. (The largest one
+// would let one far-away constraint, |1e-300 x| <= 2.5, inflate the tolerance
+// of every row to 1e292 and S_s vertices break other limits.)
+double to_common_scale(UnitRows &R, int el) {
     double scale = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < kept; ++i) {
-        const double l = std::ldexp(blo[i], E[i] - el), h = std::ldexp(bhi[i], E[i] - el);
+    for (int i = 0; i < R.kept; ++i) {
+        const double l = std::ldexp(R.lo[i], R.E[i] - el), h = std::ldexp(R.hi[i], R.E[i] - el);
         // Limits more than the double range apart from the others (2^2000):
         // this row cannot be represented on the common scale.
-        if (!(std::isfinite(l) && std::isfinite(h)) || (blo[i] != 0.0 && l == 0.0) || (bhi[i] != 0.0 && h == 0.0))
+        if (!(std::isfinite(l) && std::isfinite(h)) || (R.lo[i] != 0.0 && l == 0.0) ||
+            (R.hi[i] != 0.0 && h == 0.0))
             fail(TENDON_E_NUMERICAL,
                  format("constraint %d: its speed limits, in joint/task units, differ from the others' by "
                         "more than the double range",
                         i));
-        blo[i] = l;
-        bhi[i] = h;
+        R.lo[i] = l;
+        R.hi[i] = h;
         scale = std::min(scale, std::max(std::abs(l), std::abs(h)));
     }
-    // Tolerances are relative to the larger of the facet distances and the
-    // candidate's own size: the rounding error of U x grows with |x|, and a
-    // long thin polytope (J nearly singular) has vertices far beyond its
-    // facet distances. With a tolerance from the distances alone, its
-    // vertices all failed the tightness test and S_v came back with no
-    // facets and v_a = 0 although it is full-dimensional. (An absolute floor
-    // of 1e-300 here exceeded a whole polytope with subnormal limits.)
-    const double tol_floor = st.vertex_tol * scale;
-    P.affine_dim = n;
-    // Vertices found so far, row-major, in a buffer that grows by doubling.
-    std::vector<double> verts;
+    return scale;
+}
+
+// The vertices of { x : lo <= U x <= hi } (R on the common scale): every
+// feasible basic solution, each once, row-major in verts (a buffer that
+// grows by doubling). Returns their number.
+int enumerate_vertices(const UnitRows &R, int n, const tendon_settings &st, double tol_floor,
+                       std::vector<double> &verts) {
+    const int kept = R.kept;
+    const RowMat &U = R.U;
+    const std::vector<double> &blo = R.lo, &bhi = R.hi;
     verts.reserve(size_t(std::min(binomial(kept, n) * std::ldexp(1.0, n), 4096.0)) * n);
     int nv = 0;
     std::vector<int> idx(n), perm(n);
@@ -307,10 +305,10 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
             if (!std::isfinite(xsize))  // never drop a vertex silently
                 fail(TENDON_E_NUMERICAL, "a polytope vertex exceeds the double range");
             // Feasibility at rounding level in |x| (U x has error ~ eps |x|):
-            // a tolerance of vertex_tol * |x| let the far-away intersections
-            // of nearly parallel rows through as fake vertices of a sliver
-            // (v_max 7.8 where the exact polytope has 4.47). Coincidence stays
-            // at vertex_tol.
+            // a tolerance of vertex_tol * |x| would let the far-away
+            // intersections of nearly parallel rows through as fake vertices
+            // of a sliver (v_max 7.8 where the exact polytope has 4.47).
+            // Coincidence stays at vertex_tol.
             const double feas_tol = std::max(tol_floor, 1e3 * kEps * xsize);
             const double tol = std::max(tol_floor, st.vertex_tol * xsize);
             bool feasible = true;
@@ -331,12 +329,88 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
             ++nv;
         }
     } while (next_combination(idx, kept));
+    return nv;
+}
+
+// Flat when the vertices are thinner than vertex_tol in some direction (e.g.
+// a limit interval of width 1e-304 next to widths of 1): reported as flat (as
+// for a singular J) rather than as a "full-dimensional" polytope with fewer
+// than n+1 facets. Sets P.flat and P.affine_dim.
+void mark_if_flat(Polytope &P, double vertex_tol) {
+    const int nv = int(P.vertices.rows());
+    std::vector<int> all(nv);
+    for (int v = 0; v < nv; ++v) all[v] = v;
+    std::vector<double> D;
+    const int r = affine_rank(P.vertices.data(), P.dim, all.data(), nv, vertex_tol, D);
+    if (r < P.dim) {
+        P.flat = true;
+        P.affine_dim = r;
+    }
+}
+
+// The facets of a full-dimensional box polytope: both sides of every row are
+// the candidates.
+void box_facets(Polytope &P, const UnitRows &R, double tol_floor, double vertex_tol) {
+    const int n = P.dim;
+    Halfspaces hs{RowMat(2 * R.kept, n), {}};
+    hs.offsets.reserve(2 * R.kept);
+    for (int i = 0; i < R.kept; ++i) {
+        hs.add(R.U.row(i).data(), n, R.hi[i], 1.0);
+        hs.add(R.U.row(i).data(), n, R.lo[i], -1.0);
+    }
+    const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
+    collect_facets(P, hs, std::max(tol_floor, vertex_tol * size), vertex_tol);
+}
+
+}  // namespace
+
+Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
+                      const tendon_settings &st, const int *k) {
+    const int n = int(M.cols());
+    UnitRows R = unit_rows(M, lo, hi, k);
+    const int kept = R.kept;
+    if (kept < n)
+        fail(TENDON_E_RANK_DEFICIENT,
+             format("only %d non-zero constraint rows for %d dimensions: the polytope is unbounded",
+                    kept, n));
+    if (n > 30 || binomial(kept, n) * std::ldexp(1.0, n) > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE,
+             format("vertex enumeration over C(%d,%d)*2^%d bases exceeds settings.max_combinations = %g",
+                    kept, n, n, st.max_combinations));
+
+    // One scale for all rows, 2^-el: the smallest row extent (the binding
+    // constraints, where precision matters) near 1, unless that puts the
+    // largest above 2^960 (vertices lie up to 1/rcond beyond the limits and
+    // must not overflow). Scaling by the largest would underflow a binding
+    // limit of 4.4e-310 beside one of 1.3e302 to 0; raw units would leave
+    // limits of 4.9e-324 one bit of precision and every tolerance 0. On that
+    // scale the largest distance goes to 2^960, so the smallest keeps full
+    // precision while the span is below about 2^1980; wider spans first try
+    // without the far rows.
+    const int emin = *std::min_element(R.E.begin(), R.E.begin() + kept);
+    const int emax = *std::max_element(R.E.begin(), R.E.begin() + kept);
+    if (emax - emin > 1900) {
+        Polytope Pn;
+        if (polytope_without_far_rows(M, lo, hi, st, k, R, emin, Pn)) return Pn;
+    }
+    const int el = std::max(emin, emax - 960);
+    const double scale = to_common_scale(R, el);
+    // Tolerances are relative to the larger of the facet distances and the
+    // candidate's own size: the rounding error of U x grows with |x|, and a
+    // long thin polytope (J nearly singular) has vertices far beyond its
+    // facet distances; with a tolerance from the distances alone its vertices
+    // would all fail the tightness test (no facets and v_a = 0 for a
+    // full-dimensional S_v). No absolute floor: 1e-300 would exceed a whole
+    // polytope with subnormal limits.
+    const double tol_floor = st.vertex_tol * scale;
+    std::vector<double> verts;
+    const int nv = enumerate_vertices(R, n, st, tol_floor, verts);
     // 0 is in the polytope and M has full column rank, so there is at least
-    // one vertex; none means every basis failed the condition test (it was
-    // reported as the single point 0, found by fuzzing). M can have full rank
-    // by its singular values and still no basis within rank_tol in the
-    // 1-norm (the best basis can be worse than M by a factor of about
-    // n sqrt(1 + n (m - n))): the vertices cannot be computed reliably.
+    // one vertex; none means every basis failed the condition test. M can
+    // have full rank by its singular values and still no basis within
+    // rank_tol in the 1-norm (the best basis can be worse than M by a factor
+    // of about n sqrt(1 + n (m - n))): the vertices cannot be computed
+    // reliably.
     if (nv == 0)
         fail(TENDON_E_NUMERICAL,
              format("no %d of the %d constraint rows form a basis with reciprocal condition number above "
@@ -344,48 +418,27 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
                     "its polytope's vertices",
                     n, kept, st.rank_tol));
 
+    Polytope P;
+    P.dim = n;
+    P.affine_dim = n;
     P.vertices = Eigen::Map<const RowMat>(verts.data(), nv, n);
-    // Thinner than the tolerance in some direction (e.g. a limit interval of
-    // width 1e-304 next to widths of 1): within vertex_tol the polytope is
-    // flat, so report it as flat (as for a singular J) instead of returning a
-    // "full-dimensional" polytope with fewer than n+1 facets.
-    {
-        std::vector<int> all(nv);
-        for (int v = 0; v < nv; ++v) all[v] = v;
-        std::vector<double> D;
-        const int r = affine_rank(P.vertices.data(), n, all.data(), nv, st.vertex_tol, D);
-        if (r < n) {
-            P.flat = true;
-            P.affine_dim = r;
-            unscale(P, el);
-            finish_measures(P);
-            return P;
-        }
-    }
-    Halfspaces hs{RowMat(2 * kept, n), {}};
-    hs.offsets.reserve(2 * kept);
-    for (int i = 0; i < kept; ++i) {
-        hs.add(U.row(i).data(), n, bhi[i], 1.0);
-        hs.add(U.row(i).data(), n, blo[i], -1.0);
-    }
-    const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
-    collect_facets(P, hs, std::max(tol_floor, st.vertex_tol * size), st.vertex_tol);
+    mark_if_flat(P, st.vertex_tol);
+    if (!P.flat) box_facets(P, R, tol_floor, st.vertex_tol);
     unscale(P, el);
     finish_measures(P);
     return P;
 }
 
-// Convex hull of points (rows of W) that span all `dim` dimensions.
-// Facets by enumerating dim-subsets of points: each affinely independent
-// subset spans a hyperplane; it is a facet plane when every point lies on one
-// side. A point is a vertex when the facets through it have normals spanning
-// the space. Exact for any dim; the cost C(k, dim) is capped by settings.
+namespace {
+
 Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st);
+
+}  // namespace
 
 Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
     // On the points scaled by a power of two to a largest entry in [1, 2),
-    // and back (as box_polytope does): tiny points (1e-310) lost their
-    // precision and a tolerance floor merged them all.
+    // and back (as box_polytope does): tiny points (1e-310) would lose their
+    // precision and a tolerance floor would merge them all.
     const double big = W_in.size() ? W_in.cwiseAbs().maxCoeff() : 0.0;
     if (!(big > 0.0) || !std::isfinite(big)) return point_hull_scaled(W_in, st);
     const int e = std::ilogb(big);
@@ -395,12 +448,12 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
     return P;
 }
 
-Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
-    const int dim = int(W_in.cols());
-    double scale = 0.0;
-    for (int i = 0; i < W_in.rows(); ++i) scale = std::max(scale, W_in.row(i).norm());
-    const double tol = st.vertex_tol * scale;
+namespace {
 
+// The rows of W_in without the ones within tol (max norm) of an earlier one:
+// the hull's candidate points, each once.
+RowMat distinct_points(const RowMat &W_in, double tol) {
+    const int dim = int(W_in.cols());
     std::vector<Vec> pts;
     for (int i = 0; i < W_in.rows(); ++i) {
         Vec p = W_in.row(i).transpose();
@@ -414,51 +467,54 @@ Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
     }
     const int k = int(pts.size());
     // Fewer than dim+1 distinct points span no dim-dimensional hull; the
-    // enumeration below would index past W (heap overflow found by
-    // fuzz_polytope). Callers pass points of numerical rank dim.
+    // enumeration in hull_halfspaces would index past W. Callers pass points
+    // of numerical rank dim.
     if (k < dim + 1)
         fail(TENDON_E_NUMERICAL,
              format("convex hull of %d distinct points in %d dimensions is degenerate", k, dim));
     RowMat W(k, dim);
     for (int i = 0; i < k; ++i) W.row(i) = pts[i].transpose();
+    return W;
+}
 
-    Polytope P;
-    P.dim = dim;
-    P.affine_dim = dim;
-    if (binomial(k, dim) * k > st.max_combinations)
-        fail(TENDON_E_TOO_LARGE,
-             format("convex hull of %d points in %d dimensions exceeds settings.max_combinations = %g",
-                    k, dim, st.max_combinations));
-
+// The supporting hyperplanes through dim-subsets of the points W: each
+// affinely independent subset spans a hyperplane, a candidate facet when
+// every point lies on one side (within tol).
+Halfspaces hull_halfspaces(const RowMat &W, const tendon_settings &st, double tol) {
+    const int dim = int(W.cols()), k = int(W.rows());
     Halfspaces hs{RowMat(0, dim), {}};
     if (dim == 1) {
         // An interval: its two end points are the facets.
         const double one = 1.0;
         hs.add(&one, 1, W.col(0).maxCoeff(), 1.0);
         hs.add(&one, 1, W.col(0).minCoeff(), -1.0);
-    } else {
-        std::vector<int> idx(dim);
-        for (int i = 0; i < dim; ++i) idx[i] = i;
-        Mat D(dim - 1, dim);
-        do {
-            for (int a = 1; a < dim; ++a) D.row(a - 1) = W.row(idx[a]) - W.row(idx[0]);
-            Eigen::FullPivLU<Mat> lu(D);
-            lu.setThreshold(st.vertex_tol);
-            if (lu.rank() != dim - 1) continue;  // affinely dependent points
-            Vec u = lu.kernel().col(0);
-            u.normalize();
-            const double b = u.dot(W.row(idx[0]));
-            const Vec proj = W * u;
-            if (proj.maxCoeff() - b <= tol)
-                hs.add(u.data(), dim, b, 1.0);
-            else if (proj.minCoeff() - b >= -tol)
-                hs.add(u.data(), dim, b, -1.0);
-        } while (next_combination(idx, k));
+        return hs;
     }
+    std::vector<int> idx(dim);
+    for (int i = 0; i < dim; ++i) idx[i] = i;
+    Mat D(dim - 1, dim);
+    do {
+        for (int a = 1; a < dim; ++a) D.row(a - 1) = W.row(idx[a]) - W.row(idx[0]);
+        Eigen::FullPivLU<Mat> lu(D);
+        lu.setThreshold(st.vertex_tol);
+        if (lu.rank() != dim - 1) continue;  // affinely dependent points
+        Vec u = lu.kernel().col(0);
+        u.normalize();
+        const double b = u.dot(W.row(idx[0]));
+        const Vec proj = W * u;
+        if (proj.maxCoeff() - b <= tol)
+            hs.add(u.data(), dim, b, 1.0);
+        else if (proj.minCoeff() - b >= -tol)
+            hs.add(u.data(), dim, b, -1.0);
+    } while (next_combination(idx, k));
+    return hs;
+}
 
-    // Facets on all points, then keep only extreme points and re-index.
-    P.vertices = W;
-    collect_facets(P, hs, tol, st.vertex_tol);
+// Keeps only the extreme points of P (its vertices are all of W, its facets
+// found on them) and re-indexes the facets: a point is a vertex when the
+// facets through it have normals spanning the space.
+void keep_extreme_points(Polytope &P, const RowMat &W) {
+    const int dim = P.dim, k = int(W.rows());
     std::vector<int> keep, new_index(k, -1);
     for (int v = 0; v < k; ++v) {
         std::vector<int> on;
@@ -488,45 +544,132 @@ Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
             if (new_index[v] >= 0) g.push_back(new_index[v]);
         f = g;
     }
+}
+
+// Convex hull of points (rows of W_in) that span all `dim` dimensions, on
+// points point_hull has scaled. Facets by enumerating dim-subsets of points
+// (hull_halfspaces), vertices by the facets through them
+// (keep_extreme_points). Exact for any dim; the cost C(k, dim) is capped by
+// settings.
+Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
+    const int dim = int(W_in.cols());
+    double scale = 0.0;
+    for (int i = 0; i < W_in.rows(); ++i) scale = std::max(scale, W_in.row(i).norm());
+    const double tol = st.vertex_tol * scale;
+    const RowMat W = distinct_points(W_in, tol);
+    const int k = int(W.rows());
+
+    Polytope P;
+    P.dim = dim;
+    P.affine_dim = dim;
+    if (binomial(k, dim) * k > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE,
+             format("convex hull of %d points in %d dimensions exceeds settings.max_combinations = %g",
+                    k, dim, st.max_combinations));
+    const Halfspaces hs = hull_halfspaces(W, st, tol);
+    // Facets on all points, then keep only extreme points and re-index.
+    P.vertices = W;
+    collect_facets(P, hs, tol, st.vertex_tol);
+    keep_extreme_points(P, W);
     finish_measures(P);
     return P;
 }
 
-Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
-                           const tendon_settings &st) {
-    const int n = int(A.cols()), d = int(J.rows());
-    bool j_singular = false;
-    if (d == n) {
-        Mat Ms;
-        std::vector<int> k;
-        if (scaled_task_matrix(A, J, st, Ms, k)) {
-            // S_v = { v : lo <= A J^-1 v <= hi }.
-            try {
-                Polytope P = box_polytope(Ms, lo, hi, st, k.data());
-                if (!P.flat) return P;
-                // J invertible but S_v thinner than vertex_tol (J nearly
-                // singular): the ends of the sliver are ill-conditioned
-                // intersections in this representation, so build the flat
-                // polytope from J times the vertices of P below, as for a
-                // singular J. (Its affine dimension is not reused: the merged
-                // vertices can under-count it, affine_dim 0 gave a sliver of
-                // length 10 the single vertex 0; the points below are accurate.)
-            } catch (const Error &e) {
-                // No basis of A J^-1 is well enough conditioned (J passed the
-                // singularity test, but cond(J) cond(A) is past 1/rank_tol),
-                // or a vertex of A J^-1's polytope left the double range:
-                // J P below does not divide by J and may still succeed.
-                if (e.code != TENDON_E_NUMERICAL) throw;
-            }
-        } else {
-            // J singular at rank_tol (the closed form's test): S_v is flat
-            // by definition, even where A's own near-null direction lines up
-            // with J's and the exact J P still has some thickness (v_a 0.08
-            // here while the closed form says 0; found by fuzzing).
-            j_singular = true;
-        }
+// S_v for a square J as the box polytope of A J^-1: S_v = { v : lo <= A J^-1 v
+// <= hi }. True with P set when that gives a full-dimensional S_v; false when
+// the caller must build S_v as J P instead, with *j_singular set when J is
+// singular (square_jacobian_singular).
+bool square_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                              const tendon_settings &st, Polytope &P, bool *j_singular) {
+    Mat Ms;
+    std::vector<int> k;
+    if (!scaled_task_matrix(A, J, st, Ms, k)) {
+        // J singular: S_v is flat by definition, even where A's own near-null
+        // direction lines up with J's and the exact J P still has some
+        // thickness.
+        *j_singular = true;
+        return false;
     }
-    // Projection (d < n) or singular J: hull of J times the vertices of P.
+    try {
+        P = box_polytope(Ms, lo, hi, st, k.data());
+        // J invertible but S_v thinner than vertex_tol (J nearly singular):
+        // the ends of the sliver are ill-conditioned intersections in this
+        // representation, so the caller builds the flat polytope from J times
+        // the vertices of P, as for a singular J. (Its affine dimension is not
+        // reused: the merged vertices can under-count it, e.g. 0 for a sliver
+        // of length 10; the points of J P are accurate.)
+        return !P.flat;
+    } catch (const Error &e) {
+        // No basis of A J^-1 is well enough conditioned (J passed the
+        // singularity test, but cond(J) cond(A) is past 1/rank_tol), or a
+        // vertex of A J^-1's polytope left the double range: J P does not
+        // divide by J and may still succeed.
+        if (e.code != TENDON_E_NUMERICAL) throw;
+        return false;
+    }
+}
+
+// The number of singular values of svd above rank_tol times the largest.
+int rank_of(const Eigen::JacobiSVD<Mat> &svd, double rank_tol) {
+    const Vec &sv = svd.singularValues();
+    int r = 0;
+    for (int i = 0; i < sv.size(); ++i)
+        if (sv[0] > 0.0 && sv[i] > rank_tol * sv[0]) ++r;
+    return r;
+}
+
+// The flat S_v of affine dimension r < d: the hull of the points W (J times
+// P's vertices and the origin) inside the r-dimensional span of their leading
+// right singular vectors (ws, of W), its vertices returned in task space.
+Polytope flat_hull(const RowMat &W, const Eigen::JacobiSVD<Mat> &ws, int r,
+                   const tendon_settings &st) {
+    const int d = int(W.cols());
+    Polytope P;
+    P.dim = d;
+    P.affine_dim = r;
+    P.flat = true;
+    if (r == 0) {
+        P.vertices = RowMat::Zero(1, d);
+        finish_measures(P);
+        return P;
+    }
+    // The affine hull (through the origin, which is inside) is spanned by the
+    // leading right singular vectors of the points themselves: equal to
+    // range(J) when J is singular, and also right when the flatness comes
+    // from a sliver of the limits (not from J).
+    const Mat Ur = ws.matrixV().leftCols(r);
+    const RowMat Wr = W * Ur;
+    const Polytope inner = point_hull(Wr, st);
+    // The hull in r coordinates only selects the extreme points; each is
+    // returned as it was, J times a vertex of P, not projected back onto the
+    // r-dimensional subspace: projecting would move a sliver's vertices by
+    // its thickness (up to vertex_tol times its length), enough to break the
+    // speed limits by 20 % of a limit. point_hull returns copies of its input
+    // rows (up to exact power-of-two scaling), so the nearest input row is
+    // the one.
+    P.vertices.resize(inner.vertices.rows(), d);
+    for (int v = 0; v < inner.vertices.rows(); ++v) {
+        int src = 0;
+        double best = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < Wr.rows(); ++i) {
+            const double dist = (Wr.row(i) - inner.vertices.row(v)).cwiseAbs().maxCoeff();
+            if (dist < best) {
+                best = dist;
+                src = i;
+            }
+        }
+        P.vertices.row(v) = W.row(src);
+    }
+    finish_measures(P);
+    return P;
+}
+
+// S_v = J P for a projection (d < n) or a square J the A J^-1 path cannot
+// use: the hull of J times the vertices of P, flat when J or the points have
+// rank below d (always when J is singular).
+Polytope projected_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                                     const tendon_settings &st, bool j_singular) {
+    const int d = int(J.rows());
     const Polytope joint = box_polytope(Mat(A), lo, hi, st);
     // The images of P's vertices, plus the origin: 0 is in P, so it is in
     // S_v exactly. For a nearly rank-deficient A (P a sliver ~1e11 long that
@@ -537,62 +680,27 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     W.topRows(joint.vertices.rows()) = joint.vertices * J.transpose();
     W.row(joint.vertices.rows()).setZero();
     Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
-    const Vec &sv = svd.singularValues();
-    int r = 0;
-    for (int i = 0; i < sv.size(); ++i)
-        if (sv[0] > 0.0 && sv[i] > st.rank_tol * sv[0]) ++r;
+    int r = rank_of(svd, st.rank_tol);
     // The points' own rank at vertex_tol (the hull contains the origin, so its
     // affine hull is their span): a J of full rank can still map P onto a set
     // thinner than the tolerance.
     Eigen::JacobiSVD<Mat> ws(Mat(W), Eigen::ComputeFullV);
-    {
-        const Vec &pv = ws.singularValues();
-        int rp = 0;
-        for (int i = 0; i < pv.size(); ++i)
-            if (pv[0] > 0.0 && pv[i] > st.vertex_tol * pv[0]) ++rp;
-        r = std::min(r, rp);
-    }
+    r = std::min(r, rank_of(ws, st.vertex_tol));
     if (j_singular) r = std::min(r, d - 1);
     if (r == d) return point_hull(W, st);
+    return flat_hull(W, ws, r, st);
+}
 
-    // Flat: hull inside the r-dimensional range of J, then back to task space.
-    Polytope P;
-    P.dim = d;
-    P.affine_dim = r;
-    P.flat = true;
-    if (r == 0) {
-        P.vertices = RowMat::Zero(1, d);
-    } else {
-        // The affine hull (through the origin, which is inside) is spanned by
-        // the leading right singular vectors of the points themselves: equal
-        // to range(J) when J is singular, and also right when the flatness
-        // comes from a sliver of the limits (not from J).
-        const Mat Ur = ws.matrixV().leftCols(r);
-        const RowMat Wr = W * Ur;
-        const Polytope inner = point_hull(Wr, st);
-        // The hull in r coordinates only selects the extreme points; each is
-        // returned as it was, J times a vertex of P, not projected back onto
-        // the r-dimensional subspace: the projection moved a sliver's
-        // vertices by its thickness (up to vertex_tol times its length) and
-        // they broke the speed limits by 20 % of a limit (found by fuzzing).
-        // point_hull returns copies of its input rows (up to exact power-of-two
-        // scaling), so the nearest input row is the one.
-        P.vertices.resize(inner.vertices.rows(), d);
-        for (int v = 0; v < inner.vertices.rows(); ++v) {
-            int src = 0;
-            double best = std::numeric_limits<double>::infinity();
-            for (int i = 0; i < Wr.rows(); ++i) {
-                const double dist = (Wr.row(i) - inner.vertices.row(v)).cwiseAbs().maxCoeff();
-                if (dist < best) {
-                    best = dist;
-                    src = i;
-                }
-            }
-            P.vertices.row(v) = W.row(src);
-        }
+}  // namespace
+
+Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                           const tendon_settings &st) {
+    bool j_singular = false;
+    if (J.rows() == A.cols()) {
+        Polytope P;
+        if (square_velocity_polytope(A, J, lo, hi, st, P, &j_singular)) return P;
     }
-    finish_measures(P);
-    return P;
+    return projected_velocity_polytope(A, J, lo, hi, st, j_singular);
 }
 
 Polytope tendon_space_polytope(const CMap &A, const Vec &lo, const Vec &hi, const int *independent,
@@ -602,9 +710,9 @@ Polytope tendon_space_polytope(const CMap &A, const Vec &lo, const Vec &hi, cons
     // In coordinates s_I, every tendon speed is row i of A A_I^-1 times s_I:
     // exactly e_a for the independent tendon a, and row k of B (computed
     // backward-stably, finite) for dependent tendon k. Forming A A_I^-1
-    // numerically gave independent rows off e_a by cond(A_I) * eps (1e-4 for a
-    // nearly singular A_I: vertices broke the tendons' own limits), and
-    // overflowed for a denormal A_I.
+    // numerically would give independent rows off e_a by cond(A_I) * eps (1e-4
+    // for a nearly singular A_I: vertices break the tendons' own limits), and
+    // overflow for a denormal A_I.
     const int n = int(A.cols());
     Mat M = Mat::Zero(A.rows(), n);
     for (int a = 0; a < n; ++a) M(c.independent[a], a) = 1.0;

@@ -24,10 +24,6 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
 Polytope point_hull(const RowMat &W, const tendon_settings &st);
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st);
-// Square J: row i of A J^-1 = row i of Ms times 2^-k[i], false when J is
-// singular (see polytope.cpp).
-bool scaled_task_matrix(const CMap &A, const CMap &J, const tendon_settings &st, Mat &Ms,
-                        std::vector<int> &k);
 // v_a without vertices; *flat set when S_v is flat.
 double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                           const tendon_settings &st, bool *flat);
