@@ -23,7 +23,6 @@ using Mat = Eigen::MatrixXd;
 using Vec = Eigen::VectorXd;
 using CMap = Eigen::Map<const RowMat>;
 using MMap = Eigen::Map<RowMat>;
-using CVecMap = Eigen::Map<const Vec>;
 
 // The single internal exception: carries a tendon_status and its message.
 struct Error : std::runtime_error {
