@@ -123,11 +123,11 @@ int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {
 
 void require_rank(const CMap &A, double rank_tol) {
     // The same rank as structure_report's (singular values relative to the
-    // largest): a rank-revealing QR here passed a cond 2e13 A that the SVD
-    // calls rank-deficient at rank_tol 1e-13, and the polytope then found no
-    // basis well enough conditioned for a vertex. Scaled by a power of two
-    // (exact) first: entries of 1e300 overflow the Householder norms and
-    // 1e-300 underflow them.
+    // largest): a rank-revealing QR can pass a cond 2e13 A that the SVD calls
+    // rank-deficient at rank_tol 1e-13, and the polytope then finds no basis
+    // well enough conditioned for a vertex. Scaled by a power of two (exact)
+    // first: entries of 1e300 overflow the Householder norms and 1e-300
+    // underflow them.
     const double big = A.size() ? A.cwiseAbs().maxCoeff() : 0.0;
     const int e = big > 0.0 ? std::ilogb(big) : 0;
     const int r = numerical_rank(scaled_by_power_of_two(A, e), rank_tol);
@@ -164,9 +164,9 @@ tendon_settings settings_or_default(const tendon_settings *s) {
             fail(TENDON_E_INVALID_ARGUMENT, format("settings.%s = %g must be finite and > 0", name, v));
     };
     // rank_tol and vertex_tol are relative: below machine epsilon they cannot
-    // be resolved (a denormal rank_tol let a rank-1 A through and the
-    // ellipsoid/isotropy came back NaN), and at 1 or more every matrix has
-    // rank 0 (any vector passed as a "tension vector" with A^T t != 0).
+    // be resolved (a denormal rank_tol lets a rank-1 A through and the
+    // ellipsoid/isotropy come back NaN), and at 1 or more every matrix has
+    // rank 0 (any vector would pass as a "tension vector" with A^T t != 0).
     auto relative = [](double v, const char *name) {
         const double eps = std::numeric_limits<double>::epsilon();
         if (!(std::isfinite(v) && v >= eps && v < 1.0))

@@ -48,7 +48,8 @@ tendon_settings settings_or_default(const tendon_settings *s);
 
 // Singular values, descending. Square 2x2..4x4 matrices (every Jacobian of a
 // finger) take a fixed-size JacobiSVD: the same one-sided Jacobi algorithm
-// without heap allocation, which was a third of a velocity polytope's cost.
+// without heap allocation (the allocating one costs a third of a velocity
+// polytope).
 Vec singular_values(const Eigen::Ref<const Mat> &M);
 
 // v -> v 2^e, rounding exactly as std::ldexp(v, e): one multiplication when

@@ -224,8 +224,8 @@ Coordination coordination(const CMap &A, const int *independent, const tendon_se
     c.AI_inv = lu.inverse();
     // B = A_D A_I^-1 by solving A_I^T B^T = A_D^T: backward stable, so
     // B A_I reproduces A_D to rounding in |B| |A_I| even for a nearly
-    // singular A_I (multiplying by the explicit inverse left errors of
-    // cond(A_I) * eps * |A_D|, 1e-4 relative, found by fuzz_structure).
+    // singular A_I (multiplying by the explicit inverse leaves errors of
+    // cond(A_I) * eps * |A_D|, 1e-4 relative).
     Mat AD(m - n, n);
     for (int k = 0; k < m - n; ++k) AD.row(k) = A.row(c.dependent[k]);
     Eigen::PartialPivLU<Mat> lut(Mat(c.AI.transpose()));

@@ -1,4 +1,4 @@
-// Workspace maps (issue 4): v_a, ellipsoid volume and condition number and the
+// Workspace maps: v_a, ellipsoid volume and condition number and the
 // isotropy residual over k configurations in one call, optionally on several
 // threads. Each thread owns its scratch buffers, allocated once before its
 // loop; the v_a path then allocates nothing per configuration.
@@ -109,8 +109,8 @@ double square_va(int m, int n, const double *A, const double *J, const double *l
     const double va = closed_form<NN>(m, n, A, Jw, inv, eJ, lo, hi, rank_tol, flat, row);
     // Every row of A J^-1 of zero or non-finite norm: impossible for a J that
     // is invertible in floating point, so J is numerically singular in a way
-    // the rcond test missed (rows of 1e-300 next to 10, found by fuzzing): the
-    // fingertip polytope is flat there, as the polytope path reports.
+    // the condition test misses (rows of 1e-300 next to 10): the fingertip
+    // polytope is flat there, as the polytope path reports.
     if (!std::isfinite(va)) {
         if (flat) *flat = true;
         return 0.0;
@@ -186,9 +186,9 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
         check_kinematics(kin);
         const int n = kin->n_joints, d = task_dim(*kin);
         require_dims(m, n);
-        // d <= n as in every per-configuration call (found by fuzzing: a planar
-        // chain of 1 joint or a DH chain of 1-2 joints, d > n, read past the
-        // singular values in the ellipsoid and isotropy measures).
+        // d <= n as in every per-configuration call: a planar chain of 1
+        // joint or a DH chain of 1-2 joints (d > n) has fewer singular values
+        // than the ellipsoid and isotropy measures read.
         require_task_dim(d, n);
         require_ptr(A, "A");
         require_finite(A, m * n, "A", n);

@@ -84,9 +84,9 @@ TEST(FuzzRegress, BestRadiiStayInsideTheirBounds) {
     }
 }
 
-// NLopt's LN_COBYLA (the isotropy polish) never returned for r_max = 1e300:
-// its steps of the box size overflow when squared (NLopt issues 118, 370).
-// Bounds above 1e100 are now rejected; 1e100 itself still returns at once
+// r_max = 1e300: NLopt's LN_COBYLA (the isotropy polish) never returns, its
+// steps of the box size overflow when squared (NLopt issues 118, 370).
+// Bounds above 1e100 must be rejected; 1e100 itself must return at once
 // (corpus/design/regress_best_radii_cobyla_huge_r_max).
 TEST(FuzzRegress, BestRadiiRejectsBoundsThatHangCobyla) {
     const double len[3] = {11.375, 0, -15.5};
@@ -117,10 +117,10 @@ TEST(FuzzRegress, BestRadiiRejectsBoundsThatHangCobyla) {
     EXPECT_LE(radii[0], r_max[0]);
 }
 
-// fuzz_design (CI seed run): isotropic radii with r_max = 1e300 started Ipopt
-// from radii near 1e299; A^T A overflowed, the NaN Hessian reached MUMPS and
-// it crashed (SEGV in dmumps_mtransw_). Bounds outside [1e-100, 1e100] are
-// now rejected with a message, like tendon_best_radii's.
+// Isotropic radii with r_max = 1e300 (or r_min = 1e-300) start Ipopt from
+// radii near the bound; A^T A overflows and the NaN Hessian crashes MUMPS
+// (SEGV in dmumps_mtransw_). Bounds outside [1e-100, 1e100] must be rejected
+// with a message, like tendon_best_radii's.
 TEST(FuzzRegress, IsotropicRadiiRejectsBoundsThatOverflow) {
     const int pattern[6] = {1, 0, -1, 1, -1, -1};
     const double J[4] = {-8.125, -15.875, -16, -15.875};

@@ -1,5 +1,5 @@
-// Regression tests for the bugs the fuzzers found (tests/fuzz, issue 5). Each
-// test names the fuzz finding it pins; the crashing inputs themselves are in
+// Regression tests for inputs from the fuzz targets (tests/fuzz). Each test
+// names the property it pins; the inputs themselves are also in
 // tests/fuzz/corpus/<target>/regress_*.
 #include "helpers.hpp"
 #include "paper.hpp"
@@ -8,10 +8,10 @@
 
 namespace {
 
-// fuzz_polytope: a nearly singular J (row 2 = 2 row 1 + 1.5e-8) gives a long,
-// thin but full-dimensional S_v. The tightness tolerance came from the facet
-// distances (~3e-9) alone while vertices lie ~1e8 away, so no vertex was on
-// any facet: 0 facets, v_a = 0, flat = 0, whereas the closed form gave 2.9e-9.
+// A nearly singular J (row 2 = 2 row 1 + 1.5e-8) gives a long, thin but
+// full-dimensional S_v: facet distances ~3e-9, vertices ~1e8 away. It must
+// keep its facets (at least 3, not flat) and its v_a must match the closed
+// form's (2.9e-9).
 TEST(Hardening, ThinPolytopeKeepsItsFacets) {
     const double J[4] = {1, 2, 2.0000000149011612, 4};
     const double smax[3] = {1, 1, 1};
@@ -28,9 +28,9 @@ TEST(Hardening, ThinPolytopeKeepsItsFacets) {
     EXPECT_NEAR(b.p.inscribed_radius, va, 1e-6 * va);
 }
 
-// fuzz_ellipsoid: entries of 1e300 made J^T J (or A^T A) overflow, and
-// isotropy returned c = residual = NaN. Scaling A and J by powers of two
-// first makes both scale-covariant: c(a A, j J) = (j / a) c(A, J).
+// A and J with entries of 1e300, 1e160 or 1e-160 (J^T J and A^T A over- or
+// underflow): isotropy and the ellipsoid must be scale-covariant,
+// c(a A, j J) = (j / a) c(A, J), with no NaN.
 TEST(Hardening, IsotropyAndEllipsoidSurviveExtremeScales) {
     std::vector<double> J(4);
     tendon_kinematics kin{TENDON_MODEL_PLANAR, 2, paper::ex1_lengths.data()};
@@ -62,11 +62,10 @@ TEST(Hardening, IsotropyAndEllipsoidSurviveExtremeScales) {
     EXPECT_NEAR(iso.c / 2.5e300, 1.0, 1e-12);
 }
 
-// Row normalisation: a plain norm() of a denormal row underflowed to 0 and
-// the constraint was dropped; entries above ~1e154 overflowed it to inf and the
-// row became a false 0 <= 0 constraint. Here the extra tendon
-// |1e-310 * thetadot_1| <= 1e-310 (i.e. |thetadot_1| <= 1) must cut S_v; and
-// A and the limits scaled together by 1e-300 or 1e200 give the same S_v.
+// Rows whose plain norm() under- or overflows (denormal entries, entries
+// above ~1e154) are constraints like any other: the extra tendon
+// |1e-310 * thetadot_1| <= 1e-310 (i.e. |thetadot_1| <= 1) must cut S_v, and
+// A and the limits scaled together by 1e-300 or 1e200 must give the same S_v.
 TEST(Hardening, ExtremeRowsAreConstraintsLikeAnyOther) {
     const double J[4] = {1, 0, 0, 1};
     for (double s : {1e-310}) {
@@ -106,9 +105,10 @@ TEST(Hardening, ExtremeRowsAreConstraintsLikeAnyOther) {
 
 namespace {
 
-// fuzz_structure / fuzz_ellipsoid: rank_tol = 1e300 made every A rank 0, so
-// any vector passed as a tension vector (A = [-16], t = [1], A^T t = -16); a
-// denormal rank_tol let a rank-1 A through and isotropy returned NaN.
+// rank_tol and vertex_tol of 1e300, 1, a denormal or below eps: at 1 or more
+// every A has rank 0 (any vector would pass as a tension vector), below eps a
+// rank-1 A gets through and isotropy is NaN. Each must be rejected as an
+// invalid argument.
 TEST(Hardening, RelativeTolerancesMustBeInEpsToOne) {
     const double A[3] = {1, -1, 0.5};
     tendon_structure_report rep;
@@ -125,9 +125,9 @@ TEST(Hardening, RelativeTolerancesMustBeInEpsToOne) {
     }
 }
 
-// fuzz_polytope: a limit interval of width 7e-304 beside widths of 2 gave a
-// "full-dimensional" S_s with 1 facet. Within vertex_tol it is flat, and is
-// now reported flat (affine_dim 1, v_a = 0, no facets).
+// A limit interval of width 7e-304 beside widths of 2: within vertex_tol S_s
+// is flat, and must be reported flat (affine_dim 1, v_a = 0, no facets)
+// rather than full-dimensional with 1 facet.
 TEST(Hardening, SlabThinnerThanToleranceIsFlat) {
     const double smax[3] = {1, 1, 3.6455610097781987e-304};
     const int ind[2] = {0, 1};
@@ -145,9 +145,9 @@ TEST(Hardening, SlabThinnerThanToleranceIsFlat) {
 
 namespace {
 
-// fuzz_structure: B was A_D times the explicit inverse of a nearly singular
-// A_I, leaving B A_I - A_D at cond(A_I) * eps * |A_D| (1e-4 relative). Solved
-// by LU it is backward stable: the residual is rounding in |B| |A_I|.
+// A nearly singular A_I (rows 0 and 1 parallel up to 1e-11): B A_I - A_D
+// must be rounding in |B| |A_I| (backward stable), not cond(A_I) * eps *
+// |A_D| as from the explicit inverse (1e-4 relative).
 TEST(Hardening, CoordinationResidualIsBackwardStable) {
     const double d = 1e-11;
     const double A[6] = {1, 1, 1, 1 + d, 2, 3};  // rows 0,1 nearly parallel
@@ -161,8 +161,8 @@ TEST(Hardening, CoordinationResidualIsBackwardStable) {
     EXPECT_NEAR(B[0] * A[1] + B[1] * A[3], 3.0, 1e-14 * scale);
 }
 
-// fuzz_polytope: vertices of ~1e200 (huge J) are finite, but v_max came out
-// inf from an overflowing norm.
+// A huge J (1e200): the vertices are finite, and v_max must be too (their
+// plain norm overflows).
 TEST(Hardening, HugeVerticesHaveFiniteMaxSpeed) {
     const double J[4] = {1e200, 0, 0, 1e200};
     const double smax[3] = {1, 1, 1};
@@ -173,9 +173,9 @@ TEST(Hardening, HugeVerticesHaveFiniteMaxSpeed) {
     EXPECT_GT(b.p.max_speed, 1e199);
 }
 
-// fuzz_ellipsoid: isotropy_tol = 1e300 would call every finger isotropic
-// (the residual is at most 1), and the zero-Jacobian branch then disagreed
-// with the header's "isotropic = residual <= isotropy_tol".
+// isotropy_tol = 1e300 would call every finger isotropic (the residual is at
+// most 1, and the zero-Jacobian branch would contradict the header's
+// "isotropic = residual <= isotropy_tol"): it must be rejected.
 TEST(Hardening, IsotropyTolMustBeBelowOne) {
     const double J[4] = {1, 0, 0, 1};
     tendon_settings st;
@@ -190,9 +190,10 @@ TEST(Hardening, IsotropyTolMustBeBelowOne) {
 
 namespace {
 
-// fuzz_polytope (long run): PartialPivLU::rcond() estimated 0.0176 for an
-// exactly singular basis (two equal rows of A), whose solve is NaN; the
-// velocity polytope of this A then failed. Pivots are now tested too.
+// An A with two equal rows: a basis holding both is exactly singular (its
+// solve is NaN) although PartialPivLU::rcond() estimates 0.0176. It must be
+// skipped: S_v is full-dimensional for J = I, and flat for a J with three
+// equal rows.
 TEST(Hardening, ExactlySingularBasisIsSkipped) {
     const double A[24] = {17.75, 17.75, 21.75, 31.750000000403226, 31.750000000403226, 17.75, 15.875, -1e-300,
                           21.75, 31.75, 31.750000000403226, 31.749999999606302, -15.5, -15.5, -15.5, -15.5,
@@ -209,9 +210,9 @@ TEST(Hardening, ExactlySingularBasisIsSkipped) {
     EXPECT_EQ(b.p.flat, 1);  // J has three equal rows
 }
 
-// fuzz_polytope (long run): the tolerance came from the largest row extent,
-// so |1e-300 s| <= 2.5 (extent 2.5e300) let S_s vertices break every other
-// limit (s = 2.5 where -16/13.5 s must stay within 2.5).
+// A far-away constraint |1e-300 s| <= 2.5 (extent 2.5e300) beside rows of
+// extent ~0.2: the vertices of S_s must keep every other limit (-16/13.5 s
+// within 2.5), the tolerance must not grow with the far row's extent.
 TEST(Hardening, FarAwayConstraintDoesNotLoosenTheOthers) {
     const double A[6] = {13.5, -1e-300, -16, -15.5, -15.5, -15.5};
     const double smax[6] = {2.5, 2.5, 2.5, 2.5, 2.5, 2.5};
@@ -222,8 +223,8 @@ TEST(Hardening, FarAwayConstraintDoesNotLoosenTheOthers) {
     for (int v = 0; v < b.p.n_vertices; ++v) EXPECT_LE(std::abs(b.v(v, 0) * 16 / 13.5), 2.5 * (1 + 1e-12));
 }
 
-// fuzz_polytope (long run): with lower limits 0 the origin is a vertex, so
-// v_a is 0 exactly (rounding gave 1.1e-16 > |vertex| = 0).
+// With lower limits 0 the origin is a vertex, so v_a must be 0 exactly (not
+// a rounding residue such as 1.1e-16 > |vertex| = 0).
 TEST(Hardening, OriginVertexGivesZeroVa) {
     const double A[6] = {1, 0, -1, 1, -1, -1};
     const double smin[3] = {0, 0, -1}, smax[3] = {1, 1, 1};
@@ -233,10 +234,9 @@ TEST(Hardening, OriginVertexGivesZeroVa) {
     EXPECT_EQ(b.p.inscribed_radius, 0.0);
 }
 
-// fuzz_polytope (long run): a hull of fewer than dim+1 distinct points read
-// past its point array (ASan heap-buffer-overflow in point_hull). The input
-// is in tests/fuzz/corpus/polytope/regress_heap_overflow; here: it must
-// return a documented status.
+// A projection whose image has fewer than dim+1 distinct points (a hull
+// with no interior; corpus/polytope/regress_heap_overflow): it must return
+// OK or TENDON_E_NUMERICAL and stay inside its arrays (ASan).
 TEST(Hardening, DegenerateProjectionDoesNotOverflow) {
     const double A[12] = {1.8371173070873834, 4.7783097445370715e-299, -16, -15.25, -16, -15,
                           -15.875, -16, 4.1665811754761315e-309, 0, -0.00014950475635289992, 1.7320508075688772};
@@ -276,12 +276,11 @@ std::vector<double> solve(const double *M, const double *y, int n) {
     return x;
 }
 
-// Found by fuzz_polytope: A with three nearly parallel
-// rows (cond 4.9e11) makes P a sliver 2e10 long and S_v flat. Its vertices
-// were the hull's points projected onto their leading singular subspace,
-// which moved them by the sliver's thickness: tendon 0 ran at 31.95 for a
-// limit of 31.75, others at -3.06 for -2.5. Now each vertex is J times a
-// vertex of P, which keeps every limit to rounding.
+// A with three nearly parallel rows (cond 4.9e11) makes P a sliver 2e10 long
+// and S_v flat. Every vertex of S_v must keep every tendon limit to rounding
+// (projected onto the points' leading singular subspace they move by the
+// sliver's thickness: tendon 0 at 31.95 for a limit of 31.75, others at
+// -3.06 for -2.5).
 TEST(Hardening, FlatSliverVerticesKeepTheLimits) {
     const double t = 31.750000000403226;
     const double A[24] = {17.75, 17.75, -15.75, 0, 17.75, 17.75, 17.75, 19.75,
@@ -298,8 +297,8 @@ TEST(Hardening, FlatSliverVerticesKeepTheLimits) {
     ASSERT_GE(sv.p.n_vertices, 2);
     for (int v = 0; v < sv.p.n_vertices; ++v) {
         // Tendon speeds A J^-1 v. cond(J) = 83 and |v| ~ 2e10, so the solve
-        // itself is good to ~0.03 in these speeds; the projection broke the
-        // limits by 0.2-0.56.
+        // itself is good to ~0.03 in these speeds; projected vertices break
+        // the limits by 0.2-0.56.
         const std::vector<double> q = solve(J, sv.p.vertices + 4 * v, 4);
         for (int i = 0; i < 6; ++i) {
             double s = 0;
@@ -310,10 +309,9 @@ TEST(Hardening, FlatSliverVerticesKeepTheLimits) {
     }
 }
 
-// Found by fuzz_polytope: limits of 2.2e-310
-// (subnormal) beside 2.5. The absolute tolerance floor of 1e-300 exceeded the
-// whole polytope, its vertices merged and S_v was reported flat with v_a = 0
-// although the closed form gives a positive v_a; the floor is gone.
+// Limits of 2.2e-310 (subnormal) beside 2.5: the whole polytope is smaller
+// than an absolute tolerance of 1e-300. S_v must be full-dimensional with at
+// least 3 facets and the closed form's positive v_a.
 TEST(Hardening, SubnormalLimitsKeepAFullPolytope) {
     const double A[6] = {-32, -16, 4.25, 4.25, 160.00000000016001, 80};
     const double J[4] = {0, 17.250000000084526, 0.2499999999968, -14.5};
@@ -331,10 +329,9 @@ TEST(Hardening, SubnormalLimitsKeepAFullPolytope) {
     EXPECT_NEAR(b.p.inscribed_radius, va, 1e-6 * va);
 }
 
-// Found by fuzz_polytope: J with two equal rows and a third parallel to
-// them up to 3e-12. The adjugate "inverse" of this singular J was rounding
-// noise that passed the rcond test, and the closed form gave v_a = 1.5e-5
-// while S_v is flat. Both paths must now say flat and v_a = 0.
+// J with two equal rows and a third parallel to them up to 3e-12: its
+// adjugate "inverse" is rounding noise that can pass a condition test. The
+// closed form and the polytope must both say flat, v_a = 0.
 TEST(Hardening, FastVaSeesASingularJWithEqualRows) {
     const double A[12] = {-15.875, 7.875, -12.125, 2.1999999999999834e-310, -8, -16,
                           -3.5, -13.25, -5.875, -3.5, 15.75, 15.75};
@@ -353,10 +350,10 @@ TEST(Hardening, FastVaSeesASingularJWithEqualRows) {
     EXPECT_EQ(b.p.inscribed_radius, 0.0);
 }
 
-// fuzz_polytope corpus (regress_long_62552423), newly failing with the exact
-// basis condition test: J nearly singular (det 8e-10 against entries of 60)
-// passes the SVD test, but no basis of A J^-1 is well enough conditioned for
-// a vertex. S_v must then come from J P (A itself is fine), not an error.
+// J nearly singular (det 8e-10 against entries of 60;
+// corpus/polytope/regress_long_62552423): it passes the singularity test,
+// but no basis of A J^-1 is well enough conditioned for a vertex. S_v must
+// then come from J P (A itself is fine), not an error.
 TEST(Hardening, IllConditionedTaskMatrixFallsBackToJP) {
     const double A[6] = {6.6085891531262766e-310, -16, 11.75, 11.75, -27, -14.75};
     const double J[4] = {-16, 13, -63.000000000063004, 51.1875};
@@ -367,11 +364,10 @@ TEST(Hardening, IllConditionedTaskMatrixFallsBackToJP) {
     EXPECT_GE(b.p.n_vertices, 2);
 }
 
-// Found by fuzz_polytope: limits of 4.9e-324 (the smallest denormal)
-// left the enumeration one bit of precision and zero tolerances; S_v came out
-// full-dimensional with 3 facets in 4-D. The polytope scales with its limits,
-// so Example 2 with limits times 2^-1060 (about 1e-319, 14 bits left in the
-// vertices) must be Example 2 times 2^-1060: 12 vertices, 8 facets.
+// Denormal limits (in raw units 4.9e-324 leaves one bit of precision and
+// zero tolerances). The polytope scales with its limits, so Example 2 with
+// limits times 2^-1060 (about 1e-319, 14 bits left in the vertices) must be
+// Example 2 times 2^-1060: 12 vertices, 8 facets.
 TEST(Hardening, DenormalLimitsScaleTheWholePolytope) {
     std::vector<double> J(9);
     tendon_kinematics kin{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()};
@@ -399,10 +395,10 @@ TEST(Hardening, DenormalLimitsScaleTheWholePolytope) {
     EXPECT_NEAR(std::ldexp(b.p.inscribed_radius, 1060), paper::exact_va(), 1e-3 * paper::exact_va());
 }
 
-// Found by fuzz_polytope: a binding limit of 2.2e-310 beside a
-// far-away constraint (4 / 1e-300): scaling the polytope by its largest limit
-// underflowed the binding one to 0 and S_v (an interval of half-width
-// 4.4e-310) was reported flat while the closed form saw it.
+// A binding limit of 2.2e-310 beside a far-away constraint (4 / 1e-300):
+// scaled by its largest limit the binding one underflows to 0. S_v, an
+// interval of half-width 4.4e-310, must be full-dimensional and agree with
+// the closed form.
 TEST(Hardening, BindingTinyLimitBesideAHugeOne) {
     const double A[5] = {2, 4, -1e-300, -1.5, 15.875};
     const double J[1] = {31.7499999999111};
@@ -418,17 +414,16 @@ TEST(Hardening, BindingTinyLimitBesideAHugeOne) {
     EXPECT_EQ(b.p.n_vertices, 2);
     const double want = 2.1999999999999834e-310 / 15.875 * 31.7499999999111;  // exact: the interval's half-width
     // The two constraint distances (4.4e-310 and 1.3e302) are 2^2030 apart:
-    // no common double scale holds both (the binding one kept a few bits,
+    // no common double scale holds both (the binding one keeps a few bits,
     // 1.2 % error). The far row is redundant, so the polytope of the others
     // is the answer, at full precision.
     EXPECT_NEAR(b.p.inscribed_radius, want, 1e-9 * want);
     EXPECT_NEAR(va, want, 1e-9 * want);
 }
 
-// Found by fuzz_polytope: a row of A of 9.9e-324 carrying
-// a one-way tendon (s_min = 0) beside rows of 10. Scaling A by its largest
-// entry turned that row into 0, the constraint q <= 0 was lost and S_v came
-// back symmetric with v_a = 3.24; the origin is on a facet, so v_a = 0.
+// A row of A of 9.9e-324 carrying a one-way tendon (s_min = 0) beside rows
+// of 10 (scaled by A's largest entry that row becomes 0). The constraint
+// q <= 0 must be kept: S_v = [0, 3.2375], the origin on a facet, v_a = 0.
 TEST(Hardening, DenormalRowOfAOneWayTendonIsKept) {
     const double A[3] = {-9.8813129168249309e-324, -5.75, -10};
     const double J[1] = {-9.25};
@@ -443,11 +438,11 @@ TEST(Hardening, DenormalRowOfAOneWayTendonIsKept) {
     EXPECT_EQ(b.p.inscribed_radius, 0.0);
 }
 
-// Found by fuzz_polytope: J with sigma ratio ~1e-12 (its
-// last row is -3.9375 times its second up to 1e-9) passes the SVD test but
-// not the closed form's 1-norm condition test, and A's near-null direction
-// lines up with J's: the polytope said v_a 0.113, the closed form 0. One test
-// for both now: J is singular at rank_tol, S_v flat, v_a 0.
+// J with sigma ratio ~1e-12 (its last row is -3.9375 times its second up
+// to 1e-9): singular by its 1-norm condition number at rank_tol, though not
+// by its singular values, and A's near-null direction lines up with J's
+// (the exact J P has some thickness). The polytope and the closed form must
+// agree: flat, v_a 0.
 TEST(Hardening, PolytopeAndClosedFormAgreeOnASingularJ) {
     const double A[24] = {17.75, 17.75, -15.75, 0, 17.75, 17.75, 17.75, 19.75,
                           31.75, 31.750000000403226, 31.75, 31.750000000292101, 11.5, 11.5, 11.5, 11.5,

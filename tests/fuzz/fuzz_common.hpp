@@ -56,7 +56,7 @@ class Bytes {
         }
         return x;
     }
-    // A value from the classes the issue lists; the tag byte picks the class.
+    // A value from the classes listed above; the tag byte picks the class.
     double nasty() {
         const uint8_t tag = byte();
         switch (tag % 16) {
