@@ -14,6 +14,7 @@ import math
 from typing import Sequence, Tuple, Union
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _ffi
 from .errors import TendonError, warn
@@ -66,43 +67,230 @@ class Model:
         _ffi.call("tendon_task_dim", C.byref(self.c), C.byref(d))
         self.d = d.value
 
-    def _q(self, q: object) -> np.ndarray:
+    def _q(self, q: ArrayLike) -> np.ndarray:
         qa = _ffi.vector(q, "q (joint angles, rad)", self.n)
         _warn_degrees(qa)
         return qa
 
 
-    def jacobian(self, q: object) -> np.ndarray:
+    def jacobian(self, q: ArrayLike) -> np.ndarray:
         J = np.zeros((self.d, self.n))
         _ffi.call("tendon_jacobian", C.byref(self.c), self._q(q), J)
         return J
 
-    def tip(self, q: object) -> np.ndarray:
+    def tip(self, q: ArrayLike) -> np.ndarray:
         p = np.zeros(self.d)
         _ffi.call("tendon_tip_position", C.byref(self.c), self._q(q), p)
         return p
 
 
-def planar_jacobian(lengths: Sequence[float], q: Sequence[float]) -> np.ndarray:
-    """2 x n Jacobian of a planar chain with link ``lengths`` at angles ``q`` [rad]."""
+def planar_jacobian(lengths: ArrayLike, q: ArrayLike) -> np.ndarray:
+    r"""Jacobian :math:`J = \partial p/\partial\theta` (2 x n) of a planar chain
+    of n revolute joints (Example 1), :math:`v = J\dot\theta`.
+
+    The tip is :math:`p = \sum_k l_k (\cos\phi_k, \sin\phi_k)` with
+    :math:`\phi_k = \theta_0 + \dots + \theta_k` (relative joint angles), so
+    column j is the sum of the links from j outward, turned by 90 degrees.
+
+    Parameters
+    ----------
+    lengths : array_like, shape (n,)
+        Link lengths [L], n in 1..64.
+    q : array_like, shape (n,)
+        Joint angles [rad], 0-based: ``q[0]`` is the base joint.
+
+    Returns
+    -------
+    ndarray, shape (2, n)
+        J [L/rad]. For n >= 2, d = 2 <= n: with n > 2 the finger is redundant
+        (d < n), which every analysis function supports.
+
+    Raises
+    ------
+    TendonError
+        ``lengths`` is not a 1-D array of finite numbers, n is outside 1..64,
+        or ``q`` is not n finite angles (``DIMENSION``, ``NOT_FINITE``).
+
+    Warns
+    -----
+    TendonWarning
+        A link length <= 0, or an angle of magnitude above :math:`2\pi`
+        (degrees passed for radians).
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> tendon.planar_jacobian([1, 1], [0, np.pi / 2]).round(12) + 0.0
+    array([[-1., -1.],
+           [ 1.,  0.]])
+    """
     return Model(("planar", lengths)).jacobian(q)
 
 
-def finger3_jacobian(lengths: Sequence[float], q: Sequence[float]) -> np.ndarray:
-    """3 x 3 Jacobian of the paper's finger (eq. 21), lengths (l1, l2, l3), q [rad]."""
+def finger3_jacobian(lengths: ArrayLike, q: ArrayLike) -> np.ndarray:
+    r"""Jacobian :math:`J` (3 x 3) of the paper's 3-DOF finger (eq. 21, Example 2):
+    joint 0 abduction about the base z axis, joints 1 and 2 flexion.
+
+    With :math:`r = l_1 + l_2\cos\theta_1 + l_3\cos(\theta_1+\theta_2)` and
+    :math:`h = l_2\sin\theta_1 + l_3\sin(\theta_1+\theta_2)` the tip is
+    :math:`p = (r\cos\theta_0, r\sin\theta_0, h)` (0-based angles); J is
+    :math:`\partial p/\partial\theta`, eq. (21) up to a correction of its
+    row 2, column 1.
+
+    Parameters
+    ----------
+    lengths : array_like, shape (3,)
+        Link lengths :math:`(l_1, l_2, l_3)` [L].
+    q : array_like, shape (3,)
+        Joint angles [rad].
+
+    Returns
+    -------
+    ndarray, shape (3, 3)
+        J [L/rad].
+
+    Raises
+    ------
+    TendonError
+        ``lengths`` is not 3 finite numbers or ``q`` not 3 finite angles
+        (``DIMENSION``, ``NOT_FINITE``).
+
+    Warns
+    -----
+    TendonWarning
+        A link length <= 0, or an angle of magnitude above :math:`2\pi`
+        (degrees passed for radians).
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> J = tendon.finger3_jacobian([10 / 2**.5, 10, 10 / 2**.5], np.radians([90, 45, 135]))
+    >>> J.shape, round(float(np.linalg.det(J)), 6)
+    ((3, 3), -353.553391)
+    """
     return Model(("finger3", lengths)).jacobian(q)
 
 
-def dh_jacobian(dh: object, q: Sequence[float]) -> np.ndarray:
-    """3 x n Jacobian of a revolute chain with DH rows (a, alpha, d, theta0), q [rad]."""
+def dh_jacobian(dh: ArrayLike, q: ArrayLike) -> np.ndarray:
+    r"""Jacobian :math:`J` (3 x n) of a revolute chain in standard
+    Denavit-Hartenberg form, :math:`v = J\dot\theta`.
+
+    Frame i follows from frame i-1 by
+    :math:`R_z(\theta_i + \theta_{0,i})\,T_z(d_i)\,T_x(a_i)\,R_x(\alpha_i)`;
+    joint i turns about :math:`z_{i-1}`, the tip is frame n's origin
+    :math:`o_n`, and column i is :math:`z_{i-1} \times (o_n - o_{i-1})`.
+
+    Parameters
+    ----------
+    dh : array_like, shape (n, 4)
+        Rows :math:`(a, \alpha, d, \theta_0)`: lengths [L], angles [rad]; n in 1..64.
+    q : array_like, shape (n,)
+        Joint angles [rad], added to each row's :math:`\theta_0`.
+
+    Returns
+    -------
+    ndarray, shape (3, n)
+        J [L/rad]. The analysis functions need d = 3 <= n; n > 3 is a
+        redundant finger (d < n), which they support.
+
+    Raises
+    ------
+    TendonError
+        ``dh`` is not an n x 4 array of finite numbers with n in 1..64, or
+        ``q`` is not n finite angles (``DIMENSION``, ``NOT_FINITE``).
+
+    Warns
+    -----
+    TendonWarning
+        An angle of q of magnitude above :math:`2\pi` (degrees passed for
+        radians).
+
+    Examples
+    --------
+    >>> import tendon
+    >>> tendon.dh_jacobian([[1, 0, 0, 0], [1, 0, 0, 0], [1, 0, 0, 0]], [0, 0, 0])
+    array([[0., 0., 0.],
+           [3., 2., 1.],
+           [0., 0., 0.]])
+    """
     return Model(("dh", dh)).jacobian(q)
 
 
-def tip_position(kinematics: KinematicsSpec, q: Sequence[float]) -> np.ndarray:
-    """Fingertip position in the base frame."""
+def tip_position(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
+    r"""Fingertip position :math:`p(\theta)` in the base frame (d = 2 planar, 3 otherwise).
+
+    Parameters
+    ----------
+    kinematics : KinematicsSpec
+        ``("planar", lengths)``, ``("finger3", (l1, l2, l3))`` or
+        ``("dh", rows of (a, alpha, d, theta0))``, as in :func:`planar_jacobian`,
+        :func:`finger3_jacobian`, :func:`dh_jacobian` [L, rad].
+    q : array_like, shape (n,)
+        Joint angles [rad].
+
+    Returns
+    -------
+    ndarray, shape (d,)
+        The tip position [L].
+
+    Raises
+    ------
+    TendonError
+        ``kinematics`` is not a (model, parameters) pair of a known model, or
+        its parameters or ``q`` are invalid as for the model's Jacobian
+        function.
+
+    Warns
+    -----
+    TendonWarning
+        A planar or finger3 link length <= 0, or an angle of magnitude above
+        :math:`2\pi` (degrees passed for radians).
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> tendon.tip_position(("planar", [1, 1]), [0, np.pi / 2]).round(12) + 0.0
+    array([1., 1.])
+    """
     return Model(kinematics).tip(q)
 
 
-def jacobian(kinematics: KinematicsSpec, q: Sequence[float]) -> np.ndarray:
-    """Jacobian of any of the three models."""
+def jacobian(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
+    r"""Jacobian :math:`J = \partial p/\partial\theta` (d x n) of any of the three
+    models, :math:`v = J\dot\theta`: d = 2 for ``"planar"``, 3 otherwise.
+
+    Parameters
+    ----------
+    kinematics : KinematicsSpec
+        ``("planar", lengths)``, ``("finger3", (l1, l2, l3))`` or
+        ``("dh", rows of (a, alpha, d, theta0))`` [L, rad].
+    q : array_like, shape (n,)
+        Joint angles [rad].
+
+    Returns
+    -------
+    ndarray, shape (d, n)
+        J [L/rad], the same as the model's own function.
+
+    Raises
+    ------
+    TendonError
+        ``kinematics`` is not a (model, parameters) pair of a known model, or
+        its parameters or ``q`` are invalid as for the model's Jacobian
+        function.
+
+    Warns
+    -----
+    TendonWarning
+        A planar or finger3 link length <= 0, or an angle of magnitude above
+        :math:`2\pi` (degrees passed for radians).
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> L, q = [40, 30, 20], np.radians([30, 45, 30])
+    >>> J = tendon.jacobian(("planar", L), q)
+    >>> J.shape, np.array_equal(J, tendon.planar_jacobian(L, q))
+    ((2, 3), True)
+    """
     return Model(kinematics).jacobian(q)

@@ -19,6 +19,7 @@ from math import comb
 from typing import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _ffi
 
@@ -73,7 +74,7 @@ class Polytope:
         return (f"Polytope(dim {self.dim}: {len(self.vertices)} vertices, {shape}, "
                 f"v_a={self.inscribed_radius:.6g}, v_max={self.max_speed:.6g})")
 
-    def contains(self, x: object, tol: float = 1e-9) -> bool:
+    def contains(self, x: ArrayLike, tol: float = 1e-9) -> bool:
         """Whether point x satisfies every facet inequality (full-dimensional only)."""
         p = np.asarray(x, dtype=float)
         return bool(np.all(self.normals @ p <= self.offsets + tol))
@@ -114,7 +115,7 @@ class _Buffers:
         )
 
 
-def _limits(s_max: object, s_min: object | None, m: int) -> tuple[np.ndarray, np.ndarray | None]:
+def _limits(s_max: ArrayLike, s_min: ArrayLike | None, m: int) -> tuple[np.ndarray, np.ndarray | None]:
     hi = _ffi.vector(s_max, "s_max", m)
     lo = None if s_min is None else _ffi.vector(s_min, "s_min", m)
     return hi, lo
@@ -131,12 +132,52 @@ def _solve(fn: str, dim: int, guess_v: int, guess_f: int, args: tuple, tail: tup
     return buf
 
 
-def tendon_polytope(A: object, s_max: object, s_min: object | None = None,
+def tendon_polytope(A: ArrayLike, s_max: ArrayLike, s_min: ArrayLike | None = None,
                     independent: Sequence[int] | None = None) -> Polytope:
-    r"""Tendon-velocity polytope :math:`S_s` (figure 4) in the coordinates of n
-    independent tendons: the box of their limits cut by the coordination
-    relation of the others (:math:`s_{min,D} \le B s_I \le s_{max,D}`).
-    ``.independent`` says which tendons the coordinates are."""
+    r"""Tendon-velocity polytope (figure 4) in the coordinates of n independent tendons I:
+    :math:`S_s = \{s_I : s_{min,I} \le s_I \le s_{max,I},\ s_{min,D} \le B s_I \le s_{max,D}\}`,
+    the box of their limits cut by the coordination relation :math:`s_D = B s_I`
+    (eq. 5) of the other tendons D; it is P of :func:`velocity_polytope` seen
+    through :math:`s_I = A_I\dot\theta`.
+
+    Parameters
+    ----------
+    A : array_like, shape (m, n)
+        Structure matrix [L], rank n.
+    s_max : array_like, shape (m,)
+        Upper tendon speed limits [L/s].
+    s_min : array_like, shape (m,), optional
+        Lower limits [L/s]; default ``-s_max``. Each interval
+        ``[s_min[i], s_max[i]]`` must have positive width and contain 0
+        (``s_min[i] = 0`` is a one-way tendon).
+    independent : sequence of int, optional
+        The n tendons I (0-based), as in :func:`coordination`; by default the
+        best-conditioned set.
+
+    Returns
+    -------
+    Polytope
+        n-dimensional, in the order of ``.independent`` (the tendons used):
+        ``.vertices``, ``.normals``, ``.offsets``, ``.facet_vertices``,
+        ``.inscribed_radius`` and ``.max_speed`` (in tendon-speed units).
+
+    Raises
+    ------
+    TendonError
+        A not a finite 2-D array (``DIMENSION``, ``NOT_FINITE``) or of rank
+        < n (``RANK_DEFICIENT``); limits of the wrong length, non-finite, or
+        an interval empty or not containing 0 (``LIMITS``); ``independent``
+        not n distinct tendon indices, or singular (``SINGULAR_SUBSET``); the
+        vertex enumeration above the C API's cap (``TOO_LARGE``).
+
+    Examples
+    --------
+    >>> import tendon
+    >>> A = [[6, 0, 0], [-5, 4, 0], [-5, -4, 3], [-5, -4, -3]]
+    >>> Ss = tendon.tendon_polytope(A, s_max=[40] * 4)
+    >>> Ss.independent, Ss.v_a
+    ((1, 2, 3), 40.0)
+    """
     a = _ffi.matrix(A, "A")
     m, n = a.shape
     hi, lo = _limits(s_max, s_min, m)
@@ -148,10 +189,60 @@ def tendon_polytope(A: object, s_max: object, s_min: object | None = None,
     return buf.result(tuple(int(i) for i in used))
 
 
-def velocity_polytope(A: object, J: object, s_max: object, s_min: object | None = None) -> Polytope:
-    r"""Fingertip velocity polytope :math:`S_v = J P` (figure 6, eq. 16) for
-    structure matrix A (m x n) and Jacobian J (d x n, d <= n). At a singular
-    configuration ``flat`` is True and ``inscribed_radius`` is 0."""
+def velocity_polytope(A: ArrayLike, J: ArrayLike, s_max: ArrayLike,
+                      s_min: ArrayLike | None = None) -> Polytope:
+    r"""Fingertip velocity polytope (figure 6, eq. 16):
+    :math:`S_v = J P = \{J\dot\theta : s_{min} \le A\dot\theta \le s_{max}\}`.
+
+    For a square invertible J, :math:`S_v = \{v : s_{min} \le AJ^{-1}v \le s_{max}\}`;
+    otherwise, including d < n (a redundant finger, supported), the convex hull
+    of the images of P's vertices. At a singular configuration (a square J
+    whose 1-norm condition number reaches 1/rank_tol, or a wide J of lower
+    rank by its singular values) :math:`S_v` is flat: ``.flat`` is True,
+    ``.inscribed_radius`` 0, there are no facets, and the vertices are its
+    extreme points within its affine hull.
+
+    Parameters
+    ----------
+    A : array_like, shape (m, n)
+        Structure matrix [L], rank n.
+    J : array_like, shape (d, n)
+        Fingertip Jacobian [L/rad], 1 <= d <= n.
+    s_max : array_like, shape (m,)
+        Upper tendon speed limits [L/s].
+    s_min : array_like, shape (m,), optional
+        Lower limits [L/s]; default ``-s_max``. Each interval must have
+        positive width and contain 0; ``s_min[i] = 0`` (a one-way tendon) puts
+        the origin on a facet of P, so v_a = 0 for a square J (a redundant
+        finger's projection may still surround the origin).
+
+    Returns
+    -------
+    Polytope
+        d-dimensional: ``.vertices`` (k x d, extreme points only), ``.normals``
+        (outward, unit), ``.offsets``, ``.facet_vertices`` (0-based vertex
+        indices), ``.inscribed_radius`` (= ``.v_a``, eq. 17, [L/s]),
+        ``.max_speed`` (= ``.v_max``, largest vertex norm), ``.flat``,
+        ``.affine_dim``.
+
+    Raises
+    ------
+    TendonError
+        A or J not a finite 2-D array, J without n columns (a transposed A is
+        named as such) or with more rows than columns (``DIMENSION``); A of
+        rank < n (``RANK_DEFICIENT``); bad limits as in
+        :func:`tendon_polytope` (``LIMITS``); the enumeration above the C
+        API's cap (``TOO_LARGE``) or numerically degenerate (``NUMERICAL``).
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> A = [[3 * 6**.5 / 4, 0, 0], [-6**.5 / 4, 3**.5, 0], [-6**.5 / 4, -3**.5 / 2, 1.5],
+    ...      [-6**.5 / 4, -3**.5 / 2, -1.5]]
+    >>> J = tendon.finger3_jacobian([10 / 2**.5, 10, 10 / 2**.5], np.radians([90, 45, 135]))
+    >>> tendon.velocity_polytope(A, J, s_max=[2, 2, 2, 4])
+    Polytope(dim 3: 12 vertices, 8 facets, v_a=7.698, v_max=16.3299)
+    """
     a, j = _ffi.structure_and_jacobian(A, J)
     m, n = a.shape
     d = j.shape[0]
@@ -161,9 +252,49 @@ def velocity_polytope(A: object, J: object, s_max: object, s_min: object | None 
     return _solve("tendon_velocity_polytope", d, bound, 2 * m if d == n else 2 * bound, args).result()
 
 
-def dexterous_velocity(A: object, J: object, s_max: object, s_min: object | None = None) -> float:
-    r""":math:`v_a` alone (eq. 17), without vertices:
-    :math:`\min_i \min(s_{max,i}, -s_{min,i}) / \|(AJ^{-1})_i\|` for square J."""
+def dexterous_velocity(A: ArrayLike, J: ArrayLike, s_max: ArrayLike,
+                       s_min: ArrayLike | None = None) -> float:
+    r"""Dexterous manipulating velocity (eq. 17): :math:`v_a = \max\{r : \|v\| \le r
+    \Rightarrow v \in S_v\}`, the radius of the largest origin-centred ball in
+    :math:`S_v = JP`, without computing the vertices.
+
+    For a square J the closed form
+    :math:`v_a = \min_i \min(s_{max,i}, -s_{min,i}) / \|(AJ^{-1})_i\|` (row i),
+    0 when J is singular; for d < n (a redundant finger, supported) through
+    the exact polytope, 0 when it is flat. The same quantity as
+    ``velocity_polytope(A, J, s_max, s_min).v_a``.
+
+    Parameters
+    ----------
+    A : array_like, shape (m, n)
+        Structure matrix [L], rank n.
+    J : array_like, shape (d, n)
+        Fingertip Jacobian [L/rad], 1 <= d <= n.
+    s_max : array_like, shape (m,)
+        Upper tendon speed limits [L/s].
+    s_min : array_like, shape (m,), optional
+        Lower limits [L/s]; default ``-s_max``; each interval must have
+        positive width and contain 0.
+
+    Returns
+    -------
+    float
+        :math:`v_a` [L/s], >= 0.
+
+    Raises
+    ------
+    TendonError
+        As :func:`velocity_polytope`: bad shapes (``DIMENSION``), non-finite
+        entries, rank A < n (``RANK_DEFICIENT``), bad limits (``LIMITS``).
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> A = [[6, 0, 0], [-5, 4, 0], [-5, -4, 3], [-5, -4, -3]]
+    >>> J = tendon.planar_jacobian([40, 30, 20], np.radians([30, 45, 30]))
+    >>> round(tendon.dexterous_velocity(A, J, s_max=[40] * 4), 3)
+    230.489
+    """
     a, j = _ffi.structure_and_jacobian(A, J)
     m, n = a.shape
     hi, lo = _limits(s_max, s_min, m)
