@@ -7,7 +7,8 @@ For each configuration :math:`q_i` (a row of ``Q``), with :math:`J_i = J(q_i)`:
 * ``volume``: the volume of the velocity ellipsoid (eq. 8) [(L/s)^d];
 * ``condition``: its largest over smallest semi-axis (``inf`` when flat);
 * ``isotropy_residual``: :math:`\|c^2A^TA - J^TJ\|_F / \|J^TJ\|_F` with the
-  least-squares :math:`c` (eq. 10), 0 for an isotropic configuration.
+  least-squares :math:`c` (eq. 10), 0 for an isotropic configuration (for
+  d < n, :math:`\|S - c^2I\|_F/\|S\|_F` as in :func:`tendon.isotropy`).
 
 Each value equals the corresponding per-configuration function
 (:func:`tendon.dexterous_velocity`, :func:`tendon.velocity_ellipsoid`,
@@ -20,6 +21,7 @@ import ctypes as C
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _ffi
 from .errors import TendonError
@@ -54,22 +56,54 @@ def _model(kinematics: KinematicsSpec | Model) -> Model:
     return kinematics if isinstance(kinematics, Model) else Model(kinematics)
 
 
-def dexterity_map(kinematics: KinematicsSpec | Model, A: object, s_max: object, Q: object,
-                  s_min: object | None = None, threads: int = 1,
+def dexterity_map(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: ArrayLike,
+                  Q: ArrayLike, s_min: ArrayLike | None = None, threads: int = 1,
                   measures: tuple[str, ...] = ("v_a", "volume", "condition",
                                                "isotropy_residual")) -> DexterityMap:
-    """Evaluate the dexterity measures over the configurations ``Q``.
+    r"""Dexterity measures over many configurations in one C call: :math:`v_a(q_i)`,
+    the ellipsoid's volume and condition and the isotropy residual at
+    :math:`J_i = J(q_i)` for each row :math:`q_i` of ``Q``, equal bit for bit to
+    :func:`dexterous_velocity`, :func:`velocity_ellipsoid` and :func:`isotropy`
+    at :math:`q_i`. d < n (a redundant finger) is supported.
 
     Parameters
     ----------
-    kinematics: ``("planar", lengths)``, ``("finger3", lengths)`` or ``("dh", table)``
-    A: m x n structure matrix.
-    s_max, s_min: m tendon speed limits (``s_min`` defaults to ``-s_max``).
-    Q: array of shape (k, n), or any (..., n) grid of joint angles [rad].
-    threads: 1 (default), t > 1 threads, or 0 for one per core.
-    measures: the subset to compute; the others come back as NaN arrays.
+    kinematics : KinematicsSpec or Model
+        ``("planar", lengths)``, ``("finger3", lengths)`` or ``("dh", table)``
+        (see :func:`jacobian`), or a :class:`Model`; task dimension d <= n.
+    A : array_like, shape (m, n)
+        Structure matrix [L], rank n.
+    s_max, s_min : array_like, shape (m,)
+        Tendon speed limits [L/s]; ``s_min`` defaults to ``-s_max``. Their
+        intervals are checked only when ``"v_a"`` is among ``measures``.
+    Q : array_like, shape (..., n)
+        Joint angles [rad]: (k, n) or any grid whose last axis is one
+        configuration (a 1-D Q when n = 1); k may be 0.
+    threads : int, default 1
+        1 (the calling thread), t in 2..256 threads, or 0 for one per core.
+    measures : tuple of str, default all four
+        Any of ``"v_a", "volume", "condition", "isotropy_residual"``; others are NaN.
 
-    Returns a :class:`DexterityMap` whose arrays have shape ``Q.shape[:-1]``.
+    Returns
+    -------
+    DexterityMap
+        ``.v_a`` [L/s], ``.volume`` [(L/s)^d], ``.condition`` (inf when flat),
+        ``.isotropy_residual``, each of shape ``Q.shape[:-1]``, and ``.Q``.
+
+    Raises
+    ------
+    TendonError
+        Invalid kinematics, A without n columns or of rank < n, Q whose last
+        axis is not n or non-finite, an unknown measure, ``threads`` not an
+        integer in 0..256, bad limits (with ``"v_a"``), or k above the C int range.
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> M = tendon.dexterity_map(("planar", [40, 30, 20]), [[6, 0, 0], [-5, 4, 0],
+    ...     [-5, -4, 3], [-5, -4, -3]], [40] * 4, np.radians([[30, 45, 30], [0, 0, 0]]))
+    >>> M.v_a.round(3).tolist(), float(M.condition[1])
+    ([230.489, 0.0], inf)
     """
     model = _model(kinematics)
     A = _ffi.matrix(A, "A", cols=model.n)

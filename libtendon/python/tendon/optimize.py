@@ -8,6 +8,14 @@ and the best radii (NLopt).
   Every returned set is re-checked by :func:`tendon.isotropy` and the
   structure analysis before ``feasible`` is set; "none in these bounds" is a
   result (``feasible = False``, smallest residual found), not an exception.
+  ``objective="nominal"`` minimises :math:`\sum_p ((r_p - r_{nom,p})/r_{nom,p})^2`
+  (``r_nominal``, default the midpoints of the bounds), ``"min-max"`` the
+  largest radius; start 0 of ``n_starts`` is the nominal point, start s > 0 is
+  drawn from ``std::mt19937_64(seed + s)``. ``share`` is None (each non-zero
+  entry of ``pattern`` its own radius, numbered row-major), ``"joint"`` (one
+  radius per joint) or an m x n array of radius indices. J must be square
+  (d = n); with ``kinematics`` and ``q`` it is :math:`J(q)`, and with
+  ``length_min``/``length_max`` (planar, finger3) the link lengths are unknowns too.
 * :func:`best_configuration`: :math:`\arg\max_{q_{min} \le q \le q_{max}} v_a(q)`.
 * :func:`best_radii`: radii maximising the worst-case or mean :math:`v_a` over
   a set of configurations, keeping controllability and optionally isotropy.
@@ -23,6 +31,7 @@ import ctypes as C
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _ffi
 from .errors import TendonError
@@ -44,7 +53,7 @@ def _model(kinematics: KinematicsSpec | Model) -> Model:
     return kinematics if isinstance(kinematics, Model) else Model(kinematics)
 
 
-def _routing(pattern: object, share: object | None) -> tuple[np.ndarray, np.ndarray | None, int]:
+def _routing(pattern: ArrayLike, share: ArrayLike | str | None) -> tuple[np.ndarray, np.ndarray | None, int]:
     """The sign pattern as int32, the share map (or None) and the radius count."""
     try:
         raw = np.asarray(pattern)
@@ -82,7 +91,7 @@ def _routing_struct(pat: np.ndarray, sh: np.ndarray | None, n_radii: int) -> _ff
     return _ffi.Routing(m, n, _ffi.address(pat), _ffi.address(sh), n_radii)
 
 
-def _per_radius(x: object, count: int, name: str) -> np.ndarray:
+def _per_radius(x: ArrayLike, count: int, name: str) -> np.ndarray:
     a = np.asarray(x, dtype=np.float64)
     if a.ndim == 0:
         a = np.full(count, float(a))
@@ -111,30 +120,36 @@ class IsotropicRadii:
     message: str
 
 
-def isotropic_radii(J: object | None, pattern: object, r_min: object, r_max: object, *,
-                    share: object | None = None, r_nominal: object | None = None,
-                    objective: str = "nominal", tension_margin: float = 0.05,
-                    n_starts: int = 8, seed: int = 0, max_iter: int = 500,
-                    residual_tol: float = 1e-8, kinematics: KinematicsSpec | Model | None = None,
-                    q: object | None = None, length_min: object | None = None,
-                    length_max: object | None = None) -> IsotropicRadii:
-    r"""Find pulley radii that make the finger isotropic, :math:`c^2A^TA = J^TJ`.
+def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r_max: ArrayLike,
+                    *, share: ArrayLike | str | None = None, r_nominal: ArrayLike | None = None,
+                    objective: str = "nominal", tension_margin: float = 0.05, n_starts: int = 8,
+                    seed: int = 0, max_iter: int = 500, residual_tol: float = 1e-8,
+                    kinematics: KinematicsSpec | Model | None = None, q: ArrayLike | None = None,
+                    length_min: ArrayLike | None = None, length_max: ArrayLike | None = None,
+                    ) -> IsotropicRadii:
+    r"""Radii :math:`r \in [r_{min}, r_{max}]` of a routing with :math:`c^2A^TA = J^TJ` (eq. 10),
+    :math:`c > 0`, and :math:`t > 0`, :math:`A^Tt = 0`, :math:`\min t/\bar t \ge` ``tension_margin``.
 
     Parameters
     ----------
-    J: n x n Jacobian at the working configuration, or None with ``kinematics`` and ``q``.
-    pattern: m x n array of +1/-1/0, the routing (signs of A; zeros stay zero).
-    r_min, r_max: radius bounds [L], scalars or one per radius.
-    share: None (each non-zero entry its own radius, row-major), ``"joint"``
-        (one pulley radius per joint) or an m x n array of radius indices.
-    r_nominal: radii to stay close to (``objective="nominal"``); default the midpoints.
-    objective: ``"nominal"`` (closest to r_nominal, relative) or ``"min-max"``
-        (smallest largest radius).
-    tension_margin: required min(t)/mean(t) of a tension vector, in (0, 1).
-    n_starts, seed: multi-start; start 0 at the nominal point, start s > 0 from
-        ``std::mt19937_64(seed + s)``.
-    kinematics, q: the model and configuration giving J (instead of ``J``);
-        with ``length_min``/``length_max`` the link lengths are unknowns too.
+    J, pattern : array_like, shapes (n, n) and (m, n)
+        J [L/rad], square (None: from ``kinematics``, ``q``); pattern: signs of A, m > n.
+    r_min, r_max, r_nominal, share : float or array_like, one per radius [L]; share (m, n)
+        Bounds; radii ``"nominal"`` stays near (midpoints); share: None, ``"joint"`` or indices.
+    objective, tension_margin, residual_tol, n_starts, seed, max_iter : str, float, int
+        ``"nominal"`` or ``"min-max"``; 0.05, 1e-8 (in (0, 1)); 8 Ipopt starts; 500 iterations.
+    kinematics, q, length_min, length_max : optional
+        Model and angles [rad] giving J (then J is ignored); free link lengths [L].
+
+    Returns
+    -------
+    IsotropicRadii
+        ``.feasible`` False is a result, not an error (more: :mod:`tendon.optimize`).
+
+    Raises
+    ------
+    TendonError
+        Bad routing, bounds, options or shapes; a non-square J(q); Ipopt failed (OPTIMIZER).
     """
     pat, sh, n_radii = _routing(pattern, share)
     m, n = pat.shape
@@ -231,14 +246,62 @@ class BestConfiguration:
     message: str
 
 
-def best_configuration(kinematics: KinematicsSpec | Model, A: object, s_max: object,
-                       q_min: object, q_max: object, s_min: object | None = None, seed: int = 0,
-                       *, global_algorithm: str = "DIRECT_L", local_algorithm: str = "SBPLX",
-                       global_evaluations: int | None = None,
+def best_configuration(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: ArrayLike,
+                       q_min: ArrayLike, q_max: ArrayLike, s_min: ArrayLike | None = None,
+                       seed: int = 0, *, global_algorithm: str = "DIRECT_L",
+                       local_algorithm: str = "SBPLX", global_evaluations: int | None = None,
                        local_evaluations: int | None = None) -> BestConfiguration:
-    r""":math:`\arg\max v_a(q)` over :math:`q_{min} \le q \le q_{max}` [rad]: NLopt's
-    global derivative-free search (GN_DIRECT_L by default; CRS2 and ISRES are
-    seeded with ``seed``) then a local polish (LN_SBPLX by default)."""
+    r"""The most dexterous configuration in a box of joint angles:
+    :math:`q^* = \arg\max_{q_{min} \le q \le q_{max}} v_a(q)`, with :math:`v_a`
+    of :func:`dexterous_velocity` at :math:`J(q)`.
+
+    NLopt's global derivative-free search, then a local polish kept only if it
+    improves. d < n (a redundant finger) is supported.
+
+    Parameters
+    ----------
+    kinematics : KinematicsSpec or Model
+        The finger's model (see :func:`jacobian`), task dimension d <= n.
+    A : array_like, shape (m, n)
+        Structure matrix [L], rank n.
+    s_max, s_min : array_like, shape (m,)
+        Tendon speed limits [L/s]; ``s_min`` defaults to ``-s_max``.
+    q_min, q_max : array_like, shape (n,)
+        The box [rad], ``q_min < q_max`` in every joint.
+    seed : int, default 0
+        In 0..2**32-1; seeds the stochastic global searches (CRS2, ISRES).
+    global_algorithm : {"DIRECT_L", "CRS2", "ISRES"}, default "DIRECT_L"
+        NLopt's GN_DIRECT_L (deterministic), GN_CRS2_LM or GN_ISRES.
+    local_algorithm : {"SBPLX", "NELDERMEAD", "BOBYQA", "none"}, default "SBPLX"
+        The polish (LN_*), or none.
+    global_evaluations, local_evaluations : int, optional
+        Evaluation budgets; the C defaults are 3000 and 2000. Reaching a
+        budget is a normal outcome (see the status fields).
+
+    Returns
+    -------
+    BestConfiguration
+        ``.q`` [rad], ``.v_a`` [L/s] (re-evaluated at q), ``.evaluations``,
+        ``.global_evaluations``, ``.algorithm`` (e.g. "GN_DIRECT_L + LN_SBPLX"),
+        ``.global_status``, ``.local_status`` (nlopt_result, > 0 success),
+        ``.seed``, ``.message``.
+
+    Raises
+    ------
+    TendonError
+        Invalid kinematics, A, limits or box (e.g. ``q_min[0] >= q_max[0]``); an
+        unknown algorithm name; a seed outside 0..2**32-1; an NLopt failure
+        (``OPTIMIZER``).
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> A = [[6, 0, 0], [-5, 4, 0], [-5, -4, 3], [-5, -4, -3]]
+    >>> best = tendon.best_configuration(("planar", [40, 30, 20]), A, [40] * 4,
+    ...                                  np.radians([0, 0, 0]), np.radians([90, 90, 90]))
+    >>> best.algorithm, bool(best.v_a >= 230.489)
+    ('GN_DIRECT_L + LN_SBPLX', True)
+    """
     model = _model(kinematics)
     a = _ffi.matrix(A, "A", cols=model.n)
     m = a.shape[0]
@@ -275,17 +338,49 @@ class BestRadii:
     message: str
 
 
-def best_radii(kinematics: KinematicsSpec | Model, pattern: object, r_min: object,
-               r_max: object, s_max: object, Q: object, s_min: object | None = None, *,
-               share: object | None = None, aggregate: str = "min",
+def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: ArrayLike,
+               r_max: ArrayLike, s_max: ArrayLike, Q: ArrayLike, s_min: ArrayLike | None = None,
+               *, share: ArrayLike | str | None = None, aggregate: str = "min",
                tension_margin: float = 0.05, isotropic_at: int | None = None, seed: int = 0,
                global_algorithm: str = "DIRECT_L", local_algorithm: str = "SBPLX",
                global_evaluations: int | None = None,
                local_evaluations: int | None = None) -> BestRadii:
-    r"""Radii in :math:`[r_{min}, r_{max}]` maximising the worst-case
-    (``aggregate="min"``) or mean v_a over the configurations ``Q`` (k x n, rad),
-    keeping min(t)/mean(t) >= ``tension_margin`` and, with ``isotropic_at=i``,
-    isotropy at ``Q[i]`` (then the polish is LN_COBYLA under both constraints)."""
+    r"""Radii maximising dexterity over configurations: :math:`\arg\max_{r_{min} \le r \le r_{max}}
+    \min_i v_a(q_i; r)` (or the mean over i), keeping :math:`\min t/\mathrm{mean}\,t \ge`
+    ``tension_margin`` and, with ``isotropic_at=i``, isotropy at ``Q[i]`` (then the polish
+    is LN_COBYLA under both constraints). NLopt, as :func:`best_configuration`; d < n is
+    supported except with ``isotropic_at``.
+
+    Parameters
+    ----------
+    kinematics : KinematicsSpec or Model
+        The finger's model, n joints, d <= n.
+    pattern, share : array_like of int, shape (m, n); share also None or ``"joint"``
+        The routing's signs +1/-1/0 and radius sharing, as in :func:`isotropic_radii`.
+    r_min, r_max : float or array_like, one per radius
+        Bounds [L], ``r_min < r_max``; v_a scales as 1/r, so ratios are searched.
+    s_max, s_min : array_like, shape (m,)
+        Tendon speed limits [L/s]; ``s_min`` defaults to ``-s_max``.
+    Q : array_like, shape (k, n)
+        The configurations [rad]; a 1-D Q is one configuration.
+    aggregate, tension_margin, isotropic_at : str, float in (0, 1), int or None
+        ``"min"`` (worst case) or ``"mean"``; default 0.05; a 0-based row of Q.
+    seed, global_algorithm, local_algorithm, global_evaluations, local_evaluations
+        As in :func:`best_configuration`.
+
+    Returns
+    -------
+    BestRadii
+        ``.radii``, ``.A``, ``.v_a`` (the aggregate [L/s]), ``.feasible`` (the
+        constraints hold), ``.tension_margin``, ``.isotropy_residual`` (None
+        without ``isotropic_at``), ``.evaluations``, ``.algorithm``, ``.seed``.
+
+    Raises
+    ------
+    TendonError
+        Pattern columns != n joints, bad bounds, limits, Q or names;
+        ``isotropic_at`` not a row of Q or with d < n; an NLopt failure.
+    """
     model = _model(kinematics)
     pat, sh, n_radii = _routing(pattern, share)
     m, n = pat.shape
