@@ -43,9 +43,44 @@ def polytope_dict(P: Polytope) -> dict[str, Any]:
 
 
 def analyze(design: Design) -> dict[str, Any]:
-    """Every quantity of the paper's sections 2-4 for `design`. A design that is
-    not controllable still gets its structure verdict with the reasons; the
-    quantities that need rank(A) = n are then left out, with a note."""
+    r"""Every quantity of the paper's sections 2-4 for one design at its configuration q:
+    :math:`p(q)`, :math:`J(q)`, the structure verdict, B (eq. 5), the ellipsoid (eq. 8),
+    isotropy (eq. 10), :math:`S_s`, :math:`S_v = JP` and :math:`v_a` (eq. 17), as one
+    JSON-ready dict (what ``tendon analyze --json`` prints). An uncontrollable design
+    still gets its verdict and reasons; when rank A < n the rest is left out, with a note.
+
+    Parameters
+    ----------
+    design : Design
+        A validated design, e.g. from :func:`load_design`.
+
+    Returns
+    -------
+    dict
+        Keys ``name``, ``source``, ``units``, ``m``, ``n``, ``q`` [rad],
+        ``configuration`` (unit and q as in the file), ``tip``, ``jacobian``,
+        ``structure``; and either ``skipped`` (rank A < n) or ``coordination``,
+        ``ellipsoid``, ``isotropy``, ``tendon_polytope``, ``velocity_polytope``
+        (vertices, facets, ``v_a``, ``v_max``, ...). Indices are 0-based.
+
+    Raises
+    ------
+    TendonError
+        A computation the design's numbers do not allow, e.g. its
+        ``independent`` tendons are singular, or a polytope is too large.
+
+    Warns
+    -----
+    TendonWarning
+        A non-positive link length, or an angle above :math:`2\pi` rad.
+
+    Examples
+    --------
+    >>> import tendon
+    >>> r = tendon.analyze(tendon.load_design("paper_example2"))
+    >>> r["structure"]["controllable"], round(r["velocity_polytope"]["v_a"], 4)
+    (True, 7.698)
+    """
     model = Model(design.kinematics)
     J = model.jacobian(design.q)
     rep = structure_report(design.A)

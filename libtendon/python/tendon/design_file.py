@@ -379,15 +379,70 @@ def read_document(path: str | Path, what: str = "design file") -> Any:
 
 
 def load_design(path_or_name: str | Path) -> Design:
-    """Read and validate a design: a YAML (.yaml/.yml) or JSON (.json) design
-    file, or the name of a design shipped with the package (``"finger4"``,
-    ``"paper_example2"``, ...; see :func:`builtin_designs`)."""
+    r"""A finger design :math:`(A, J(\cdot), q, s_{min}, s_{max})` read from a
+    design file and validated: a YAML (.yaml/.yml) or JSON (.json) file, or
+    the name of a design shipped with the package (``"finger4"``,
+    ``"paper_example2"``, ...; see :func:`builtin_designs`).
+
+    The file format is in ``libtendon/docs/design-files.md``; numbers may be
+    expressions such as ``10/sqrt(2)``.
+
+    Parameters
+    ----------
+    path_or_name : str or pathlib.Path
+        A path (anything that exists or has a suffix), else a shipped
+        design's name.
+
+    Returns
+    -------
+    Design
+        ``.A`` (m x n), ``.kinematics`` (a :data:`KinematicsSpec`, DH angles in
+        rad), ``.q`` [rad], ``.s_max``, ``.s_min`` (None: ``-s_max``),
+        ``.independent`` (0-based tendon indices or None), ``.q_min``/``.q_max``
+        (joint limits [rad] or None), ``.length_unit``, ``.time_unit``,
+        ``.name``, ``.source`` (the path read).
+
+    Raises
+    ------
+    TendonError
+        No such file and no shipped design of that name; an unreadable, non-UTF-8,
+        empty or syntactically invalid file (with the line); a duplicate, unknown
+        (with the key it resembles) or missing key; a bad value, named by file
+        and key (e.g. ``limits.s_max[0]``), such as a joint-count mismatch or
+        speed limits that do not contain 0.
+
+    Warns
+    -----
+    TendonWarning
+        The configuration lies outside the design's ``joint_limits`` (said in
+        the file's angle unit).
+
+    Examples
+    --------
+    >>> import tendon
+    >>> d = tendon.load_design("paper_example2")
+    >>> d.A.shape, d.q.round(4).tolist(), d.s_max.tolist(), d.length_unit
+    ((4, 3), [1.5708, 0.7854, 2.3562], [2.0, 2.0, 2.0, 4.0], 'mm')
+    """
     path = resolve_design(str(path_or_name))
     return parse_design(read_document(path, "design file"), str(path))
 
 
 def builtin_designs() -> dict[str, Path]:
-    """The designs shipped with the package (tendon/designs/*.yaml), by name."""
+    """The designs shipped with the package, the files ``tendon/designs/*.yaml``,
+    by name; each name can be given to :func:`load_design`.
+
+    Returns
+    -------
+    dict of str to pathlib.Path
+        Name (the file's stem, e.g. ``"paper_example2"``) -> path.
+
+    Examples
+    --------
+    >>> import tendon
+    >>> sorted(tendon.builtin_designs())
+    ['finger4', 'paper_example1_k1', 'paper_example1_k2', 'paper_example2', 'uncontrollable']
+    """
     root = resources.files("tendon") / "designs"
     return {Path(str(p)).stem: Path(str(p)) for p in root.iterdir() if str(p).endswith(".yaml")}
 

@@ -125,36 +125,55 @@ def run(spec: SweepSpec, out: str | os.PathLike | None = None, *, workers: int =
     return table, failed, store
 
 
-def sweep(sweep: Any, out: str | os.PathLike | None = None, *, workers: int = 2,
+def sweep(sweep: str | os.PathLike | dict[str, Any] | SweepSpec,
+          out: str | os.PathLike | None = None, *, workers: int = 2,
           scheduler: Any = None, resume: bool = False, progress: bool = False) -> Any:
-    """Run a design sweep.
+    r"""A design sweep: for every candidate design :math:`D` (the Cartesian
+    product, or zip, of the sweep's parameters) the dexterity over the grid
+    :math:`G` of configurations, e.g. :math:`\min_{q \in G} v_a(q; D)`, one row
+    per design, evaluated in blocks of designs on Dask.
+
+    Each block goes through :func:`tendon.dexterity_map` (no per-configuration
+    Python); the file format is in ``libtendon/docs/sweeps.md``.
 
     Parameters
     ----------
-    sweep: a sweep file (YAML/JSON path), its content as a dict, or a parsed
+    sweep : str, os.PathLike, dict or SweepSpec
+        A sweep file (YAML/JSON path), its content as a dict, or a parsed
         :class:`~tendon.sweeps.SweepSpec`.
-    out: output folder (part files, manifest, ``results.parquet``); None keeps
+    out : str or os.PathLike, optional
+        Output folder (part files, manifest, ``results.parquet``); None keeps
         the results in memory only.
-    workers: local Dask worker processes (1 thread each) when no ``scheduler``
-        is given; 0 evaluates in this process without Dask.
-    scheduler: address of a running Dask scheduler (``tcp://host:8786``) or a
-        ``distributed.Client``.
-    resume: continue the sweep already in ``out``, computing only the blocks
-        its manifest does not list.
-    progress: print progress lines on stderr.
+    workers : int, default 2
+        Local Dask worker processes (1 thread each) when no ``scheduler`` is
+        given; 0 evaluates in this process without Dask.
+    scheduler : str or distributed.Client, optional
+        Address of a running Dask scheduler (``tcp://host:8786``) or a client.
+    resume : bool, default False
+        Continue the sweep already in ``out``, computing only the blocks its
+        manifest does not list.
+    progress : bool, default False
+        Print progress lines on stderr.
 
-    Returns one row per design, sorted by design number: a pandas DataFrame if
-    pandas is installed, else a dict of numpy arrays (column -> array).
-    Columns: ``design``, ``block``, the varied parameters (named by target),
-    ``error`` (empty, or the failed design and why), ``controllable``,
-    ``tension_margin``, ``va_min``/``va_mean``/``va_max`` over the grid,
-    ``q_va_max[j]`` [rad], ``share_above`` (with a threshold), ``va_work``,
-    ``condition_work``, ``isotropy_residual``, ``c`` (at the working
-    configuration) and, with ``best_configuration``, ``va_best``,
-    ``best_evaluations``, ``q_best[j]``.
+    Returns
+    -------
+    pandas.DataFrame or dict of str to ndarray
+        One row per design, sorted by design number (a dict of columns when
+        pandas is missing). Columns: ``design``, ``block``, the varied
+        parameters (named by target), ``error`` (empty, or the failed design
+        and why), ``controllable``, ``tension_margin``,
+        ``va_min``/``va_mean``/``va_max`` over the grid, ``q_va_max[j]`` [rad],
+        ``share_above`` (with a threshold), ``va_work``, ``condition_work``,
+        ``isotropy_residual``, ``c`` (at the working configuration) and, with
+        ``best_configuration``, ``va_best``, ``best_evaluations``, ``q_best[j]``.
 
-    Raises TendonError for a bad sweep file, or after the run when whole blocks
-    failed (the others are committed; ``resume=True`` retries the rest).
+    Raises
+    ------
+    TendonError
+        A bad sweep file (naming the key), a ``sweep`` of another type,
+        ``workers`` not a non-negative integer, or, after the run, whole blocks
+        that failed (the others are committed; ``resume=True`` retries the
+        rest). A single failed design is a row with ``error`` set, not an error.
     """
     spec = _as_spec(sweep)
     table, failed, _ = run(spec, out, workers=workers, scheduler=scheduler, resume=resume,
