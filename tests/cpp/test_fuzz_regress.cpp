@@ -141,9 +141,8 @@ TEST(FuzzRegress, BestRadiiRejectsBoundsThatHangCobyla) {
 
 // Isotropic radii with r_max = 1e300 (or r_min = 1e-300) start Ipopt from
 // radii near the bound; A^T A overflows and the NaN Hessian crashes MUMPS
-// (SEGV in dmumps_mtransw_). Bounds outside [1e-100, 1e100] must be rejected
-// with a message, by the rule tendon_best_radii shares,
-// with a message naming the bound.
+// (SEGV in dmumps_mtransw_). Bounds outside [1e-100, 1e100] must be rejected,
+// by the rule tendon_best_radii shares, with a message naming the bound.
 TEST(FuzzRegress, IsotropicRadiiRejectsBoundsThatOverflow) {
     const int pattern[6] = {1, 0, -1, 1, -1, -1};
     const double J[4] = {-8.125, -15.875, -16, -15.875};

@@ -231,3 +231,14 @@ def test_design_tools_refuse_an_uncontrollable_design_with_its_reasons(tmp_path)
         assert rc == 2, err.getvalue()
         assert "not controllable, so the design tools cannot run on it" in err.getvalue()
         assert expect in err.getvalue()
+
+
+def test_isotropic_radii_refuses_a_jacobian_that_is_not_square():
+    e = raised(tendon.isotropic_radii, J_PLANAR, np.sign(A_PLANAR), 1, 8)
+    assert e.code == Status.DIMENSION
+    assert "J is 2x3, but the isotropic synthesis needs a square Jacobian" in str(e)
+
+
+def test_a_dh_table_of_the_wrong_width_names_its_columns():
+    e = raised(tendon.dh_jacobian, [[1, 0, 0]], [0])
+    assert "DH table is 1x3 but must have 4 columns (a, alpha, d, theta0 per joint)" in str(e)

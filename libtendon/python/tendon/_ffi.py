@@ -323,7 +323,7 @@ def call(name: str, *args: Any) -> int:
     return rc
 
 
-def matrix(x: Any, name: str, cols: int | None = None) -> np.ndarray:
+def matrix(x: Any, name: str, cols: int | None = None, columns: str = "one per joint") -> np.ndarray:
     """A C-contiguous float64 2-D array, or TendonError naming `name`."""
     try:
         a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
@@ -337,7 +337,7 @@ def matrix(x: Any, name: str, cols: int | None = None) -> np.ndarray:
         hint = (f"; it looks transposed: pass its transpose, a {cols}-column matrix"
                 if a.shape[0] == cols else "")
         raise TendonError(f"{name} is {a.shape[0]}x{a.shape[1]} but must have {cols} columns "
-                          f"(one per joint){hint}", Status.DIMENSION)
+                          f"({columns}){hint}", Status.DIMENSION)
     return a
 
 

@@ -55,7 +55,7 @@ class Model:
             raise TendonError(f"kinematics model {kind!r} is not one of {sorted(_MODELS)}")
         self.kind = kind
         if kind == "dh":
-            self.params = _ffi.matrix(params, "DH table", cols=4)
+            self.params = _ffi.matrix(params, "DH table", cols=4, columns="a, alpha, d, theta0 per joint")
             n = self.params.shape[0]
         else:
             self.params = _ffi.vector(params, "link lengths")

@@ -34,7 +34,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _ffi
-from .errors import TendonError
+from .errors import Status, TendonError
 from .kinematics import KinematicsSpec, Model
 
 _OBJECTIVES = {"nominal": 0, "min-max": 1}
@@ -168,6 +168,10 @@ def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r
         raise TendonError("give the Jacobian J, or kinematics and q")
     else:
         jm = _ffi.matrix(J, "J", cols=n)
+        if jm.shape[0] != n:  # the C call reads n x n doubles
+            raise TendonError(f"J is {jm.shape[0]}x{n}, but the isotropic synthesis needs a square "
+                              f"Jacobian (the tip moving in as many dimensions as the finger has "
+                              f"joints, d = n = {n})", Status.DIMENSION)
         qv = None
     lmin = lmax = None
     n_len = 0
