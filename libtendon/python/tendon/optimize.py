@@ -120,6 +120,27 @@ class IsotropicRadii:
     message: str
 
 
+def _jacobian_source(J: ArrayLike | None, kinematics: KinematicsSpec | Model | None,
+                     q: ArrayLike | None, n: int) -> tuple[Model | None, np.ndarray | None,
+                                                           np.ndarray | None]:
+    """(model, J, q) for the isotropic synthesis: a model and angles, or an
+    explicit J, which must be square because the C call reads n x n doubles."""
+    if kinematics is not None:
+        model = _model(kinematics)
+        qv = _ffi.vector(q, "q (joint angles, rad)", model.n)
+        if model.n != n:
+            raise TendonError(f"kinematics has {model.n} joints but pattern has {n} columns")
+        return model, None, qv
+    if J is None:
+        raise TendonError("give the Jacobian J, or kinematics and q")
+    jm = _ffi.matrix(J, "J", cols=n)
+    if jm.shape[0] != n:
+        raise TendonError(f"J is {jm.shape[0]}x{n}, but the isotropic synthesis needs a square "
+                          f"Jacobian (the tip moving in as many dimensions as the finger has "
+                          f"joints, d = n = {n})", Status.DIMENSION)
+    return None, jm, None
+
+
 def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r_max: ArrayLike,
                     *, share: ArrayLike | str | None = None, r_nominal: ArrayLike | None = None,
                     objective: str = "nominal", tension_margin: float = 0.05, n_starts: int = 8,
@@ -157,22 +178,7 @@ def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r
     rmax = _per_radius(r_max, n_radii, "r_max")
     rnom = None if r_nominal is None else _per_radius(r_nominal, n_radii, "r_nominal")
     opts = _isotropic_options(objective, tension_margin, n_starts, seed, max_iter, residual_tol)
-    model = None
-    jm = None
-    if kinematics is not None:
-        model = _model(kinematics)
-        qv = _ffi.vector(q, "q (joint angles, rad)", model.n)
-        if model.n != n:
-            raise TendonError(f"kinematics has {model.n} joints but pattern has {n} columns")
-    elif J is None:
-        raise TendonError("give the Jacobian J, or kinematics and q")
-    else:
-        jm = _ffi.matrix(J, "J", cols=n)
-        if jm.shape[0] != n:  # the C call reads n x n doubles
-            raise TendonError(f"J is {jm.shape[0]}x{n}, but the isotropic synthesis needs a square "
-                              f"Jacobian (the tip moving in as many dimensions as the finger has "
-                              f"joints, d = n = {n})", Status.DIMENSION)
-        qv = None
+    model, jm, qv = _jacobian_source(J, kinematics, q, n)
     lmin = lmax = None
     n_len = 0
     if model is not None:
