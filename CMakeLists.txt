@@ -26,6 +26,7 @@ add_library(tendon SHARED
   libtendon/src/kinematics.cpp
   libtendon/src/ellipsoid.cpp
   libtendon/src/polytope.cpp
+  libtendon/src/force.cpp
   libtendon/src/workspace.cpp
   libtendon/src/isotropic.cpp
   libtendon/src/optimize.cpp

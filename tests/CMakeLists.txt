@@ -5,6 +5,7 @@ add_executable(tendon_tests
   cpp/test_kinematics.cpp
   cpp/test_ellipsoid.cpp
   cpp/test_polytope.cpp
+  cpp/test_force.cpp
   cpp/test_errors.cpp
   cpp/test_hardening.cpp
   cpp/test_map.cpp

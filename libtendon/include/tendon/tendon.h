@@ -455,6 +455,99 @@ TENDON_API int tendon_best_radii(const tendon_kinematics *kin, int m, const int 
                                  double *radii_out, double *A_out, tendon_optimum *result,
                                  tendon_error *err);
 
+/* ------------------------------------------------------------------------ */
+/* Force capability (docs/force.md)                                         */
+/* ------------------------------------------------------------------------ */
+/*   t     m tendon tensions, t_min <= t <= t_max (0 <= t_min < t_max) [N],
+ *   tau   joint torques tau = A^T t                               [N L],
+ *   f     d-vector tip force, tau = J^T f                          [N].
+ * F = { f : J^T f = A^T t, t_min <= t <= t_max }: for d = n and J invertible
+ * the zonotope J^-T A^T [t_min, t_max]; for d < n a slice (forces whose
+ * torques J^T f the tensions can balance), not a projection. At a singular
+ * configuration (rank J < d) F contains a line along null(J^T) when it is not
+ * empty: it is reported unbounded, never as a bounded set. */
+
+#define TENDON_ORIGIN_INTERIOR 1    /**< 0 is an interior point of F */
+#define TENDON_ORIGIN_BOUNDARY 0    /**< 0 is in F, on its boundary */
+#define TENDON_ORIGIN_EXTERIOR (-1) /**< 0 is not in F (or F is empty) */
+
+/**
+ * The force polytope F in caller-owned storage (named _set: C has one name
+ * space for the function and the type), sized as tendon_polytope (the
+ * cap_* fields; on TENDON_E_BUFFER_TOO_SMALL the counts say how much).
+ * Facet f is { x : normals[f] . x = offsets[f] }, F lies on the side
+ * normals[f] . x <= offsets[f] (outward unit normal); offsets are signed
+ * (negative when the origin is beyond the facet). Its vertices are
+ * facet_vertices[facet_start[f] .. facet_start[f+1]-1].
+ */
+typedef struct tendon_force_set {
+    int cap_vertices;     /**< capacity of vertices (rows of d) and tensions (rows of m) */
+    int cap_facets;       /**< capacity of normals (rows of d), offsets; facet_start holds cap_facets+1 */
+    int cap_incidences;   /**< capacity of facet_vertices */
+    double *vertices;     /**< n_vertices x d, row-major: the extreme points of F */
+    double *tensions;     /**< n_vertices x m, row-major: row k holds tensions t within the
+                               limits with A^T t = J^T vertices[k] */
+    double *normals;      /**< n_facets x d, row-major */
+    double *offsets;      /**< n_facets, signed distances of the facet planes from 0 */
+    int *facet_start;     /**< n_facets + 1 */
+    int *facet_vertices;  /**< n_incidences */
+
+    int dim;              /**< d */
+    int n_vertices;       /**< 0 when empty or unbounded */
+    int n_facets;         /**< 0 when empty, flat or unbounded */
+    int n_incidences;
+    int affine_dim;       /**< dimension of F's affine hull (-1 when empty) */
+    int flat;             /**< 1 when non-empty with affine_dim < d */
+    int bounded;          /**< 0 at a singular configuration (rank J < d) with F non-empty */
+    int empty;            /**< 1 when no tensions within the limits balance any tip force */
+    int origin;           /**< TENDON_ORIGIN_INTERIOR / _BOUNDARY / _EXTERIOR */
+    double capacity_margin;  /**< smallest signed distance from 0 to a facet plane (irredundant
+                                  facets only), negative when 0 is outside; flat F: 0 when 0 is
+                                  in F, else -inf; empty: -inf; F = R^d: +inf [N] */
+    double inscribed_radius; /**< f_a: largest origin-centred ball in F, 0 unless 0 is interior [N] */
+    double max_force;        /**< f_max: largest vertex norm, +inf when unbounded, 0 when empty [N] */
+} tendon_force_set;
+
+/**
+ * Force polytope F of A (m x n, row-major, rank n) and J (d x n, row-major,
+ * 1 <= d <= n) for tensions t_min <= t <= t_max (m each; t_min NULL = all 0;
+ * 0 <= t_min < t_max, else TENDON_E_LIMITS). J is singular by the test of
+ * tendon_velocity_polytope (square: 1-norm condition number >= 1/rank_tol;
+ * d < n: singular values). An empty or unbounded F is a result (its flags),
+ * not an error. Every tension row is checked before return
+ * (|A^T t - J^T f| <= 1e-9 of the torque scale, t within the limits).
+ */
+TENDON_API int tendon_force_polytope(int m, int n, const double *A, int d, const double *J,
+                                     const double *t_min, const double *t_max,
+                                     const tendon_settings *settings,
+                                     tendon_force_set *out, tendon_error *err);
+
+/**
+ * f_a alone, without vertices (few flops for maps): with the facets
+ * N_k . tau <= b_k of Z = A^T [t_min, t_max],
+ * f_a = max(0, min_k b_k / |J N_k^T|), exact for every d <= n (the origin is
+ * interior iff every such ratio is positive). origin (optional) receives
+ * TENDON_ORIGIN_INTERIOR when f_a > 0, else _BOUNDARY or _EXTERIOR.
+ */
+TENDON_API int tendon_dexterous_force(int m, int n, const double *A, int d, const double *J,
+                                      const double *t_min, const double *t_max,
+                                      const tendon_settings *settings, double *f_a,
+                                      int *origin, tendon_error *err);
+
+/**
+ * Force ellipsoid { f : J^T f = A^T W u, |u| <= 1 } = { f : f^T S f <= 1 },
+ * S = J (A^T W^2 A)^-1 J^T, W = diag(weights) (m positive tension scales;
+ * NULL = all 1). radii (d, descending; +inf along null(J^T) at a singular
+ * configuration), axes (d x d row-major, column k = direction of radii[k]) and
+ * shape (d x d row-major, = S) are each optional. summary: rank = number of
+ * finite semi-axes, volume (+inf when unbounded), condition = largest /
+ * smallest semi-axis (+inf when unbounded).
+ */
+TENDON_API int tendon_force_ellipsoid(int m, int n, const double *A, int d, const double *J,
+                                      const double *weights, const tendon_settings *settings,
+                                      double *radii, double *axes, double *shape,
+                                      tendon_ellipsoid_summary *summary, tendon_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,755 @@
+// Force capability (docs/force.md): the force polytope
+// F = { f : J^T f = A^T t, lo <= t <= hi }, the dexterous force f_a and the
+// force ellipsoid.
+//
+// Z = A^T [lo, hi] is a zonotope in R^n, full-dimensional as A has rank n.
+// Its facets are exactly the hyperplanes spanned by n-1 linearly independent
+// rows a_i (generators): for each such normal nu the offsets are
+// h(+-nu) = sum_i max(+-nu.a_i lo_i, +-nu.a_i hi_i). With those K rows
+// N tau <= b, F = { f : (N J^T) f <= b }, an H-representation in R^d.
+//  - d = n, J invertible: F = J^-T Z; its vertices are J^-T times Z's
+//    vertices, the corners A^T t of the tension box that are extreme (each
+//    with its tension vector t for free), and every row of N is a facet.
+//  - d < n: vertices are the basic solutions of d tight rows of N J^T (as
+//    box_polytope does), facets the rows whose tight vertices span d-1
+//    dimensions; a vertex's tensions are fixed by the face of Z its torque
+//    lies on and the rest is a small exact basic-solution problem.
+//  - rank J < d (the velocity side's singularity test): F contains a line
+//    along null(J^T) when non-empty; it is reported unbounded, and its
+//    emptiness, origin and margins come from the bounded set in range(J).
+// The small dense solves use Eigen on fixed-capacity matrices (no heap).
+#include "force.hpp"
+
+#include "ellipsoid.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <limits>
+
+namespace tendon {
+
+namespace {
+
+constexpr int kMaxJoints = 16;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMaxJoints,
+                            kMaxJoints>;
+using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
+
+// Zonotope Z = A^T [lo, hi] as { tau : N tau <= b }, unit rows.
+struct ZonoH {
+    RowMat N;
+    std::vector<double> b;
+    double scale = 0.0;  // sum_i |a_i| max(|lo_i|, |hi_i|): the torque scale
+    void add(const double *nu, int n, double h) {
+        const int k = int(b.size());
+        if (k == N.rows()) N.conservativeResize(std::max(8, 2 * k), n);
+        for (int c = 0; c < n; ++c) N(k, c) = nu[c];
+        b.push_back(h);
+    }
+    int rows() const { return int(b.size()); }
+};
+
+// Determinant, written out up to 3 x 3 (every finger up to 4 joints).
+double small_det(const Small &M) {
+    switch (M.rows()) {
+        case 1: return M(0, 0);
+        case 2: return M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
+        case 3:
+            return M(0, 0) * (M(1, 1) * M(2, 2) - M(1, 2) * M(2, 1)) -
+                   M(0, 1) * (M(1, 0) * M(2, 2) - M(1, 2) * M(2, 0)) +
+                   M(0, 2) * (M(1, 0) * M(2, 1) - M(1, 1) * M(2, 0));
+        default: return M.determinant();
+    }
+}
+
+// Unit normal nu of the hyperplane spanned by rows idx (n-1 of them) of the
+// unit-row matrix U, by cofactors, sign-normalised (largest entry positive).
+// Returns false when the rows are (numerically) dependent.
+bool hyperplane_normal(const RowMat &U, const int *idx, int n, double rank_tol, double *nu) {
+    Small M(n - 1, n - 1);
+    double norm2 = 0.0;
+    for (int j = 0; j < n; ++j) {
+        for (int a = 0; a < n - 1; ++a)
+            for (int c = 0, cc = 0; c < n; ++c)
+                if (c != j) M(a, cc++) = U(idx[a], c);
+        const double det = small_det(M);
+        nu[j] = j % 2 ? -det : det;
+        norm2 += nu[j] * nu[j];
+    }
+    const double norm = std::sqrt(norm2);
+    if (!(norm > rank_tol)) return false;
+    int big = 0;
+    for (int j = 0; j < n; ++j)
+        if (std::abs(nu[j]) > std::abs(nu[big])) big = j;
+    const double s = nu[big] > 0.0 ? 1.0 / norm : -1.0 / norm;
+    for (int j = 0; j < n; ++j) nu[j] *= s;
+    return true;
+}
+
+// Adds nu and -nu with their support values h(+-nu).
+void add_facet_pair(const CMap &A, const Vec &lo, const Vec &hi, const double *nu, ZonoH &Z) {
+    const int m = int(A.rows()), n = int(A.cols());
+    double hp = 0.0, hm = 0.0;
+    for (int i = 0; i < m; ++i) {
+        double p = 0.0;
+        for (int c = 0; c < n; ++c) p += nu[c] * A(i, c);
+        hp += std::max(p * lo[i], p * hi[i]);
+        hm += std::max(-p * lo[i], -p * hi[i]);
+    }
+    double neg[kMaxJoints];
+    for (int c = 0; c < n; ++c) neg[c] = -nu[c];
+    Z.add(nu, n, hp);
+    Z.add(neg, n, hm);
+}
+
+bool parallel_to_any(const ZonoH &Z, const double *nu, int n, double tol) {
+    for (int k = 0; k < Z.rows(); k += 2) {
+        double diff = 0.0;
+        for (int c = 0; c < n; ++c) diff = std::max(diff, std::abs(Z.N(k, c) - nu[c]));
+        if (diff <= tol) return true;
+    }
+    return false;
+}
+
+ZonoH zonotope_facets(const CMap &A, const Vec &lo, const Vec &hi, const tendon_settings &st) {
+    const int m = int(A.rows()), n = int(A.cols());
+    ZonoH Z;
+    Z.N.resize(0, n);
+    std::vector<int> nz;
+    RowMat U(m, n);
+    for (int i = 0; i < m; ++i) {
+        const double r = A.row(i).norm();
+        Z.scale += r * std::max(std::abs(lo[i]), std::abs(hi[i]));
+        if (!(r > 0.0)) continue;
+        U.row(int(nz.size())) = A.row(i) / r;
+        nz.push_back(i);
+    }
+    if (n == 1) {
+        const double one = 1.0;
+        add_facet_pair(A, lo, hi, &one, Z);
+        return Z;
+    }
+    const int q = int(nz.size());
+    if (binomial(q, n - 1) > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE,
+             format("force polytope: C(%d,%d) generator subsets exceed settings.max_combinations = %g",
+                    q, n - 1, st.max_combinations));
+    Z.N.resize(int(std::min(2.0 * binomial(q, n - 1), 1024.0)), n);
+    std::vector<int> idx(n - 1);
+    for (int a = 0; a < n - 1; ++a) idx[a] = a;
+    std::vector<double> nu(n);
+    do {
+        if (!hyperplane_normal(U, idx.data(), n, st.rank_tol, nu.data())) continue;
+        if (parallel_to_any(Z, nu.data(), n, st.vertex_tol)) continue;
+        add_facet_pair(A, lo, hi, nu.data(), Z);
+    } while (next_combination(idx, q));
+    return Z;
+}
+
+double row_dot(const RowMat &N, int k, const Eigen::Ref<const Vec> &x) {
+    double s = 0.0;
+    for (int c = 0; c < N.cols(); ++c) s += N(k, c) * x[c];
+    return s;
+}
+
+// Sum of the normals of the facets of Z tight at tau (within tol): a
+// direction in the relative interior of the normal cone of tau's face.
+void tight_direction(const ZonoH &Z, const Vec &tau, double tol, Vec &w) {
+    w.setZero(Z.N.cols());
+    for (int k = 0; k < Z.rows(); ++k)
+        if (std::abs(row_dot(Z.N, k, tau) - Z.b[k]) <= tol)
+            for (int c = 0; c < Z.N.cols(); ++c) w[c] += Z.N(k, c);
+}
+
+// |w . a_i| above this counts as non-zero (the generator is fixed by w).
+bool fixes(const Vec &w, const CMap &A, int i, double tol) {
+    const double p = A.row(i).dot(w);
+    return std::abs(p) > tol * w.norm() * A.row(i).norm();
+}
+
+// d = n, J invertible: the extreme corners A^T t of the tension box, t at
+// lo_i or hi_i (zero rows at lo). Rows of T are tau, rows of Ten are t.
+void zonotope_vertices(const CMap &A, const Vec &lo, const Vec &hi, const ZonoH &Z,
+                       const tendon_settings &st, RowMat &T, RowMat &Ten) {
+    const int m = int(A.rows()), n = int(A.cols());
+    std::vector<int> nz;
+    for (int i = 0; i < m; ++i)
+        if (A.row(i).cwiseAbs().maxCoeff() > 0.0) nz.push_back(i);
+    const int q = int(nz.size());
+    if (q > 30 || std::ldexp(1.0, q) > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE,
+             format("force polytope: 2^%d tension corners exceed settings.max_combinations = %g", q,
+                    st.max_combinations));
+    const double tol = st.vertex_tol * Z.scale;
+    T.resize(std::min(1ul << q, 4096ul), n);
+    Ten.resize(T.rows(), m);
+    int nv = 0;
+    Vec t(m), tau(n), w(n);
+    for (unsigned long s = 0; s < (1ul << q); ++s) {
+        t = lo;
+        for (int a = 0; a < q; ++a)
+            if (s >> a & 1ul) t[nz[a]] = hi[nz[a]];
+        tau.noalias() = A.transpose() * t;
+        tight_direction(Z, tau, tol, w);
+        bool vertex = true;
+        for (int a = 0; a < q && vertex; ++a) {
+            const double p = A.row(nz[a]).dot(w);
+            vertex = fixes(w, A, nz[a], st.vertex_tol) && ((p > 0.0) == bool(s >> a & 1ul));
+        }
+        if (!vertex) continue;
+        if (nv == T.rows()) {
+            T.conservativeResize(2 * nv, n);
+            Ten.conservativeResize(2 * nv, m);
+        }
+        T.row(nv) = tau.transpose();
+        Ten.row(nv++) = t.transpose();
+    }
+    T.conservativeResize(nv, n);
+    Ten.conservativeResize(nv, m);
+}
+
+// ---- H-polytope { x : G x <= b } in R^r, G of full column rank r -------------
+
+struct HPoly {
+    RowMat V;                               // vertices
+    std::vector<int> facet_rows;            // rows of G that are facets
+    std::vector<std::vector<int>> facets;   // tight vertices per facet
+    bool empty = false, flat = false;
+    int affine_dim = 0;
+};
+
+// Affine rank of the points G V.row(idx[k]) (G injective, so the rank of the
+// vertices themselves) with the relative threshold rel_tol.
+int affine_rank_of(const RowMat &V, const std::vector<int> &idx, const RowMat &G, double rel_tol) {
+    if (idx.size() < 2) return 0;
+    Mat D(idx.size() - 1, G.rows());
+    for (size_t k = 1; k < idx.size(); ++k)
+        D.row(k - 1) = (G * (V.row(idx[k]) - V.row(idx[0])).transpose()).transpose();
+    Eigen::FullPivLU<Mat> lu(D);
+    lu.setThreshold(rel_tol);
+    return int(lu.rank());
+}
+
+// 1 / (|B|_1 |B^-1|_1) > rank_tol for the r x r basis B.
+bool basis_ok(const Small &B, const Eigen::PartialPivLU<Small> &lu, double rank_tol) {
+    const Small inv = lu.inverse();
+    const double cond = B.cwiseAbs().colwise().sum().maxCoeff() *
+                        inv.cwiseAbs().colwise().sum().maxCoeff();
+    return std::isfinite(cond) && 1.0 / cond > rank_tol;
+}
+
+// Basic feasible solutions of d tight rows; tol is absolute in the units of
+// b (torques, as the rows of N are unit).
+void enumerate_vertices(const RowMat &G, const Vec &b, double tol, const tendon_settings &st,
+                        HPoly &P) {
+    const int K = int(G.rows()), r = int(G.cols());
+    if (binomial(K, r) > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE,
+             format("force polytope: C(%d,%d) bases exceed settings.max_combinations = %g", K, r,
+                    st.max_combinations));
+    std::vector<int> idx(r);
+    for (int a = 0; a < r; ++a) idx[a] = a;
+    std::vector<Vec> verts;
+    Small B(r, r);
+    SmallVec rhs(r);
+    do {
+        for (int a = 0; a < r; ++a) {
+            B.row(a) = G.row(idx[a]);
+            rhs[a] = b[idx[a]];
+        }
+        const Eigen::PartialPivLU<Small> lu(B);
+        if (!basis_ok(B, lu, st.rank_tol)) continue;
+        const Vec x = lu.solve(rhs);
+        if (!x.allFinite()) fail(TENDON_E_NUMERICAL, "a force polytope vertex exceeds the double range");
+        const Vec gx = G * x;
+        if (((gx - b).array() > tol).any()) continue;
+        bool dup = false;
+        for (const Vec &y : verts)
+            if ((G * (y - x)).cwiseAbs().maxCoeff() <= tol) dup = true;
+        if (!dup) verts.push_back(x);
+    } while (next_combination(idx, K));
+    P.V.resize(verts.size(), r);
+    for (size_t v = 0; v < verts.size(); ++v) P.V.row(v) = verts[v].transpose();
+}
+
+HPoly hpolytope(const RowMat &G, const Vec &b, double tol, const tendon_settings &st) {
+    HPoly P;
+    enumerate_vertices(G, b, tol, st, P);
+    const int nv = int(P.V.rows()), r = int(G.cols());
+    if (nv == 0) {
+        P.empty = true;
+        P.affine_dim = -1;
+        return P;
+    }
+    std::vector<int> all(nv);
+    for (int v = 0; v < nv; ++v) all[v] = v;
+    P.affine_dim = affine_rank_of(P.V, all, G, st.vertex_tol);
+    if (P.affine_dim < r) {
+        P.flat = true;
+        return P;
+    }
+    for (int k = 0; k < G.rows(); ++k) {
+        std::vector<int> tight;
+        for (int v = 0; v < nv; ++v)
+            if (std::abs(row_dot(G, k, P.V.row(v).transpose()) - b[k]) <= tol) tight.push_back(v);
+        if (int(tight.size()) < r) continue;
+        if (affine_rank_of(P.V, tight, G, st.vertex_tol) != r - 1) continue;
+        if (std::find(P.facets.begin(), P.facets.end(), tight) != P.facets.end()) continue;
+        P.facets.push_back(tight);
+        P.facet_rows.push_back(k);
+    }
+    return P;
+}
+
+// ---- tensions of a vertex ------------------------------------------------------
+
+// Best basic solution t_R of sum_{i in R} a_i t_i = res within the limits: a
+// set S of rank(A_R) rows solved by least squares, the others of R at a bound.
+// Returns the violation (box violation / tension scale + residual / torque
+// scale); t holds the solution on R.
+double basic_tensions(const CMap &A, const std::vector<int> &R, const Vec &lo, const Vec &hi,
+                      const Vec &res, double tscale, double zscale, const tendon_settings &st,
+                      Vec &t) {
+    const int n = int(A.cols()), q = int(R.size());
+    Mat AR(n, q);
+    for (int a = 0; a < q; ++a) AR.col(a) = A.row(R[a]).transpose();
+    const int rho = q ? numerical_rank(AR, st.rank_tol) : 0;
+    if (binomial(q, rho) * std::ldexp(1.0, q - rho) > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE, "force polytope: tension bases exceed settings.max_combinations");
+    double best = kInf;
+    Vec cand(t.size());
+    std::vector<int> S(rho), rest;
+    for (int a = 0; a < rho; ++a) S[a] = a;
+    do {
+        Mat M(n, rho);
+        for (int a = 0; a < rho; ++a) M.col(a) = AR.col(S[a]);
+        Eigen::ColPivHouseholderQR<Mat> qr;
+        if (rho) {
+            qr.compute(M);
+            if (qr.rank() < rho) continue;
+        }
+        rest.clear();
+        for (int a = 0; a < q; ++a)
+            if (!std::binary_search(S.begin(), S.end(), a)) rest.push_back(a);
+        for (unsigned long s = 0; s < (1ul << rest.size()); ++s) {
+            Vec rhs = res;
+            for (size_t j = 0; j < rest.size(); ++j) {
+                const int i = R[rest[j]];
+                cand[i] = (s >> j & 1ul) ? hi[i] : lo[i];
+                rhs -= A.row(i).transpose() * cand[i];
+            }
+            Vec tS = rho ? Vec(qr.solve(rhs)) : Vec();
+            double viol = rho ? (M * tS - rhs).cwiseAbs().maxCoeff() / zscale
+                              : rhs.cwiseAbs().maxCoeff() / zscale;
+            for (int a = 0; a < rho; ++a) {
+                const int i = R[S[a]];
+                cand[i] = tS[a];
+                viol += std::max({0.0, lo[i] - tS[a], tS[a] - hi[i]}) / tscale;
+            }
+            if (viol < best) {
+                best = viol;
+                for (int i : R) t[i] = cand[i];
+            }
+            if (best <= 1e-14) return best;
+        }
+    } while (next_combination(S, q));
+    return best;
+}
+
+// Tensions t within [lo, hi] with A^T t = tau, tau on the face of Z in
+// direction w (the generators w fixes at a bound, the rest by basic_tensions).
+Vec vertex_tensions(const CMap &A, const Vec &lo, const Vec &hi, const ZonoH &Z, const Vec &tau,
+                    const tendon_settings &st) {
+    const int m = int(A.rows());
+    const double tscale = hi.cwiseAbs().maxCoeff(), zscale = std::max(Z.scale, DBL_MIN);
+    Vec w;
+    tight_direction(Z, tau, st.vertex_tol * Z.scale, w);
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        Vec t = lo;
+        std::vector<int> R;
+        Vec res = tau;
+        for (int i = 0; i < m; ++i) {
+            if (!(A.row(i).cwiseAbs().maxCoeff() > 0.0)) continue;
+            if (attempt == 0 && fixes(w, A, i, st.vertex_tol)) {
+                t[i] = A.row(i).dot(w) > 0.0 ? hi[i] : lo[i];
+                res -= A.row(i).transpose() * t[i];
+            } else {
+                R.push_back(i);
+            }
+        }
+        if (basic_tensions(A, R, lo, hi, res, tscale, zscale, st, t) <= 1e-10) return t;
+    }
+    fail(TENDON_E_NUMERICAL, "force polytope: no tensions within the limits reproduce a vertex's torque");
+}
+
+// The check promised by the header: A^T t = tau to 1e-9 of the torque scale,
+// t within the limits (after clamping rounding-level excursions).
+void check_tensions(const CMap &A, const Vec &lo, const Vec &hi, const RowMat &T, RowMat &Ten,
+                    double zscale) {
+    for (int v = 0; v < Ten.rows(); ++v) {
+        for (int i = 0; i < Ten.cols(); ++i) Ten(v, i) = std::min(hi[i], std::max(lo[i], Ten(v, i)));
+        const double res = (A.transpose() * Ten.row(v).transpose() - T.row(v).transpose())
+                               .cwiseAbs()
+                               .maxCoeff();
+        if (!(res <= 1e-9 * zscale))
+            fail(TENDON_E_NUMERICAL,
+                 format("force polytope: the tensions of vertex %d miss its torque by %g (scale %g)", v,
+                        res, zscale));
+    }
+}
+
+// ---- measures --------------------------------------------------------------------
+
+struct OriginInfo {
+    int origin = TENDON_ORIGIN_INTERIOR;
+    double f_a = kInf;  // min_k b_k / |J N_k^T| over non-zero rows (inf if none)
+    bool empty = false; // a zero row with b_k < 0: J^T f never meets Z
+};
+
+OriginInfo origin_info(const ZonoH &Z, const CMap &J, const tendon_settings &st) {
+    OriginInfo o;
+    const double rank_tol = st.rank_tol, tol = st.vertex_tol * Z.scale;
+    std::vector<double> g(Z.rows());
+    double gmax = 0.0;
+    for (int k = 0; k < Z.rows(); ++k) {
+        double sum = 0.0;
+        for (int r = 0; r < J.rows(); ++r) {
+            double x = 0.0;
+            for (int c = 0; c < J.cols(); ++c) x += J(r, c) * Z.N(k, c);
+            sum += x * x;
+        }
+        g[k] = std::sqrt(sum);
+        gmax = std::max(gmax, g[k]);
+    }
+    double bmin = kInf;
+    for (int k = 0; k < Z.rows(); ++k) {
+        if (!(g[k] > rank_tol * gmax)) {
+            if (Z.b[k] < -tol) o.empty = true;
+            continue;
+        }
+        bmin = std::min(bmin, Z.b[k]);
+        o.f_a = std::min(o.f_a, Z.b[k] / g[k]);
+    }
+    if (o.empty || bmin < -tol) {
+        o.origin = TENDON_ORIGIN_EXTERIOR;
+        o.f_a = 0.0;
+    } else if (!(bmin > tol)) {
+        o.origin = TENDON_ORIGIN_BOUNDARY;
+        o.f_a = 0.0;
+    }
+    return o;
+}
+
+// The velocity side's singularity test: square J by its 1-norm condition
+// number, otherwise by singular values. Returns the rank to use.
+int jacobian_rank(const CMap &J, const tendon_settings &st) {
+    const int d = int(J.rows()), n = int(J.cols());
+    if (d != n) return numerical_rank(Mat(J), st.rank_tol);
+    const Small Js = J;
+    const Eigen::PartialPivLU<Small> lu(Js);
+    if (basis_ok(Js, lu, st.rank_tol)) return d;
+    return std::min(numerical_rank(Mat(J), st.rank_tol), d - 1);
+}
+
+void finish(ForcePolytope &F) {
+    F.max_force = 0.0;
+    for (int v = 0; v < F.vertices.rows(); ++v) F.max_force = std::max(F.max_force, F.vertices.row(v).norm());
+    if (F.empty) {
+        F.bounded = true;
+        F.origin = TENDON_ORIGIN_EXTERIOR;
+        F.inscribed_radius = 0.0;
+        F.capacity_margin = -kInf;
+        return;
+    }
+    if (F.flat) {
+        F.inscribed_radius = 0.0;
+        F.capacity_margin = F.origin == TENDON_ORIGIN_EXTERIOR ? -kInf : 0.0;
+    } else if (F.bounded) {
+        F.capacity_margin = F.offsets.size() ? F.offsets.minCoeff() : 0.0;
+    }
+    if (!F.bounded) F.max_force = kInf;
+}
+
+// Facet f of F from row k of Z: normal J N_k^T / |.|, offset b_k / |.|.
+void facets_from_rows(const ZonoH &Z, const CMap &J, const std::vector<int> &rows, ForcePolytope &F) {
+    const int d = int(J.rows());
+    F.normals.resize(rows.size(), d);
+    F.offsets.resize(rows.size());
+    for (size_t f = 0; f < rows.size(); ++f) {
+        double len2 = 0.0;
+        for (int r = 0; r < d; ++r) {
+            double x = 0.0;
+            for (int c = 0; c < J.cols(); ++c) x += J(r, c) * Z.N(rows[f], c);
+            F.normals(f, r) = x;
+            len2 += x * x;
+        }
+        const double len = std::sqrt(len2);
+        F.normals.row(f) /= len;
+        F.offsets[f] = Z.b[rows[f]] / len;
+    }
+}
+
+void square_case(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi, const ZonoH &Z,
+                 const tendon_settings &st, ForcePolytope &F) {
+    RowMat T;
+    zonotope_vertices(A, lo, hi, Z, st, T, F.tensions);
+    const Small Jt = J.transpose();
+    const Eigen::PartialPivLU<Small> lu(Jt);
+    F.vertices = RowMat(lu.solve(T.transpose()).transpose());
+    if (!F.vertices.allFinite()) fail(TENDON_E_NUMERICAL, "a force polytope vertex exceeds the double range");
+    F.affine_dim = F.dim;
+    const double tol = st.vertex_tol * Z.scale;
+    std::vector<int> rows;
+    for (int k = 0; k < Z.rows(); ++k) {
+        std::vector<int> tight;
+        for (int v = 0; v < T.rows(); ++v)
+            if (std::abs(row_dot(Z.N, k, T.row(v).transpose()) - Z.b[k]) <= tol) tight.push_back(v);
+        F.facets.push_back(tight);
+        rows.push_back(k);
+    }
+    facets_from_rows(Z, J, rows, F);
+    check_tensions(A, lo, hi, T, F.tensions, Z.scale);
+}
+
+RowMat zono_rows(const ZonoH &Z) { return Z.N.topRows(Z.rows()); }
+
+void slice_case(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi, const ZonoH &Z,
+                const tendon_settings &st, ForcePolytope &F) {
+    const RowMat G = zono_rows(Z) * J.transpose();
+    const Vec b = Eigen::Map<const Vec>(Z.b.data(), Z.rows());
+    HPoly P = hpolytope(G, b, st.vertex_tol * Z.scale, st);
+    F.empty = P.empty;
+    F.flat = P.flat;
+    F.affine_dim = P.affine_dim;
+    F.vertices = P.V;
+    F.facets = P.facets;
+    facets_from_rows(Z, J, P.facet_rows, F);
+    const RowMat T = P.V * J;  // rows tau = J^T f
+    F.tensions.resize(P.V.rows(), A.rows());
+    for (int v = 0; v < P.V.rows(); ++v)
+        F.tensions.row(v) = vertex_tensions(A, lo, hi, Z, T.row(v).transpose(), st).transpose();
+    check_tensions(A, lo, hi, T, F.tensions, Z.scale);
+}
+
+// rank J = r < d: F = { U_r y + z : z in null(J^T), (N V_r S_r) y <= b }.
+void singular_case(const CMap &J, const ZonoH &Z, int r, const tendon_settings &st, ForcePolytope &F) {
+    F.bounded = false;
+    F.affine_dim = F.dim;
+    if (r == 0) {  // J = 0: F = R^d or empty
+        F.empty = *std::min_element(Z.b.begin(), Z.b.end()) < -st.vertex_tol * Z.scale;
+        if (!F.empty) F.capacity_margin = kInf;
+        return;
+    }
+    Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeThinV);
+    const Mat VS = svd.matrixV().leftCols(r) * svd.singularValues().head(r).asDiagonal();
+    const RowMat G = zono_rows(Z) * VS;
+    const Vec b = Eigen::Map<const Vec>(Z.b.data(), Z.rows());
+    HPoly P = hpolytope(G, b, st.vertex_tol * Z.scale, st);
+    F.empty = P.empty;
+    F.flat = P.flat;
+    if (P.empty) F.affine_dim = -1;
+    else F.affine_dim = P.affine_dim + F.dim - r;
+    if (P.empty || P.flat) return;
+    // Margins of the bounded set in range(J): the facets' distances.
+    double margin = kInf;
+    for (int k : P.facet_rows) margin = std::min(margin, b[k] / G.row(k).norm());
+    F.capacity_margin = margin;
+}
+
+}  // namespace
+
+ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                             const tendon_settings &st) {
+    const int n = int(A.cols()), d = int(J.rows());
+    if (n > kMaxJoints)
+        fail(TENDON_E_DIMENSION, format("force polytope: n = %d joints, at most %d supported", n, kMaxJoints));
+    const ZonoH Z = zonotope_facets(A, lo, hi, st);
+    ForcePolytope F;
+    F.dim = d;
+    const OriginInfo o = origin_info(Z, J, st);
+    F.origin = o.origin;
+    F.inscribed_radius = o.f_a;
+    const int r = jacobian_rank(J, st);
+    if (r < d) singular_case(J, Z, r, st, F);
+    else if (d == n) square_case(A, J, lo, hi, Z, st, F);
+    else slice_case(A, J, lo, hi, Z, st, F);
+    finish(F);
+    return F;
+}
+
+double dexterous_force(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                       const tendon_settings &st, int *origin) {
+    if (A.cols() > kMaxJoints)
+        fail(TENDON_E_DIMENSION,
+             format("force polytope: n = %d joints, at most %d supported", int(A.cols()), kMaxJoints));
+    const ZonoH Z = zonotope_facets(A, lo, hi, st);
+    const OriginInfo o = origin_info(Z, J, st);
+    if (origin) *origin = o.origin;
+    return o.f_a;
+}
+
+}  // namespace tendon
+
+namespace tendon {
+namespace {
+
+// Tension limits: t_min NULL = 0; 0 <= t_min < t_max, finite.
+void read_tension_limits(int m, const double *t_min, const double *t_max, Vec &lo, Vec &hi) {
+    require_ptr(t_max, "t_max");
+    require_finite(t_max, m, "t_max");
+    if (t_min) require_finite(t_min, m, "t_min");
+    lo.resize(m);
+    hi.resize(m);
+    for (int i = 0; i < m; ++i) {
+        lo[i] = t_min ? t_min[i] : 0.0;
+        hi[i] = t_max[i];
+        if (lo[i] < 0.0)
+            fail(TENDON_E_LIMITS,
+                 format("tension limit t_min[%d] = %g must be >= 0 (tendons only pull)", i, lo[i]));
+        if (!(lo[i] < hi[i]))
+            fail(TENDON_E_LIMITS,
+                 format("tension limit t_min[%d] = %g must be < t_max[%d] = %g", i, lo[i], i, hi[i]));
+    }
+}
+
+void write_force_counts(const ForcePolytope &F, int m, tendon_force_set *out) {
+    int inc = 0;
+    for (const auto &f : F.facets) inc += int(f.size());
+    out->dim = F.dim;
+    out->n_vertices = int(F.vertices.rows());
+    out->n_facets = int(F.facets.size());
+    out->n_incidences = inc;
+    out->affine_dim = F.affine_dim;
+    out->flat = F.flat;
+    out->bounded = F.bounded;
+    out->empty = F.empty;
+    out->origin = F.origin;
+    out->capacity_margin = F.capacity_margin;
+    out->inscribed_radius = F.inscribed_radius;
+    out->max_force = F.max_force;
+    if (out->cap_vertices < out->n_vertices || out->cap_facets < out->n_facets ||
+        out->cap_incidences < inc)
+        fail(TENDON_E_BUFFER_TOO_SMALL,
+             format("force polytope needs %d vertices, %d facets, %d incidences; capacities are %d, "
+                    "%d, %d",
+                    out->n_vertices, out->n_facets, inc, out->cap_vertices, out->cap_facets,
+                    out->cap_incidences));
+    if (out->n_vertices) {
+        require_ptr(out->vertices, "force_polytope.vertices");
+        require_ptr(out->tensions, "force_polytope.tensions");
+        MMap(out->vertices, out->n_vertices, F.dim) = F.vertices;
+        MMap(out->tensions, out->n_vertices, m) = F.tensions;
+    }
+}
+
+void write_force(const ForcePolytope &F, int m, tendon_force_set *out) {
+    write_force_counts(F, m, out);
+    if (out->n_facets) {
+        require_ptr(out->normals, "force_polytope.normals");
+        require_ptr(out->offsets, "force_polytope.offsets");
+        require_ptr(out->facet_vertices, "force_polytope.facet_vertices");
+    }
+    require_ptr(out->facet_start, "force_polytope.facet_start");
+    int pos = 0;
+    for (int f = 0; f < out->n_facets; ++f) {
+        for (int k = 0; k < F.dim; ++k) out->normals[f * F.dim + k] = F.normals(f, k);
+        out->offsets[f] = F.offsets[f];
+        out->facet_start[f] = pos;
+        for (int v : F.facets[f]) out->facet_vertices[pos++] = v;
+    }
+    out->facet_start[out->n_facets] = pos;
+}
+
+// The checks both polytope entry points run: A, J, settings, tension limits,
+// rank of A; then body(A, J, lo, hi, settings).
+template <class F>
+void with_checked_inputs(int m, int n, const double *A, int d, const double *J, const double *t_min,
+                         const double *t_max, const tendon_settings *settings, F &&body) {
+    check_A_J(m, n, A, d, J);
+    const tendon_settings st = settings_or_default(settings);
+    Vec lo, hi;
+    read_tension_limits(m, t_min, t_max, lo, hi);
+    CMap Am(A, m, n), Jm(J, d, n);
+    require_rank(Am, st.rank_tol);
+    body(Am, Jm, lo, hi, st);
+}
+
+}  // namespace
+}  // namespace tendon
+
+using namespace tendon;
+
+extern "C" {
+
+TENDON_API int tendon_force_polytope(int m, int n, const double *A, int d, const double *J,
+                                     const double *t_min, const double *t_max,
+                                     const tendon_settings *settings, tendon_force_set *out,
+                                     tendon_error *err) {
+    return guard(err, [&] {
+        require_ptr(out, "out");
+        with_checked_inputs(m, n, A, d, J, t_min, t_max, settings,
+                            [&](const CMap &Am, const CMap &Jm, const Vec &lo, const Vec &hi,
+                                const tendon_settings &st) {
+                                write_force(force_polytope(Am, Jm, lo, hi, st), m, out);
+                            });
+    });
+}
+
+TENDON_API int tendon_dexterous_force(int m, int n, const double *A, int d, const double *J,
+                                      const double *t_min, const double *t_max,
+                                      const tendon_settings *settings, double *f_a, int *origin,
+                                      tendon_error *err) {
+    return guard(err, [&] {
+        require_ptr(f_a, "f_a");
+        with_checked_inputs(m, n, A, d, J, t_min, t_max, settings,
+                            [&](const CMap &Am, const CMap &Jm, const Vec &lo, const Vec &hi,
+                                const tendon_settings &st) {
+                                *f_a = dexterous_force(Am, Jm, lo, hi, st, origin);
+                            });
+    });
+}
+
+// The force ellipsoid is the polar of the velocity ellipsoid of (W A, J):
+// S = J ((WA)^T (WA))^-1 J^T is the same matrix, its semi-axes are the
+// reciprocals along the same axes.
+TENDON_API int tendon_force_ellipsoid(int m, int n, const double *A, int d, const double *J,
+                                      const double *weights, const tendon_settings *settings,
+                                      double *radii, double *axes, double *shape,
+                                      tendon_ellipsoid_summary *summary, tendon_error *err) {
+    return guard(err, [&] {
+        check_A_J(m, n, A, d, J);
+        const tendon_settings st = settings_or_default(settings);
+        RowMat WA = CMap(A, m, n);
+        if (weights) {
+            require_finite(weights, m, "weights");
+            for (int i = 0; i < m; ++i) {
+                if (!(weights[i] > 0.0))
+                    fail(TENDON_E_INVALID_ARGUMENT,
+                         format("tension scale weights[%d] = %g must be > 0", i, weights[i]));
+                WA.row(i) *= weights[i];
+            }
+        }
+        const CMap WAm(WA.data(), m, n), Jm(J, d, n);
+        require_rank(WAm, st.rank_tol);
+        const EllipsoidResult e = velocity_ellipsoid(WAm, Jm, st);
+        const double inf = std::numeric_limits<double>::infinity();
+        Vec r(d);
+        Mat ax(d, d);
+        for (int k = 0; k < d; ++k) {  // ascending velocity radii = descending force radii
+            const int src = d - 1 - k;
+            r[k] = src < e.rank ? 1.0 / e.radii[src] : inf;
+            ax.col(k) = e.axes.col(src);
+        }
+        if (radii) std::copy(r.data(), r.data() + d, radii);
+        if (axes) MMap(axes, d, d) = ax;
+        if (shape) MMap(shape, d, d) = e.shape;
+        if (summary) {
+            const bool full = e.rank == d;
+            const double vol = full ? std::pow(M_PI, d / 2.0) / std::tgamma(d / 2.0 + 1.0) * r.prod() : inf;
+            *summary = tendon_ellipsoid_summary{e.rank, vol, full ? r[0] / r[d - 1] : inf};
+        }
+    });
+}
+
+}  // extern "C"
