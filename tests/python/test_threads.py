@@ -64,6 +64,14 @@ CALLS = {
     "velocity_polytope_flat": lambda: tendon.velocity_polytope(A1, [[1, 2], [2, 4]], [1, 1, 1]),
     "dexterous_velocity": lambda: [tendon.dexterous_velocity(A2, J2, SMAX2),
                                    tendon.dexterous_velocity(A4, J4, [1, 1, 1, 1, 1])],
+    "force_polytope": lambda: [tendon.force_polytope(A2, J2, [10] * 4, [1] * 4),
+                               tendon.force_polytope(A4, J4, [5] * 5, [1] * 5),
+                               tendon.force_polytope(A1, [[1, 2], [2, 4]], [1, 1, 1])],
+    "dexterous_force": lambda: [tendon.dexterous_force(A2, J2, [10] * 4, [1] * 4),
+                                tendon.dexterous_force(A4, J4, [5] * 5, [1] * 5)],
+    "force_ellipsoid": lambda: [tendon.force_ellipsoid(A2, J2, [1, 2, 3, 4]),
+                                tendon.force_ellipsoid(A4, J4)],
+    "error_tension": lambda: _error(tendon.force_polytope, A2, J2, [10] * 4, [-1, 0, 0, 0]),
     # Design tools (issue 4): Ipopt and NLopt solves are serialised inside the
     # library; results must still be those of a serial call.
     "isotropic_radii": lambda: tendon.isotropic_radii(J1, np.sign(A1), 0.5, 5.0, n_starts=2),
@@ -109,7 +117,8 @@ def test_every_public_function_is_exercised():
         "tendon_tendon_polytope", "tendon_velocity_polytope", "tendon_dexterous_velocity",
         "tendon_isotropic_options_default", "tendon_isotropic_radii",
         "tendon_optimize_options_default", "tendon_best_configuration", "tendon_best_radii",
-        "tendon_dexterity_map",
+        "tendon_dexterity_map", "tendon_force_polytope", "tendon_dexterous_force",
+        "tendon_force_ellipsoid",
     }
     missing = set(_ffi.SIGNATURES) - exercised
     assert not missing, f"add threaded calls for {sorted(missing)}"

@@ -26,6 +26,13 @@ from .kinematics import (
     planar_jacobian,
     tip_position,
 )
+from .force import (
+    ForceEllipsoid,
+    ForcePolytope,
+    dexterous_force,
+    force_ellipsoid,
+    force_polytope,
+)
 from .maps import DexterityMap, dexterity_map
 from .polytope import Polytope, dexterous_velocity, tendon_polytope, velocity_polytope
 from .structure import CoordinationMatrix, StructureReport, coordination, structure_report
@@ -39,6 +46,7 @@ __all__ = [
     "Model", "planar_jacobian", "finger3_jacobian", "dh_jacobian", "jacobian", "tip_position",
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
     "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",
+    "ForcePolytope", "force_polytope", "dexterous_force", "ForceEllipsoid", "force_ellipsoid",
     "DexterityMap", "dexterity_map",
     "sweep",
     "IsotropicRadii", "isotropic_radii", "BestConfiguration", "best_configuration",

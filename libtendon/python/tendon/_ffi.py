@@ -111,6 +111,32 @@ class Polytope(C.Structure):
     ]
 
 
+class ForceSet(C.Structure):
+    _fields_ = [
+        ("cap_vertices", C.c_int),
+        ("cap_facets", C.c_int),
+        ("cap_incidences", C.c_int),
+        ("vertices", C.c_void_p),
+        ("tensions", C.c_void_p),
+        ("normals", C.c_void_p),
+        ("offsets", C.c_void_p),
+        ("facet_start", C.c_void_p),
+        ("facet_vertices", C.c_void_p),
+        ("dim", C.c_int),
+        ("n_vertices", C.c_int),
+        ("n_facets", C.c_int),
+        ("n_incidences", C.c_int),
+        ("affine_dim", C.c_int),
+        ("flat", C.c_int),
+        ("bounded", C.c_int),
+        ("empty", C.c_int),
+        ("origin", C.c_int),
+        ("capacity_margin", C.c_double),
+        ("inscribed_radius", C.c_double),
+        ("max_force", C.c_double),
+    ]
+
+
 class IsotropicOptions(C.Structure):
     _fields_ = [
         ("objective", C.c_int),
@@ -198,6 +224,15 @@ SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "tendon_dexterous_velocity": (
         C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
                   C.POINTER(C.c_double), C.POINTER(C.c_int), _ERR]),
+    "tendon_force_polytope": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
+                  C.POINTER(ForceSet), _ERR]),
+    "tendon_dexterous_force": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _dbl_p, _SET,
+                  C.POINTER(C.c_double), C.POINTER(C.c_int), _ERR]),
+    "tendon_force_ellipsoid": (
+        C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _opt_dbl, _SET, _dbl_p, _dbl_p, _dbl_p,
+                  C.POINTER(EllipsoidSummary), _ERR]),
     "tendon_isotropic_options_default": (None, [C.POINTER(IsotropicOptions)]),
     "tendon_isotropic_radii": (
         C.c_int, [C.c_int, C.c_int, _int_p, _opt_int, C.c_int, _opt_dbl, C.c_void_p, _opt_dbl,

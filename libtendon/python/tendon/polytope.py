@@ -23,6 +23,13 @@ import numpy as np
 from . import _ffi
 
 
+def split_incidences(facet_start: np.ndarray, incidences: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The C API's compressed facet-vertex rows, one index array per facet."""
+    bounds = facet_start.tolist()
+    inc = incidences.astype(np.intp)
+    return tuple(inc[a:b] for a, b in zip(bounds[:-1], bounds[1:]))
+
+
 @dataclass(frozen=True)
 class Polytope:
     """A convex polytope in V- and H-representation.
@@ -52,9 +59,7 @@ class Polytope:
     @cached_property
     def facet_vertices(self) -> tuple[np.ndarray, ...]:
         """Indices of the vertices on each facet, one array per facet."""
-        bounds = self._facet_start.tolist()
-        inc = self._incidences.astype(np.intp)
-        return tuple(inc[a:b] for a, b in zip(bounds[:-1], bounds[1:]))
+        return split_incidences(self._facet_start, self._incidences)
 
     @property
     def v_a(self) -> float:

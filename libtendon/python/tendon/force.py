@@ -1,0 +1,185 @@
+r"""Force capability (docs/force.md): the force polytope, the dexterous force
+f_a and the force ellipsoid.
+
+Tensions :math:`t_{min} \le t \le t_{max}` (:math:`0 \le t_{min} < t_{max}`,
+``t_min`` omitted = 0) give joint torques :math:`\tau = A^T t`; the tip force f
+balances them when :math:`\tau = J^T f`. The force polytope is
+:math:`F = \{f : J^Tf = A^Tt,\ t_{min} \le t \le t_{max}\}` (a slice for
+d < n, unbounded at a singular configuration).
+"""
+
+from __future__ import annotations
+
+import ctypes as C
+from dataclasses import dataclass, field
+from functools import cached_property
+from math import comb
+
+import numpy as np
+
+from . import _ffi
+from .polytope import split_incidences
+
+_ORIGIN = {1: "interior", 0: "boundary", -1: "exterior"}
+
+
+@dataclass(frozen=True)
+class ForcePolytope:
+    """The set F of tip forces within the tension limits.
+
+    Facet ``f`` is ``{x : normals[f] @ x == offsets[f]}``, F lies in
+    ``normals @ x <= offsets`` (offsets signed: negative when the origin is
+    beyond the facet), ``tensions[k]`` are tensions within the limits that
+    produce ``vertices[k]`` (``A.T @ tensions[k] == J.T @ vertices[k]``).
+    """
+
+    vertices: np.ndarray  #: k x d, extreme points only (none when empty or unbounded)
+    tensions: np.ndarray  #: k x m
+    normals: np.ndarray  #: f x d outward unit normals
+    offsets: np.ndarray  #: f signed distances of the facet planes from the origin
+    inscribed_radius: float  #: f_a: largest origin-centred ball in F (0 unless 0 is interior)
+    max_force: float  #: f_max: largest vertex norm (inf when unbounded, 0 when empty)
+    capacity_margin: float  #: smallest signed distance from 0 to a facet plane
+    origin: str  #: 'interior' | 'boundary' | 'exterior'
+    bounded: bool
+    empty: bool
+    flat: bool
+    affine_dim: int
+    _facet_start: np.ndarray = field(default_factory=lambda: np.zeros(1, np.intp), repr=False,
+                                     compare=False)
+    _incidences: np.ndarray = field(default_factory=lambda: np.zeros(0, np.intp), repr=False,
+                                    compare=False)
+
+    @cached_property
+    def facet_vertices(self) -> tuple[np.ndarray, ...]:
+        """Indices of the vertices on each facet, one array per facet."""
+        return split_incidences(self._facet_start, self._incidences)
+
+    @property
+    def f_a(self) -> float:
+        return self.inscribed_radius
+
+    @property
+    def f_max(self) -> float:
+        return self.max_force
+
+    @property
+    def dim(self) -> int:
+        return int(self.vertices.shape[1])
+
+    def __repr__(self) -> str:
+        if self.empty:
+            shape = "empty"
+        elif not self.bounded:
+            shape = "unbounded"
+        elif self.flat:
+            shape = f"flat, affine dim {self.affine_dim}"
+        else:
+            shape = f"{len(self.offsets)} facets"
+        return (f"ForcePolytope(dim {self.dim}: {len(self.vertices)} vertices, {shape}, "
+                f"origin {self.origin}, f_a={self.inscribed_radius:.6g}, "
+                f"f_max={self.max_force:.6g}, margin={self.capacity_margin:.6g})")
+
+
+class _Buffers:
+    """One float and one int block for a C call, carved into the arrays."""
+
+    def __init__(self, m: int, d: int, nv: int, nf: int, ni: int) -> None:
+        nv, nf, ni = max(nv, 1), max(nf, 1), max(ni, 1)
+        f = np.empty(nv * d + nv * m + nf * d + nf)
+        i = np.empty(nf + 1 + ni, dtype=np.int32)
+        self.V = f[: nv * d].reshape(nv, d)
+        self.T = f[nv * d: nv * (d + m)].reshape(nv, m)
+        self.N = f[nv * (d + m): nv * (d + m) + nf * d].reshape(nf, d)
+        self.b = f[nv * (d + m) + nf * d:]
+        self.start = i[: nf + 1]
+        self.inc = i[nf + 1:]
+        fa, ia = _ffi.address_of_new(f), _ffi.address_of_new(i)
+        self.c = _ffi.ForceSet(nv, nf, ni, fa, fa + 8 * nv * d, fa + 8 * nv * (d + m),
+                               fa + 8 * (nv * (d + m) + nf * d), ia, ia + 4 * (nf + 1))
+
+    def result(self) -> ForcePolytope:
+        c = self.c
+        return ForcePolytope(
+            vertices=self.V[: c.n_vertices],
+            tensions=self.T[: c.n_vertices],
+            normals=self.N[: c.n_facets],
+            offsets=self.b[: c.n_facets],
+            _facet_start=self.start[: c.n_facets + 1],
+            _incidences=self.inc[: c.n_incidences],
+            inscribed_radius=c.inscribed_radius,
+            max_force=c.max_force,
+            capacity_margin=c.capacity_margin,
+            origin=_ORIGIN[c.origin],
+            bounded=bool(c.bounded),
+            empty=bool(c.empty),
+            flat=bool(c.flat),
+            affine_dim=c.affine_dim,
+        )
+
+
+def _args(A: object, J: object, t_max: object, t_min: object | None):
+    """The C arguments, and t_min's array: the arguments hold only its address,
+    so the caller must keep the array alive for the call."""
+    a, j = _ffi.structure_and_jacobian(A, J)
+    m, n = a.shape
+    hi = _ffi.vector(t_max, "t_max", m)
+    lo = None if t_min is None else _ffi.vector(t_min, "t_min", m)
+    return (m, n, a, j.shape[0], j, _ffi.address(lo), hi, None), lo
+
+
+def force_polytope(A: object, J: object, t_max: object, t_min: object | None = None) -> ForcePolytope:
+    r"""Force polytope :math:`F = \{f : J^Tf = A^Tt,\ t_{min} \le t \le t_{max}\}`
+    for structure matrix A (m x n, rank n) and Jacobian J (d x n, d <= n).
+    Empty or unbounded F is a result (``empty`` / ``bounded``), not an error."""
+    args, _lo = _args(A, J, t_max, t_min)
+    m, n, d = args[0], args[1], args[3]
+    k = comb(m, n - 1) if n > 1 else 1
+    guess_f = 2 * k
+    guess_v = 2 ** m if d == n else 2 * guess_f
+    buf = _Buffers(m, d, guess_v, guess_f, guess_v * guess_f)
+    if _ffi.call("tendon_force_polytope", *args, C.byref(buf.c)) == _ffi.E_BUFFER_TOO_SMALL:
+        c = buf.c
+        buf = _Buffers(m, d, c.n_vertices, c.n_facets, c.n_incidences)
+        _ffi.call("tendon_force_polytope", *args, C.byref(buf.c))
+    return buf.result()
+
+
+def dexterous_force(A: object, J: object, t_max: object, t_min: object | None = None) -> float:
+    r"""f_a alone: :math:`\max(0, \min_k b_k / \|J N_k^T\|)` over the facets
+    :math:`N_k\tau \le b_k` of :math:`Z = A^T[t_{min}, t_{max}]`."""
+    fa, origin = C.c_double(), C.c_int()
+    args, _lo = _args(A, J, t_max, t_min)
+    _ffi.call("tendon_dexterous_force", *args, C.byref(fa), C.byref(origin))
+    return fa.value
+
+
+@dataclass(frozen=True)
+class ForceEllipsoid:
+    r""":math:`\{f : J^Tf = A^TWu,\ \|u\| \le 1\} = \{f : f^TSf \le 1\}`,
+    :math:`S = J(A^TW^2A)^{-1}J^T`."""
+
+    radii: np.ndarray  #: semi-axes, descending (inf along null(J^T) when singular)
+    axes: np.ndarray  #: d x d, column k is the direction of radii[k]
+    shape: np.ndarray  #: S
+    volume: float  #: inf when unbounded
+    condition: float  #: radii[0] / radii[-1]; inf when unbounded
+    rank: int  #: number of finite semi-axes
+
+    def __repr__(self) -> str:
+        radii = ", ".join(f"{r:.6g}" for r in self.radii)
+        return (f"ForceEllipsoid(d={len(self.radii)}, rank {self.rank}, radii=[{radii}], "
+                f"volume={self.volume:.6g}, condition={self.condition:.6g})")
+
+
+def force_ellipsoid(A: object, J: object, weights: object | None = None) -> ForceEllipsoid:
+    """Force ellipsoid of unit weighted tension norm (weights: m positive
+    tension scales W = diag(weights), default 1)."""
+    a, j = _ffi.structure_and_jacobian(A, J)
+    (m, n), d = a.shape, j.shape[0]
+    w = None if weights is None else _ffi.vector(weights, "weights", m)
+    radii, axes, shape = np.zeros(d), np.zeros((d, d)), np.zeros((d, d))
+    s = _ffi.EllipsoidSummary()
+    _ffi.call("tendon_force_ellipsoid", m, n, a, d, j, _ffi.address(w), None, radii, axes, shape,
+              C.byref(s))
+    return ForceEllipsoid(radii, axes, shape, s.volume, s.condition, s.rank)
