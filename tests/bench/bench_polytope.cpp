@@ -53,7 +53,29 @@ int main() {
     const double fast = ns_per_call(
         [&] { rc |= tendon_dexterous_velocity(4, 3, A, 3, J, nullptr, smax, nullptr, &va, nullptr, nullptr); },
         200000);
-    if (rc != TENDON_OK || P.n_vertices != 12) return 1;
+    // Example 2's force polytope, t in [1, 10] N for every tendon (14 vertices).
+    const double tmin[4] = {1, 1, 1, 1}, tmax[4] = {10, 10, 10, 10};
+    std::vector<double> FV(32 * 3), FT(32 * 4), FN(16 * 3), Fb(16);
+    std::vector<int> Fstart(17), Finc(16 * 32);
+    tendon_force_set F{};
+    F.cap_vertices = 32;
+    F.cap_facets = 16;
+    F.cap_incidences = 16 * 32;
+    F.vertices = FV.data();
+    F.tensions = FT.data();
+    F.normals = FN.data();
+    F.offsets = Fb.data();
+    F.facet_start = Fstart.data();
+    F.facet_vertices = Finc.data();
+    const double force = ns_per_call(
+        [&] { rc |= tendon_force_polytope(4, 3, A, 3, J, tmin, tmax, nullptr, &F, nullptr); }, 20000);
+    double fa = 0;
+    const double fast_f = ns_per_call(
+        [&] { rc |= tendon_dexterous_force(4, 3, A, 3, J, tmin, tmax, nullptr, &fa, nullptr, nullptr); },
+        100000);
+    if (rc != TENDON_OK || P.n_vertices != 12 || F.n_vertices != 14) return 1;
+    std::printf("force_polytope_ns %.1f\n", force);
+    std::printf("dexterous_force_ns %.1f\n", fast_f);
     std::printf("velocity_polytope_ns %.1f\n", poly);
     std::printf("dexterous_velocity_ns %.1f\n", fast);
     std::printf("vertices %d facets %d v_a %.9f\n", P.n_vertices, P.n_facets, P.inscribed_radius);

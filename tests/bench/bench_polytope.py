@@ -47,6 +47,14 @@ def main() -> int:
     dist = np.abs(qv[:, None, :] - P.vertices[None]).max(axis=2).min(axis=1)
     matched = dist < 1e-4 * P.v_max
 
+    lo, hi = np.ones(4), np.full(4, 10.0)
+    pyf = best_us(lambda: tendon.force_polytope(A, J, hi, lo), 2000)
+    pyf_a = best_us(lambda: tendon.dexterous_force(A, J, hi, lo), 5000)
+    F = tendon.force_polytope(A, J, hi, lo)
+    pcf = best_us(lambda: pch.force_polytope(J, A.T, lo, hi, 1e-9), 5)
+    R = np.asarray(pch.force_polytope(J, A.T, lo, hi, 1e-9).vertices).T
+    support = max(abs(np.max(F.vertices @ u) - np.max(R @ u)) for u in F.normals)
+
     rows = [
         ("C API  tendon_velocity_polytope", float(c["velocity_polytope_ns"]) / 1e3, "target <= 5 us"),
         ("C API  tendon_dexterous_velocity (v_a only)", float(c["dexterous_velocity_ns"]) / 1e3, ""),
@@ -59,6 +67,20 @@ def main() -> int:
     for name, us, note in rows:
         print(f"{name:48s} {us:11.2f} us  {note}")
     print(f"speed-up of tendon.velocity_polytope over pycapacity: {pc / py:.0f}x (target >= 100x)")
+    print()
+    print(f"Example 2 force polytope, t in [1, 10] N ({len(F.vertices)} vertices, "
+          f"{len(F.offsets)} facets, f_a = {F.f_a:.6f} N)")
+    frows = [
+        ("C API  tendon_force_polytope", float(c["force_polytope_ns"]) / 1e3, "target <= 5 us"),
+        ("C API  tendon_dexterous_force (f_a only)", float(c["dexterous_force_ns"]) / 1e3, ""),
+        ("Python tendon.force_polytope", pyf, ""),
+        ("Python tendon.dexterous_force", pyf_a, ""),
+        ("pycapacity.human.force_polytope 2.1.9", pcf, ""),
+    ]
+    for name, us, note in frows:
+        print(f"{name:48s} {us:11.2f} us  {note}")
+    print(f"speed-up of tendon.force_polytope over pycapacity: {pcf / pyf:.0f}x (target >= 100x); "
+          f"largest support-function difference at the facet normals {support:.1e} N")
     print(f"pycapacity returns {len(qv)} distinct points: {matched.sum()} are libtendon's vertices "
           f"(max difference {dist[matched].max():.1e}), {(~matched).sum()} are not extreme points")
     return 0
