@@ -410,13 +410,17 @@ struct OriginInfo {
 OriginInfo origin_info(const ZonoH &Z, const CMap &J, const tendon_settings &st) {
     OriginInfo o;
     const double rank_tol = st.rank_tol, tol = st.vertex_tol * Z.scale;
+    // |J N_k^T| on J scaled by a power of two (exact): the squares of a J of
+    // 1e-200 underflowed to 0 and every row looked constraint-free (f_a inf).
+    const double jmax = J.size() ? J.cwiseAbs().maxCoeff() : 0.0;
+    const Pow2 down(jmax > 0.0 ? -std::ilogb(jmax) : 0), up(jmax > 0.0 ? std::ilogb(jmax) : 0);
     std::vector<double> g(Z.rows());
     double gmax = 0.0;
     for (int k = 0; k < Z.rows(); ++k) {
         double sum = 0.0;
         for (int r = 0; r < J.rows(); ++r) {
             double x = 0.0;
-            for (int c = 0; c < J.cols(); ++c) x += J(r, c) * Z.N(k, c);
+            for (int c = 0; c < J.cols(); ++c) x += down(J(r, c)) * Z.N(k, c);
             sum += x * x;
         }
         g[k] = std::sqrt(sum);
@@ -429,7 +433,7 @@ OriginInfo origin_info(const ZonoH &Z, const CMap &J, const tendon_settings &st)
             continue;
         }
         bmin = std::min(bmin, Z.b[k]);
-        o.f_a = std::min(o.f_a, Z.b[k] / g[k]);
+        o.f_a = std::min(o.f_a, Z.b[k] / up(g[k]));
     }
     if (o.empty || bmin < -tol) {
         o.origin = TENDON_ORIGIN_EXTERIOR;
@@ -454,7 +458,7 @@ int jacobian_rank(const CMap &J, const tendon_settings &st) {
 
 void finish(ForcePolytope &F) {
     F.max_force = 0.0;
-    for (int v = 0; v < F.vertices.rows(); ++v) F.max_force = std::max(F.max_force, F.vertices.row(v).norm());
+    for (int v = 0; v < F.vertices.rows(); ++v) F.max_force = std::max(F.max_force, F.vertices.row(v).stableNorm());
     if (F.empty) {
         F.bounded = true;
         F.origin = TENDON_ORIGIN_EXTERIOR;
@@ -476,17 +480,20 @@ void facets_from_rows(const ZonoH &Z, const CMap &J, const std::vector<int> &row
     const int d = int(J.rows());
     F.normals.resize(rows.size(), d);
     F.offsets.resize(rows.size());
+    // On J scaled by a power of two (exact): |J N^T|^2 of a J of 1e300 overflowed.
+    const double jmax = J.cwiseAbs().maxCoeff();
+    const Pow2 down(jmax > 0.0 ? -std::ilogb(jmax) : 0), up(jmax > 0.0 ? std::ilogb(jmax) : 0);
     for (size_t f = 0; f < rows.size(); ++f) {
         double len2 = 0.0;
         for (int r = 0; r < d; ++r) {
             double x = 0.0;
-            for (int c = 0; c < J.cols(); ++c) x += J(r, c) * Z.N(rows[f], c);
+            for (int c = 0; c < J.cols(); ++c) x += down(J(r, c)) * Z.N(rows[f], c);
             F.normals(f, r) = x;
             len2 += x * x;
         }
         const double len = std::sqrt(len2);
         F.normals.row(f) /= len;
-        F.offsets[f] = Z.b[rows[f]] / len;
+        F.offsets[f] = Z.b[rows[f]] / up(len);
     }
 }
 
@@ -494,6 +501,12 @@ void square_case(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi, con
                  const tendon_settings &st, ForcePolytope &F) {
     RowMat T;
     zonotope_vertices(A, lo, hi, Z, st, T, F.tensions);
+    // Z is full-dimensional, so it has vertices; none means the face test
+    // could not resolve them (tension ranges far apart in size, found by
+    // fuzzing: t_max 1.9e-301 beside 5).
+    if (T.rows() == 0)
+        fail(TENDON_E_NUMERICAL,
+             "force polytope: no tension corner is resolved as a vertex (tension ranges too far apart)");
     const Small Jt = J.transpose();
     const Eigen::PartialPivLU<Small> lu(Jt);
     F.vertices = RowMat(lu.solve(T.transpose()).transpose());
