@@ -114,6 +114,27 @@ def polytope(A, J, s_min, s_max):
     return e.b
 
 
+def force(A, J, t_min, t_max):
+    e = Enc()
+    n, m = len(A[0]), len(A)
+    e.range(1, n)
+    e.range(1, m)
+    e.range(1, len(J))
+    e.matrix(A)
+    e.matrix(J)
+    e.byte(1 if t_min is None else 0)  # t_min NULL
+    for i in range(m):
+        if t_min is not None:
+            e.byte(1)
+            e.value(t_min[i])
+        e.byte(1)
+        e.value(t_max[i] - (0 if t_min is None else t_min[i]))
+    e.byte(1)  # settings: defaults
+    e.range(0, 4)  # first capacity: too small, exercises the two-call protocol
+    e.byte(0)  # ellipsoid weights: NULL
+    return e.b
+
+
 def kinematics(model, params, q, n):
     e = Enc()
     e.range(0, model)
@@ -272,11 +293,23 @@ def design_best_radii(model, params, n, A, s_max, Q, isotropic_at=-1):
 
 
 def main():
-    out = {"structure": {}, "ellipsoid": {}, "polytope": {}, "kinematics": {}, "map": {}, "design": {}}
+    out = {"structure": {}, "ellipsoid": {}, "polytope": {}, "force": {}, "kinematics": {}, "map": {},
+           "design": {}}
     for name, (A, J, lo, hi) in EXAMPLES.items():
         out["structure"][name] = structure(A)
         out["ellipsoid"][name] = ellipsoid(A, J)
         out["polytope"][name] = polytope(A, J, lo, hi)
+    # Force polytopes: Example 2 with t in [1, 10] N (d = n, a rhombic
+    # dodecahedron) and its d = 2 slice, a zero floor, an empty slice, a
+    # singular J (unbounded) and two parallel tendons.
+    A_3 = [[1, 0], [0, 1], [-1, -1]]
+    out["force"]["ex2"] = force(A_ex2, J_ex2, [1] * 4, [10] * 4)
+    out["force"]["ex2_task2"] = force(A_ex2, J_ex2[:2], [1] * 4, [10] * 4)
+    out["force"]["ex1_k1_zero_floor"] = force(A_k1, J_ex1, None, [5, 5, 5])
+    out["force"]["empty_slice"] = force(A_3, [[1, 0]], [0, 2, 0], [1, 3, 1])
+    out["force"]["singular_J"] = force(A_3, [[1, 0], [1, 0]], [0.5] * 3, [2] * 3)
+    out["force"]["parallel"] = force([[1, 0], [2, 0], [0, 1], [-1, -1]], [[1, 0], [0, 1]], [0, 1, 0, 1],
+                                     [2, 3, 1, 2])
     d = math.radians
     out["kinematics"]["planar_ex1"] = kinematics(1, [10, 10 / s2], [d(30), d(135)], 2)
     out["kinematics"]["finger3_ex2"] = kinematics(2, [10 / s2, 10, 10 / s2], [d(90), d(45), d(135)], 3)
