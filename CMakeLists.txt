@@ -22,6 +22,7 @@ configure_file(libtendon/src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/
 
 add_library(tendon SHARED
   libtendon/src/common.cpp
+  libtendon/src/build_info.cpp
   libtendon/src/structure.cpp
   libtendon/src/kinematics.cpp
   libtendon/src/ellipsoid.cpp

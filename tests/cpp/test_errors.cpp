@@ -63,3 +63,12 @@ TEST(Errors, NullErrIsAllowed) {
 }
 
 }  // namespace
+
+TEST(BuildInfo, NamesTheLibraryAndItsDependencies) {
+    const std::string info = tendon_build_info();
+    EXPECT_EQ(info.rfind(std::string("libtendon=") + tendon_version() + ";eigen=", 0), 0u) << info;
+    EXPECT_NE(info.find(";ipopt="), std::string::npos) << info;
+    EXPECT_NE(info.find(";nlopt="), std::string::npos) << info;
+    EXPECT_EQ(info.find("unknown"), std::string::npos) << info;
+    EXPECT_EQ(tendon_build_info(), tendon_build_info());  // static storage, one string
+}

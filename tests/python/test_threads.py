@@ -45,6 +45,7 @@ def _error(fn, *args):
 CALLS = {
     "status_string": lambda: [_ffi.status_string(c) for c in range(-910, 1)],
     "version": lambda: tendon.__version__ + _ffi.lib.tendon_version().decode(),
+    "build_info": lambda: tendon.build_info(),  # the first call builds the static string
     "structure_analyze": lambda: tendon.structure_report(A2),
     "structure_analyze_5x4": lambda: tendon.structure_report(A4),
     "coordination_best": lambda: tendon.coordination(A2),
@@ -103,7 +104,7 @@ def test_every_public_function_is_exercised():
     """Guards the list above against new entry points: every C function in
     the ctypes signature table appears in some call."""
     exercised = {
-        "tendon_status_string", "tendon_version", "tendon_settings_default",
+        "tendon_status_string", "tendon_version", "tendon_build_info", "tendon_settings_default",
         "tendon_structure_analyze", "tendon_coordination", "tendon_task_dim", "tendon_jacobian",
         "tendon_tip_position", "tendon_velocity_ellipsoid", "tendon_isotropy",
         "tendon_tendon_polytope", "tendon_velocity_polytope", "tendon_dexterous_velocity",

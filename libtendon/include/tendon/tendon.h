@@ -79,6 +79,12 @@ TENDON_API const char *tendon_status_string(int code);
 /** Library version "major.minor.patch" (static storage). */
 TENDON_API const char *tendon_version(void);
 
+/** The versions this library was built with, as "name=version" pairs joined
+ *  by ';' in this order: libtendon, eigen (headers), ipopt (headers), nlopt
+ *  (the linked library), e.g. "libtendon=0.1.0;eigen=3.4.0;ipopt=3.11.9;nlopt=2.7.1".
+ *  Static storage; never NULL. */
+TENDON_API const char *tendon_build_info(void);
+
 /* ------------------------------------------------------------------------ */
 /* Settings                                                                 */
 /* ------------------------------------------------------------------------ */

@@ -37,6 +37,14 @@ from .structure import CoordinationMatrix, StructureReport, coordination, struct
 
 __version__: str = _ffi.lib.tendon_version().decode()
 
+
+def build_info() -> dict[str, str]:
+    """The versions this libtendon was built with (``tendon_build_info``):
+    {"libtendon": ..., "eigen": ..., "ipopt": ..., "nlopt": ...}."""
+    text = _ffi.lib.tendon_build_info().decode()
+    return dict(pair.split("=", 1) for pair in text.split(";") if "=" in pair)
+
+
 __all__ = [
     "TendonError", "TendonWarning",
     "StructureReport", "structure_report", "CoordinationMatrix", "coordination",
@@ -48,7 +56,7 @@ __all__ = [
     "sweep",
     "IsotropicRadii", "isotropic_radii", "BestConfiguration", "best_configuration",
     "BestRadii", "best_radii",
-    "__version__",
+    "build_info", "__version__",
 ]
 
 

@@ -234,6 +234,7 @@ _SET = C.c_void_p  # const tendon_settings* (None = defaults)
 SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "tendon_status_string": (C.c_char_p, [C.c_int]),
     "tendon_version": (C.c_char_p, []),
+    "tendon_build_info": (C.c_char_p, []),
     "tendon_settings_default": (None, [C.POINTER(Settings)]),
     "tendon_structure_analyze": (
         C.c_int, [C.c_int, C.c_int, _dbl_p, _SET, _dbl_p, C.POINTER(StructureReport), _ERR]),
