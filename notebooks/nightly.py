@@ -16,15 +16,20 @@ golden: str = "reports/golden/nightly.json"  # committed golden values (and tole
 suite: list = ["paper_example1_k1", "paper_example1_k2", "paper_example2", "finger4",
                "uncontrollable"]  # shipped design names checked every night
 design_tools: bool = True  # also check the design tools' results (golden file's design_tools)
+history: str = ""  # JSON-lines history of earlier runs (tendon report nightly --history FILE)
 
 # %%
 from pathlib import Path
 
 import tendon
+from tendon.reporting import figures as F
 from tendon.reporting import golden as G
+from tendon.reporting import history as H
 from tendon.reporting import tables as T
 
+F.setup()
 result = G.nightly(golden, suite, design_tools)
+runs = H.read(history) if history else []
 gold, checks, failed = result.golden, result.checks, result.failed
 shown = Path(golden).resolve()
 shown = shown.relative_to(Path.cwd()) if shown.is_relative_to(Path.cwd()) else shown
@@ -65,3 +70,17 @@ if result.tool_checks:
                                 "against their golden values, at the tolerances stated per entry in the "
                                 "golden file.", css="design-tools wrap-text")
 out
+
+# %%
+T.md(f"""## History
+
+{len(runs)} earlier run{'s' if len(runs) != 1 else ''} recorded in the history file; this run is
+appended to it once the report is written. A render stage slower than {H.SLOW_FACTOR:g} × the
+median of the last {H.RECENT} runs is warned about on the command line (`--fail-slow` makes it
+exit 1).""" if runs else "## History\n\nNo history yet: run with `--history FILE` to record "
+     "each night and to see the trends here.")
+
+# %%
+F.show(H.trend_figure(runs), f"Failed checks, render-stage times and each design's v_a (relative "
+       f"to its first recorded value) over the {len(runs)} recorded runs.",
+       label="Figure 1") if runs else None

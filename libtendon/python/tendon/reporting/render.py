@@ -136,6 +136,27 @@ def _cell_error(exc: Exception, nb_path: Path) -> str:
     return f"{where} raised {ename}: {evalue}"
 
 
+def stable_ids(nb: Any) -> Any:
+    """Number the cells ``cell-0``, ``cell-1``, ... in place (jupytext and
+    papermill give new cells random ids, which nbconvert writes into the
+    HTML); returns ``nb``."""
+    for i, cell in enumerate(nb.cells):
+        cell["id"] = f"cell-{i}"
+    return nb
+
+
+def provenance_cell(name: str, root: Path, known: dict[str, str], design: str | None,
+                    overrides: list[str]) -> str:
+    """The source of the last cell of every report: the "How this report was
+    made" block, from the parameter values the kernel actually ran with."""
+    names = sorted(k for k in known if k != "output_dir")
+    return ("from IPython.display import HTML as _HTML\n"
+            "from tendon.reporting import provenance as _provenance\n"
+            f"_HTML(_provenance.block_html(_provenance.collect({name!r}, "
+            f"{{_k: globals()[_k] for _k in {names!r}}}, {str(root)!r}, design={design!r}, "
+            f"overrides={sorted(overrides)!r})))")
+
+
 def html_export(executed: Path, root: Path) -> str:
     import nbformat
     from nbconvert import HTMLExporter
@@ -146,7 +167,7 @@ def html_export(executed: Path, root: Path) -> str:
                             exclude_output_prompt=True)
     exporter.template_file = "tendon.html.j2"
     exporter.mathjax_url = MATHJAX_URL
-    body, _ = exporter.from_notebook_node(nbformat.read(executed, as_version=4))
+    body, _ = exporter.from_notebook_node(stable_ids(nbformat.read(executed, as_version=4)))
     return body
 
 
@@ -190,6 +211,20 @@ def _parameters(name: str, root: Path, src: Path, parameters: dict[str, Any] | N
     return params, known
 
 
+def _source_notebook(name: str, src: Path, dest: Path, root: Path, known: dict[str, str],
+                     provenance: dict[str, Any] | None) -> None:
+    """The jupytext notebook as .ipynb, with numbered cell ids and the
+    provenance block appended as its last cell."""
+    import jupytext
+    import nbformat
+
+    nb = jupytext.read(src)
+    prov = provenance or {}
+    nb.cells.append(nbformat.v4.new_code_cell(provenance_cell(
+        name, root, known, prov.get("design"), list(prov.get("overrides", ())))))
+    jupytext.write(stable_ids(nb), dest)
+
+
 def _execute(name: str, source_nb: Path, executed: Path, out_dir: Path, params: dict[str, Any],
              root: Path, progress_bar: bool) -> None:
     """Run the notebook with papermill. A failing cell keeps the executed
@@ -197,6 +232,9 @@ def _execute(name: str, source_nb: Path, executed: Path, out_dir: Path, params: 
     import papermill as pm
     from papermill.exceptions import PapermillExecutionError
 
+    # The kernel iterates sets of strings in one order on every run.
+    seeded = "PYTHONHASHSEED" not in os.environ
+    os.environ.setdefault("PYTHONHASHSEED", "0")
     try:
         pm.execute_notebook(str(source_nb), str(executed), parameters=params,
                             cwd=str(root), kernel_name="python3", language="python",
@@ -211,6 +249,9 @@ def _execute(name: str, source_nb: Path, executed: Path, out_dir: Path, params: 
         raise ReportError(f"{name} report failed: {_cell_error(exc, kept)}; the executed "
                           f"notebook is in {kept}; the previous report (if any) is "
                           f"unchanged") from None
+    finally:
+        if seeded:
+            del os.environ["PYTHONHASHSEED"]
 
 
 def _commit(staged: dict[str, Path], out_dir: Path, result: Rendered,
@@ -244,7 +285,8 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
            param_file: Path | None = None, root: Path | None = None, pdf: bool = True,
            extra_outputs: tuple[str, ...] = (), progress: Callable[[str], None] | None = None,
            progress_bar: bool = False, output_name: str | None = None,
-           staging: dict[str, Any] | None = None) -> Rendered:
+           staging: dict[str, Any] | None = None,
+           provenance: dict[str, Any] | None = None) -> Rendered:
     """Execute ``notebooks/NAME.py`` and write OUT.html, OUT.pdf and the
     executed OUT.ipynb into ``out_dir`` (OUT = ``output_name`` or NAME),
     atomically.
@@ -254,9 +296,12 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
     ``staging``, when given, receives ``tmp`` (the temporary folder) and
     ``committed`` (True once the outputs are in place), so that a signal
     handler can clean up and exit without unwinding through papermill.
+    ``provenance`` ({"design": ..., "overrides": [names]}) tells the closing
+    "How this report was made" block which design and which parameters the
+    regenerating command must name.
     """
-    import jupytext
-    import papermill  # noqa: F401  (without the reports extra, fail before any output)
+    import jupytext  # noqa: F401  (without the reports extra, fail before any output)
+    import papermill  # noqa: F401
 
     say = progress or (lambda s: None)
     root = root or find_repo_root()
@@ -275,7 +320,7 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
     try:
         source_nb = tmp / f"{base}.source.ipynb"
         executed = tmp / f"{base}.ipynb"
-        jupytext.write(jupytext.read(src), source_nb)
+        _source_notebook(name, src, source_nb, root, known, provenance)
         params = dict(params, output_dir=str(tmp)) if "output_dir" in known else params
         say(f"[1/3] executing {src.relative_to(root)}")
         t0 = time.perf_counter()

@@ -1,0 +1,94 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% tags=["parameters"]
+designs: list = ["paper_example2", "finger4"]  # design files (paths) or shipped design names
+
+# %%
+import numpy as np
+
+from tendon.reporting import compare as C
+from tendon.reporting import design as load
+from tendon.reporting import drawing as D
+from tendon.reporting import figures as F
+from tendon.reporting import tables as T
+
+F.setup()
+ds = [load(x) for x in designs]
+rows = [C.summary(d, T.design_name(d.source)) for d in ds]
+top = C.best(rows)
+
+# %%
+T.md(f"""# Design comparison
+
+{len(ds)} designs, each analysed at its working configuration by one `tendon.analyze` call:
+structure (section 2 of the paper), velocity ellipsoid and isotropy (section 3), fingertip
+velocity polytope S_v and its dexterous manipulating velocity v_a (section 4). Speeds are in
+each design's own unit (column header of Figure 1).
+
+<div class='verdict{'' if top else ' bad'}'><b>{'Largest v_a among the controllable designs: ' + top.name + f' (v_a = {top.v_a:.4g} {top.speed_unit})' if top else 'None of the designs is controllable'}</b></div>""")
+
+# %%
+T.table(["design", "name in the file", "configuration q [deg]"],
+        [[r.name, d.name, ", ".join(f"{x:.1f}" for x in np.degrees(d.q))]
+         for r, d in zip(rows, ds)], caption="Table 1. The designs (named by their files), their "
+                                             "names and working configurations.", css="wrap")
+
+# %%
+T.table(["design"] + [h for h, _ in C.STRUCTURE_COLUMNS], C.table_rows(rows, C.STRUCTURE_COLUMNS),
+        caption="Table 2. Structure (section 2 of the paper): kinematics model, joints, tendons, "
+                "task dimension, rank of A, the tension margin (smallest over mean entry of the "
+                "positive internal tension, when there is one) and whether the tendons can control "
+                "the finger.", css="wrap")
+
+# %%
+bad = [r for r in rows if not r.controllable]
+T.md("".join(f"<div class='verdict bad'><b>{r.name}: not controllable</b>, because:<ul>"
+             + "".join(f"<li>{x}</li>" for x in r.reasons) + "</ul></div>" for r in bad)
+     if bad else "Every design is controllable.")
+
+# %%
+ranked = C.ranking(rows)
+T.table(["rank", "design", "v_a", "speed unit", "verdict"],
+        [[k + 1 if r.controllable else "–", r.name, "–" if r.v_a is None else f"{r.v_a:.4f}",
+          r.speed_unit, "controllable" if r.controllable else "not controllable"]
+         for k, r in enumerate(ranked)],
+        caption="Table 4. Ranking by the criterion v_a, the dexterous manipulating velocity (the "
+                "fingertip speed reachable in every direction), largest first; designs that are not "
+                "controllable are not ranked. v_a in different units is not comparable: check "
+                "the unit column.", css="wrap")
+
+# %%
+T.table(["design"] + [h for h, _ in C.VELOCITY_COLUMNS], C.table_rows(rows, C.VELOCITY_COLUMNS),
+        caption="Table 3. Velocities at the working configuration, each in its design's speed "
+                "unit (Figure 1). v_a: radius of the largest ball inside S_v (eq. 17); v_max: "
+                "largest fingertip speed; condition: largest over smallest ellipsoid semi-axis; "
+                "c: the isotropy constant (least-squares when not isotropic). A dash: not defined "
+                "for that design (rank A < n).", css="wrap")
+
+
+# %%
+F.show(C.speeds_figure(rows), "v_a and v_max of each design at its working configuration, on a "
+       "log scale; hatched: a design whose structure cannot control the finger.", "Figure 1")
+
+# %%
+T.md("## The fingers and their routing")
+
+# %%
+from IPython.display import display  # noqa: E402
+
+for k, d in enumerate(ds):
+    display(F.show(D.finger_figure(d), f"{rows[k].name}: the finger at its working configuration.",
+                   f"Figure {2 + 2 * k}"))
+    display(F.show(D.routing_figure(d.A), f"{rows[k].name}: tendon routing read from A (over: "
+                   "a_ij > 0, under: a_ij < 0; pulley radius ∝ |a_ij|).", f"Figure {3 + 2 * k}"))
