@@ -40,6 +40,7 @@ import numpy as np
 
 import tendon
 from tendon.reporting import design
+from tendon.reporting import drawing as D
 from tendon.reporting import figures as F
 from tendon.reporting import paper_examples as PE
 from tendon.reporting import paper_results as PR
@@ -63,6 +64,33 @@ unit2 = d2.speed_unit
 V = PE.label_vertices(d2.A, J2, Ss, Sv, P2["printed_vertices_p1_to_p12"])
 s_names = [f"s{i + 1}" for i in Ss.independent]
 v_names = ["vx", "vy", "vz"]
+
+# %% [markdown]
+# ## The fingers and their tendon routing (paper figures 1, 2 and 5)
+#
+# Drawn from the design files, not copied from the paper.
+
+# %%
+F.show(D.routing_figure(d2.A), "Regenerates paper figure 1: the open-end tendon transmission of an "
+       "n-joint finger (each tendon's path over the joint pulleys), here Example 2's, read from its "
+       "structure matrix A_k. Joint j is the column q_j; "
+       "tendon s_i runs from its actuator (left) over (a_ij > 0) or under (a_ij < 0) a pulley of "
+       f"radius ∝ |a_ij| at each joint it acts on (the number is a_ij [{d2.length_unit}]) and is "
+       "anchored (square) after the last one: the pseudo-triangular n + 1 routing of eq. 3, in which "
+       "tendon s_1 acts on joint 1 only.", "Figure R1")
+
+# %%
+F.show(D.finger_figure(d_k1), "Regenerates paper figure 2: the planar 2-DOF finger of Example 1 "
+       f"with links l1 = {d_k1.kinematics[1][0]:.4g} and l2 = {d_k1.kinematics[1][1]:.4g} "
+       f"{d_k1.length_unit} at θ = ({', '.join(f'{np.degrees(x):.0f}°' for x in d_k1.q)}): base, "
+       "joints (open circles) and fingertip (orange). Its three tendons route as A_k1 and A_k2 "
+       "say (section 1).", "Figure R2")
+
+# %%
+F.show(D.finger_figure(d2), "Regenerates paper figure 5: the spatial 3-DOF finger of Example 2 "
+       "(joint 1 abduction about the vertical axis, joints 2 and 3 flexion) at θ = "
+       f"({', '.join(f'{np.degrees(x):.0f}°' for x in d2.q)}), drawn in 3-D [{d2.length_unit}].",
+       "Figure R3")
 
 # %% [markdown]
 # ## 1. Example 1: isotropy of a planar 2-DOF finger (paper figure 2)
@@ -97,7 +125,7 @@ F.show(F.ellipse_figure([("A_k1", ell_k1), ("A_k2", ell_k2)], unit1),
        "tendon velocities of unit norm. With A_k1 the ellipse is a circle of radius "
        f"c = {iso_k1.c:.4f} (isotropic); with A_k2 it is elongated (condition number "
        f"{ell_k2.condition:.3f}). Thin lines are the principal axes. The paper draws no such figure; "
-       "it states the isotropy of A_k1 in the text of Example 1.", "Figure R1")
+       "it states the isotropy of A_k1 in the text of Example 1.", "Figure R4")
 
 # %% [markdown]
 # ## 2. Tendon velocities round the unit circle (paper figure 3)
@@ -111,12 +139,12 @@ F.show(F.tendon_speed_figure([("structure A_k1 (isotropic)", d_k1.A, J1),
        f"curves are sinusoids of one amplitude ({amp1.max():.4f} {unit1}, the paper's "
        f"(4/√3)/√50 = {PE.EXACT_K1_AMPLITUDE:.4f}); with A_k2 the amplitudes differ and the "
        f"largest tendon speed is {amp2.max():.4f} {unit1}. Dashed lines: ± the largest "
-       "tendon speed; dot: where it occurs.", "Figure R2")
+       "tendon speed; dot: where it occurs.", "Figure R5")
 
 # %%
 T.table(["structure", "amplitude of s1", "amplitude of s2", "amplitude of s3", "largest tendon speed"],
         [[name] + [T.num(a) for a in amp] + [T.num(amp.max())] for name, amp in (("A_k1", amp1), ("A_k2", amp2))],
-        caption=f"Table R2. Tendon-velocity amplitudes in figure R2 [{unit1}] for |v| = 1 {unit1}.")
+        caption=f"Table R2. Tendon-velocity amplitudes in figure R5 [{unit1}] for |v| = 1 {unit1}.")
 
 # %% [markdown]
 # ## 3. Example 2: the tendon-velocity polytope $S_s$ (paper figure 4)
@@ -145,7 +173,7 @@ F.show(F.tendon_polytope_figure(Ss, B, d2.s_max, unit2, V.ss_labels),
        "coordinates (ṡ1, ṡ2, ṡ3). Dashed: the box of the speed limits |ṡi| ≤ 2; orange: the two "
        f"cutting planes ṡ1 + ṡ2 + ṡ3 = ±{d2.s_max[3]:g} of the coordination relation; blue: S_s, its "
        f"{len(Ss.vertices)} vertices marked and labelled by the fingertip vertex p_k they map to "
-       "(figure R4).", "Figure R3")
+       "(figure R7).", "Figure R6")
 
 # %%
 T.vertex_table(Ss.vertices[V.ss_order], s_names, labels=[V.ss_labels[i] for i in V.ss_order],
@@ -161,7 +189,7 @@ F.show(F.velocity_polytopes_figure_3d(Ss, Sv, unit2, V.ss_labels, V.sv_labels, f
        "side by side. Vertices of S_v carry the paper's labels p1…p12 (each computed vertex matched "
        "to the nearest printed one); the vertices of S_s carry the label of their image. Orange: "
        f"the largest origin-centred ball inside S_v, radius v_a = {Sv.v_a:.4f} {unit2} (eq. 17).",
-       "Figure R4")
+       "Figure R7")
 
 # %%
 T.comparison_table(V.in_paper_order, V.printed, V.labels, v_names, tolerance,
@@ -222,7 +250,7 @@ p6's 8.1646): read them as four significant digits.""")
 F.show(F.ellipsoid_in_polytope_figure(ell2, Sv, unit2, V.sv_labels),
        "Not in the paper: the velocity manipulability ellipsoid of Example 2 (eq. 8, blue, a "
        f"sphere of radius c = {iso2.c:.4f} {unit2} for unit tendon-speed norm) inside S_v (green), "
-       f"with the inscribed ball of radius v_a = {Sv.v_a:.4f} (orange, translucent).", "Figure R5")
+       f"with the inscribed ball of radius v_a = {Sv.v_a:.4f} (orange, translucent).", "Figure R8")
 
 # %% [markdown]
 # ## 6. Beyond the paper: the design tools
@@ -272,7 +300,7 @@ F.show(F.va_map_figure(vmap2, unit2, optimum=best2,
        f"Not in the paper: v_a of Example 2's finger over the joint limits of q2 and q3 "
        f"(41 × 41 grid, q1 held at the paper's {np.degrees(q_paper[0]):.0f}°). Circle: the paper's configuration; "
        f"diamond: NLopt's optimum (found at q1 = {np.degrees(q_best[0]):.1f}°, shown in this plane, where it has "
-       f"the same v_a since v_a does not depend on q1); star: the best grid point.", "Figure R6")
+       f"the same v_a since v_a does not depend on q1); star: the best grid point.", "Figure R9")
 
 # %%
 iso1 = PR.example1_isotropic_radii(seed, k1=d_k1, k2=d_k2, bounds=tuple(radius_bounds))
@@ -314,7 +342,7 @@ T.table(["pulley (tendon, joint)", f"A_k1 [{d_k1.length_unit}]", f"A_k2 (nominal
 F.show(F.ellipse_figure([("A_k1 (paper)", ell_k1), ("A_k2 (paper)", ell_k2), ("Ipopt set", ell_new)], unit1),
        "Not in the paper: velocity ellipses (eq. 8) of Example 1 at θ = (30°, 135°) for the paper's "
        f"structures and the Ipopt radius set: a circle of radius c = {c_new:.4f} {unit1}, so isotropic, "
-       f"like A_k1's (radius {iso_k1.c:.4f}).", "Figure R7")
+       f"like A_k1's (radius {iso_k1.c:.4f}).", "Figure R10")
 
 # %%
 tight = PR.example1_tight_bounds(seed, k1=d_k1, bounds=tuple(tight_bounds))

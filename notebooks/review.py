@@ -22,6 +22,7 @@ import numpy as np
 
 import tendon
 from tendon.reporting import design as load
+from tendon.reporting import drawing as D
 from tendon.reporting import figures as F
 from tendon.reporting import tables as T
 
@@ -62,6 +63,24 @@ else:
                   "With rank A &lt; n there is no coordination relation, ellipsoid or polytope; the "
                   "report stops after the structure section.") + "</div>")
 T.md(verdict)
+
+# %%
+T.md(f"""## The finger and its tendon routing
+
+Drawn from the design file: the links at the working configuration and, below, the routing the
+structure matrix A describes (the paper's figures 1, 2 and 5 for its own fingers).""")
+
+# %%
+F.show(D.finger_figure(d), f"The {d.kinematics[0]} finger at its working configuration "
+       f"q = ({', '.join(f'{x:.1f}°' for x in np.degrees(d.q))}): base, joints q1…q{n} (open "
+       f"circles) and fingertip (orange) [{d.length_unit}]"
+       + (", drawn in 3-D." if dim == 3 else "."), "Figure 1")
+
+# %%
+F.show(D.routing_figure(d.A, tendons), f"Tendon routing read from A: joint j is the column "
+       f"q_j; tendon s_i runs from its actuator (left) over (a_ij > 0) or under (a_ij < 0) a pulley "
+       f"of radius ∝ |a_ij| at each joint it acts on (the number is a_ij [{d.length_unit}]) and is "
+       "anchored (square) after the last one.", "Figure 2")
 
 # %% [markdown]
 # ## 1. Structure matrix (section 2)
@@ -118,10 +137,10 @@ out
 if full_rank and dim == 2:
     fig = F.ellipse_figure([(d.name, ell)], u)
     out = F.show(fig, "Velocity manipulability ellipse (eq. 8): fingertip velocities reached with "
-                 "tendon velocities of unit norm; thin lines are its principal axes.", "Figure 1")
+                 "tendon velocities of unit norm; thin lines are its principal axes.", "Figure 3")
 elif full_rank and dim == 3:
     out = F.show(F.ellipsoid_figure_3d(ell, u),
-                 "Velocity manipulability ellipsoid (eq. 8) for unit tendon-speed norm.", "Figure 1")
+                 "Velocity manipulability ellipsoid (eq. 8) for unit tendon-speed norm.", "Figure 3")
 else:
     out = None
 out
@@ -147,18 +166,18 @@ out = None
 if full_rank and n == 2 and dim == 2:
     out = F.show(F.velocity_polygons_figure(Ss, Sv, u),
                  "Tendon-velocity polytope S_s (left, the paper's figure 4 in 2-D) and fingertip "
-                 f"velocity polytope S_v (right, figure 6) with the circle of radius v_a = {Sv.v_a:.4f} {u}.",
-                 "Figure 2")
+                 f"velocity polytope S_v (right, the paper's figure 6) with the circle of radius v_a = {Sv.v_a:.4f} {u}.",
+                 "Figure 4")
 elif full_rank and dim == 3:
     three = n == 3
     fig = F.velocity_polytopes_figure_3d(Ss if three else None, Sv, u,
                                          [f"t{i + 1}" for i in range(len(Ss.vertices))],
                                          [f"p{i + 1}" for i in range(len(Sv.vertices))],
                                          figsize=(10.0, 4.8) if three else (5.4, 5.0), va_format=".4g")
-    out = F.show(fig, ("Tendon-velocity polytope S_s (left, figure 4) and fingertip velocity polytope S_v " if three else
+    out = F.show(fig, ("Tendon-velocity polytope S_s (left, the paper's figure 4) and fingertip velocity polytope S_v " if three else
                        f"S_s is {n}-dimensional and is given by its vertex table only. Fingertip velocity polytope S_v ")
-                 + f"(figure 6) with the inscribed ball of radius v_a = "
-                   f"{Sv.v_a:.4g} {u}; vertices labelled as in Tables 3 and 4.", "Figure 2")
+                 + f"(the paper's figure 6) with the inscribed ball of radius v_a = "
+                   f"{Sv.v_a:.4g} {u}; vertices labelled as in Tables 3 and 4.", "Figure 4")
 out
 
 # %%
@@ -258,5 +277,5 @@ if full_rank:
                  "Dexterous manipulating velocity v_a over joint angles (heat map"
                  + ("" if n == 2 else "s: slices through the working configuration") + "). Star: best "
                  "sampled point of each panel; circle: the working configuration." + opt_text
-                 + " v_a = 0 marks singular configurations where S_v flattens.", "Figure 3")
+                 + " v_a = 0 marks singular configurations where S_v flattens.", "Figure 5")
 out

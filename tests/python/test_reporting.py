@@ -297,3 +297,48 @@ def test_optimum_against_map_and_map_evaluations():
         r = F.optimum_against_map(SimpleNamespace(v_a=v_a), M)
         assert r.verdict == verdict and r.gain == pytest.approx(v_a - M.best_va, abs=1e-15)
     assert F.optimum_against_map(SimpleNamespace(v_a=2 * M.best_va), M).percent == pytest.approx(100)
+
+
+# ------------------------------------------------------- drawings of a design
+
+@pytest.mark.parametrize("name", ["paper_example1_k1", "paper_example2", "finger4", "uncontrollable"])
+def test_joint_points_end_at_the_library_tip(name):
+    from tendon.reporting import design, drawing
+
+    d = design(name)
+    pts = drawing.joint_points(d.kinematics, d.q)
+    assert pts.shape == (d.A.shape[1] + 1, 2 if d.kinematics[0] == "planar" else 3)
+    np.testing.assert_allclose(pts[0], 0.0, atol=1e-12)
+    np.testing.assert_allclose(pts[-1], tendon.tip_position(d.kinematics, d.q), atol=1e-9)
+
+
+def test_joint_labels_merge_coincident_joints():
+    from tendon.reporting import drawing
+
+    pts = np.array([[0, 0, 0], [0.5, 0, 0], [40, 0, 0], [60, 0, 0.0]])
+    assert [t for _, t in drawing.joint_labels(pts)] == ["q1, q2", "q3"]
+
+
+def test_routing_paths_follow_the_rows_of_A():
+    from tendon.reporting import design, drawing
+
+    A = design("finger4").A
+    paths = drawing.routing_paths(A)
+    assert len(paths) == A.shape[0]
+    assert paths[0] == [(0, 6.0)] and [j for j, _ in paths[4]] == [0, 1, 2, 3]
+    assert all(np.sign(a) == np.sign(A[i, j]) for i, p in enumerate(paths) for j, a in p)
+
+
+def test_finger_and_routing_figures_draw_every_design():
+    import matplotlib.pyplot as plt
+
+    from tendon.reporting import design, drawing
+
+    for name in ("paper_example1_k1", "paper_example2", "finger4"):
+        d = design(name)
+        fig = drawing.finger_figure(d)
+        assert (fig.axes[0].name == "3d") == (d.kinematics[0] != "planar")
+        plt.close(fig)
+        fig = drawing.routing_figure(d.A)
+        assert len(fig.axes[0].patches) == int(np.count_nonzero(d.A))
+        plt.close(fig)

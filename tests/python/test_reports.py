@@ -106,11 +106,16 @@ def test_paper_html_is_self_contained(paper):
     # Only a reader without the local MathJax loads a network copy.
     assert '<script onerror="tendonMathjaxFallback()" src="file:///usr/share/javascript/mathjax/' in html
     assert "import tendon" not in html and "F.show(" not in html  # readers see no code
-    assert html.count('<figure class="tendon-figure"><svg') == 7
-    for k in (1, 2, 3, 4, 5, 6, 7):
+    assert html.count('<figure class="tendon-figure"><svg') == 10
+    for k in range(1, 11):
         assert f"Figure R{k}." in html
-    for paper_fig in ("paper figure 3", "paper figure 4", "paper figure 6"):
-        assert f"Regenerates {paper_fig}" in html
+
+
+def test_paper_captions_name_figures_1_to_6(paper):
+    html = (paper[0] / "paper.html").read_text()
+    captions = re.findall(r"<figcaption>(.*?)</figcaption>", html, re.S)
+    for k in range(1, 7):
+        assert sum(f"Regenerates paper figure {k}:" in c for c in captions) == 1, k
 
 
 def test_paper_beyond_the_paper_best_configuration(paper):
@@ -128,7 +133,7 @@ def test_paper_beyond_the_paper_best_configuration(paper):
     assert float(rows[0][4]) == pytest.approx(at_paper, abs=1e-6)
     assert float(rows[1][4]) == pytest.approx(best.v_a, abs=1e-6)
     np.testing.assert_allclose([float(x) for x in rows[1][2:4]], np.degrees(best.q[1:]), atol=5e-3)
-    assert "Figure R6." in html and "NLopt's optimum" in html
+    assert "Figure R9." in html and "NLopt's optimum" in html
 
 
 def test_paper_beyond_the_paper_isotropic_radii(paper):
@@ -206,7 +211,7 @@ def test_review_default_design(reviews):
     assert html.count('class="tendon-table vertices"') == 2  # S_s and S_v
     assert len(table_rows(html, "vertices")) == 12
     assert len(table_rows(html, "facets")) == 8
-    assert "Best sampled configuration" in html and "Figure 3." in html
+    assert "Best sampled configuration" in html and "Figure 5." in html
     # The optimiser's optimum within the joint limits, from a direct call.
     d = load_design("paper_example2")
     opt = tendon.best_configuration(d.kinematics, d.A, d.s_max, d.q_min, d.q_max, s_min=d.s_min, seed=0)
@@ -218,6 +223,16 @@ def test_review_default_design(reviews):
     assert "Diamond: the optimum found by NLopt" in html
 
 
+def test_every_review_draws_the_finger_and_its_routing(reviews):
+    out, _ = reviews
+    for name in ("paper_example2", "finger4", "uncontrollable", "paper_example1_k2"):
+        html = (out / f"review-{name}.html").read_text()
+        assert "The finger and its tendon routing" in html, name
+        assert "<b>Figure 1.</b> The " in html and "<b>Figure 2.</b> Tendon routing read from A" in html
+        planar = load_design(name).kinematics[0] == "planar"
+        assert ("drawn in 3-D" in html) != planar, name
+
+
 def test_review_of_the_four_joint_finger(reviews):
     out, _ = reviews
     html = (out / "review-finger4.html").read_text()
@@ -225,7 +240,8 @@ def test_review_of_the_four_joint_finger(reviews):
     va = tendon.dexterous_velocity(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
     assert f"v<sub>a</sub> = {va:.6f} mm/s" in html
     assert "over the joint limits of the design file" in html
-    assert html.count('<figure class="tendon-figure">') == 3
+    assert html.count('<figure class="tendon-figure">') == 5  # finger, routing, ellipsoid, S_v, map
+    assert "The dh finger at its working configuration" in html and "drawn in 3-D" in html
     assert "4-dimensional" in html
     assert len(table_rows(html, "facets")) == 14
     rows = table_rows(html, "optimum")
@@ -416,4 +432,6 @@ def test_review_of_a_rank_deficient_design_stops_after_the_structure(tmp_path):
     html = (out / "review-rank1.html").read_text()
     assert "Verdict: NOT controllable." in html and "rank(A) = 1 &lt; n = 2" in html
     assert "the report stops after the structure section" in html
-    assert '<figure class="tendon-figure">' not in html
+    # The drawings of the finger and its routing only: no ellipse, polytope or map.
+    assert html.count('<figure class="tendon-figure">') == 2
+    assert "Figure 1." in html and "Figure 2." in html and "Figure 3." not in html
