@@ -62,6 +62,8 @@ def test_regenerate_command_names_the_design_and_the_overrides():
     assert cmd == "tendon report review finger4 -p map_points=9"
     assert P.regenerate_command("nightly", {"suite": ["a", "b"]}, ROOT, overrides=["suite"]) == \
         "tendon report nightly -p 'suite=[a, b]'"
+    assert P.regenerate_command("nightly", {"history": "/tmp/h.jsonl"}, ROOT,
+                                overrides=["history"]) == "tendon report nightly --history /tmp/h.jsonl"
 
 
 def test_stable_ids_number_the_cells():

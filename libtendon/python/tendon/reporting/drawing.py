@@ -93,11 +93,11 @@ def finger_figure(design: object, q: Sequence[float] | None = None) -> plt.Figur
     unit = design.length_unit
     pts = joint_points(kin, design.q if q is None else q)
     if pts.shape[1] == 2:
-        fig, ax = plt.subplots(figsize=(4.2, 3.4))
+        fig, ax = plt.subplots(figsize=(3.6, 2.8))
         _finger_2d(ax, pts)
         ax.set(xlabel=f"x [{unit}]", ylabel=f"y [{unit}]")
     else:
-        fig = plt.figure(figsize=(4.6, 4.0))
+        fig = plt.figure(figsize=(4.0, 3.3))
         ax = fig.add_subplot(projection="3d")
         _finger_3d(ax, pts)
         ax.set(xlabel=f"x [{unit}]", ylabel=f"y [{unit}]", zlabel=f"z [{unit}]")

@@ -390,7 +390,9 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
         ax.set_xlabel(f"joint angle $q_{i + 1}$ [deg]")
         ax.set_ylabel(f"joint angle $q_{j + 1}$ [deg]")
         ax.grid(False)
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False, fontsize=7)
+        # One column per panel: at 3 panels the figure is printed at ~70 %, so 8 pt stays legible.
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False,
+                  fontsize=8 if k < 3 else 9, handletextpad=0.3, borderaxespad=0.2)
     cb = fig.colorbar(im, ax=axes[0].tolist(), shrink=0.9, pad=0.01)
     cb.set_label(f"$v_a$ [{unit}]")
     return fig

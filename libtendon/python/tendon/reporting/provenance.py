@@ -134,7 +134,9 @@ def regenerate_command(report: str, params: dict[str, Any], root: Path,
     if design is not None:
         words += [_design_word(x, root) for x in ([design] if isinstance(design, str) else design)]
     for key in overrides:
-        if key in params and key not in HIDDEN and key not in ("design", "designs"):
+        if key == "history" and report == "nightly" and params.get(key):
+            words += ["--history", shown_path(Path(params[key]), root)]  # also appends the run
+        elif key in params and key not in HIDDEN and key not in ("design", "designs"):
             words += ["-p", f"{key}={_yaml_word(params[key])}"]
     return " ".join(shlex.quote(w) for w in words)
 
