@@ -67,7 +67,7 @@ def ellipse_points(E: Ellipsoid, k: int = 361) -> np.ndarray:
 
 def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Figure:
     """Velocity ellipses (eq. 8) of several structures on one set of axes."""
-    fig, ax = plt.subplots(figsize=(4.2, 4.0))
+    fig, ax = plt.subplots(figsize=(4.2, 4.0), layout="constrained")
     for i, (name, E) in enumerate(items):
         P = ellipse_points(E)
         ax.plot(P[:, 0], P[:, 1], color=COLORS[i], ls=STYLES[i % 4], lw=1.6,
@@ -78,7 +78,9 @@ def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Fig
     ax.set_aspect("equal")
     ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
     ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, frameon=False)
+    # Below the axes in figure space: a flat ellipse makes the axes short, and a legend
+    # placed in axes fractions would then sit on the x label.
+    fig.legend(loc="outside lower center", ncol=1, frameon=False)
     return fig
 
 
