@@ -67,7 +67,7 @@ def ellipse_points(E: Ellipsoid, k: int = 361) -> np.ndarray:
 
 def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Figure:
     """Velocity ellipses (eq. 8) of several structures on one set of axes."""
-    fig, ax = plt.subplots(figsize=(4.2, 4.0))
+    fig, ax = plt.subplots(figsize=(4.2, 4.0), layout="constrained")
     for i, (name, E) in enumerate(items):
         P = ellipse_points(E)
         ax.plot(P[:, 0], P[:, 1], color=COLORS[i], ls=STYLES[i % 4], lw=1.6,
@@ -78,7 +78,9 @@ def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Fig
     ax.set_aspect("equal")
     ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
     ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, frameon=False)
+    # Below the axes in figure space: a flat ellipse makes the axes short, and a legend
+    # placed in axes fractions would then sit on the x label.
+    fig.legend(loc="outside lower center", ncol=1, frameon=False)
     return fig
 
 
@@ -390,7 +392,9 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
         ax.set_xlabel(f"joint angle $q_{i + 1}$ [deg]")
         ax.set_ylabel(f"joint angle $q_{j + 1}$ [deg]")
         ax.grid(False)
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False, fontsize=7)
+        # One column per panel: at 3 panels the figure is printed at ~70 %, so 8 pt stays legible.
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False,
+                  fontsize=8 if k < 3 else 9, handletextpad=0.3, borderaxespad=0.2)
     cb = fig.colorbar(im, ax=axes[0].tolist(), shrink=0.9, pad=0.01)
     cb.set_label(f"$v_a$ [{unit}]")
     return fig
