@@ -46,8 +46,25 @@ __version__: str = _ffi.lib.tendon_version().decode()
 
 
 def build_info() -> dict[str, str]:
-    """The versions this libtendon was built with (``tendon_build_info``):
-    {"libtendon": ..., "eigen": ..., "ipopt": ..., "nlopt": ...}."""
+    """The versions this libtendon was built with, from the C library itself
+    (``tendon_build_info``), for provenance records.
+
+    Parameters
+    ----------
+    None
+
+    Returns
+    -------
+    dict of str to str
+        ``{"libtendon": "0.1.0", "eigen": ..., "ipopt": ..., "nlopt": ...}``.
+
+    Examples
+    --------
+    >>> import tendon
+    >>> info = tendon.build_info()
+    >>> sorted(info)
+    ['eigen', 'ipopt', 'libtendon', 'nlopt']
+    """
     text = _ffi.lib.tendon_build_info().decode()
     return dict(pair.split("=", 1) for pair in text.split(";") if "=" in pair)
 
