@@ -26,6 +26,7 @@ add_library(tendon SHARED
   libtendon/src/kinematics.cpp
   libtendon/src/ellipsoid.cpp
   libtendon/src/polytope.cpp
+  libtendon/src/redundant.cpp
   libtendon/src/workspace.cpp
   libtendon/src/routing.cpp
   libtendon/src/isotropic.cpp

@@ -10,6 +10,7 @@
 // When J is not square and invertible, S_v = J P is the convex hull of the
 // images of P's vertices, computed by `point_hull`.
 #include "polytope.hpp"
+#include "redundant.hpp"
 
 #include "dense.hpp"
 #include "ellipsoid.hpp"
@@ -618,6 +619,15 @@ int rank_of(const Eigen::JacobiSVD<Mat> &svd, double rank_tol) {
     return r;
 }
 
+}  // namespace
+
+int jacobian_rank(const CMap &J, double rank_tol) {
+    Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
+    return rank_of(svd, rank_tol);
+}
+
+namespace {
+
 // The flat S_v of affine dimension r < d: the hull of the points W (J times
 // P's vertices and the origin) inside the r-dimensional span of their leading
 // right singular vectors (ws, of W), its vertices returned in task space.
@@ -679,8 +689,7 @@ Polytope projected_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo
     RowMat W(joint.vertices.rows() + 1, d);
     W.topRows(joint.vertices.rows()) = joint.vertices * J.transpose();
     W.row(joint.vertices.rows()).setZero();
-    Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
-    int r = rank_of(svd, st.rank_tol);
+    int r = jacobian_rank(J, st.rank_tol);
     // The points' own rank at vertex_tol (the hull contains the origin, so its
     // affine hull is their span): a J of full rank can still map P onto a set
     // thinner than the tolerance.
@@ -724,9 +733,11 @@ double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec
                           const tendon_settings &st, bool *flat) {
     const int n = int(A.cols()), d = int(J.rows());
     if (d != n) {
-        Polytope P = velocity_polytope(A, J, lo, hi, st);
-        if (flat) *flat = P.flat;
-        return P.inscribed_radius;
+        // The kernel shared with the workspace maps (redundant.cpp): the
+        // design-fixed candidate normals, or the polytope near a singularity.
+        const RedundantDesign D = redundant_design(A, lo, hi, d, st);
+        std::vector<double> work(redundant_work_size(D));
+        return redundant_dexterous_velocity(D, A, J, lo, hi, st, work.data(), flat);
     }
     // The allocation-free kernel shared with the workspace maps (workspace.cpp),
     // so that a map and per-configuration calls agree bit for bit.

@@ -24,6 +24,9 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
 Polytope point_hull(const RowMat &W, const tendon_settings &st);
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st);
+// The rank of J by singular values relative to the largest (> rank_tol):
+// the singularity rule of every d < n path.
+int jacobian_rank(const CMap &J, double rank_tol);
 // v_a without vertices; *flat set when S_v is flat.
 double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                           const tendon_settings &st, bool *flat);

@@ -13,6 +13,7 @@
 #include "ellipsoid.hpp"
 #include "kinematics.hpp"
 #include "polytope.hpp"
+#include "redundant.hpp"
 
 #include <algorithm>
 #include <exception>
@@ -141,12 +142,21 @@ struct MapJob {
     const double *Q;
     tendon_settings st;
     double *v_a, *volume, *condition, *residual;
+    const RedundantDesign *redundant;  // design-fixed v_a data for d < n
 };
+
+// v_a of configuration k for d < n: the kernel of tendon_dexterous_velocity
+// on the design data built once per map call (work: redundant_work_size).
+double redundant_map_va(const MapJob &job, const CMap &Am, const CMap &Jm, double *work) {
+    return redundant_dexterous_velocity(*job.redundant, Am, Jm, *job.lo, *job.hi, job.st, work,
+                                        nullptr);
+}
 
 // Configurations [begin, end) of the job; scratch allocated once, here.
 void run_range(const MapJob &job, long begin, long end) {
     const int m = job.m, n = job.n, d = job.d;
     std::vector<double> J(d * n), work(square_va_work_size(n));
+    std::vector<double> rwork(job.redundant ? redundant_work_size(*job.redundant) : 0);
     const CMap Am(job.A, m, n);
     const CMap Jm(J.data(), d, n);
     for (long k = begin; k < end; ++k) {
@@ -158,7 +168,7 @@ void run_range(const MapJob &job, long begin, long end) {
                                                        job.hi->data(), job.st.rank_tol, work.data(),
                                                        nullptr);
             else
-                job.v_a[k] = dexterous_velocity(Am, Jm, *job.lo, *job.hi, job.st, nullptr);
+                job.v_a[k] = redundant_map_va(job, Am, Jm, rwork.data());
         }
         if (job.volume || job.condition) {
             const EllipsoidResult e = velocity_ellipsoid(Am, Jm, job.st);
@@ -207,7 +217,10 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
         if (v_a) read_limits(m, s_min, s_max, lo, hi);
         if (k == 0) return;
 
-        MapJob job{kin, m, n, d, A, &lo, &hi, Q, st, v_a, volume, condition, isotropy_residual};
+        RedundantDesign rd;
+        if (v_a && d < n) rd = redundant_design(Am, lo, hi, d, st);
+        MapJob job{kin, m, n, d, A, &lo, &hi, Q, st, v_a, volume, condition, isotropy_residual,
+                   v_a && d < n ? &rd : nullptr};
         int nt = threads == 0 ? int(std::max(1u, std::thread::hardware_concurrency())) : threads;
         nt = int(std::min<long>(nt, k));
         if (nt <= 1) {

@@ -86,6 +86,85 @@ double time_ns(long k, F &&f) {
 
 }  // namespace
 
+
+// Redundant fingers (d < n) beside Example 2, one run: ns per configuration
+// of the v_a map on one thread, and of the path the map took before the
+// design-fixed candidate normals (Jacobian + the full velocity polytope's
+// inscribed radius per configuration, tendon_velocity_polytope).
+struct RedundantCase {
+    const char *name;
+    tendon_kinematics kin;
+    int m, d;
+    const double *A, *lo, *hi;
+    std::vector<double> qlo, qhi;
+};
+
+double polytope_loop_ns(const RedundantCase &c, const std::vector<double> &Q, long k) {
+    const int n = c.kin.n_joints;
+    std::vector<double> J(c.d * n), V(4000 * c.d), N(4000 * c.d), off(4000);
+    std::vector<int> fs(4001), fv(16000);
+    tendon_polytope p{};
+    p.vertices = V.data();
+    p.normals = N.data();
+    p.offsets = off.data();
+    p.facet_start = fs.data();
+    p.facet_vertices = fv.data();
+    p.cap_vertices = 4000;
+    p.cap_facets = 4000;
+    p.cap_incidences = 16000;
+    volatile double sink = 0.0;
+    return time_ns(k, [&] {
+        for (long i = 0; i < k; ++i) {
+            tendon_jacobian(&c.kin, &Q[i * n], J.data(), nullptr);
+            if (tendon_velocity_polytope(c.m, n, c.A, c.d, J.data(), c.lo, c.hi, nullptr, &p, nullptr) == 0)
+                sink = sink + p.inscribed_radius;
+        }
+    });
+}
+
+void bench_redundant(const tendon_kinematics &ex2) {
+    static const double dh4[16] = {2, M_PI / 2, 0, 0, 40, 0, 0, 0, 25, 0, 0, 0, 18, 0, 0, 0};
+    static const double A4[20] = {6, 0, 0, 0, -4, 7, 0, 0, -4, -5, 5, 0, -4, -5, -4, 4, -4, -5, -4, -4};
+    static const double lo4[5] = {-40, -40, -40, -40, -30}, hi4[5] = {40, 40, 40, 40, 60};
+    static const double L3[3] = {40, 30, 20};
+    static const double A3[12] = {6, 0, 0, -5, 4, 0, -5, -4, 3, -5, -4, -3};
+    static const double lo3[4] = {-1, -1, -1, -1}, hi3[4] = {1, 1, 1, 1};
+    static const double lo2[4] = {-2, -2, -2, -4};
+    const double d2r = M_PI / 180;
+    const RedundantCase cases[3] = {
+        {"Example 2 (finger3, d = n = 3)", ex2, 4, 3, A, lo2, SMAX, {-1, 0, 0}, {1, 1.6, 2.4}},
+        {"finger4 (DH, n = 4, m = 5, d = 3)", {TENDON_MODEL_DH, 4, dh4}, 5, 3, A4, lo4, hi4,
+         {-20 * d2r, 0, 0, 0}, {20 * d2r, 90 * d2r, 100 * d2r, 80 * d2r}},
+        {"planar 3R, 4 tendons (d = 2)", {TENDON_MODEL_PLANAR, 3, L3}, 4, 2, A3, lo3, hi3,
+         {0, 0, 0}, {1.6, 1.6, 1.6}}};
+    const long k = 20000, kp = 200;
+    std::printf("\nv_a map, 1 thread, k = %ld configurations uniform in the joint ranges (seed 20261215);\n", k);
+    std::printf("ns per configuration, best of >= 3 repeats; before = Jacobian + full polytope per\n");
+    std::printf("configuration (%ld configurations), the map's d < n path before the candidate normals\n\n", kp);
+    std::printf("%-36s | %10s | %12s | %8s | %s\n", "finger", "map", "before", "speed-up", "map / Example 2");
+    double t_ex2 = 0.0;
+    for (const RedundantCase &c : cases) {
+        const int n = c.kin.n_joints;
+        std::mt19937_64 rng(20261215);
+        std::vector<double> Q(k * n), va(k);
+        for (long i = 0; i < k; ++i)
+            for (int j = 0; j < n; ++j)
+                Q[i * n + j] = std::uniform_real_distribution<double>(c.qlo[j], c.qhi[j])(rng);
+        tendon_error err{};
+        const double t = time_ns(k, [&] {
+            if (tendon_dexterity_map(&c.kin, c.m, c.A, c.lo, c.hi, int(k), Q.data(), 1, nullptr,
+                                     va.data(), nullptr, nullptr, nullptr, &err) != 0) {
+                std::fprintf(stderr, "tendon_dexterity_map failed: %s\n", err.message);
+                std::exit(1);
+            }
+        });
+        if (t_ex2 == 0.0) t_ex2 = t;
+        const double tb = polytope_loop_ns(c, Q, kp);
+        std::printf("%-36s | %10.1f | %12.1f | %8.1f | %.1f\n", c.name, t, tb, tb / t, t / t_ex2);
+        std::fflush(stdout);
+    }
+}
+
 int main(int argc, char **argv) {
     const long max_k = argc > 1 ? std::atol(argv[1]) : 10000000L;
     std::mt19937_64 rng(20261214);  // fixed seed
@@ -107,7 +186,9 @@ int main(int argc, char **argv) {
         }
     };
 
-    std::printf("v_a map of the paper's Example 2 finger (finger3, m = 4), one call per k\n");
+    bench_redundant(kin);
+    if (argc > 2) return 0;  // bench_map K redundant: only the redundant table
+    std::printf("\nv_a map of the paper's Example 2 finger (finger3, m = 4), one call per k\n");
     std::printf("configurations uniform in [-1,1]x[0,1.6]x[0,2.4] rad, seed 20261214; ns per configuration,\n");
     std::printf("best of >= 3 repeats. hand = hand loop with the finger as compile-time constants,\n");
     std::printf("hand rt = the same loop reading L, A, s_max at run time; ratio = map(1 thread) / hand;\n");

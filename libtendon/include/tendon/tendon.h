@@ -274,7 +274,10 @@ TENDON_API int tendon_velocity_polytope(int m, int n, const double *A, int d,
 /**
  * v_a alone, without vertices (fast path for maps). Square J: closed form
  * min_i min(s_max_i, -s_min_i) / ||row_i(A J^-1)||, 0 when J is singular.
- * d < n: through the full polytope. flat (optional) is set to 1 when S_v is flat.
+ * d < n (d <= 3): the smallest support value of S_v over a design-fixed set
+ * of candidate facet normals (docs/methods.md), equal to the velocity
+ * polytope's inscribed radius; near a singularity (and for d > 3) the
+ * polytope itself decides. flat (optional) is set to 1 when S_v is flat.
  */
 TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d,
                                          const double *J,
@@ -299,8 +302,9 @@ TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d,
  * row-major joint angles [rad]; each output (k doubles) may be NULL to skip
  * that measure. threads: 1 = the calling thread only, t > 1 = t std::threads
  * on contiguous chunks, 0 = one per hardware core. Inputs are checked once;
- * the v_a loop then allocates nothing per configuration (for square J; d < n
- * goes through the exact polytope). The ellipsoid measures use the SVD of the
+ * the v_a loop then allocates nothing per configuration (for d < n the
+ * design-fixed data is built once per call; configurations within about 1e-5
+ * of a singularity, relative, go through the exact polytope). The ellipsoid measures use the SVD of the
  * per-configuration routine, which allocates Eigen temporaries.
  */
 TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const double *A,

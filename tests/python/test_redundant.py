@@ -1,0 +1,97 @@
+"""The fast v_a of redundant fingers (d < n) against scipy: P's vertices from
+scipy's HalfspaceIntersection, S_v = J P as scipy's ConvexHull of their
+images, v_a = its smallest facet offset; and the finger4 and planar 3R maps
+bit for bit against the per-configuration calls."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull, HalfspaceIntersection
+
+import tendon
+
+PLANAR3R_A = [[6, 0, 0], [-5, 4, 0], [-5, -4, 3], [-5, -4, -3]]
+
+
+def _scipy_va(A, J, lo, hi):
+    A, J = np.asarray(A, float), np.asarray(J, float)
+    hs = np.vstack([np.hstack([A, -hi[:, None]]), np.hstack([-A, lo[:, None]])])
+    # Chebyshev centre of P: a strictly interior point (0 can lie on a facet).
+    norms = np.linalg.norm(hs[:, :-1], axis=1)
+    n = A.shape[1]
+    c = np.zeros(n + 1)
+    c[-1] = -1
+    res = linprog(c, A_ub=np.hstack([hs[:, :-1], norms[:, None]]), b_ub=-hs[:, -1],
+                  bounds=[(None, None)] * n + [(0, None)])
+    V = HalfspaceIntersection(hs, res.x[:-1]).intersections
+    hull = ConvexHull(V @ J.T)
+    return max(0.0, float(np.min(-hull.equations[:, -1]))), float(np.max(np.linalg.norm(V @ J.T, axis=1)))
+
+
+def _design(rng, n):
+    m = n + int(rng.integers(1, 4))
+    A = rng.uniform(-1, 1, size=(m, n))
+    hi = rng.uniform(0.3, 2.0, size=m)
+    lo = np.where(rng.uniform(size=m) < 0.2, 0.0, -rng.uniform(0.3, 2.0, size=m))
+    return A, lo, hi
+
+
+def _random_cases(rng, count):
+    """(t, A, lo, hi, J) for n 3-5, d 2-3 with d < n."""
+    for t in range(count):
+        n = 3 + t % 3
+        d = 2 + (t // 3) % 2
+        if d < n:
+            A, lo, hi = _design(rng, n)
+            yield t, A, lo, hi, rng.uniform(-2, 2, size=(d, n))
+
+
+def test_fast_va_matches_scipy_hull_on_random_designs():
+    rng = np.random.default_rng(20261215)
+    compared = 0
+    for t, A, lo, hi, J in _random_cases(rng, 120):
+        ref, vmax = _scipy_va(A, J, lo, hi)
+        va = tendon.dexterous_velocity(A, J, hi, lo)
+        # 1e-12 relative; a one-way tendon can put 0 on a facet, where both
+        # sides carry rounding of ~1e-16 of the polytope's size.
+        assert va == pytest.approx(ref, rel=1e-12, abs=1e-14 * vmax), t
+        compared += 1
+    assert compared > 80
+
+
+def test_singular_and_nearly_singular_jacobians():
+    rng = np.random.default_rng(5)
+    for _, A, lo, hi, J in _random_cases(rng, 40):
+        J[-1] = 0.7 * J[0]
+        assert tendon.dexterous_velocity(A, J, hi, lo) == 0.0
+        assert tendon.velocity_polytope(A, J, hi, lo).flat
+        # 1e-12 from singular: S_v a sliver; the polytope decides (same call).
+        J[-1, -1] += 1e-12
+        P = tendon.velocity_polytope(A, J, hi, lo)
+        assert tendon.dexterous_velocity(A, J, hi, lo) == P.inscribed_radius
+
+
+@pytest.mark.parametrize("which", ["finger4", "planar3r"])
+def test_redundant_maps_equal_calls_and_scipy(which):
+    rng = np.random.default_rng(11)
+    if which == "finger4":
+        table = [[2, np.pi / 2, 0, 0], [40, 0, 0, 0], [25, 0, 0, 0], [18, 0, 0, 0]]
+        kin = ("dh", table)
+        A = np.array([[6, 0, 0, 0], [-4, 7, 0, 0], [-4, -5, 5, 0], [-4, -5, -4, 4], [-4, -5, -4, -4]], float)
+        lo = np.array([-40, -40, -40, -40, -30.0])
+        hi = np.array([40, 40, 40, 40, 60.0])
+        Q = rng.uniform([-0.35, 0, 0, 0], [0.35, 1.57, 1.75, 1.4], size=(40, 4))
+    else:
+        kin = ("planar", [40, 30, 20])
+        A = np.array(PLANAR3R_A, float)
+        lo, hi = -np.ones(4), np.ones(4)
+        Q = rng.uniform(0, 1.6, size=(40, 3))
+    model = tendon.Model(kin)
+    va = tendon.dexterity_map(model, A, hi, Q, s_min=lo, measures=("v_a",)).v_a
+    for i, q in enumerate(Q):
+        J = model.jacobian(q)
+        assert va[i] == tendon.dexterous_velocity(A, J, hi, lo), i
+        ref, vmax = _scipy_va(A, J, lo, hi)
+        assert va[i] == pytest.approx(ref, rel=1e-12, abs=1e-14 * vmax), i
