@@ -95,3 +95,16 @@ def test_redundant_maps_equal_calls_and_scipy(which):
         assert va[i] == tendon.dexterous_velocity(A, J, hi, lo), i
         ref, vmax = _scipy_va(A, J, lo, hi)
         assert va[i] == pytest.approx(ref, rel=1e-12, abs=1e-14 * vmax), i
+
+
+def test_best_radii_of_a_redundant_planar_finger_does_not_abort():
+    """Once 'convex hull of 13 points in 2 dimensions is numerically degenerate'
+    from one evaluation stopped the whole NLopt search; v_a of d < n no longer
+    builds a hull on this path."""
+    r = tendon.best_radii(("planar", [40, 30, 20]), [[1, 0, 0], [-1, 1, 0], [-1, -1, 1], [-1, -1, -1]],
+                          2, 8, [40] * 4, np.radians([[0, 100, 80]]))
+    assert r.feasible and r.v_a > 0
+    A = np.asarray(r.A)
+    J = tendon.Model(("planar", [40, 30, 20])).jacobian(np.radians([0, 100, 80]))
+    ref, _ = _scipy_va(A, J, -40 * np.ones(4), 40 * np.ones(4))
+    assert r.v_a == pytest.approx(ref, rel=1e-9)
