@@ -28,6 +28,7 @@ add_library(tendon SHARED
   libtendon/src/ellipsoid.cpp
   libtendon/src/polytope.cpp
   libtendon/src/force.cpp
+  libtendon/src/redundant.cpp
   libtendon/src/workspace.cpp
   libtendon/src/routing.cpp
   libtendon/src/isotropic.cpp
