@@ -114,6 +114,11 @@ Vec singular_values(const Eigen::Ref<const Mat> &M) {
     return Eigen::JacobiSVD<Mat>(M).singularValues();
 }
 
+int pow2_exponent(const Eigen::Ref<const RowMat> &M) {
+    const double big = M.size() ? M.cwiseAbs().maxCoeff() : 0.0;
+    return big > 0.0 ? std::ilogb(big) : 0;
+}
+
 Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e) {
     return M.unaryExpr(Pow2(-e));
 }
@@ -135,9 +140,7 @@ void require_rank(const CMap &A, double rank_tol) {
     // well enough conditioned for a vertex. Scaled by a power of two (exact)
     // first: entries of 1e300 overflow the Householder norms and 1e-300
     // underflow them.
-    const double big = A.size() ? A.cwiseAbs().maxCoeff() : 0.0;
-    const int e = big > 0.0 ? std::ilogb(big) : 0;
-    const int r = numerical_rank(scaled_by_power_of_two(A, e), rank_tol);
+    const int r = numerical_rank(scaled_by_power_of_two(A, pow2_exponent(A)), rank_tol);
     if (r < A.cols())
         fail(TENDON_E_RANK_DEFICIENT,
              format("structure matrix A (%dx%d) has rank %d < n = %d: some joint motions leave every "
@@ -147,6 +150,7 @@ void require_rank(const CMap &A, double rank_tol) {
 
 bool next_combination(std::vector<int> &idx, int n) {
     const int k = int(idx.size());
+    if (k > n) return false;  // no k-subset exists
     int i = k - 1;
     while (i >= 0 && idx[i] == n - k + i) --i;
     if (i < 0) return false;

@@ -62,6 +62,11 @@ struct Pow2 {
     double operator()(double v) const { return normal ? v * f : std::ldexp(v, e); }
 };
 
+// ilogb of M's largest |entry| (0 for an empty or zero M): dividing by 2^e
+// is exact and brings M to unit size, so products of its entries neither
+// overflow nor underflow.
+int pow2_exponent(const Eigen::Ref<const RowMat> &M);
+
 // M times 2^-e for every entry (see Pow2).
 Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e);
 

@@ -7,14 +7,6 @@ namespace tendon {
 namespace {
 
 // Exponent e with 2^e near the largest |entry| (0 for a zero matrix).
-// Dividing by 2^e is exact, so A and J can be brought to unit size before
-// forming products: with entries of 1e300 (or 1e-300), A^T A and J^T J
-// overflow (underflow) and isotropy would return c = residual = NaN.
-int pow2_exponent(const CMap &M) {
-    const double big = M.size() ? M.cwiseAbs().maxCoeff() : 0.0;
-    return big > 0.0 ? std::ilogb(big) : 0;
-}
-
 // x * 2^e entry by entry (exact; 0 stays 0, no inf * 0).
 template <class M>
 Mat ldexp_m(const M &x, int e) {

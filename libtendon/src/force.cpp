@@ -131,6 +131,10 @@ ZonoH zonotope_facets(const CMap &A, const Vec &lo, const Vec &hi, const tendon_
         return Z;
     }
     const int q = int(nz.size());
+    if (q < n - 1)  // rank n needs n generators; rows of 1e-154 x max|A| are below rounding
+        fail(TENDON_E_NUMERICAL,
+             format("force polytope: only %d of A's rows are non-zero at double precision, %d needed",
+                    q, n - 1));
     if (binomial(q, n - 1) > st.max_combinations)
         fail(TENDON_E_TOO_LARGE,
              format("force polytope: C(%d,%d) generator subsets exceed settings.max_combinations = %g",
@@ -570,13 +574,58 @@ void singular_case(const CMap &J, const ZonoH &Z, int r, const tendon_settings &
     F.capacity_margin = margin;
 }
 
-}  // namespace
+// F(A, J, [lo, hi]) = 2^(ea + et - ej) F(A 2^-ea, J 2^-ej, [lo, hi] 2^-et),
+// with tensions 2^et: exact in binary, and on unit-size data no row norm,
+// support value or cofactor under- or overflows (an A of 1e-170 squares to
+// zero and would seem to have no generators at all).
+struct UnitScaled {
+    int ea, ej, et;
+    RowMat A, J;
+    Vec lo, hi;
+    UnitScaled(const CMap &A_, const CMap &J_, const Vec &lo_, const Vec &hi_)
+        : ea(pow2_exponent(A_)), ej(pow2_exponent(J_)), et(pow2_exponent(hi_.transpose())),
+          A(A_.unaryExpr(Pow2(-ea))), J(J_.unaryExpr(Pow2(-ej))), lo(lo_.unaryExpr(Pow2(-et))),
+          hi(hi_.unaryExpr(Pow2(-et))) {}
+    // Forces of the unit problem are of order one: beyond 2^+-1000 the
+    // caller's forces leave the normal double range (a tension of 1e-300 N
+    // through a J of 1e180 gives 1e-480 N, which rounds to zero).
+    void require_representable() const {
+        const int k = force_exponent();
+        if (k < -1000 || k > 1000)
+            fail(TENDON_E_NUMERICAL,
+                 format("force polytope: the force scale max|A| max(t_max) / max|J| = 2^%d is outside "
+                        "the double range; express A, J or the tension limits in other units",
+                        k));
+    }
+    CMap Am() const { return CMap(A.data(), A.rows(), A.cols()); }
+    CMap Jm() const { return CMap(J.data(), J.rows(), J.cols()); }
+    int force_exponent() const { return ea + et - ej; }
+};
 
-ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
-                             const tendon_settings &st) {
-    const int n = int(A.cols()), d = int(J.rows());
-    if (n > kMaxJoints)
-        fail(TENDON_E_DIMENSION, format("force polytope: n = %d joints, at most %d supported", n, kMaxJoints));
+// A force (or force-set measure) back in the caller's units; one that leaves
+// the double range is refused rather than returned as inf.
+double force_in_units(double f, const Pow2 &up) {
+    const double v = up(f);
+    if (std::isfinite(f) && !std::isfinite(v))
+        fail(TENDON_E_NUMERICAL,
+             "force polytope: tip forces exceed the double range (express A, J or the tension "
+             "limits in other units)");
+    return v;
+}
+
+void scale_back(const UnitScaled &u, ForcePolytope &F) {
+    const Pow2 up(u.force_exponent()), tension(u.et);
+    F.vertices = F.vertices.unaryExpr([&](double v) { return force_in_units(v, up); });
+    F.offsets = F.offsets.unaryExpr([&](double v) { return force_in_units(v, up); });
+    F.tensions = F.tensions.unaryExpr(tension);
+    F.inscribed_radius = force_in_units(F.inscribed_radius, up);
+    F.max_force = force_in_units(F.max_force, up);
+    F.capacity_margin = force_in_units(F.capacity_margin, up);
+}
+
+ForcePolytope unit_force_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                                  const tendon_settings &st) {
+    const int d = int(J.rows());
     const ZonoH Z = zonotope_facets(A, lo, hi, st);
     ForcePolytope F;
     F.dim = d;
@@ -585,21 +634,39 @@ ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const 
     F.inscribed_radius = o.f_a;
     const int r = jacobian_rank(J, st);
     if (r < d) singular_case(J, Z, r, st, F);
-    else if (d == n) square_case(A, J, lo, hi, Z, st, F);
+    else if (d == int(A.cols())) square_case(A, J, lo, hi, Z, st, F);
     else slice_case(A, J, lo, hi, Z, st, F);
     finish(F);
     return F;
 }
 
-double dexterous_force(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
-                       const tendon_settings &st, int *origin) {
+void require_supported_joints(const CMap &A) {
     if (A.cols() > kMaxJoints)
         fail(TENDON_E_DIMENSION,
              format("force polytope: n = %d joints, at most %d supported", int(A.cols()), kMaxJoints));
-    const ZonoH Z = zonotope_facets(A, lo, hi, st);
-    const OriginInfo o = origin_info(Z, J, st);
+}
+
+}  // namespace
+
+ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                             const tendon_settings &st) {
+    require_supported_joints(A);
+    const UnitScaled u(A, J, lo, hi);
+    u.require_representable();
+    ForcePolytope F = unit_force_polytope(u.Am(), u.Jm(), u.lo, u.hi, st);
+    scale_back(u, F);
+    return F;
+}
+
+double dexterous_force(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                       const tendon_settings &st, int *origin) {
+    require_supported_joints(A);
+    const UnitScaled u(A, J, lo, hi);
+    u.require_representable();
+    const ZonoH Z = zonotope_facets(u.Am(), u.lo, u.hi, st);
+    const OriginInfo o = origin_info(Z, u.Jm(), st);
     if (origin) *origin = o.origin;
-    return o.f_a;
+    return force_in_units(o.f_a, Pow2(u.force_exponent()));
 }
 
 }  // namespace tendon

@@ -77,6 +77,41 @@ TEST(ForcePolytope, Example2ClosedForm) {
     EXPECT_EQ(origin, TENDON_ORIGIN_INTERIOR);
 }
 
+// F scales with A. At 1e-170 every row norm squares below the smallest
+// double, yet A has rank 3: generators must still be found (a zero-norm test
+// once left too few of them and indexed past A's rows).
+TEST(ForcePolytope, TinyStructureMatrixScales) {
+    auto J = ex2_J();
+    std::vector<double> A(paper::A_k.begin(), paper::A_k.end());
+    for (double &a : A) a *= 1e-170;
+    ForceBuf b(64, 64, 512, 3, 4);
+    tendon_error e{};
+    ASSERT_EQ(tendon_force_polytope(4, 3, A.data(), 3, J.data(), lo1.data(), hi10.data(), nullptr,
+                                    &b.p, &e),
+              TENDON_OK)
+        << e.message;
+    EXPECT_EQ(b.p.n_vertices, 14);
+    EXPECT_EQ(b.p.n_facets, 12);
+    EXPECT_NEAR(b.p.inscribed_radius / 1e-170, 27 * paper::s2 / 20, 1e-12);
+    double fa = 0.0;
+    ASSERT_EQ(tendon_dexterous_force(4, 3, A.data(), 3, J.data(), lo1.data(), hi10.data(), nullptr,
+                                     &fa, nullptr, &e),
+              TENDON_OK)
+        << e.message;
+    EXPECT_NEAR(fa / 1e-170, 27 * paper::s2 / 20, 1e-12);
+}
+
+// f = 16 x 1e-300 / 2.8e180 N is below the smallest double: refused, not 0.
+TEST(ForcePolytope, ForcesOutsideTheDoubleRangeAreRefused) {
+    const double A[] = {-16}, J[] = {2.774480017616305e+180}, hi[] = {1e-300};
+    ForceBuf b(8, 8, 16, 1, 1);
+    EXPECT_STATUS(tendon_force_polytope(1, 1, A, 1, J, nullptr, hi, nullptr, &b.p, err), TENDON_E_NUMERICAL,
+                  "force scale max|A| max(t_max) / max|J| = 2^-1592 is outside the double range");
+    double fa = 0.0;
+    EXPECT_STATUS(tendon_dexterous_force(1, 1, A, 1, J, nullptr, hi, nullptr, &fa, nullptr, err),
+                  TENDON_E_NUMERICAL, "2^-1592");
+}
+
 TEST(ForcePolytope, BufferTooSmallThenRetry) {
     auto J = ex2_J();
     ForceBuf small(4, 4, 4, 3, 4);

@@ -301,13 +301,18 @@ def main():
         out["polytope"][name] = polytope(A, J, lo, hi)
     # Force polytopes: Example 2 with t in [1, 10] N (d = n, a rhombic
     # dodecahedron) and its d = 2 slice, a zero floor, an empty slice, a
-    # singular J (unbounded) and two parallel tendons.
+    # singular J (unbounded), a tiny A and two parallel tendons.
     A_3 = [[1, 0], [0, 1], [-1, -1]]
     out["force"]["ex2"] = force(A_ex2, J_ex2, [1] * 4, [10] * 4)
     out["force"]["ex2_task2"] = force(A_ex2, J_ex2[:2], [1] * 4, [10] * 4)
     out["force"]["ex1_k1_zero_floor"] = force(A_k1, J_ex1, None, [5, 5, 5])
     out["force"]["empty_slice"] = force(A_3, [[1, 0]], [0, 2, 0], [1, 3, 1])
     out["force"]["singular_J"] = force(A_3, [[1, 0], [1, 0]], [0.5] * 3, [2] * 3)
+    # Example 2 with A at 1e-170: every row norm squares to zero (regression).
+    out["force"]["ex2_tiny_A"] = force([[a * 1e-170 for a in row] for row in A_ex2], J_ex2, [1] * 4,
+                                       [10] * 4)
+    # Forces of 1e-480 N, below the double range: refused (regression).
+    out["force"]["force_underflow"] = force([[-16]], [[2.774480017616305e+180]], None, [1e-300])
     out["force"]["parallel"] = force([[1, 0], [2, 0], [0, 1], [-1, -1]], [[1, 0], [0, 1]], [0, 1, 0, 1],
                                      [2, 3, 1, 2])
     d = math.radians
