@@ -148,6 +148,13 @@ ZonoH zonotope_facets(const CMap &A, const Vec &lo, const Vec &hi, const tendon_
         if (parallel_to_any(Z, nu.data(), n, st.vertex_tol)) continue;
         add_facet_pair(A, lo, hi, nu.data(), Z);
     } while (next_combination(idx, q));
+    // A bounded full-dimensional zonotope in R^n has at least 2n facets; fewer
+    // means near-dependent generators fell below rank_tol in every subset.
+    if (Z.rows() < 2 * n)
+        fail(TENDON_E_NUMERICAL,
+             format("force polytope: only %d facets of A^T [t_min, t_max] resolved, a rank-%d A gives "
+                    "at least %d: A is too close to rank-deficient (check its condition number)",
+                    Z.rows(), n, 2 * n));
     return Z;
 }
 
@@ -248,6 +255,7 @@ bool basis_ok(const Small &B, const Eigen::PartialPivLU<Small> &lu, double rank_
 void enumerate_vertices(const RowMat &G, const Vec &b, double tol, const tendon_settings &st,
                         HPoly &P) {
     const int K = int(G.rows()), r = int(G.cols());
+    if (K < r) fail(TENDON_E_NUMERICAL, format("force polytope: %d facet rows cannot bound R^%d", K, r));
     if (binomial(K, r) > st.max_combinations)
         fail(TENDON_E_TOO_LARGE,
              format("force polytope: C(%d,%d) bases exceed settings.max_combinations = %g", K, r,
@@ -613,11 +621,15 @@ double force_in_units(double f, const Pow2 &up) {
     return v;
 }
 
-void scale_back(const UnitScaled &u, ForcePolytope &F) {
+// Clamped to the caller's limits: scaling a subnormal limit is not exact, a
+// tension at its limit in the unit problem may round just outside it.
+void scale_back(const UnitScaled &u, const Vec &lo, const Vec &hi, ForcePolytope &F) {
     const Pow2 up(u.force_exponent()), tension(u.et);
     F.vertices = F.vertices.unaryExpr([&](double v) { return force_in_units(v, up); });
     F.offsets = F.offsets.unaryExpr([&](double v) { return force_in_units(v, up); });
-    F.tensions = F.tensions.unaryExpr(tension);
+    for (int v = 0; v < F.tensions.rows(); ++v)
+        for (int i = 0; i < F.tensions.cols(); ++i)
+            F.tensions(v, i) = std::clamp(tension(F.tensions(v, i)), lo[i], hi[i]);
     F.inscribed_radius = force_in_units(F.inscribed_radius, up);
     F.max_force = force_in_units(F.max_force, up);
     F.capacity_margin = force_in_units(F.capacity_margin, up);
@@ -654,7 +666,7 @@ ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const 
     const UnitScaled u(A, J, lo, hi);
     u.require_representable();
     ForcePolytope F = unit_force_polytope(u.Am(), u.Jm(), u.lo, u.hi, st);
-    scale_back(u, F);
+    scale_back(u, lo, hi, F);
     return F;
 }
 
@@ -809,6 +821,10 @@ TENDON_API int tendon_force_ellipsoid(int m, int n, const double *A, int d, cons
                          format("tension scale weights[%d] = %g must be > 0", i, weights[i]));
                 WA.row(i) *= weights[i];
             }
+            if (!WA.allFinite())
+                fail(TENDON_E_NUMERICAL,
+                     "force ellipsoid: weights x A exceeds the double range; express the tension "
+                     "scales in other units");
         }
         const CMap WAm(WA.data(), m, n), Jm(J, d, n);
         require_rank(WAm, st.rank_tol);

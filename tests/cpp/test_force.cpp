@@ -190,6 +190,12 @@ TEST(ForcePolytope, BadInput) {
     EXPECT_STATUS(tendon_force_ellipsoid(4, 3, A, 3, J.data(), w, nullptr, nullptr, nullptr, nullptr,
                                          nullptr, err),
                   TENDON_E_INVALID_ARGUMENT, "weights[1] = 0 must be > 0");
+    const double huge[] = {1, 1e300, 1, 1};
+    std::vector<double> Abig(A, A + 12);
+    Abig[3] = 1e10;  // row 1 times 1e300 overflows
+    EXPECT_STATUS(tendon_force_ellipsoid(4, 3, Abig.data(), 3, J.data(), huge, nullptr, nullptr, nullptr,
+                                         nullptr, nullptr, err),
+                  TENDON_E_NUMERICAL, "weights x A exceeds the double range");
 }
 
 TEST(ForceEllipsoid, Example2IsASphere) {
