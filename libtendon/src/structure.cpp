@@ -222,8 +222,6 @@ Coordination coordination(const CMap &A, const int *independent, const tendon_se
                     independent ? "choose tendons whose rows of A are linearly independent"
                                 : "A has rank < n"));
     }
-    Eigen::PartialPivLU<Mat> lu(c.AI);
-    c.AI_inv = lu.inverse();
     // B = A_D A_I^-1 by solving A_I^T B^T = A_D^T: backward stable, so
     // B A_I reproduces A_D to rounding in |B| |A_I| even for a nearly
     // singular A_I (multiplying by the explicit inverse leaves errors of

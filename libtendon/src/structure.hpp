@@ -23,7 +23,7 @@ struct StructureAnalysis {
 
 struct Coordination {
     std::vector<int> independent, dependent;
-    Mat AI, AI_inv;  // rows of the independent tendons, and its inverse
+    Mat AI;          // rows of the independent tendons
     Mat B;           // (m-n) x n: s_dep = B s_ind
 };
 

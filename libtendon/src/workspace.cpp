@@ -116,7 +116,7 @@ double square_va(int m, int n, const double *A, const double *J, const double *l
         if (flat) *flat = true;
         return 0.0;
     }
-    return va;
+    return va + 0.0;  // -0 (a zero floor s_min_i = -0 s) reads as 0, as the polytope's radius does
 }
 
 }  // namespace

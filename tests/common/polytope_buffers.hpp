@@ -14,6 +14,16 @@
 
 namespace tendon_test {
 
+// count copies of fill in storage of exactly count elements (so that ASan
+// sees a write past it), never NULL, also for a count of 0.
+template <class T>
+std::vector<T> exact(size_t count, T fill) {
+    std::vector<T> x;
+    x.reserve(std::max<size_t>(count, 1));
+    x.assign(count, fill);
+    return x;
+}
+
 struct PolytopeBuffers {
     std::vector<double> vertices, normals, offsets;
     std::vector<int> facet_start, facet_vertices;
@@ -43,14 +53,6 @@ struct PolytopeBuffers {
     // Coordinate k of vertex i of the last result.
     double v(int i, int k) const { return p.vertices[i * p.dim + k]; }
 
-   private:
-    template <class T>
-    static std::vector<T> exact(size_t count, T fill) {
-        std::vector<T> x;
-        x.reserve(std::max<size_t>(count, 1));
-        x.assign(count, fill);
-        return x;
-    }
 };
 
 // What call_polytope saw.

@@ -10,29 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "../common/force_buffers.hpp"
 #include "helpers.hpp"
 #include "paper.hpp"
 
 namespace {
 
-struct ForceBuf {
-    std::vector<double> vertices, tensions, normals, offsets;
-    std::vector<int> start, incid;
-    tendon_force_set p{};
-    ForceBuf(int cap_v, int cap_f, int cap_i, int d, int m)
-        : vertices(cap_v * d), tensions(cap_v * m), normals(cap_f * d), offsets(cap_f),
-          start(cap_f + 1), incid(cap_i) {
-        p.cap_vertices = cap_v;
-        p.cap_facets = cap_f;
-        p.cap_incidences = cap_i;
-        p.vertices = vertices.data();
-        p.tensions = tensions.data();
-        p.normals = normals.data();
-        p.offsets = offsets.data();
-        p.facet_start = start.data();
-        p.facet_vertices = incid.data();
-    }
-};
+using ForceBuf = tendon_test::ForceBuffers;
 
 std::vector<double> ex2_J() {  // -(10/sqrt2) I at the paper's configuration
     tendon_kinematics k{TENDON_MODEL_FINGER3, 3, paper::ex2_lengths.data()};

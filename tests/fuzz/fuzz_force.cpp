@@ -4,6 +4,7 @@
 // tension row within the limits with A^T t = J^T f; every vertex satisfies
 // every facet inequality and lies on the facets that list it; the flags agree
 // with the counts; dexterous_force equals the polytope's f_a.
+#include "force_buffers.hpp"
 #include "fuzz_common.hpp"
 
 #include <algorithm>
@@ -12,29 +13,7 @@ using namespace fuzz;
 
 namespace {
 
-struct ForceBuf {
-    std::vector<double> vertices, tensions, normals, offsets;
-    std::vector<int> start, inc;
-    tendon_force_set p{};
-    void reserve(int d, int m, int nv, int nf, int ni) {
-        vertices.assign(static_cast<size_t>(nv) * d + 1, 0.0);
-        tensions.assign(static_cast<size_t>(nv) * m + 1, 0.0);
-        normals.assign(static_cast<size_t>(nf) * d + 1, 0.0);
-        offsets.assign(static_cast<size_t>(nf) + 1, 0.0);
-        start.assign(static_cast<size_t>(nf) + 1, -1);
-        inc.assign(static_cast<size_t>(ni) + 1, -1);
-        std::memset(&p, 0, sizeof p);
-        p.cap_vertices = nv;
-        p.cap_facets = nf;
-        p.cap_incidences = ni;
-        p.vertices = vertices.data();
-        p.tensions = tensions.data();
-        p.normals = normals.data();
-        p.offsets = offsets.data();
-        p.facet_start = start.data();
-        p.facet_vertices = inc.data();
-    }
-};
+using ForceBuf = tendon_test::ForceBuffers;
 
 struct Problem {
     int m, n, d;

@@ -22,6 +22,7 @@ Tolerances (also in the README's hardening section):
 from __future__ import annotations
 
 import itertools
+import math
 from fractions import Fraction as F
 
 import numpy as np
@@ -172,7 +173,11 @@ def test_one_way_tendon_puts_origin_on_a_facet():
     assert len(P.offsets) == len(facets)
     assert P.inscribed_radius == 0.0
     assert not P.flat
-    assert tendon.dexterous_velocity(np.array(A, float), I2, hi, lo) == 0.0
+    va = tendon.dexterous_velocity(np.array(A, float), I2, hi, lo)
+    assert va == 0.0 and math.copysign(1.0, va) == 1.0  # +0, never -0
+    M = tendon.dexterity_map(("planar", [1.0, 1.0]), np.array(A, float), hi, [[0.3, 1.1]], lo,
+                             measures=("v_a",))
+    assert math.copysign(1.0, M.v_a[0]) == 1.0
 
 
 def test_exactly_singular_configuration_is_flat():
