@@ -11,8 +11,10 @@
 # the run; the reproducer is left in build-fuzz/artifacts/<target>/.
 #
 # FUZZ_DETERMINISTIC=1 (used by .ci/run): seed 1, a fixed number of runs per
-# target (about 20-30 s each here) from the committed seeds only, so CI gives
-# the same verdict every time; time-bounded exploration is for `make fuzz`.
+# target (about 20-60 s each here) from the committed seeds only, fed in name
+# order and with address-space randomisation off (libFuzzer's comparison
+# tracing sees pointer values), so a checkout gives the same run, and the same
+# verdict, every time; time-bounded exploration is for `make fuzz`.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 SECONDS_PER_TARGET=${1:-45}
@@ -32,12 +34,15 @@ cmake --build "$BUILD" -j "${JOBS:-2}" >/dev/null
 # Leaks inside third-party libraries (MUMPS) are suppressed, ours are not.
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 
+norandom=(env)
+if [ "${FUZZ_DETERMINISTIC:-0}" = 1 ] && setarch -R true 2>/dev/null; then norandom=(setarch -R); fi
+
 status=0
 for t in "${TARGETS[@]}"; do
   corpus="$BUILD/corpus/$t" art="$BUILD/artifacts/$t"
   if [ "${FUZZ_DETERMINISTIC:-0}" = 1 ]; then
     corpus="$BUILD/corpus-ci/$t"
-    rm -rf "$corpus"
+    rm -rf "$corpus" "$corpus.seeds"
     case $t in
       structure) runs=40000 ;; kinematics) runs=400000 ;; ellipsoid) runs=200000 ;;
       polytope) runs=15000 ;; force) runs=15000 ;; map) runs=10000 ;; design) runs=15000 ;; *) runs=20000 ;;
@@ -61,7 +66,20 @@ for t in "${TARGETS[@]}"; do
     fi
     echo "fuzz_$t: committed corpus replay ok ($(ls tests/fuzz/corpus/"$t" | wc -l) inputs)"
   fi
-  if "$BUILD/tests/fuzz/fuzz_$t" "$corpus" "${budget[@]}" -timeout=10 \
+  dirs=("$corpus")
+  if [ "${FUZZ_DETERMINISTIC:-0}" = 1 ]; then
+    # libFuzzer reads a corpus directory in readdir order, which differs
+    # between file systems, and that order steers every mutation after it:
+    # one seed per directory, the directories in name order, makes the run
+    # the same on every machine. New inputs go to the first (empty) one.
+    rm -f "$corpus"/*
+    for f in $(ls tests/fuzz/corpus/"$t" | LC_ALL=C sort); do
+      mkdir -p "$corpus.seeds/$f" && cp tests/fuzz/corpus/"$t/$f" "$corpus.seeds/$f/"
+      dirs+=("$corpus.seeds/$f")
+    done
+    budget+=(-reload=0)
+  fi
+  if "${norandom[@]}" "$BUILD/tests/fuzz/fuzz_$t" "${dirs[@]}" "${budget[@]}" -timeout=10 \
        -rss_limit_mb=2048 -max_len=1024 -print_final_stats=1 -artifact_prefix="$art/" >"$log" 2>&1; then
     res=ok
   elif [[ " ${FUZZ_NONGATING:-} " == *" $t "* ]]; then
