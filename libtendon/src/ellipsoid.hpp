@@ -15,6 +15,26 @@ struct EllipsoidResult {
     double volume = 0.0, condition = 0.0;
 };
 
+// The configuration-independent part of a design's ellipsoid and isotropy:
+// A scaled by 2^-ea (exact), the R of its QR, W = A^T A and <W, W>.
+struct EllipsoidDesign {
+    int ea = 0;
+    Mat R, W;
+    double ww = 0.0;
+};
+EllipsoidDesign ellipsoid_design(const CMap &A);
+
+// What the batch maps read; c, residual and isotropic only with isotropy.
+struct EllipsoidMeasures {
+    int rank = 0;
+    double volume = 0.0, condition = 0.0, c = 0.0, residual = 1.0;
+    int isotropic = 0;
+};
+// The measures of J for design D, equal bit for bit to velocity_ellipsoid's
+// and isotropy's; no heap allocation for d <= 3, n <= 8.
+EllipsoidMeasures ellipsoid_measures(const EllipsoidDesign &D, const CMap &J, const tendon_settings &st,
+                                     bool want_ellipsoid, bool want_isotropy);
+
 // A must have rank n (checked by the caller).
 EllipsoidResult velocity_ellipsoid(const CMap &A, const CMap &J, const tendon_settings &st);
 tendon_isotropy_result isotropy(const CMap &A, const CMap &J, const tendon_settings &st);

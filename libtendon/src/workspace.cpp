@@ -143,6 +143,7 @@ struct MapJob {
     tendon_settings st;
     double *v_a, *volume, *condition, *residual;
     const RedundantDesign *redundant;  // design-fixed v_a data for d < n
+    const EllipsoidDesign *ellipsoid;  // design-fixed ellipsoid/isotropy data
 };
 
 // v_a of configuration k for d < n: the kernel of tendon_dexterous_velocity
@@ -170,12 +171,13 @@ void run_range(const MapJob &job, long begin, long end) {
             else
                 job.v_a[k] = redundant_map_va(job, Am, Jm, rwork.data());
         }
-        if (job.volume || job.condition) {
-            const EllipsoidResult e = velocity_ellipsoid(Am, Jm, job.st);
+        if (job.volume || job.condition || job.residual) {
+            const EllipsoidMeasures e =
+                ellipsoid_measures(*job.ellipsoid, Jm, job.st, job.volume || job.condition, job.residual);
             if (job.volume) job.volume[k] = e.volume;
             if (job.condition) job.condition[k] = e.condition;
+            if (job.residual) job.residual[k] = e.residual;
         }
-        if (job.residual) job.residual[k] = isotropy(Am, Jm, job.st).residual;
     }
 }
 
@@ -219,8 +221,10 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
 
         RedundantDesign rd;
         if (v_a && d < n) rd = redundant_design(Am, lo, hi, d, st);
+        EllipsoidDesign ed;
+        if (volume || condition || isotropy_residual) ed = ellipsoid_design(Am);
         MapJob job{kin, m, n, d, A, &lo, &hi, Q, st, v_a, volume, condition, isotropy_residual,
-                   v_a && d < n ? &rd : nullptr};
+                   v_a && d < n ? &rd : nullptr, &ed};
         int nt = threads == 0 ? int(std::max(1u, std::thread::hardware_concurrency())) : threads;
         nt = int(std::min<long>(nt, k));
         if (nt <= 1) {
