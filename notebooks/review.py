@@ -67,20 +67,18 @@ T.md(verdict)
 # %%
 T.md(f"""## The finger and its tendon routing
 
-Drawn from the design file: the links at the working configuration and, below, the routing the
-structure matrix A describes (the paper's figures 1, 2 and 5 for its own fingers).""")
+Drawn from the design file: the links at the working configuration and the routing the
+structure matrix A describes, to its right (the paper's figures 1, 2 and 5 for its own fingers).""")
 
 # %%
-F.show(D.finger_figure(d), f"The {d.kinematics[0]} finger at its working configuration "
-       f"q = ({', '.join(f'{x:.1f}°' for x in np.degrees(d.q))}): base, joints q1…q{n} (open "
-       f"circles) and fingertip (orange) [{d.length_unit}]"
-       + (", drawn in 3-D." if dim == 3 else "."), "Figure 1")
-
-# %%
-F.show(D.routing_figure(d.A, tendons), f"Tendon routing read from A: joint j is the column "
-       f"q_j; tendon s_i runs from its actuator (left) over (a_ij > 0) or under (a_ij < 0) a pulley "
-       f"of radius ∝ |a_ij| at each joint it acts on (the number is a_ij [{d.length_unit}]) and is "
-       "anchored (square) after the last one.", "Figure 2")
+F.show_row([(D.finger_figure(d), f"The {d.kinematics[0]} finger at its working configuration "
+             f"q = ({', '.join(f'{x:.1f}°' for x in np.degrees(d.q))}): base, joints q1…q{n} (open "
+             f"circles) and fingertip (orange) [{d.length_unit}]"
+             + (", drawn in 3-D." if dim == 3 else "."), "Figure 1"),
+            (D.routing_figure(d.A, tendons), f"Tendon routing read from A: joint j is the column "
+             f"q_j; tendon s_i runs from its actuator (left) over (a_ij > 0) or under (a_ij < 0) a "
+             f"pulley of radius ∝ |a_ij| at each joint it acts on (the number is a_ij "
+             f"[{d.length_unit}]) and is anchored (square) after the last one.", "Figure 2")])
 
 # %% [markdown]
 # ## 1. Structure matrix (section 2)
@@ -126,8 +124,9 @@ if full_rank:
 
 Per unit tendon-speed norm the fingertip reaches the ellipsoid with semi-axes
 {T.vec(ell.radii)} {u} (volume {ell.volume:.4g}, condition number {ell.condition:.4g}).
-Isotropy $c^2A^TA = J^TJ$: **{'holds' if iso.isotropic else 'does not hold'}** —
-{'c' if iso.isotropic else 'least-squares c'} = {iso.c:.6f}, relative residual {iso.residual:.2e}
+Isotropy {'(eq. 10)' if dim == n else f'(sphere criterion: d = {dim} < n = {n}, so eq. 10 cannot hold)'}
+${T.isotropy_criterion(dim, n)}$: **{'holds' if iso.isotropic else 'does not hold'}** —
+{T.isotropy_c_wording(iso.isotropic, dim, n)} = {iso.c:.6f}, relative residual {iso.residual:.2e}
 (tolerance {iso.tol:.0e}).""")
 else:
     out = T.md("## 3. Velocity ellipsoid and isotropy\n\nNot defined for rank A < n.")
@@ -168,29 +167,37 @@ if full_rank and n == 2 and dim == 2:
                  "Tendon-velocity polytope S_s (left, the paper's figure 4 in 2-D) and fingertip "
                  f"velocity polytope S_v (right, the paper's figure 6) with the circle of radius v_a = {Sv.v_a:.4f} {u}.",
                  "Figure 4")
+elif full_rank and dim == 2:
+    fig = F.velocity_polytopes_figure_planar(Ss if n == 3 else None, Sv, u,
+                                             [f"t{i + 1}" for i in range(len(Ss.vertices))],
+                                             [f"p{i + 1}" for i in range(len(Sv.vertices))])
+    out = F.show(fig, ("Tendon-velocity polytope S_s (left, in the coordinates of the independent tendons) "
+                       "and fingertip velocity polygon S_v (right) " if n == 3 else
+                       f"S_s is {n}-dimensional and is given by its vertex table only. Fingertip velocity "
+                       "polygon S_v ")
+                 + f"with the circle of radius v_a = {Sv.v_a:.4g} {u}; vertices of the outline labelled as in Tables 3 "
+                   "and 4 where the labels stay readable.", "Figure 4")
 elif full_rank and dim == 3:
     three = n == 3
     fig = F.velocity_polytopes_figure_3d(Ss if three else None, Sv, u,
                                          [f"t{i + 1}" for i in range(len(Ss.vertices))],
                                          [f"p{i + 1}" for i in range(len(Sv.vertices))],
-                                         figsize=(10.0, 4.8) if three else (5.4, 5.0), va_format=".4g")
+                                         figsize=(7.4, 4.0) if three else (5.0, 4.6), va_format=".4g")
     out = F.show(fig, ("Tendon-velocity polytope S_s (left, the paper's figure 4) and fingertip velocity polytope S_v " if three else
                        f"S_s is {n}-dimensional and is given by its vertex table only. Fingertip velocity polytope S_v ")
                  + f"(the paper's figure 6) with the inscribed ball of radius v_a = "
-                   f"{Sv.v_a:.4g} {u}; vertices labelled as in Tables 3 and 4.", "Figure 4")
+                   f"{Sv.v_a:.4g} {u}; vertices of the outline labelled as in Tables 3 and 4 where the labels stay readable.",
+                 "Figure 4")
 out
 
 # %%
 out = None
 if full_rank:
-    out = T.vertex_table(Ss.vertices, s_coords, labels=[f"t{i + 1}" for i in range(len(Ss.vertices))],
-                         caption=f"Table 3. Vertices t1… of S_s [{u}] in the coordinates of the independent tendons.")
-out
-
-# %%
-out = None
-if full_rank:
-    out = T.vertex_table(Sv.vertices, v_names, caption=f"Table 4. Vertices of S_v [{u}].")
+    out = T.side_by_side(
+        T.vertex_table(Ss.vertices, s_coords, labels=[f"t{i + 1}" for i in range(len(Ss.vertices))],
+                       caption=f"Table 3. Vertices t1… of S_s [{u}] in the coordinates of the "
+                               "independent tendons."),
+        T.vertex_table(Sv.vertices, v_names, caption=f"Table 4. Vertices of S_v [{u}]."))
 out
 
 # %%

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from typing import Sequence
 
+import matplotlib.ticker
 import numpy as np
 
 from .figures import COLORS, STYLES, equal_3d, plt
@@ -102,6 +103,9 @@ def finger_figure(design: object, q: Sequence[float] | None = None) -> plt.Figur
         _finger_3d(ax, pts)
         ax.set(xlabel=f"x [{unit}]", ylabel=f"y [{unit}]", zlabel=f"z [{unit}]")
         ax.view_init(elev=22, azim=-60)
+        # Seven ticks on a foreshortened axis print over each other.
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
     ax.set_title(f"{kin[0]} finger, {len(pts) - 2 + 1} joints", fontsize=9)
     return fig
 

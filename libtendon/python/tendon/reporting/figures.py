@@ -57,6 +57,14 @@ def show(fig: plt.Figure, caption: str, label: str | None = None) -> HTML:
     return HTML(f'<figure class="tendon-figure">{svg}<figcaption>{head}{caption}</figcaption></figure>')
 
 
+def show_row(items: Sequence[tuple[plt.Figure, str, str | None]]) -> HTML:
+    """Several (figure, caption, label) side by side, each with its caption
+    (:func:`show`), kept together on one printed page: two small figures
+    that would otherwise take a page each."""
+    parts = [show(fig, caption, label).data for fig, caption, label in items]
+    return HTML('<div class="figure-row">' + "".join(parts) + "</div>")
+
+
 # ---------------------------------------------------------------- 2-D pieces
 
 def ellipse_points(E: Ellipsoid, k: int = 361) -> np.ndarray:
@@ -67,7 +75,11 @@ def ellipse_points(E: Ellipsoid, k: int = 361) -> np.ndarray:
 
 def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Figure:
     """Velocity ellipses (eq. 8) of several structures on one set of axes."""
-    fig, ax = plt.subplots(figsize=(4.2, 4.0), layout="constrained")
+    # The height follows the ellipses' aspect: on equal axes a flat ellipse
+    # would leave the rest of a square figure empty.
+    pts = np.vstack([ellipse_points(E) for _, E in items])
+    aspect = float(np.clip(np.ptp(pts[:, 1]) / max(np.ptp(pts[:, 0]), 1e-300), 0.3, 1.2))
+    fig, ax = plt.subplots(figsize=(4.2, 1.2 + 3.0 * aspect + 0.22 * len(items)), layout="constrained")
     for i, (name, E) in enumerate(items):
         P = ellipse_points(E)
         ax.plot(P[:, 0], P[:, 1], color=COLORS[i], ls=STYLES[i % 4], lw=1.6,
@@ -132,24 +144,53 @@ def facet_polygons(P: Polytope) -> list[np.ndarray]:
     return polys
 
 
+def readable_labels(points: np.ndarray, min_gap: float, marks: np.ndarray | None = None,
+                    order: Sequence[int] | None = None) -> list[int]:
+    """Indices of the label positions ``points`` (k x 2, in one plane) that
+    can be printed without overlapping: greedily, in ``order`` (default as
+    given), a label is kept when it is at least ``min_gap`` from every label
+    already kept and at least ``min_gap / 2`` from every mark (k x 2, e.g. the
+    vertices' dots) but its own. Returned in increasing order. The tables
+    list every vertex, so a crowded figure labels only some."""
+    pts = np.asarray(points, dtype=float).reshape(len(points), -1)
+    kept: list[int] = []
+    for i in (range(len(pts)) if order is None else order):
+        if any(np.linalg.norm(pts[i] - pts[k]) < min_gap for k in kept):
+            continue
+        if marks is not None and any(np.linalg.norm(pts[i] - m) < min_gap / 2
+                                     for j, m in enumerate(marks) if j != i):
+            continue
+        kept.append(int(i))
+    return sorted(kept)
+
+
 def polygon_2d(ax: plt.Axes, P: Polytope, color: str, label: str | None = None,
-               vertex_labels: Sequence[str] | None = None) -> None:
-    """A 2-D polytope: filled polygon, vertices marked (and labelled)."""
+               vertex_labels: Sequence[str] | None = None, fill: bool = True,
+               ls: str = "-") -> list[int]:
+    """A 2-D polytope: polygon (filled unless ``fill`` is False), vertices
+    marked and, where they stay readable, labelled. Returns the indices of
+    the vertices labelled."""
     V = P.vertices
     c = V.mean(axis=0)
     order = np.argsort(np.arctan2(V[:, 1] - c[1], V[:, 0] - c[0]))
     ring = V[np.r_[order, order[0]]]
-    ax.fill(ring[:, 0], ring[:, 1], color=color, alpha=0.18, label=label)
-    ax.plot(ring[:, 0], ring[:, 1], color=color, lw=1.3)
+    if fill:
+        ax.fill(ring[:, 0], ring[:, 1], color=color, alpha=0.18, label=label)
+    ax.plot(ring[:, 0], ring[:, 1], color=color, lw=1.3, ls=ls, label=None if fill else label)
     ax.plot(V[:, 0], V[:, 1], "o", color=color, ms=4)
+    kept: list[int] = []
     if vertex_labels:
-        span = np.ptp(V, axis=0).max()
-        for lab, v in zip(vertex_labels, V):
-            d = v - c
-            d = d / (np.linalg.norm(d) or 1.0)
-            ax.annotate(lab, v + 0.06 * span * d, ha="center", va="center", fontsize=7)
-    ax.margins(0.12)
+        span = np.ptp(V, axis=0).max() or 1.0
+        d = V - c
+        d = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
+        at = V + 0.07 * span * d
+        # 7 pt labels of 2-3 characters in a panel about 3 in wide: 8 % of the span apart.
+        kept = readable_labels(at / span, 0.08)
+        for i in kept:
+            ax.annotate(vertex_labels[i], at[i], ha="center", va="center", fontsize=7)
+    ax.margins(0.14)
     ax.set_aspect("equal")
+    return kept
 
 
 def circle_2d(ax: plt.Axes, r: float, label: str, color: str = "k", ls: str = "--") -> None:
@@ -170,28 +211,64 @@ def axes3d(fig: plt.Figure, pos: int | tuple, labels: Sequence[str], title: str,
     ax.view_init(*view)
     ax.tick_params(pad=0)
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-        axis.set_major_locator(matplotlib.ticker.MaxNLocator(5))
+        axis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
     return ax
 
 
 def polytope_3d(ax: plt.Axes, P: Polytope, color: str, alpha: float = 0.22,
-                vertex_labels: Sequence[str] | None = None, marker: str = "o") -> None:
-    """Facets shaded, edges drawn, vertices marked and optionally labelled."""
+                vertex_labels: Sequence[str] | None = None, marker: str = "o") -> list[int]:
+    """Facets shaded, edges drawn, vertices marked and, where they stay
+    readable in this view, labelled. Returns the indices labelled."""
     polys = facet_polygons(P)
     ax.add_collection3d(Poly3DCollection(polys, facecolor=color, alpha=alpha, edgecolor="none"))
     edges = [np.vstack([p[i], p[(i + 1) % len(p)]]) for p in polys for i in range(len(p))]
     ax.add_collection3d(Line3DCollection(edges, colors=color, linewidths=0.9))
     V = P.vertices
     ax.scatter(V[:, 0], V[:, 1], V[:, 2], color="k", s=9, marker=marker, depthshade=False)
+    # Room inside the axes box for the labels, which would otherwise sit on the tick labels.
+    equal_3d(ax, V, pad=0.25 if vertex_labels else 0.08)
+    kept: list[int] = []
     if vertex_labels:
         c = V.mean(axis=0)
-        span = np.ptp(V, axis=0).max()
-        for lab, v in zip(vertex_labels, V):
-            d = v - c
-            d = d / (np.linalg.norm(d) or 1.0)
-            p = v + 0.07 * span * d
-            ax.text(p[0], p[1], p[2], lab, fontsize=7, ha="center", va="center")
-    equal_3d(ax, V)
+        span = np.ptp(V, axis=0).max() or 1.0
+        d = V - c
+        d = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
+        at = V + 0.09 * span * d
+        seen, dots = projected(ax, at), projected(ax, V)
+        # Only the silhouette's vertices: inside it labels land on edges and
+        # other vertices. 7 pt labels of 2-3 characters need about 14 pt.
+        kept = readable_labels(seen, 14.0, marks=dots, order=silhouette(dots))
+        for i in kept:
+            ax.text(*at[i], vertex_labels[i], fontsize=7, ha="center", va="center")
+    return kept
+
+
+def projected(ax: plt.Axes, pts: np.ndarray) -> np.ndarray:
+    """Points of a 3-D axes where they print on the page, k x 2 [pt]."""
+    from mpl_toolkits.mplot3d import proj3d
+
+    ax.apply_aspect()
+    x, y, _ = proj3d.proj_transform(pts[:, 0], pts[:, 1], pts[:, 2], ax.get_proj())
+    return ax.transData.transform(np.column_stack([x, y])) * 72.0 / ax.get_figure().dpi
+
+
+def silhouette(pts: np.ndarray) -> list[int]:
+    """Indices of the corners of the convex hull of 2-D points (monotone chain)."""
+    order = sorted(range(len(pts)), key=lambda i: (pts[i][0], pts[i][1]))
+
+    def turn(o: int, a: int, b: int) -> float:
+        (ax_, ay), (bx, by) = pts[a] - pts[o], pts[b] - pts[o]
+        return float(ax_ * by - ay * bx)
+
+    def half(idx: Sequence[int]) -> list[int]:
+        out: list[int] = []
+        for i in idx:
+            while len(out) >= 2 and turn(out[-2], out[-1], i) <= 0:
+                out.pop()
+            out.append(i)
+        return out[:-1]
+
+    return half(order) + half(order[::-1])
 
 
 def equal_3d(ax: plt.Axes, pts: np.ndarray, pad: float = 0.08) -> None:
@@ -366,7 +443,8 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
     (:class:`tendon.BestConfiguration`, diamond; in a slice its projection
     when the held joints differ from the optimum's)."""
     k = len(M.pairs)
-    fig, axes = plt.subplots(1, k, figsize=(min(width * k, 10.0), 3.8 if optimum is not None else 3.6),
+    # At most the printed page's width (7 in), so the 8 pt text is printed at 8 pt.
+    fig, axes = plt.subplots(1, k, figsize=(min(width * k, 7.0), 3.8 if optimum is not None else 3.6),
                              squeeze=False, layout="constrained")
     vmax = max(float(np.max(Z)) for Z in M.values)
     if optimum is not None:
@@ -392,9 +470,8 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
         ax.set_xlabel(f"joint angle $q_{i + 1}$ [deg]")
         ax.set_ylabel(f"joint angle $q_{j + 1}$ [deg]")
         ax.grid(False)
-        # One column per panel: at 3 panels the figure is printed at ~70 %, so 8 pt stays legible.
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False,
-                  fontsize=8 if k < 3 else 9, handletextpad=0.3, borderaxespad=0.2)
+                  fontsize=8, handletextpad=0.3, borderaxespad=0.2)
     cb = fig.colorbar(im, ax=axes[0].tolist(), shrink=0.9, pad=0.01)
     cb.set_label(f"$v_a$ [{unit}]")
     return fig
@@ -414,7 +491,7 @@ def ellipsoid_3d(ax: plt.Axes, E: Ellipsoid, alpha: float) -> None:
 
 def ellipsoid_figure_3d(E: Ellipsoid, unit: str) -> plt.Figure:
     """The velocity ellipsoid (eq. 8) alone, on equal axes."""
-    fig = plt.figure(figsize=(4.6, 4.4))
+    fig = plt.figure(figsize=(3.4, 3.2))
     ax = axes3d(fig, 111, velocity_labels(unit), "velocity ellipsoid")
     ellipsoid_3d(ax, E, 0.5)
     r = E.radii.max()
@@ -472,7 +549,7 @@ def velocity_polytopes_figure_3d(Ss: Polytope | None, Sv: Polytope, unit: str,
 def velocity_polygons_figure(Ss: Polytope, Sv: Polytope, unit: str) -> plt.Figure:
     """A planar design's S_s (left, vertices t1..) and S_v (right, p1..) with
     the circle of radius v_a."""
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.0, 3.8))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(7.2, 3.6))
     polygon_2d(a1, Ss, COLORS[0], vertex_labels=[f"t{i + 1}" for i in range(len(Ss.vertices))])
     a1.set_xlabel(f"tendon velocity $\\dot s_{Ss.independent[0] + 1}$ [{unit}]")
     a1.set_ylabel(f"tendon velocity $\\dot s_{Ss.independent[1] + 1}$ [{unit}]")
@@ -484,6 +561,28 @@ def velocity_polygons_figure(Ss: Polytope, Sv: Polytope, unit: str) -> plt.Figur
     a2.set_title("fingertip velocities $S_v$")
     a2.legend(loc="lower center", bbox_to_anchor=(0.5, -0.32), frameon=False)
     fig.tight_layout()
+    return fig
+
+
+def velocity_polytopes_figure_planar(Ss: Polytope | None, Sv: Polytope, unit: str,
+                                     ss_labels: Sequence[str] | None,
+                                     sv_labels: Sequence[str]) -> plt.Figure:
+    """A planar finger with n >= 3 joints: S_s in 3-D (left, when given: n = 3)
+    and the polygon S_v (right) with the circle of radius v_a."""
+    three = Ss is not None
+    fig = plt.figure(figsize=(7.4, 3.9) if three else (4.8, 4.4))
+    if three:
+        a1 = axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
+                    "tendon velocities $S_s$")
+        polytope_3d(a1, Ss, COLORS[0], vertex_labels=ss_labels)
+    a2 = fig.add_subplot(122 if three else 111)
+    polygon_2d(a2, Sv, COLORS[2], vertex_labels=sv_labels)
+    circle_2d(a2, Sv.v_a, f"$v_a$ = {Sv.v_a:.4g} {unit}", color=COLORS[1])
+    a2.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
+    a2.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+    a2.set_title("fingertip velocities $S_v$")
+    a2.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
+    fig.subplots_adjust(left=0.02 if three else 0.16, right=0.97, bottom=0.2, top=0.92, wspace=0.4)
     return fig
 
 
@@ -503,11 +602,12 @@ def optimum_against_map(opt: object, M: VaMap) -> OptimumAgainstMap:
     return OptimumAgainstMap(gain, 100 * gain / M.best_va, verdict)
 
 
-__all__ = ["setup", "show", "ellipse_figure", "tendon_speed_figure", "facet_polygons",
+__all__ = ["setup", "show", "show_row", "ellipse_figure", "tendon_speed_figure", "facet_polygons",
            "polygon_2d", "circle_2d", "axes3d", "polytope_3d", "equal_3d", "sphere_3d",
            "box_edges", "plane_in_box", "box_and_planes_3d", "VaMap", "va_map", "va_map_figure",
            "joint_ranges", "GridBest", "grid_search", "velocity_labels", "ellipsoid_3d",
            "ellipsoid_figure_3d", "ellipsoid_in_polytope_figure", "tendon_polytope_figure",
-           "velocity_polytopes_figure_3d", "velocity_polygons_figure", "OptimumAgainstMap",
+           "velocity_polytopes_figure_3d", "velocity_polygons_figure",
+           "velocity_polytopes_figure_planar", "readable_labels", "projected", "silhouette", "OptimumAgainstMap",
            "optimum_against_map",
            "COLORS", "STYLES"]

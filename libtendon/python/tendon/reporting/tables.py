@@ -73,6 +73,27 @@ def speed_limits(s_min: Sequence[float] | None, s_max: Sequence[float]) -> str:
     return ", ".join(f"{a:g} ≤ ṡ{i + 1} ≤ {b:g}" for i, (a, b) in enumerate(zip(lo, s_max)))
 
 
+def isotropy_criterion(d: int, n: int) -> str:
+    """The isotropy condition that applies (LaTeX): eq. 10, c²AᵀA = JᵀJ, for a
+    square Jacobian; the sphere criterion J(AᵀA)⁻¹Jᵀ = c²I when the tip moves
+    in fewer dimensions than the finger has joints (d < n), where JᵀJ is
+    singular and eq. 10 cannot hold."""
+    return "c^2A^TA = J^TJ" if d == n else "J(A^TA)^{-1}J^T = c^2 I"
+
+
+def isotropy_c_wording(isotropic: bool, d: int, n: int) -> str:
+    """What the reported c is (Markdown): the isotropy constant when the
+    finger is isotropic; otherwise, for d = n, the Frobenius least-squares
+    fit of c²AᵀA to JᵀJ, and for d < n the c of the sphere criterion,
+    c² = tr(J(AᵀA)⁻¹Jᵀ)/d, the mean squared semi-axis of the ellipsoid."""
+    if isotropic:
+        return "c"
+    if d == n:
+        return "least-squares c (the Frobenius fit of $c^2A^TA$ to $J^TJ$)"
+    return ("c of the sphere criterion, $c^2 = \\operatorname{tr}(J(A^TA)^{-1}J^T)/d$ "
+            "(the mean squared semi-axis of the ellipsoid)")
+
+
 def md(text: str) -> Markdown:
     """Prose with computed numbers (Markdown, maths in $...$)."""
     return Markdown(text)
@@ -101,6 +122,12 @@ def table(header: Sequence[str], rows: Iterable[Sequence[object]], caption: str 
         out.append(f"<tr{cls}>" + "".join(cell(c, "td") for c in r) + "</tr>")
     out.append("</tbody></table>")
     return HTML("".join(out))
+
+
+def side_by_side(*tables: HTML) -> HTML:
+    """Tables next to each other while the page is wide enough for them,
+    else one below the other (two short tables would leave half a page empty)."""
+    return HTML('<div class="table-row">' + "".join(t.data for t in tables) + "</div>")
 
 
 class Raw:
@@ -182,6 +209,6 @@ def verdict_badge(ok: bool, yes: str = "PASS", no: str = "FAIL") -> Raw:
     return Raw(f'<span class="badge {"pass" if ok else "fail"}">{yes if ok else no}</span>')
 
 
-__all__ = ["num", "vec", "linear_combination", "design_name", "speed_limits", "latex_matrix", "md", "table", "Raw", "sub", "matrix_table",
-           "vertex_table", "facet_table",
+__all__ = ["num", "vec", "isotropy_criterion", "isotropy_c_wording", "linear_combination", "design_name", "speed_limits", "latex_matrix", "md", "table", "Raw", "sub", "matrix_table",
+           "vertex_table", "facet_table", "side_by_side",
            "comparison_table", "check_table", "verdict_badge"]
