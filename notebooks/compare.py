@@ -13,6 +13,8 @@
 
 # %% tags=["parameters"]
 designs: list = ["paper_example2", "finger4"]  # design files (paths) or shipped design names
+map_points: int = 21  # grid points per joint axis of each v_a map
+map_span_deg: float = 60.0  # without joint limits: map q_work +- this many degrees
 
 # %%
 import numpy as np
@@ -58,28 +60,60 @@ T.md("".join(f"<div class='verdict bad'><b>{r.name}: not controllable</b>, becau
      if bad else "Every design is controllable.")
 
 # %%
-ranked = C.ranking(rows)
-T.table(["rank", "design", "v_a", "speed unit", "verdict"],
-        [[k + 1 if r.controllable else "–", r.name, "–" if r.v_a is None else f"{r.v_a:.4f}",
-          r.speed_unit, "controllable" if r.controllable else "not controllable"]
-         for k, r in enumerate(ranked)],
-        caption="Table 4. Ranking by the criterion v_a, the dexterous manipulating velocity (the "
-                "fingertip speed reachable in every direction), largest first; designs that are not "
-                "controllable are not ranked. v_a in different units is not comparable: check "
-                "the unit column.", css="wrap")
-
-# %%
 T.table(["design"] + [h for h, _ in C.VELOCITY_COLUMNS], C.table_rows(rows, C.VELOCITY_COLUMNS),
         caption="Table 3. Velocities at the working configuration, each in its design's speed "
                 "unit (Figure 1). v_a: radius of the largest ball inside S_v (eq. 17); v_max: "
                 "largest fingertip speed; condition: largest over smallest ellipsoid semi-axis; "
-                "c: the isotropy constant (least-squares when not isotropic). A dash: not defined "
-                "for that design (rank A < n).", css="wrap")
+                "c: the isotropy constant, of eq. 10 (c²AᵀA = JᵀJ) when d = n and of the sphere "
+                "criterion J(AᵀA)⁻¹Jᵀ = c²I when d < n; when not isotropic, the least-squares fit "
+                "(d = n) or c² = tr(J(AᵀA)⁻¹Jᵀ)/d (d < n). A dash: not defined for that design "
+                "(rank A < n).", css="wrap")
+
+# %%
+force = C.force_rows(rows)
+out = None
+if force:
+    out = T.table(["design"] + [h for h, _ in C.FORCE_COLUMNS], force,
+                  caption="Table 4. Force capability at the working configuration, for the designs "
+                          "with tension limits: f_a, the fingertip force reachable in every "
+                          "direction (radius of the largest ball inside the force polytope F), "
+                          "f_max, the largest fingertip force, the capacity margin (the smallest signed "
+                          "distance from the origin to a facet plane of F), whether the origin lies "
+                          "inside F, and F's vertices and facets.", css="wrap")
+out
 
 
 # %%
 F.show(C.speeds_figure(rows), "v_a and v_max of each design at its working configuration, on a "
        "log scale; hatched: a design whose structure cannot control the finger.", "Figure 1")
+
+# %%
+ranked = C.ranking(rows)
+T.table(["rank", "design", "v_a", "speed unit", "verdict"],
+        [[k + 1 if r.controllable else "–", r.name, "–" if r.v_a is None else f"{r.v_a:.4f}",
+          r.speed_unit, "controllable" if r.controllable else "not controllable"]
+         for k, r in enumerate(ranked)],
+        caption=f"Table {5 if force else 4}. Ranking by the criterion v_a, the dexterous manipulating velocity (the "
+                "fingertip speed reachable in every direction), largest first; designs that are not "
+                "controllable are not ranked. v_a in different units is not comparable: check "
+                "the unit column.", css="wrap")
+
+# %%
+fig, shared = C.sv_figure(ds, rows)
+F.show(fig, "Fingertip velocity polytopes S_v of the designs at their working configurations"
+       + (", overlaid (they share one task space); dotted (planar fingers): each design's circle of radius v_a."
+          if shared else ", overlaid where they share a task space (kinematics family, task "
+          "dimension d and speed unit); the designs do not all share one, as the figure says."),
+       "Figure 2")
+
+# %%
+maps = [C.compare_map(d, map_points, map_span_deg) if r.rank == r.n else None for d, r in zip(ds, rows)]
+F.show(C.maps_figure(maps, rows), "v_a over the configurations of each design, on one colour "
+       "scale (0 to the largest v_a of all the maps): the full grid of a 2-joint finger, else "
+       "the slice through the working configuration over the adjacent joint pair along which "
+       f"v_a varies most; {map_points} points per axis over the joint limits (or q_work ± "
+       f"{map_span_deg:g}° without them). Star: best point of the map; circle: the working "
+       "configuration.", "Figure 3")
 
 # %%
 T.md("## The fingers and their routing")
@@ -88,7 +122,7 @@ T.md("## The fingers and their routing")
 from IPython.display import display  # noqa: E402
 
 for k, d in enumerate(ds):
-    display(F.show(D.finger_figure(d), f"{rows[k].name}: the finger at its working configuration.",
-                   f"Figure {2 + 2 * k}"))
-    display(F.show(D.routing_figure(d.A), f"{rows[k].name}: tendon routing read from A (over: "
-                   "a_ij > 0, under: a_ij < 0; pulley radius ∝ |a_ij|).", f"Figure {3 + 2 * k}"))
+    display(F.show_row([(D.finger_figure(d), f"{rows[k].name}: the finger at its working configuration.",
+                         f"Figure {4 + 2 * k}"),
+                        (D.routing_figure(d.A), f"{rows[k].name}: tendon routing read from A (over: "
+                         "a_ij > 0, under: a_ij < 0; pulley radius ∝ |a_ij|).", f"Figure {5 + 2 * k}")]))

@@ -2,13 +2,19 @@
 
 from __future__ import annotations
 
+import re
+
+import numpy as np
 import pytest
+from matplotlib.collections import QuadMesh
 
 import tendon
 from tendon.reporting import compare as C
+from tendon.reporting import figures as F
 from tendon.reporting import design as load_design
 
 from test_reports import tendon_cli
+from test_review_shapes import scipy_velocity_polytope
 
 NAMES = ("paper_example2", "finger4", "uncontrollable")
 
@@ -33,10 +39,11 @@ def compared(tmp_path_factory):
 def test_compare_report_states_each_v_a_and_v_max_and_marks_the_uncontrollable(compared):
     out, _ = compared
     html = (out / "compare.html").read_text()
-    for name in NAMES:
+    for name in NAMES:  # S_v recomputed by scipy alone (half-spaces, then qhull)
         d = load_design(name)
-        P = tendon.velocity_polytope(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
-        assert f"<td>{P.v_a:.4f}</td>" in html and f"<td>{P.v_max:.4f}</td>" in html, name
+        V, va = scipy_velocity_polytope(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
+        vmax = np.linalg.norm(V, axis=1).max()
+        assert f"<td>{va:.4f}</td>" in html and f"<td>{vmax:.4f}</td>" in html, name
     assert "<b>uncontrollable: not controllable</b>, because:" in html
     assert html.count("not controllable</td>") == 2  # structure table and ranking
     assert html.count("Tendon routing read from A") == 0 and html.count("tendon routing read") == 3
@@ -52,3 +59,80 @@ def test_compare_with_a_bad_design_file_is_exit_2_and_no_report(tmp_path):
     assert not (tmp_path / "o" / "compare.html").exists()
     proc = tendon_cli("report", "compare", "finger4", "--out", str(tmp_path / "o"), check=False)
     assert proc.returncode == 2 and "at least two designs" in proc.stderr
+
+
+def test_compare_report_lists_each_reason_and_draws_S_v_and_the_maps(compared):
+    out, _ = compared
+    html = (out / "compare.html").read_text()
+    for reason in tendon.structure_report(load_design("uncontrollable").A).reasons:
+        assert f"<li>{reason}</li>" in html
+    captions = re.findall(r"<figcaption><b>(Figure \d+)\.</b> (.*?)</figcaption>", html, re.S)
+    text = dict(captions)
+    # finger3, dh and planar fingers: no common task space, and the figure says so
+    assert "do not all share one" in text["Figure 2"]
+    assert "on one colour scale" in text["Figure 3"]
+    assert "Force capability" not in html  # no design here has tension limits
+
+
+def test_task_spaces_are_shared_by_same_model_and_dimension_only():
+    k1, k2 = load_design("paper_example1_k1"), load_design("paper_example1_k2")
+    ex2, f4 = load_design("paper_example2"), load_design("finger4")
+    assert C.task_space(k1, "mm/s") == C.task_space(k2, "mm/s") == ("planar", 2, "mm/s")
+    assert C.task_space(ex2, "mm/s") != C.task_space(f4, "mm/s")  # finger3 and dh, both 3-D
+    rows = [C.summary(d) for d in (k1, k2)]
+    fig, shared = C.sv_figure([k1, k2], rows)
+    assert shared and len(fig.axes) == 1 and fig.get_suptitle() == ""
+    C.plt.close(fig)
+    rows = [C.summary(d) for d in (ex2, f4, k1)]
+    fig, shared = C.sv_figure([ex2, f4, k1], rows)
+    assert not shared and len([a for a in fig.axes if a.get_title()]) == 3  # one panel per task space
+    assert "do not share one task space" in fig.get_suptitle()
+    C.plt.close(fig)
+
+
+def test_maps_share_one_colour_scale_and_one_colour_bar():
+    ds = [load_design(n) for n in ("paper_example2", "finger4", "paper_example1_k2")]
+    rows = [C.summary(d) for d in ds]
+    maps = [C.compare_map(d, points=7) for d in ds]
+    for d, M in zip(ds, maps):
+        assert len(M.pairs) == 1
+        # the slice chosen is the one along which v_a varies most
+        full = F.va_map(d, points=7)
+        assert np.ptp(M.values[0]) == max(np.ptp(Z) for Z in full.values)
+        # spot check against direct per-configuration calls
+        (i, j), (gi, gj) = M.pairs[0], M.grids[0]
+        q = np.array(M.q_work, float)
+        q[i], q[j] = gi[3], gj[5]
+        J = tendon.jacobian(d.kinematics, q)
+        assert M.values[0][3, 5] == pytest.approx(tendon.dexterous_velocity(d.A, J, d.s_max, d.s_min),
+                                                  rel=1e-9, abs=1e-12)
+    fig = C.maps_figure(maps, rows)
+    meshes = [c for ax in fig.axes[:3] for c in ax.collections if isinstance(c, QuadMesh)]
+    top = max(float(np.max(M.values[0])) for M in maps)
+    assert len(meshes) == 3 and all(m.norm.vmin == 0 and m.norm.vmax == top for m in meshes)
+    assert len(fig.axes) == 4  # three maps and one colour bar
+    C.plt.close(fig)
+
+
+FORCE = {"f_a": 1.90918831, "f_max": 2.7, "capacity_margin": 0.5, "origin": True, "n_vertices": 8,
+         "n_facets": 6, "bounded": True, "empty": False, "unit": "N"}
+
+
+def test_force_measures_join_the_table_when_a_design_has_tension_limits(monkeypatch):
+    real = C.analyze
+
+    def with_force(design):
+        r = real(design)
+        if design.name.startswith("4-joint"):
+            r["force"] = dict(FORCE)
+        return r
+
+    names = ("paper_example2", "finger4")
+    assert C.force_rows([C.summary(load_design(n), n) for n in names]) is None
+    monkeypatch.setattr(C, "analyze", with_force)
+    rows = [C.summary(load_design(n), n) for n in names]
+    assert rows[0].force is None and rows[1].force == FORCE
+    table = C.force_rows(rows)
+    assert table[0][:2] == ["paper_example2", "no tension limits"]
+    assert table[1] == ["finger4", "1.9092", "2.7000", "0.5", "yes", "8", "6", "yes", "no", "N"]
+    assert len(table[1]) == 1 + len(C.FORCE_COLUMNS)

@@ -9,7 +9,9 @@ from typing import Any, Sequence
 import numpy as np
 
 from ..analysis import analyze
-from .figures import COLORS, plt
+from ..kinematics import jacobian
+from ..polytope import Polytope, velocity_polytope
+from .figures import COLORS, STYLES, VaMap, circle_2d, polygon_2d, plt, va_map
 
 
 @dataclass(frozen=True)
@@ -36,6 +38,9 @@ class Summary:
     c: float | None
     sv_vertices: int | None
     sv_facets: int | None
+    #: ``analyze(design)["force"]`` (f_a, f_max, capacity_margin, ..., unit)
+    #: when the design has tension limits, else None
+    force: dict | None = None
 
 
 def summary(design: Any, label: str | None = None) -> Summary:
@@ -50,7 +55,7 @@ def summary(design: Any, label: str | None = None) -> Summary:
                    sv.get("v_a"), sv.get("v_max"),
                    e.get("condition"), e.get("volume"), iso.get("isotropic"), iso.get("c"),
                    len(sv["vertices"]) if "vertices" in sv else None,
-                   len(sv["facets"]) if "facets" in sv else None)
+                   len(sv["facets"]) if "facets" in sv else None, r.get("force"))
 
 
 def _fmt(x: Any, attr: str = "") -> str:
@@ -74,6 +79,29 @@ VELOCITY_COLUMNS = (("v_a", "v_a"), ("v_max", "v_max"), ("ellipsoid condition", 
                     ("isotropic", "isotropic"), ("c", "c"), ("S_v vertices", "sv_vertices"),
                     ("S_v facets", "sv_facets"))
 COLUMNS = STRUCTURE_COLUMNS + VELOCITY_COLUMNS
+
+
+#: (column header, key of the ``"force"`` entry of :func:`tendon.analyze`) of
+#: the force table, shown when any compared design has tension limits.
+FORCE_COLUMNS = (("f_a", "f_a"), ("f_max", "f_max"), ("capacity margin", "capacity_margin"),
+                 ("origin inside F", "origin"), ("F vertices", "n_vertices"),
+                 ("F facets", "n_facets"), ("bounded", "bounded"), ("empty", "empty"),
+                 ("force unit", "unit"))
+
+
+def force_rows(summaries: Sequence[Summary]) -> list[list[str]] | None:
+    """One row per design of its force measures (:data:`FORCE_COLUMNS`); a
+    design without tension limits says so. None when no design has them."""
+    if not any(s.force for s in summaries):
+        return None
+    out = []
+    for s in summaries:
+        if not s.force:
+            out.append([s.name, "no tension limits"] + [""] * (len(FORCE_COLUMNS) - 1))
+            continue
+        out.append([s.name] + [_fmt(s.force.get(key), "v_a" if key in ("f_a", "f_max") else key)
+                               for _, key in FORCE_COLUMNS])
+    return out
 
 
 def table_rows(summaries: Sequence[Summary], columns: Sequence[tuple[str, str]] = COLUMNS,
@@ -118,4 +146,146 @@ def speeds_figure(summaries: Sequence[Summary]) -> plt.Figure:
     return fig
 
 
-__all__ = ["Summary", "summary", "COLUMNS", "STRUCTURE_COLUMNS", "VELOCITY_COLUMNS", "table_rows", "ranking", "best", "speeds_figure"]
+def task_space(design: Any, speed_unit: str) -> tuple[str, int, str]:
+    """What two designs' S_v must share to be drawn on one set of axes: the
+    kinematics family, the task dimension d and the speed unit."""
+    J = jacobian(design.kinematics, design.q)
+    return design.kinematics[0], int(J.shape[0]), speed_unit
+
+
+def velocity_polytopes(designs: Sequence[Any], summaries: Sequence[Summary]) -> list[Polytope | None]:
+    """S_v of each design at its working configuration (None for rank A < n,
+    where it does not exist); kinematic only for an uncontrollable design."""
+    return [velocity_polytope(d.A, jacobian(d.kinematics, d.q), d.s_max, d.s_min)
+            if s.rank == s.n else None for d, s in zip(designs, summaries)]
+
+
+def _sv_panel(ax: plt.Axes, items: Sequence[tuple[int, Summary, Polytope]], dim: int) -> list:
+    """The S_v of several designs on one axes, each in its colour and line
+    style; returns their legend handles."""
+    from matplotlib.lines import Line2D
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+    from .figures import equal_3d, facet_polygons
+
+    handles = []
+    for k, s, P in items:
+        color, ls = COLORS[k % len(COLORS)], STYLES[k % len(STYLES)]
+        if dim == 2:
+            polygon_2d(ax, P, color, fill=False, ls=ls)
+            circle_2d(ax, P.v_a, None, color=color, ls=":")
+        elif P.flat:
+            ax.scatter(*P.vertices.T, color=color, s=9)
+        else:
+            edges = [np.vstack([f[i], f[(i + 1) % len(f)]]) for f in facet_polygons(P) for i in range(len(f))]
+            ax.add_collection3d(Line3DCollection(edges, colors=color, linewidths=1.0, linestyles=ls))
+        handles.append(Line2D([], [], color=color, ls=ls,
+                              label=f"{s.name}: $v_a$ = {s.v_a:.4g} {s.speed_unit}"))
+    if dim == 3:
+        equal_3d(ax, np.vstack([P.vertices for _, _, P in items]))
+    return handles
+
+
+def _sv_notes(groups: dict, summaries: Sequence[Summary], polys: Sequence[Polytope | None]) -> str:
+    """What the S_v figure must say: task spaces that differ, designs without S_v."""
+    notes = []
+    if len(groups) > 1:
+        notes.append("The designs do not share one task space (kinematics family, d, unit): "
+                     "each panel overlays only the designs of its task space.")
+    missing = [s.name for s, P in zip(summaries, polys) if P is None]
+    if missing:
+        notes.append("No S_v (rank A < n): " + ", ".join(missing) + ".")
+    return "\n".join(notes)
+
+
+def sv_figure(designs: Sequence[Any], summaries: Sequence[Summary],
+              polytopes: Sequence[Polytope | None] | None = None) -> tuple[plt.Figure, bool]:
+    """S_v of the designs overlaid, one panel per task space (:func:`task_space`,
+    two panels a row), one legend below; the figure says when the task spaces
+    differ. Returns (figure, whether they all share one task space). Designs
+    without S_v (rank A < n) are named in it."""
+    from .figures import axes3d, velocity_labels
+
+    polys = velocity_polytopes(designs, summaries) if polytopes is None else polytopes
+    groups: dict[tuple, list] = {}
+    for k, (d, s, P) in enumerate(zip(designs, summaries, polys)):
+        if P is not None:
+            groups.setdefault(task_space(d, s.speed_unit), []).append((k, s, P))
+    shared = len(groups) == 1 and all(P is not None for P in polys)
+    cols = min(2, max(len(groups), 1))
+    rows = -(-max(len(groups), 1) // cols)
+    spare = rows * cols > len(groups)
+    fig = plt.figure(figsize=(3.6 * cols if cols > 1 else 4.4,
+                              3.5 * rows + (0.4 if spare else 0.25 * len(designs) + 0.4)),
+                     layout="constrained")
+    handles = []
+    for g, ((model, dim, unit), items) in enumerate(groups.items()):
+        title = f"{model} fingers, tip in {dim}-D"
+        if dim == 3:
+            ax = axes3d(fig, (rows, cols, g + 1), velocity_labels(unit), title)
+        else:
+            ax = fig.add_subplot(rows, cols, g + 1)
+            ax.set_title(title)
+            ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
+            ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+        handles += _sv_panel(ax, items, dim)
+    handles.sort(key=lambda h: [s.name for s in summaries].index(h.get_label().split(": $v_a$")[0]))
+    if spare:  # an empty cell of the grid holds the legend
+        ax = fig.add_subplot(rows, cols, rows * cols)
+        ax.axis("off")
+        ax.legend(handles=handles, loc="center", frameon=False, fontsize=8)
+    else:
+        fig.legend(handles=handles, loc="outside lower center", ncol=1, frameon=False, fontsize=8)
+    notes = _sv_notes(groups, summaries, polys)
+    if notes:
+        fig.suptitle(notes, fontsize=8, wrap=True)
+    return fig, shared
+
+
+def compare_map(design: Any, points: int = 21, span_deg: float = 60.0) -> VaMap:
+    """The v_a map of one design for the comparison: its full grid for 2
+    joints, else the slice (adjacent joint pair through the working
+    configuration) over which v_a varies most."""
+    M = va_map(design, points=points, span_deg=span_deg)
+    k = int(np.argmax([np.ptp(Z) for Z in M.values]))
+    Z, (gi, gj), (i, j) = M.values[k], M.grids[k], M.pairs[k]
+    a, b = np.unravel_index(np.argmax(Z), Z.shape)
+    best_q = np.array(M.q_work, dtype=float)
+    best_q[i], best_q[j] = gi[a], gj[b]
+    return VaMap([(i, j)], [(gi, gj)], [Z], M.q_work, best_q, float(Z[a, b]), M.work_va,
+                 M.ranges, M.from_limits)
+
+
+def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> plt.Figure:
+    """The designs' v_a maps side by side (three a row) on one colour scale
+    (0 to the largest v_a of all), with one colour bar; star: best point,
+    circle: working configuration."""
+    items = [(M, s) for M, s in zip(maps, summaries) if M is not None]
+    k = len(items)
+    cols = min(3, k)
+    rows = -(-k // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(2.3 * cols + 0.8, 2.6 * rows + 0.2), squeeze=False,
+                             layout="constrained")
+    vmax = max(float(np.max(M.values[0])) for M, _ in items) or 1.0
+    im = None
+    for ax, (M, s) in zip(axes.ravel(), items):
+        (i, j), (gi, gj), Z = M.pairs[0], M.grids[0], M.values[0]
+        im = ax.pcolormesh(np.degrees(gi), np.degrees(gj), Z.T, shading="nearest", cmap="viridis",
+                           vmin=0, vmax=vmax, rasterized=True)
+        ax.plot(*np.degrees([M.best_q[i], M.best_q[j]]), "*", ms=11, mfc="#E69F00", mec="k",
+                mew=0.8, clip_on=False, zorder=7)
+        ax.plot(*np.degrees([M.q_work[i], M.q_work[j]]), "o", ms=6, mfc="w", mec="k")
+        ax.set_title(s.name if len(s.name) <= 24 else "…" + s.name[-23:], fontsize=8)
+        ax.set_xlabel(f"$q_{i + 1}$ [deg]")
+        ax.set_ylabel(f"$q_{j + 1}$ [deg]")
+        ax.grid(False)
+    for ax in axes.ravel()[k:]:
+        ax.set_visible(False)
+    units = {s.speed_unit for _, s in items}
+    cb = fig.colorbar(im, ax=axes.ravel().tolist(), shrink=0.9, pad=0.02)
+    cb.set_label(f"$v_a$ [{units.pop()}]" if len(units) == 1 else "$v_a$ [each design's speed unit]")
+    return fig
+
+
+__all__ = ["Summary", "summary", "COLUMNS", "FORCE_COLUMNS", "force_rows", "STRUCTURE_COLUMNS", "VELOCITY_COLUMNS", "table_rows", "ranking", "best", "speeds_figure",
+           "task_space", "velocity_polytopes", "sv_figure", "compare_map", "maps_figure"]
