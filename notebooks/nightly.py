@@ -72,15 +72,14 @@ if result.tool_checks:
 out
 
 # %%
-T.md(f"""## History
-
-{len(runs)} earlier run{'s' if len(runs) != 1 else ''} recorded in the history file; this run is
-appended to it once the report is written. A render stage slower than {H.SLOW_FACTOR:g} × the
-median of the last {H.RECENT} runs is warned about on the command line (`--fail-slow` makes it
-exit 1).""" if runs else "## History\n\nNo history yet: run with `--history FILE` to record "
-     "each night and to see the trends here.")
-
-# %%
-F.show(H.trend_figure(runs), f"Failed checks, render-stage times and each design's v_a (relative "
-       f"to its first recorded value) over the {len(runs)} recorded runs.",
-       label="Figure 1") if runs else None
+# The heading, its paragraph and the trend figure in one block, so a page break cannot part them.
+history_text = (f"{len(runs)} earlier run{'s' if len(runs) != 1 else ''} recorded in the history file; this "
+                "run is appended to it once the report is written. A render stage slower than "
+                f"{H.SLOW_FACTOR:g} × the median of the last {H.RECENT} runs is warned about on the "
+                "command line (<code>--fail-slow</code> makes it exit 1)." if runs else
+                "No history yet: run with <code>--history FILE</code> to record each night and to see "
+                "the trends here.")
+T.keep_together("<h2>History</h2>", f"<p>{history_text}</p>",
+                F.show(H.trend_figure(runs), f"Failed checks, render-stage times and each design's v_a "
+                       f"(relative to its first recorded value) over the {len(runs)} recorded runs.",
+                       label="Figure 1").data if runs else "")

@@ -71,20 +71,18 @@ v_names = ["vx", "vy", "vz"]
 # Drawn from the design files, not copied from the paper.
 
 # %%
-F.show(D.routing_figure(d2.A), "Regenerates paper figure 1: the open-end tendon transmission of an "
-       "n-joint finger (each tendon's path over the joint pulleys), here Example 2's, read from its "
-       "structure matrix A_k. Joint j is the column q_j; "
-       "tendon s_i runs from its actuator (left) over (a_ij > 0) or under (a_ij < 0) a pulley of "
-       f"radius ∝ |a_ij| at each joint it acts on (the number is a_ij [{d2.length_unit}]) and is "
-       "anchored (square) after the last one: the pseudo-triangular n + 1 routing of eq. 3, in which "
-       "tendon s_1 acts on joint 1 only.", "Figure R1")
-
-# %%
-F.show(D.finger_figure(d_k1), "Regenerates paper figure 2: the planar 2-DOF finger of Example 1 "
-       f"with links l1 = {d_k1.kinematics[1][0]:.4g} and l2 = {d_k1.kinematics[1][1]:.4g} "
-       f"{d_k1.length_unit} at θ = ({', '.join(f'{np.degrees(x):.0f}°' for x in d_k1.q)}): base, "
-       "joints (open circles) and fingertip (orange). Its three tendons route as A_k1 and A_k2 "
-       "say (section 1).", "Figure R2")
+F.show_row([(D.routing_figure(d2.A), "Regenerates paper figure 1: the open-end tendon transmission of "
+             "an n-joint finger (each tendon's path over the joint pulleys), here Example 2's, read from "
+             "its structure matrix A_k. Joint j is the column q_j; tendon s_i runs from its actuator "
+             "(left) over (a_ij > 0) or under (a_ij < 0) a pulley of radius ∝ |a_ij| at each joint it "
+             f"acts on (the number is a_ij [{d2.length_unit}]) and is anchored (square) after the last "
+             "one: the pseudo-triangular n + 1 routing of eq. 3, in which tendon s_1 acts on joint 1 "
+             "only.", "Figure R1"),
+            (D.finger_figure(d_k1), "Regenerates paper figure 2: the planar 2-DOF finger of Example 1 "
+             f"with links l1 = {d_k1.kinematics[1][0]:.4g} and l2 = {d_k1.kinematics[1][1]:.4g} "
+             f"{d_k1.length_unit} at θ = ({', '.join(f'{np.degrees(x):.0f}°' for x in d_k1.q)}): base, "
+             "joints (open circles) and fingertip (orange). Its three tendons route as A_k1 and A_k2 "
+             "say (section 1).", "Figure R2")])
 
 # %%
 F.show(D.finger_figure(d2), "Regenerates paper figure 5: the spatial 3-DOF finger of Example 2 "
@@ -172,8 +170,8 @@ F.show(F.tendon_polytope_figure(Ss, B, d2.s_max, unit2, V.ss_labels),
        "Regenerates paper figure 4: the tendon-velocity polytope S_s of Example 2 in the "
        "coordinates (ṡ1, ṡ2, ṡ3). Dashed: the box of the speed limits |ṡi| ≤ 2; orange: the two "
        f"cutting planes ṡ1 + ṡ2 + ṡ3 = ±{d2.s_max[3]:g} of the coordination relation; blue: S_s, its "
-       f"{len(Ss.vertices)} vertices marked and labelled by the fingertip vertex p_k they map to "
-       "(figure R7).", "Figure R6")
+       f"{len(Ss.vertices)} vertices marked, those of the outline labelled by the fingertip vertex p_k "
+       "they map to (figure R7; Table R3 lists all).", "Figure R6")
 
 # %%
 T.vertex_table(Ss.vertices[V.ss_order], s_names, labels=[V.ss_labels[i] for i in V.ss_order],
@@ -183,11 +181,12 @@ T.vertex_table(Ss.vertices[V.ss_order], s_names, labels=[V.ss_labels[i] for i in
 # ## 4. The fingertip velocity polytope $S_v$ and $v_a$ (paper figure 6)
 
 # %%
-F.show(F.velocity_polytopes_figure_3d(Ss, Sv, unit2, V.ss_labels, V.sv_labels, figsize=(8.4, 4.4),
+F.show(F.velocity_polytopes_figure_3d(Ss, Sv, unit2, V.ss_labels, V.sv_labels, figsize=(7.2, 4.0),
                                       adjust=dict(wspace=0.12, left=0.02, right=0.98)),
        "Regenerates paper figure 6: S_s (left) and its image S_v = J A_I⁻¹ S_s (right, eq. 16) "
        "side by side. Vertices of S_v carry the paper's labels p1…p12 (each computed vertex matched "
-       "to the nearest printed one); the vertices of S_s carry the label of their image. Orange: "
+       "to the nearest printed one); the vertices of S_s carry the label of their image; only the "
+       "vertices of each outline are labelled, where the labels stay readable. Orange: "
        f"the largest origin-centred ball inside S_v, radius v_a = {Sv.v_a:.4f} {unit2} (eq. 17).",
        "Figure R7")
 

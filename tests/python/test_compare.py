@@ -13,7 +13,7 @@ from tendon.reporting import compare as C
 from tendon.reporting import figures as F
 from tendon.reporting import design as load_design
 
-from test_reports import tendon_cli
+from test_reports import figures_wider_than_the_page, tendon_cli
 from test_review_shapes import scipy_velocity_polytope
 
 NAMES = ("paper_example2", "finger4", "uncontrollable")
@@ -72,6 +72,7 @@ def test_compare_report_lists_each_reason_and_draws_S_v_and_the_maps(compared):
     assert "do not all share one" in text["Figure 2"]
     assert "on one colour scale" in text["Figure 3"]
     assert "Force capability" not in html  # no design here has tension limits
+    assert figures_wider_than_the_page(html) == []
 
 
 def test_task_spaces_are_shared_by_same_model_and_dimension_only():

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import json
+import re
 import xml.etree.ElementTree as ET
 
 from tendon.reporting import golden as G
 from tendon.reporting import history as H
 
-from test_reports import ROOT, tendon_cli
+from test_reports import ROOT, figures_wider_than_the_page, tendon_cli
 
 
 def check(design="finger4", quantity="v_a", passed=True):
@@ -67,6 +68,10 @@ def test_two_nightly_runs_with_history_give_two_lines_and_a_trend_figure(tmp_pat
     html = (tmp_path / "b/nightly.html").read_text()
     assert "1 earlier run recorded" in html and "render-stage times" in html
     assert html.count("<svg") >= 1
+    # heading, paragraph and trend figure in one block that a page break cannot part
+    block = re.search(r'<div class="keep-together"><h2>History</h2>(.*?)</figure></div>', html, re.S)
+    assert block and "1 earlier run recorded" in block.group(1) and "<svg" in block.group(1)
+    assert figures_wider_than_the_page(html) == []
     assert first.returncode == second.returncode == 0
 
 

@@ -45,6 +45,21 @@ def table_rows(html: str, css: str) -> list[list[str]]:
              for c in re.findall(r"<td>(.*?)</td>", r, re.S)] for r in rows]
 
 
+#: The text width of the A4 page the reports print on (210 mm less 2 x 13 mm margins) [pt].
+A4_TEXT_WIDTH_PT = (210 - 26) / 25.4 * 72
+
+
+def figures_wider_than_the_page(html: str) -> list[str]:
+    """The captions' labels of the inline SVG figures wider than the printed text
+    width: those are shrunk to fit, and their 8 pt text prints smaller."""
+    wide = []
+    for m in re.finditer(r'<figure class="tendon-figure"><svg([^>]*)>', html):
+        width = float(re.search(r'width="([\d.]+)pt"', m.group(1)).group(1))
+        if width > A4_TEXT_WIDTH_PT:
+            wide.append(re.search(r"<figcaption>(?:<b>(.*?)</b>)?", html[m.end():]).group(1))
+    return wide
+
+
 @pytest.fixture(scope="module")
 def paper(tmp_path_factory):
     out = tmp_path_factory.mktemp("paper")
@@ -109,6 +124,15 @@ def test_paper_html_is_self_contained(paper):
     assert html.count('<figure class="tendon-figure"><svg') == 10
     for k in range(1, 11):
         assert f"Figure R{k}." in html
+
+
+def test_paper_figures_fit_the_page_width(paper):
+    assert figures_wider_than_the_page((paper[0] / "paper.html").read_text()) == []
+
+
+def test_review_figures_fit_the_page_width(reviews):
+    for name in ("paper_example2", "finger4", "uncontrollable", "paper_example1_k2"):
+        assert figures_wider_than_the_page((reviews[0] / f"review-{name}.html").read_text()) == [], name
 
 
 def test_paper_captions_name_figures_1_to_6(paper):

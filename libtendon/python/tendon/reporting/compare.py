@@ -215,7 +215,7 @@ def sv_figure(designs: Sequence[Any], summaries: Sequence[Summary],
     cols = min(2, max(len(groups), 1))
     rows = -(-max(len(groups), 1) // cols)
     spare = rows * cols > len(groups)
-    fig = plt.figure(figsize=(3.6 * cols if cols > 1 else 4.4,
+    fig = plt.figure(figsize=(3.4 * cols if cols > 1 else 4.4,
                               3.5 * rows + (0.4 if spare else 0.25 * len(designs) + 0.4)),
                      layout="constrained")
     handles = []
@@ -264,7 +264,7 @@ def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> p
     k = len(items)
     cols = min(3, k)
     rows = -(-k // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(2.3 * cols + 0.8, 2.6 * rows + 0.2), squeeze=False,
+    fig, axes = plt.subplots(rows, cols, figsize=(2.1 * cols + 0.7, 2.5 * rows + 0.2), squeeze=False,
                              layout="constrained")
     vmax = max(float(np.max(M.values[0])) for M, _ in items) or 1.0
     im = None

@@ -79,7 +79,8 @@ def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Fig
     # would leave the rest of a square figure empty.
     pts = np.vstack([ellipse_points(E) for _, E in items])
     aspect = float(np.clip(np.ptp(pts[:, 1]) / max(np.ptp(pts[:, 0]), 1e-300), 0.3, 1.2))
-    fig, ax = plt.subplots(figsize=(4.2, 1.2 + 3.0 * aspect + 0.22 * len(items)), layout="constrained")
+    fig, ax = plt.subplots(figsize=(4.2, min(4.0, 0.7 + 2.7 * aspect + 0.2 * len(items))),
+                           layout="constrained")
     for i, (name, E) in enumerate(items):
         P = ellipse_points(E)
         ax.plot(P[:, 0], P[:, 1], color=COLORS[i], ls=STYLES[i % 4], lw=1.6,
@@ -87,7 +88,9 @@ def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Fig
         for r, a in zip(E.radii, E.axes.T) if E.condition > 1 + 1e-6 else ():
             ax.plot([-r * a[0], r * a[0]], [-r * a[1], r * a[1]], color=COLORS[i], lw=0.7,
                     ls=STYLES[i % 4], alpha=0.7)
-    ax.set_aspect("equal")
+    # Equal scales by widening the data limits, not by shrinking the axes: a
+    # shrunk box would leave a gap between the ellipse and the legend.
+    ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
     ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
     # Below the axes in figure space: a flat ellipse makes the axes short, and a legend
@@ -210,8 +213,11 @@ def axes3d(fig: plt.Figure, pos: int | tuple, labels: Sequence[str], title: str,
     ax.set_title(title, pad=0)
     ax.view_init(*view)
     ax.tick_params(pad=0)
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-        axis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
+    # The x axis ends where the y axis starts, at the front corner: the last x
+    # and the first y tick label would print over each other.
+    ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4, prune="upper"))
+    ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4, prune="lower"))
+    ax.zaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
     return ax
 
 
@@ -444,7 +450,7 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
     when the held joints differ from the optimum's)."""
     k = len(M.pairs)
     # At most the printed page's width (7 in), so the 8 pt text is printed at 8 pt.
-    fig, axes = plt.subplots(1, k, figsize=(min(width * k, 7.0), 3.8 if optimum is not None else 3.6),
+    fig, axes = plt.subplots(1, k, figsize=(min(width * k, 7.0), 3.4 if optimum is not None else 3.2),
                              squeeze=False, layout="constrained")
     vmax = max(float(np.max(Z)) for Z in M.values)
     if optimum is not None:
@@ -555,11 +561,10 @@ def velocity_polygons_figure(Ss: Polytope, Sv: Polytope, unit: str) -> plt.Figur
     a1.set_ylabel(f"tendon velocity $\\dot s_{Ss.independent[1] + 1}$ [{unit}]")
     a1.set_title("tendon velocities $S_s$")
     polygon_2d(a2, Sv, COLORS[2], vertex_labels=[f"p{i + 1}" for i in range(len(Sv.vertices))])
-    circle_2d(a2, Sv.v_a, f"$v_a$ = {Sv.v_a:.4f}", color=COLORS[1])
+    circle_2d(a2, Sv.v_a, None, color=COLORS[1])
     a2.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
     a2.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
-    a2.set_title("fingertip velocities $S_v$")
-    a2.legend(loc="lower center", bbox_to_anchor=(0.5, -0.32), frameon=False)
+    a2.set_title(f"fingertip velocities $S_v$, circle $v_a$ = {Sv.v_a:.4f}")
     fig.tight_layout()
     return fig
 
@@ -570,19 +575,20 @@ def velocity_polytopes_figure_planar(Ss: Polytope | None, Sv: Polytope, unit: st
     """A planar finger with n >= 3 joints: S_s in 3-D (left, when given: n = 3)
     and the polygon S_v (right) with the circle of radius v_a."""
     three = Ss is not None
-    fig = plt.figure(figsize=(7.4, 3.9) if three else (4.8, 4.4))
+    fig = plt.figure(figsize=(7.2, 3.9) if three else (4.8, 4.4))
     if three:
         a1 = axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
                     "tendon velocities $S_s$")
         polytope_3d(a1, Ss, COLORS[0], vertex_labels=ss_labels)
     a2 = fig.add_subplot(122 if three else 111)
     polygon_2d(a2, Sv, COLORS[2], vertex_labels=sv_labels)
-    circle_2d(a2, Sv.v_a, f"$v_a$ = {Sv.v_a:.4g} {unit}", color=COLORS[1])
+    circle_2d(a2, Sv.v_a, None, color=COLORS[1])
     a2.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
     a2.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
-    a2.set_title("fingertip velocities $S_v$")
-    a2.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
-    fig.subplots_adjust(left=0.02 if three else 0.16, right=0.97, bottom=0.2, top=0.92, wspace=0.4)
+    # v_a in the title, as in the 3-D figure: a legend below a flat polygon's short
+    # axes would sit on the x label.
+    a2.set_title(f"fingertip velocities $S_v$, circle $v_a$ = {Sv.v_a:.4g}")
+    fig.subplots_adjust(left=0.02 if three else 0.16, right=0.97, bottom=0.12, top=0.92, wspace=0.4)
     return fig
 
 

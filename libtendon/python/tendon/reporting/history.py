@@ -163,7 +163,9 @@ def trend_figure(runs: Sequence[dict[str, Any]]) -> Any:
     from .figures import COLORS, STYLES
 
     x = list(range(1, len(runs) + 1))
-    fig, axes = plt.subplots(1, 3, figsize=(9.6, 2.9))
+    # The page's width (7 in), so the 8 pt legends print at 8 pt; the designs'
+    # legend goes below the panels, where it has room for long names.
+    fig, axes = plt.subplots(1, 3, figsize=(7.0, 3.1), layout="constrained")
     axes[0].plot(x, [r.get("failed", 0) for r in runs], "o-", color=COLORS[1])
     axes[0].set(title="failed checks", xlabel="run", ylabel="checks")
     stages = sorted({s for r in runs for s in r.get("seconds", {})})
@@ -172,7 +174,7 @@ def trend_figure(runs: Sequence[dict[str, Any]]) -> Any:
                      ls=STYLES[i % 4], color=COLORS[i % len(COLORS)], label=s)
     axes[1].set(title="render stages", xlabel="run", ylabel="seconds")
     if stages:
-        axes[1].legend()
+        axes[1].legend(fontsize=8)
     designs = sorted({d for r in runs for d in r.get("values", {})})
     for i, d in enumerate(designs):
         series = [r.get("values", {}).get(d, {}).get("v_a") for r in runs]
@@ -181,10 +183,10 @@ def trend_figure(runs: Sequence[dict[str, Any]]) -> Any:
         axes[2].plot(x, rel, marker="o", ls=STYLES[i % 4], color=COLORS[i % len(COLORS)], label=d)
     axes[2].set(title="v_a / first run − 1", xlabel="run")
     if designs:
-        axes[2].legend(fontsize=6)
+        fig.legend(*axes[2].get_legend_handles_labels(), loc="outside lower center",
+                   ncol=min(3, len(designs)), fontsize=8, frameon=False)
     for ax in axes:
         ax.set_xticks(x if len(x) <= 12 else x[:: max(1, len(x) // 10)])
-    fig.tight_layout()
     return fig
 
 

@@ -130,6 +130,11 @@ def side_by_side(*tables: HTML) -> HTML:
     return HTML('<div class="table-row">' + "".join(t.data for t in tables) + "</div>")
 
 
+def keep_together(*parts: str) -> HTML:
+    """HTML pieces (a heading, its paragraph, a figure) printed on one page."""
+    return HTML('<div class="keep-together">' + "".join(parts) + "</div>")
+
+
 class Raw:
     """A table cell holding HTML markup."""
 
@@ -210,5 +215,5 @@ def verdict_badge(ok: bool, yes: str = "PASS", no: str = "FAIL") -> Raw:
 
 
 __all__ = ["num", "vec", "isotropy_criterion", "isotropy_c_wording", "linear_combination", "design_name", "speed_limits", "latex_matrix", "md", "table", "Raw", "sub", "matrix_table",
-           "vertex_table", "facet_table", "side_by_side",
+           "vertex_table", "facet_table", "side_by_side", "keep_together",
            "comparison_table", "check_table", "verdict_badge"]
