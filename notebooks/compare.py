@@ -73,13 +73,14 @@ T.table(["design"] + [h for h, _ in C.VELOCITY_COLUMNS], C.table_rows(rows, C.VE
 force = C.force_rows(rows)
 out = None
 if force:
-    out = T.table(["design"] + [h for h, _ in C.FORCE_COLUMNS], force,
+    out = T.table(["design", *C.FORCE_COLUMNS], force,
                   caption="Table 4. Force capability at the working configuration, for the designs "
                           "with tension limits: f_a, the fingertip force reachable in every "
                           "direction (radius of the largest ball inside the force polytope F), "
                           "f_max, the largest fingertip force, the capacity margin (the smallest signed "
                           "distance from the origin to a facet plane of F), whether the origin lies "
-                          "inside F, and F's vertices and facets.", css="wrap")
+                          "inside F, whether F is bounded (or empty), and F's vertices and facets. A "
+                          "dash: the design has no tension limits.", css="force")
 out
 
 

@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -13,7 +17,7 @@ from tendon.reporting import compare as C
 from tendon.reporting import figures as F
 from tendon.reporting import design as load_design
 
-from test_reports import figures_wider_than_the_page, tendon_cli
+from test_reports import ENV, ROOT, figures_wider_than_the_page, tendon_cli
 from test_review_shapes import scipy_velocity_polytope
 
 NAMES = ("paper_example2", "finger4", "uncontrollable")
@@ -134,6 +138,47 @@ def test_force_measures_join_the_table_when_a_design_has_tension_limits(monkeypa
     rows = [C.summary(load_design(n), n) for n in names]
     assert rows[0].force is None and rows[1].force == FORCE
     table = C.force_rows(rows)
-    assert table[0][:2] == ["paper_example2", "no tension limits"]
-    assert table[1] == ["finger4", "1.9092", "2.7000", "0.5", "yes", "8", "6", "yes", "no", "N"]
+    assert table[0] == ["paper_example2"] + ["–"] * len(C.FORCE_COLUMNS)
+    assert table[1] == ["finger4", "1.9092 N", "2.7000 N", "0.5", "yes", "bounded", "8", "6"]
     assert len(table[1]) == 1 + len(C.FORCE_COLUMNS)
+    unbounded = dataclasses.replace(rows[1], force=dict(FORCE, f_max="inf", bounded=False))
+    assert C.force_rows([unbounded])[0][2:6] == ["inf N", "0.5", "yes", "unbounded"]
+
+
+SITECUSTOMIZE = '''
+import json, os
+import tendon.analysis as _analysis
+
+_real = _analysis.analyze
+_forces = json.loads(os.environ["TENDON_TEST_FORCE"])
+
+
+def analyze(design):
+    r = _real(design)
+    if design.name in _forces:
+        r["force"] = _forces[design.name]
+    return r
+
+
+_analysis.analyze = analyze
+'''
+
+
+def test_compare_report_gains_the_force_table_when_analyze_gives_a_force_entry(tmp_path):
+    """End to end: the report's kernel sees an analyze() whose "force" entry is
+    hand-built (a sitecustomize on PYTHONPATH wraps it) for one design."""
+    (tmp_path / "sitecustomize.py").write_text(SITECUSTOMIZE)
+    env = dict(ENV, PYTHONPATH=str(tmp_path),
+               TENDON_TEST_FORCE=json.dumps({load_design("finger4").name: FORCE}))
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, "-m", "tendon.cli", "report", "compare", "paper_example2",
+                           "finger4", "--out", str(out), "--no-pdf"], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    html = (out / "compare.html").read_text()
+    assert "Table 4. Force capability" in html and "Table 5. Ranking" in html
+    force = re.search(r"Table 4\. Force capability.*?</table>", html, re.S).group(0)
+    cells = [re.sub("<[^>]+>", "", c) for c in re.findall(r"<td>(.*?)</td>", force, re.S)]
+    assert cells[:2] == ["paper_example2", "–"]
+    assert cells[len(C.FORCE_COLUMNS) + 1:] == ["finger4", "1.9092 N", "2.7000 N", "0.5", "yes", "bounded",
+                                                "8", "6"]

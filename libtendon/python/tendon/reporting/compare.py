@@ -81,27 +81,31 @@ VELOCITY_COLUMNS = (("v_a", "v_a"), ("v_max", "v_max"), ("ellipsoid condition", 
 COLUMNS = STRUCTURE_COLUMNS + VELOCITY_COLUMNS
 
 
-#: (column header, key of the ``"force"`` entry of :func:`tendon.analyze`) of
-#: the force table, shown when any compared design has tension limits.
-FORCE_COLUMNS = (("f_a", "f_a"), ("f_max", "f_max"), ("capacity margin", "capacity_margin"),
-                 ("origin inside F", "origin"), ("F vertices", "n_vertices"),
-                 ("F facets", "n_facets"), ("bounded", "bounded"), ("empty", "empty"),
-                 ("force unit", "unit"))
+#: Column headers of the force table, shown when any compared design has
+#: tension limits (what :func:`force_rows` puts in each row after the name).
+FORCE_COLUMNS = ("f_a", "f_max", "capacity margin", "origin inside F", "F", "F vertices", "F facets")
+
+
+def _force_cells(f: dict) -> list[str]:
+    """One design's ``analyze(design)["force"]`` as the cells of :data:`FORCE_COLUMNS`;
+    forces with their unit (designs may differ), "inf" for an unbounded f_max."""
+    unit = f.get("unit", "")
+
+    def force(x: Any) -> str:
+        return "–" if x is None else (f"{x:.4f} {unit}" if isinstance(x, float) else f"{x} {unit}")
+
+    state = "empty" if f.get("empty") else ("bounded" if f.get("bounded") else "unbounded")
+    return [force(f.get("f_a")), force(f.get("f_max")), _fmt(f.get("capacity_margin")),
+            _fmt(f.get("origin")), state, _fmt(f.get("n_vertices")), _fmt(f.get("n_facets"))]
 
 
 def force_rows(summaries: Sequence[Summary]) -> list[list[str]] | None:
     """One row per design of its force measures (:data:`FORCE_COLUMNS`); a
-    design without tension limits says so. None when no design has them."""
+    design without tension limits has dashes. None when no design has them."""
     if not any(s.force for s in summaries):
         return None
-    out = []
-    for s in summaries:
-        if not s.force:
-            out.append([s.name, "no tension limits"] + [""] * (len(FORCE_COLUMNS) - 1))
-            continue
-        out.append([s.name] + [_fmt(s.force.get(key), "v_a" if key in ("f_a", "f_max") else key)
-                               for _, key in FORCE_COLUMNS])
-    return out
+    return [[s.name] + (_force_cells(s.force) if s.force else ["–"] * len(FORCE_COLUMNS))
+            for s in summaries]
 
 
 def table_rows(summaries: Sequence[Summary], columns: Sequence[tuple[str, str]] = COLUMNS,
