@@ -172,3 +172,30 @@ def test_planar_3r_figure_labels_do_not_overlap(planar_review):
     labels = {t.get_text() for ax in fig.axes for t in ax.texts}
     assert {f"p{i + 1}" for i in range(len(Sv.vertices))} <= labels  # a roomy polygon: every vertex
     F.plt.close(fig)
+
+
+def test_planar_figure_without_S_s_when_it_has_more_than_three_dimensions(tmp_path):
+    """A planar 4R finger (d = 2 < n = 4): S_s is 4-D, so the figure is S_v alone,
+    its v_a (in the title) that of scipy's S_v."""
+    f = tmp_path / "planar4r.yaml"
+    f.write_text(PLANAR_3R.replace("lengths: [40, 30, 20]", "lengths: [40, 30, 20, 15]")
+                 .replace("q: [30, 45, 30]", "q: [20, 30, 30, 20]")
+                 .replace("""  - [6, 0, 0]
+  - [-5, 4, 0]
+  - [-5, -4, 3]
+  - [-5, -4, -3]""", """  - [6, 0, 0, 0]
+  - [-4, 7, 0, 0]
+  - [-4, -5, 5, 0]
+  - [-4, -5, -4, 4]
+  - [-4, -5, -4, -4]""").replace("s_max: [40, 40, 40, 40]", "s_max: [40, 40, 40, 40, 40]")
+                 .replace("lower: [0, 0, 0]", "lower: [0, 0, 0, 0]").replace("upper: [90, 100, 80]",
+                                                                          "upper: [90, 90, 90, 80]"))
+    d = load_design(f)
+    J = tendon.jacobian(d.kinematics, d.q)
+    assert J.shape == (2, 4)
+    V, va = scipy_velocity_polytope(d.A, J, d.s_max)
+    Sv = tendon.velocity_polytope(d.A, J, d.s_max)
+    fig = F.velocity_polytopes_figure_planar(None, Sv, "mm/s", None, [f"p{i + 1}" for i in range(len(V))])
+    assert len(fig.axes) == 1 and f"$v_a$ = {va:.4g}" in fig.axes[0].get_title()
+    assert not _overlapping_texts(fig)
+    F.plt.close(fig)
