@@ -11,6 +11,7 @@ import numpy as np
 from .design_file import Design
 from .ellipsoid import isotropy, velocity_ellipsoid
 from .errors import TendonError
+from .force import ForcePolytope, force_polytope
 from .kinematics import Model
 from .polytope import Polytope, tendon_polytope, velocity_polytope
 from .structure import coordination, structure_report
@@ -29,6 +30,28 @@ def _num(x: float) -> float | str:
     return "inf" if math.isinf(x) else float(x)
 
 
+def _signed(x: float) -> float | str:
+    """JSON has no infinity: +-inf become the strings "inf" and "-inf"."""
+    return ("inf" if x > 0 else "-inf") if math.isinf(x) else float(x)
+
+
+def force_dict(F: ForcePolytope, unit: str, t_max: np.ndarray,
+               t_min: np.ndarray | None) -> dict[str, Any]:
+    """The ``"force"`` entry of :func:`analyze`: the summary keys first, then
+    the vertices (with their tensions) and facets for the review tables."""
+    return {
+        "f_a": _signed(F.f_a), "f_max": _signed(F.f_max), "capacity_margin": _signed(F.capacity_margin),
+        "origin": F.origin, "n_vertices": int(len(F.vertices)), "n_facets": int(len(F.offsets)),
+        "bounded": F.bounded, "empty": F.empty, "unit": unit,
+        "t_min": (np.zeros_like(t_max) if t_min is None else t_min).tolist(),
+        "t_max": t_max.tolist(), "flat": F.flat,
+        "vertices": F.vertices.tolist(), "tensions": F.tensions.tolist(),
+        "facets": [{"normal": F.normals[f].tolist(), "offset": float(F.offsets[f]),
+                    "vertices": [int(i) for i in F.facet_vertices[f]]}
+                   for f in range(len(F.offsets))],
+    }
+
+
 def polytope_dict(P: Polytope) -> dict[str, Any]:
     return {
         "vertices": P.vertices.tolist(),
@@ -40,6 +63,29 @@ def polytope_dict(P: Polytope) -> dict[str, Any]:
         "v_a": P.inscribed_radius,
         "v_max": P.max_speed,
     }
+
+
+def _velocity_and_force(design: Design, J: np.ndarray) -> dict[str, Any]:
+    """The entries of :func:`analyze` that need rank A = n: B, the ellipsoid,
+    isotropy, S_s, S_v and, with tension limits, the force polytope."""
+    out: dict[str, Any] = {}
+    B = coordination(design.A, design.independent)
+    ell = velocity_ellipsoid(design.A, J)
+    iso = isotropy(design.A, J)
+    Ss = tendon_polytope(design.A, design.s_max, design.s_min, design.independent)
+    Sv = velocity_polytope(design.A, J, design.s_max, design.s_min)
+    out["coordination"] = {"independent": list(B.independent), "dependent": list(B.dependent),
+                           "B": np.asarray(B).tolist()}
+    out["ellipsoid"] = {"radii": ell.radii.tolist(), "axes": ell.axes.tolist(),
+                        "volume": ell.volume, "condition": _num(ell.condition), "rank": ell.rank}
+    out["isotropy"] = {"isotropic": iso.isotropic, "c": iso.c, "residual": iso.residual,
+                       "tol": iso.tol}
+    out["tendon_polytope"] = dict(polytope_dict(Ss), independent=list(Ss.independent))
+    out["velocity_polytope"] = polytope_dict(Sv)
+    if design.has_tension_limits:
+        F = force_polytope(design.A, J, design.t_max, design.t_min)
+        out["force"] = force_dict(F, design.tension_unit, design.t_max, design.t_min)
+    return out
 
 
 def analyze(design: Design) -> dict[str, Any]:
@@ -61,7 +107,12 @@ def analyze(design: Design) -> dict[str, Any]:
         ``configuration`` (unit and q as in the file), ``tip``, ``jacobian``,
         ``structure``; and either ``skipped`` (rank A < n) or ``coordination``,
         ``ellipsoid``, ``isotropy``, ``tendon_polytope``, ``velocity_polytope``
-        (vertices, facets, ``v_a``, ``v_max``, ...). Indices are 0-based.
+        (vertices, facets, ``v_a``, ``v_max``, ...); when the design has
+        tension limits also ``force``: ``f_a``, ``f_max``, ``capacity_margin``,
+        ``origin`` ('interior'|'boundary'|'exterior'), ``n_vertices``,
+        ``n_facets``, ``bounded``, ``empty``, ``unit`` (the tension unit), and
+        ``t_min``, ``t_max``, ``flat``, ``vertices``, ``tensions``, ``facets``
+        (infinities as the strings "inf"/"-inf"). Indices are 0-based.
 
     Raises
     ------
@@ -108,19 +159,7 @@ def analyze(design: Design) -> dict[str, Any]:
     if rep.rank < design.A.shape[1]:
         out["skipped"] = "rank(A) < n: no coordination relation, ellipsoid or polytopes exist"
         return out
-    B = coordination(design.A, design.independent)
-    ell = velocity_ellipsoid(design.A, J)
-    iso = isotropy(design.A, J)
-    Ss = tendon_polytope(design.A, design.s_max, design.s_min, design.independent)
-    Sv = velocity_polytope(design.A, J, design.s_max, design.s_min)
-    out["coordination"] = {"independent": list(B.independent), "dependent": list(B.dependent),
-                           "B": np.asarray(B).tolist()}
-    out["ellipsoid"] = {"radii": ell.radii.tolist(), "axes": ell.axes.tolist(),
-                        "volume": ell.volume, "condition": _num(ell.condition), "rank": ell.rank}
-    out["isotropy"] = {"isotropic": iso.isotropic, "c": iso.c, "residual": iso.residual,
-                       "tol": iso.tol}
-    out["tendon_polytope"] = dict(polytope_dict(Ss), independent=list(Ss.independent))
-    out["velocity_polytope"] = polytope_dict(Sv)
+    out.update(_velocity_and_force(design, J))
     return out
 
 
@@ -173,7 +212,31 @@ def format_text(r: dict[str, Any]) -> str:
     v = r["velocity_polytope"]
     lines += ["", f"Dexterous manipulating velocity v_a (eq. 17) = {v['v_a']:.6f} {speed}",
               f"Largest fingertip speed v_max            = {v['v_max']:.6f} {speed}"]
+    if "force" in r:
+        lines += _force_lines(r["force"])
     return "\n".join(lines)
 
 
-__all__ = ["analyze", "format_text", "polytope_dict", "TendonError"]
+def _quantity(x: float | str, unit: str) -> str:
+    return f"{x} {unit}" if isinstance(x, str) else f"{x:.6f} {unit}"
+
+
+def _force_lines(f: dict[str, Any]) -> list[str]:
+    """The force section of format_text: F's shape, its vertices with their
+    tensions, and the force measures (docs/force.md)."""
+    u = f["unit"]
+    shape = ("EMPTY (no tensions within the limits balance any tip force)" if f["empty"]
+             else "UNBOUNDED (singular configuration)" if not f["bounded"]
+             else f"{f['n_vertices']} vertices, {f['n_facets']} facets"
+             + (" - FLAT" if f["flat"] else ""))
+    lines = ["", f"Force polytope F, tensions {_fmt_vec(f['t_min'], 2)} .. "
+                 f"{_fmt_vec(f['t_max'], 2)} {u}: {shape}"]
+    for i, (v, t) in enumerate(zip(f["vertices"], f["tensions"])):
+        lines.append(f"  {'f' + str(i + 1):<4s}{_fmt_vec(v)} {u}   t = {_fmt_vec(t, 3)}")
+    lines += [f"Origin of F: {f['origin']}; capacity margin = {_quantity(f['capacity_margin'], u)}",
+              f"Dexterous force f_a     = {_quantity(f['f_a'], u)}",
+              f"Largest tip force f_max = {_quantity(f['f_max'], u)}"]
+    return lines
+
+
+__all__ = ["analyze", "force_dict", "format_text", "polytope_dict", "TendonError"]

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .errors import TendonError, warn
+from .errors import Status, TendonError, warn
 from .kinematics import KinematicsSpec
 
 _UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
@@ -80,7 +80,7 @@ def _unique_json_object(pairs: list) -> dict:
 _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique)
 
 TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
-            "limits", "independent", "joint_limits"}
+            "limits", "independent", "joint_limits", "tension_limits"}
 
 
 @dataclass(frozen=True)
@@ -100,6 +100,14 @@ class Design:
     time_unit: str
     source: str
     raw: dict
+    t_max: np.ndarray | None = None  #: largest tendon tensions [tension_unit], if given
+    t_min: np.ndarray | None = None  #: smallest tendon tensions (None: 0)
+    tension_unit: str | None = None  #: e.g. "N"; None when the design has no tension limits
+
+    @property
+    def has_tension_limits(self) -> bool:
+        """Whether the design gives tension limits, so the force side can be analysed."""
+        return self.t_max is not None
 
     @property
     def speed_unit(self) -> str:
@@ -123,8 +131,8 @@ class _Reader:
     def __init__(self, source: str) -> None:
         self.source = source
 
-    def fail(self, key: str, problem: str) -> TendonError:
-        return TendonError(f"{self.source}: key '{key}': {problem}")
+    def fail(self, key: str, problem: str, code: int = Status.INVALID_ARGUMENT) -> TendonError:
+        return TendonError(f"{self.source}: key '{key}': {problem}", code)
 
     def number(self, x: Any, key: str) -> float:
         if isinstance(x, bool):
@@ -280,6 +288,39 @@ def _independent(r: _Reader, ind: Any, n: int, m: int) -> tuple[int, ...]:
     return tuple(ind)
 
 
+def _tensions(r: _Reader, x: Any, key: str, m: int) -> np.ndarray:
+    """m tensions: a list of m numbers, or one number for every tendon."""
+    if isinstance(x, list):
+        return r.vector(x, key, m)
+    if isinstance(x, bool) or not isinstance(x, (int, float, str)):
+        raise r.fail(key, f"expected a number (for every tendon) or a list of {m} numbers, "
+                          f"got {_short(x)}")
+    return np.full(m, r.number(x, key))
+
+
+def _tension_limits(r: _Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray | None, str]:
+    """(t_max, t_min, unit) of the ``tension_limits`` section, checked as the C
+    API checks them (0 <= t_min < t_max, status LIMITS) so the message names
+    the file and the key."""
+    tl = r.mapping(x, "tension_limits", {"unit", "t_max"}, {"t_min"})
+    unit = r.text(tl["unit"], "tension_limits.unit")
+    t_max = _tensions(r, tl["t_max"], "tension_limits.t_max", m)
+    t_min = _tensions(r, tl["t_min"], "tension_limits.t_min", m) if "t_min" in tl else None
+    lo = np.zeros(m) if t_min is None else t_min
+    scalar = {k: not isinstance(tl.get(k), list) for k in ("t_min", "t_max")}
+    for i in range(m):
+        at = {k: k if scalar[k] else f"{k}[{i}]" for k in scalar}
+        if lo[i] < 0:
+            raise r.fail(f"tension_limits.{at['t_min']}", f"{lo[i]:g} {unit} must be >= 0 "
+                         "(tendons only pull)", Status.LIMITS)
+        if not lo[i] < t_max[i]:
+            lower = (f"tension_limits.{at['t_min']} = {lo[i]:g}" if t_min is not None
+                     else "t_min (0 when not given)")
+            raise r.fail(f"tension_limits.{at['t_max']}", f"{t_max[i]:g} {unit} must be above "
+                         f"{lower}", Status.LIMITS)
+    return t_max, t_min, unit
+
+
 def _joint_limits(r: _Reader, x: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
     """(q_min, q_max) [rad] of the ``joint_limits`` section, each lower below its upper."""
     jl = r.mapping(x, "joint_limits", {"unit", "lower", "upper"}, set())
@@ -332,6 +373,8 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
     if q_min is not None:
         _warn_outside_joint_limits(source, q, q_min, q_max, d["configuration"]["unit"])
 
+    t_max, t_min, t_unit = (_tension_limits(r, d["tension_limits"], m) if "tension_limits" in d
+                            else (None, None, None))
     units = r.mapping(d.get("units", {}), "units", set(), {"length", "time"})
     name = d.get("name", Path(source).stem)
     if not isinstance(name, str):
@@ -341,7 +384,7 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
     return Design(name=name, kinematics=spec, q=q, A=A, s_max=s_max, s_min=s_min,
                   independent=independent, q_min=q_min, q_max=q_max,
                   length_unit=length_unit, time_unit=time_unit,
-                  source=source, raw=d)
+                  source=source, raw=d, t_max=t_max, t_min=t_min, tension_unit=t_unit)
 
 
 def read_document(path: str | Path, what: str = "design file") -> Any:
@@ -399,8 +442,9 @@ def load_design(path_or_name: str | Path) -> Design:
         ``.A`` (m x n), ``.kinematics`` (a :data:`KinematicsSpec`, DH angles in
         rad), ``.q`` [rad], ``.s_max``, ``.s_min`` (None: ``-s_max``),
         ``.independent`` (0-based tendon indices or None), ``.q_min``/``.q_max``
-        (joint limits [rad] or None), ``.length_unit``, ``.time_unit``,
-        ``.name``, ``.source`` (the path read).
+        (joint limits [rad] or None), ``.t_max``/``.t_min``/``.tension_unit``
+        (tension limits, or None; ``t_min`` None means 0), ``.length_unit``,
+        ``.time_unit``, ``.name``, ``.source`` (the path read).
 
     Raises
     ------
@@ -409,7 +453,8 @@ def load_design(path_or_name: str | Path) -> Design:
         empty or syntactically invalid file (with the line); a duplicate, unknown
         (with the key it resembles) or missing key; a bad value, named by file
         and key (e.g. ``limits.s_max[0]``), such as a joint-count mismatch or
-        speed limits that do not contain 0.
+        speed limits that do not contain 0; tension limits outside
+        ``0 <= t_min < t_max`` have ``.code`` ``Status.LIMITS``.
 
     Warns
     -----

@@ -2,6 +2,8 @@
 # joints 2-3 flexion) driven by 4 tendons, at theta = (90, 45, 135) deg.
 # The structure matrix is the digest's reconstruction, which reproduces the
 # twelve vertices of figure 6; tendon limits s_i0 = 2 (i = 1..3), s_40 = 4.
+# Tensions 1..10 N on every tendon (not in the paper; libtendon/docs/force.md
+# derives the force polytope in closed form).
 name: "Paper example 2, spatial 3-DOF finger"
 units: {length: mm, time: s}
 kinematics:
@@ -17,3 +19,4 @@ limits:
   s_max: [2, 2, 2, 4]
 independent: [0, 1, 2]
 joint_limits: {unit: deg, lower: [45, 10, 30], upper: [135, 80, 150]}
+tension_limits: {unit: N, t_min: 1, t_max: 10}
