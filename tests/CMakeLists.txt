@@ -6,6 +6,7 @@ add_executable(tendon_tests
   cpp/test_ellipsoid.cpp
   cpp/test_polytope.cpp
   cpp/test_force.cpp
+  cpp/test_force_map.cpp
   cpp/test_errors.cpp
   cpp/test_hardening.cpp
   cpp/test_map.cpp

@@ -36,20 +36,6 @@ using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMa
                             kMaxJoints>;
 using SmallVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
 
-// Zonotope Z = A^T [lo, hi] as { tau : N tau <= b }, unit rows.
-struct ZonoH {
-    RowMat N;
-    std::vector<double> b;
-    double scale = 0.0;  // sum_i |a_i| max(|lo_i|, |hi_i|): the torque scale
-    void add(const double *nu, int n, double h) {
-        const int k = int(b.size());
-        if (k == N.rows()) N.conservativeResize(std::max(8, 2 * k), n);
-        for (int c = 0; c < n; ++c) N(k, c) = nu[c];
-        b.push_back(h);
-    }
-    int rows() const { return int(b.size()); }
-};
-
 // Determinant, written out up to 3 x 3 (every finger up to 4 joints).
 double small_det(const Small &M) {
     switch (M.rows()) {
@@ -411,23 +397,25 @@ struct OriginInfo {
     bool empty = false; // a zero row with b_k < 0: J^T f never meets Z
 };
 
-OriginInfo origin_info(const ZonoH &Z, const CMap &J, const tendon_settings &st) {
+// g: scratch of Z.rows() doubles (the caller's, so maps allocate nothing).
+OriginInfo origin_info(const ZonoH &Z, const CMap &J, const tendon_settings &st, double *g) {
     OriginInfo o;
     const double rank_tol = st.rank_tol, tol = st.vertex_tol * Z.scale;
     // |J N_k^T| on J scaled by a power of two (exact): the squares of a J of
     // 1e-200 underflowed to 0 and every row looked constraint-free (f_a inf).
     const double jmax = J.size() ? J.cwiseAbs().maxCoeff() : 0.0;
     const Pow2 down(jmax > 0.0 ? -std::ilogb(jmax) : 0), up(jmax > 0.0 ? std::ilogb(jmax) : 0);
-    std::vector<double> g(Z.rows());
+    // Rows come in pairs (nu, -nu) and negation is exact, so |J N_k^T| of the
+    // pair's second row is the first's, bit for bit: computed once (maps).
     double gmax = 0.0;
-    for (int k = 0; k < Z.rows(); ++k) {
+    for (int k = 0; k < Z.rows(); k += 2) {
         double sum = 0.0;
         for (int r = 0; r < J.rows(); ++r) {
             double x = 0.0;
             for (int c = 0; c < J.cols(); ++c) x += down(J(r, c)) * Z.N(k, c);
             sum += x * x;
         }
-        g[k] = std::sqrt(sum);
+        g[k] = g[k + 1] = std::sqrt(sum);
         gmax = std::max(gmax, g[k]);
     }
     double bmin = kInf;
@@ -574,6 +562,14 @@ void singular_case(const CMap &J, const ZonoH &Z, int r, const tendon_settings &
     F.capacity_margin = margin;
 }
 
+void require_force_exponent(int k) {
+    if (k < -1000 || k > 1000)
+        fail(TENDON_E_NUMERICAL,
+             format("force polytope: the force scale max|A| max(t_max) / max|J| = 2^%d is outside "
+                    "the double range; express A, J or the tension limits in other units",
+                    k));
+}
+
 // F(A, J, [lo, hi]) = 2^(ea + et - ej) F(A 2^-ea, J 2^-ej, [lo, hi] 2^-et),
 // with tensions 2^et: exact in binary, and on unit-size data no row norm,
 // support value or cofactor under- or overflows (an A of 1e-170 squares to
@@ -589,14 +585,7 @@ struct UnitScaled {
     // Forces of the unit problem are of order one: beyond 2^+-1000 the
     // caller's forces leave the normal double range (a tension of 1e-300 N
     // through a J of 1e180 gives 1e-480 N, which rounds to zero).
-    void require_representable() const {
-        const int k = force_exponent();
-        if (k < -1000 || k > 1000)
-            fail(TENDON_E_NUMERICAL,
-                 format("force polytope: the force scale max|A| max(t_max) / max|J| = 2^%d is outside "
-                        "the double range; express A, J or the tension limits in other units",
-                        k));
-    }
+    void require_representable() const { require_force_exponent(force_exponent()); }
     CMap Am() const { return CMap(A.data(), A.rows(), A.cols()); }
     CMap Jm() const { return CMap(J.data(), J.rows(), J.cols()); }
     int force_exponent() const { return ea + et - ej; }
@@ -629,7 +618,8 @@ ForcePolytope unit_force_polytope(const CMap &A, const CMap &J, const Vec &lo, c
     const ZonoH Z = zonotope_facets(A, lo, hi, st);
     ForcePolytope F;
     F.dim = d;
-    const OriginInfo o = origin_info(Z, J, st);
+    std::vector<double> g(Z.rows());
+    const OriginInfo o = origin_info(Z, J, st, g.data());
     F.origin = o.origin;
     F.inscribed_radius = o.f_a;
     const int r = jacobian_rank(J, st);
@@ -658,21 +648,48 @@ ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const 
     return F;
 }
 
+// f_a as two halves, the design's (once) and the configuration's (per J),
+// so a map and a single call run the same operations: A and the limits are
+// scaled by 2^-ea and 2^-et, J by 2^-ej, exactly as UnitScaled does.
+ForceDesign force_design(const CMap &A, const Vec &lo, const Vec &hi, const tendon_settings &st) {
+    require_supported_joints(A);
+    ForceDesign D;
+    D.ea = pow2_exponent(A);
+    D.et = pow2_exponent(hi.transpose());
+    const RowMat As = A.unaryExpr(Pow2(-D.ea));
+    const Vec los = lo.unaryExpr(Pow2(-D.et)), his = hi.unaryExpr(Pow2(-D.et));
+    D.Z = zonotope_facets(CMap(As.data(), As.rows(), As.cols()), los, his, st);
+    return D;
+}
+
+int force_design_work_size(const ForceDesign &D, int d, int n) { return d * n + D.Z.rows(); }
+
+double dexterous_force_at(const ForceDesign &D, const CMap &J, const tendon_settings &st,
+                          double *work, int *origin) {
+    const int d = int(J.rows()), n = int(J.cols());
+    const int ej = pow2_exponent(J);
+    require_force_exponent(D.ea + D.et - ej);
+    const Pow2 down(-ej);
+    double *Js = work;
+    for (int e = 0; e < d * n; ++e) Js[e] = down(J.data()[e]);
+    const OriginInfo o = origin_info(D.Z, CMap(Js, d, n), st, work + d * n);
+    if (origin) *origin = o.origin;
+    return force_in_units(o.f_a, Pow2(D.ea + D.et - ej));
+}
+
 double dexterous_force(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                        const tendon_settings &st, int *origin) {
     require_supported_joints(A);
-    const UnitScaled u(A, J, lo, hi);
-    u.require_representable();
-    const ZonoH Z = zonotope_facets(u.Am(), u.lo, u.hi, st);
-    const OriginInfo o = origin_info(Z, u.Jm(), st);
-    if (origin) *origin = o.origin;
-    return force_in_units(o.f_a, Pow2(u.force_exponent()));
+    // The force scale is refused before the zonotope is built, as force_polytope does.
+    require_force_exponent(pow2_exponent(A) + pow2_exponent(hi.transpose()) - pow2_exponent(J));
+    const ForceDesign D = force_design(A, lo, hi, st);
+    std::vector<double> work(force_design_work_size(D, int(J.rows()), int(J.cols())));
+    return dexterous_force_at(D, J, st, work.data(), origin);
 }
 
 }  // namespace tendon
 
 namespace tendon {
-namespace {
 
 // Tension limits: t_min NULL = 0; 0 <= t_min < t_max, finite.
 void read_tension_limits(int m, const double *t_min, const double *t_max, Vec &lo, Vec &hi) {
@@ -692,6 +709,8 @@ void read_tension_limits(int m, const double *t_min, const double *t_max, Vec &l
                  format("tension limit t_min[%d] = %g must be < t_max[%d] = %g", i, lo[i], i, hi[i]));
     }
 }
+
+namespace {
 
 void write_force_counts(const ForcePolytope &F, int m, tendon_force_set *out) {
     int inc = 0;

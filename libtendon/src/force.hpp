@@ -4,7 +4,25 @@
 
 #include "common.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace tendon {
+
+// Zonotope Z = A^T [lo, hi] as { tau : N tau <= b }, unit rows, in pairs
+// (nu, -nu).
+struct ZonoH {
+    RowMat N;
+    std::vector<double> b;
+    double scale = 0.0;  // sum_i |a_i| max(|lo_i|, |hi_i|): the torque scale
+    void add(const double *nu, int n, double h) {
+        const int k = int(b.size());
+        if (k == N.rows()) N.conservativeResize(std::max(8, 2 * k), n);
+        for (int c = 0; c < n; ++c) N(k, c) = nu[c];
+        b.push_back(h);
+    }
+    int rows() const { return int(b.size()); }
+};
 
 struct ForcePolytope {
     int dim = 0, affine_dim = 0;
@@ -25,5 +43,22 @@ ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const 
 // Z = A^T [lo, hi]; *origin (optional) set to the origin's TENDON_ORIGIN_*.
 double dexterous_force(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                        const tendon_settings &st, int *origin);
+
+// The design-fixed half of dexterous_force, for maps: Z's facets on A and the
+// limits scaled by 2^-ea and 2^-et (exact).
+struct ForceDesign {
+    int ea = 0, et = 0;
+    ZonoH Z;
+};
+ForceDesign force_design(const CMap &A, const Vec &lo, const Vec &hi, const tendon_settings &st);
+// Tension limits of the C API: t_min NULL = 0; 0 <= t_min < t_max, finite
+// (TENDON_E_LIMITS naming the index otherwise).
+void read_tension_limits(int m, const double *t_min, const double *t_max, Vec &lo, Vec &hi);
+// Doubles of scratch dexterous_force_at needs for a d x n J.
+int force_design_work_size(const ForceDesign &D, int d, int n);
+// dexterous_force at one J with D built once: the same operations, so the
+// same bits; allocates nothing (work: force_design_work_size doubles).
+double dexterous_force_at(const ForceDesign &D, const CMap &J, const tendon_settings &st,
+                          double *work, int *origin);
 
 }  // namespace tendon

@@ -11,6 +11,7 @@
 
 #include "dense.hpp"
 #include "ellipsoid.hpp"
+#include "force.hpp"
 #include "kinematics.hpp"
 #include "polytope.hpp"
 #include "redundant.hpp"
@@ -179,6 +180,76 @@ void run_range(const MapJob &job, long begin, long end) {
     }
 }
 
+// The checks every map runs before its design data: kinematics, A, k, Q, threads.
+void check_map_inputs(const tendon_kinematics *kin, int m, const double *A, int k, const double *Q,
+                      int threads) {
+    check_kinematics(kin);
+    const int n = kin->n_joints, d = task_dim(*kin);
+    require_dims(m, n);
+    // d <= n as in every per-configuration call: a planar chain of 1
+    // joint or a DH chain of 1-2 joints (d > n) has fewer singular values
+    // than the ellipsoid and isotropy measures read.
+    require_task_dim(d, n);
+    require_ptr(A, "A");
+    require_finite(A, m * n, "A", n);
+    if (k < 0) fail(TENDON_E_DIMENSION, format("number of configurations k = %d must be >= 0", k));
+    if (threads < 0 || threads > 256)
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("threads = %d must be in 0..256 (0 = one per hardware core)", threads));
+    if (k > std::numeric_limits<int>::max() / n)
+        fail(TENDON_E_DIMENSION, format("k = %d configurations of %d joints exceed the int range", k, n));
+    if (k > 0) require_ptr(Q, "Q");
+    if (k > 0) require_finite(Q, k * n, "Q", n);
+}
+
+// Configurations [0, k) in contiguous chunks on the requested threads (1 =
+// the calling thread, 0 = one per core); each thread catches its own failure,
+// reported after the join.
+template <class Range>
+void run_chunks(long k, int threads, const Range &range) {
+    int nt = threads == 0 ? int(std::max(1u, std::thread::hardware_concurrency())) : threads;
+    nt = int(std::min<long>(nt, k));
+    if (nt <= 1) {
+        range(0, k);
+        return;
+    }
+    std::vector<std::exception_ptr> failure(nt);
+    std::vector<std::thread> pool;
+    pool.reserve(nt);
+    try {
+        for (int t = 0; t < nt; ++t) {
+            const long b = k * t / nt, e = k * (t + 1) / nt;
+            pool.emplace_back([&range, &failure, t, b, e] {
+                try {
+                    range(b, e);
+                } catch (...) {
+                    failure[t] = std::current_exception();
+                }
+            });
+        }
+    } catch (...) {
+        // A thread could not be started: join the running ones before reporting.
+        for (auto &th : pool) th.join();
+        throw;
+    }
+    for (auto &th : pool) th.join();
+    for (auto &f : failure)
+        if (f) std::rethrow_exception(f);
+}
+
+// f_a over configurations [begin, end): the design half of
+// tendon_dexterous_force built once per call (D), the configuration half per
+// J in scratch allocated here, once.
+void run_force_range(const tendon_kinematics &kin, int n, int d, const ForceDesign &D,
+                     const double *Q, const tendon_settings &st, double *f_a, long begin, long end) {
+    std::vector<double> J(d * n), work(force_design_work_size(D, d, n));
+    const CMap Jm(J.data(), d, n);
+    for (long k = begin; k < end; ++k) {
+        evaluate_kinematics(kin, Q + k * n, nullptr, J.data());
+        f_a[k] = dexterous_force_at(D, Jm, st, work.data(), nullptr);
+    }
+}
+
 }  // namespace
 
 }  // namespace tendon
@@ -193,23 +264,8 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
                                     double *v_a, double *volume, double *condition,
                                     double *isotropy_residual, tendon_error *err) {
     return guard(err, [&] {
-        check_kinematics(kin);
+        check_map_inputs(kin, m, A, k, Q, threads);
         const int n = kin->n_joints, d = task_dim(*kin);
-        require_dims(m, n);
-        // d <= n as in every per-configuration call: a planar chain of 1
-        // joint or a DH chain of 1-2 joints (d > n) has fewer singular values
-        // than the ellipsoid and isotropy measures read.
-        require_task_dim(d, n);
-        require_ptr(A, "A");
-        require_finite(A, m * n, "A", n);
-        if (k < 0) fail(TENDON_E_DIMENSION, format("number of configurations k = %d must be >= 0", k));
-        if (threads < 0 || threads > 256)
-            fail(TENDON_E_INVALID_ARGUMENT,
-                 format("threads = %d must be in 0..256 (0 = one per hardware core)", threads));
-        if (k > std::numeric_limits<int>::max() / n)
-            fail(TENDON_E_DIMENSION, format("k = %d configurations of %d joints exceed the int range", k, n));
-        if (k > 0) require_ptr(Q, "Q");
-        if (k > 0) require_finite(Q, k * n, "Q", n);
         const tendon_settings st = settings_or_default(settings);
         CMap Am(A, m, n);
         require_rank(Am, st.rank_tol);
@@ -221,35 +277,26 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
         if (v_a && d < n) rd = redundant_design(Am, lo, hi, d, st);
         MapJob job{kin, m, n, d, A, &lo, &hi, Q, st, v_a, volume, condition, isotropy_residual,
                    v_a && d < n ? &rd : nullptr};
-        int nt = threads == 0 ? int(std::max(1u, std::thread::hardware_concurrency())) : threads;
-        nt = int(std::min<long>(nt, k));
-        if (nt <= 1) {
-            run_range(job, 0, k);
-            return;
-        }
-        // Contiguous chunks; each thread catches its own failure, reported after the join.
-        std::vector<std::exception_ptr> failure(nt);
-        std::vector<std::thread> pool;
-        pool.reserve(nt);
-        try {
-            for (int t = 0; t < nt; ++t) {
-                const long b = long(k) * t / nt, e = long(k) * (t + 1) / nt;
-                pool.emplace_back([&job, &failure, t, b, e] {
-                    try {
-                        run_range(job, b, e);
-                    } catch (...) {
-                        failure[t] = std::current_exception();
-                    }
-                });
-            }
-        } catch (...) {
-            // A thread could not be started: join the running ones before reporting.
-            for (auto &th : pool) th.join();
-            throw;
-        }
-        for (auto &th : pool) th.join();
-        for (auto &f : failure)
-            if (f) std::rethrow_exception(f);
+        run_chunks(k, threads, [&job](long b, long e) { run_range(job, b, e); });
+    });
+}
+
+TENDON_API int tendon_force_map(const tendon_kinematics *kin, int m, const double *A,
+                                const double *t_min, const double *t_max, int k, const double *Q,
+                                int threads, const tendon_settings *settings, double *f_a,
+                                tendon_error *err) {
+    return guard(err, [&] {
+        check_map_inputs(kin, m, A, k, Q, threads);
+        const int n = kin->n_joints, d = task_dim(*kin);
+        if (k > 0) require_ptr(f_a, "f_a");
+        const tendon_settings st = settings_or_default(settings);
+        const CMap Am(A, m, n);
+        require_rank(Am, st.rank_tol);
+        Vec lo, hi;
+        read_tension_limits(m, t_min, t_max, lo, hi);
+        if (k == 0) return;
+        const ForceDesign D = force_design(Am, lo, hi, st);
+        run_chunks(k, threads, [&](long b, long e) { run_force_range(*kin, n, d, D, Q, st, f_a, b, e); });
     });
 }
 

@@ -1,6 +1,7 @@
 // Workspace-map benchmark: throughput of tendon_dexterity_map
 // against a minimal hand-written loop computing the same v_a for the paper's
-// Example 2 finger, the scaling over k = 1e3 .. 1e7, and 1 vs 2 threads.
+// Example 2 finger, the scaling over k = 1e3 .. 1e7, and 1 vs 2 threads; the
+// f_a map (tendon_force_map) beside the v_a map on three fingers.
 // Not a test: it prints a table. Usage: bench_map [max_k] (default 1e7).
 #include <tendon/tendon.h>
 
@@ -122,28 +123,42 @@ double polytope_loop_ns(const RedundantCase &c, const std::vector<double> &Q, lo
     });
 }
 
-void bench_redundant(const tendon_kinematics &ex2) {
-    static const double dh4[16] = {2, M_PI / 2, 0, 0, 40, 0, 0, 0, 25, 0, 0, 0, 18, 0, 0, 0};
-    static const double A4[20] = {6, 0, 0, 0, -4, 7, 0, 0, -4, -5, 5, 0, -4, -5, -4, 4, -4, -5, -4, -4};
-    static const double lo4[5] = {-40, -40, -40, -40, -30}, hi4[5] = {40, 40, 40, 40, 60};
-    static const double L3[3] = {40, 30, 20};
-    static const double A3[12] = {6, 0, 0, -5, 4, 0, -5, -4, 3, -5, -4, -3};
-    static const double lo3[4] = {-1, -1, -1, -1}, hi3[4] = {1, 1, 1, 1};
-    static const double lo2[4] = {-2, -2, -2, -4};
-    const double d2r = M_PI / 180;
-    const RedundantCase cases[3] = {
-        {"Example 2 (finger3, d = n = 3)", ex2, 4, 3, A, lo2, SMAX, {-1, 0, 0}, {1, 1.6, 2.4}},
-        {"finger4 (DH, n = 4, m = 5, d = 3)", {TENDON_MODEL_DH, 4, dh4}, 5, 3, A4, lo4, hi4,
-         {-20 * d2r, 0, 0, 0}, {20 * d2r, 90 * d2r, 100 * d2r, 80 * d2r}},
-        {"planar 3R, 4 tendons (d = 2)", {TENDON_MODEL_PLANAR, 3, L3}, 4, 2, A3, lo3, hi3,
-         {0, 0, 0}, {1.6, 1.6, 1.6}}};
+struct ForceCase {
+    const double *tlo, *thi;  // tension limits of the finger of the same index
+};
+
+// Example 2, finger4 and a planar 3R finger with their speed limits; the
+// tension limits of the shipped designs (Example 2: 1..10 N, finger4: 1..40/40/30/25/25 N).
+const tendon_kinematics kEx2{TENDON_MODEL_FINGER3, 3, L};
+const double dh4[16] = {2, M_PI / 2, 0, 0, 40, 0, 0, 0, 25, 0, 0, 0, 18, 0, 0, 0};
+const double A4[20] = {6, 0, 0, 0, -4, 7, 0, 0, -4, -5, 5, 0, -4, -5, -4, 4, -4, -5, -4, -4};
+const double lo4[5] = {-40, -40, -40, -40, -30}, hi4[5] = {40, 40, 40, 40, 60};
+const double L3[3] = {40, 30, 20};
+const double A3[12] = {6, 0, 0, -5, 4, 0, -5, -4, 3, -5, -4, -3};
+const double lo3[4] = {-1, -1, -1, -1}, hi3[4] = {1, 1, 1, 1};
+const double lo2[4] = {-2, -2, -2, -4};
+const double d2r = M_PI / 180;
+const RedundantCase kCases[3] = {
+    {"Example 2 (finger3, d = n = 3)", kEx2, 4, 3, A, lo2, SMAX, {-1, 0, 0}, {1, 1.6, 2.4}},
+    {"finger4 (DH, n = 4, m = 5, d = 3)", {TENDON_MODEL_DH, 4, dh4}, 5, 3, A4, lo4, hi4,
+     {-20 * d2r, 0, 0, 0}, {20 * d2r, 90 * d2r, 100 * d2r, 80 * d2r}},
+    {"planar 3R, 4 tendons (d = 2)", {TENDON_MODEL_PLANAR, 3, L3}, 4, 2, A3, lo3, hi3,
+     {0, 0, 0}, {1.6, 1.6, 1.6}}};
+const double tlo2[4] = {1, 1, 1, 1}, thi2[4] = {10, 10, 10, 10};
+const double tlo4[5] = {1, 1, 1, 1, 1}, thi4[5] = {40, 40, 30, 25, 25};
+const double tlo3[4] = {0.5, 0.5, 0.5, 0.5}, thi3[4] = {12, 12, 10, 8};
+const ForceCase kForce[3] = {{tlo2, thi2}, {tlo4, thi4}, {tlo3, thi3}};
+
+void bench_redundant() {
+    const RedundantCase *cases = kCases;
     const long k = 20000, kp = 200;
     std::printf("\nv_a map, 1 thread, k = %ld configurations uniform in the joint ranges (seed 20261215);\n", k);
     std::printf("ns per configuration, best of >= 3 repeats; before = Jacobian + full polytope per\n");
     std::printf("configuration (%ld configurations), the map's d < n path before the candidate normals\n\n", kp);
     std::printf("%-36s | %10s | %12s | %8s | %s\n", "finger", "map", "before", "speed-up", "map / Example 2");
     double t_ex2 = 0.0;
-    for (const RedundantCase &c : cases) {
+    for (int ci = 0; ci < 3; ++ci) {
+        const RedundantCase &c = cases[ci];
         const int n = c.kin.n_joints;
         std::mt19937_64 rng(20261215);
         std::vector<double> Q(k * n), va(k);
@@ -161,6 +176,42 @@ void bench_redundant(const tendon_kinematics &ex2) {
         if (t_ex2 == 0.0) t_ex2 = t;
         const double tb = polytope_loop_ns(c, Q, kp);
         std::printf("%-36s | %10.1f | %12.1f | %8.1f | %.1f\n", c.name, t, tb, tb / t, t / t_ex2);
+        std::fflush(stdout);
+    }
+}
+
+// The f_a map beside the v_a map, same fingers and configurations, one run:
+// ns per configuration on one thread and their ratio.
+void bench_force(const RedundantCase *cases, const ForceCase *force, int count) {
+    const long k = 20000;
+    std::printf("\nf_a map (tendon_force_map) beside the v_a map (tendon_dexterity_map, v_a only), 1 thread,\n");
+    std::printf("k = %ld configurations uniform in the joint ranges (seed 20261215); ns per configuration,\n", k);
+    std::printf("best of >= 3 repeats, both in this run\n\n");
+    std::printf("%-36s | %10s | %10s | %s\n", "finger", "v_a map", "f_a map", "f_a / v_a");
+    for (int i = 0; i < count; ++i) {
+        const RedundantCase &c = cases[i];
+        const int n = c.kin.n_joints;
+        std::mt19937_64 rng(20261215);
+        std::vector<double> Q(k * n), va(k), fa(k);
+        for (long q = 0; q < k; ++q)
+            for (int j = 0; j < n; ++j)
+                Q[q * n + j] = std::uniform_real_distribution<double>(c.qlo[j], c.qhi[j])(rng);
+        tendon_error err{};
+        const double tv = time_ns(k, [&] {
+            if (tendon_dexterity_map(&c.kin, c.m, c.A, c.lo, c.hi, int(k), Q.data(), 1, nullptr,
+                                     va.data(), nullptr, nullptr, nullptr, &err) != 0) {
+                std::fprintf(stderr, "tendon_dexterity_map failed: %s\n", err.message);
+                std::exit(1);
+            }
+        });
+        const double tf = time_ns(k, [&] {
+            if (tendon_force_map(&c.kin, c.m, c.A, force[i].tlo, force[i].thi, int(k), Q.data(), 1,
+                                 nullptr, fa.data(), &err) != 0) {
+                std::fprintf(stderr, "tendon_force_map failed: %s\n", err.message);
+                std::exit(1);
+            }
+        });
+        std::printf("%-36s | %10.1f | %10.1f | %.2f\n", c.name, tv, tf, tf / tv);
         std::fflush(stdout);
     }
 }
@@ -186,8 +237,9 @@ int main(int argc, char **argv) {
         }
     };
 
-    bench_redundant(kin);
-    if (argc > 2) return 0;  // bench_map K redundant: only the redundant table
+    bench_redundant();
+    bench_force(kCases, kForce, 3);
+    if (argc > 2) return 0;  // bench_map K redundant: only the redundant and force tables
     std::printf("\nv_a map of the paper's Example 2 finger (finger3, m = 4), one call per k\n");
     std::printf("configurations uniform in [-1,1]x[0,1.6]x[0,2.4] rad, seed 20261214; ns per configuration,\n");
     std::printf("best of >= 3 repeats. hand = hand loop with the finger as compile-time constants,\n");

@@ -1,10 +1,13 @@
-// Fuzz target: workspace maps (tendon_dexterity_map). A small finger of any
+// Fuzz target: workspace maps (tendon_dexterity_map, tendon_force_map). A small finger of any
 // kinematics model, a handful of configurations (nasty ones included), any
 // subset of the outputs, on 1 and on 2 threads. Invariants: a documented
 // status with a message; no NaN; v_a >= 0 and finite; every value equals the
 // per-configuration call (tendon_jacobian, then tendon_dexterous_velocity,
 // tendon_velocity_ellipsoid, tendon_isotropy) bit for bit, as tendon.h
 // promises; 1 and 2 threads give identical statuses, messages and outputs.
+// The f_a map (tension limits from the input): f_a >= 0, never NaN, equal to
+// tendon_dexterous_force at each configuration bit for bit, the same on 1 and
+// 2 threads.
 #include "fuzz_common.hpp"
 
 using namespace fuzz;
@@ -13,6 +16,57 @@ namespace {
 
 bool same_bits(const double *a, const double *b, size_t count) {
     return std::memcmp(a, b, count * sizeof(double)) == 0;
+}
+
+// Tension limits, mostly valid (0 <= t_min < t_max), sometimes nasty or
+// reversed; t_min NULL (= 0) for one input in four.
+void tension_limits(Bytes &in, int m, std::vector<double> &tlo, std::vector<double> &thi, bool &floor) {
+    tlo.assign(static_cast<size_t>(m), 0.0);
+    thi.assign(static_cast<size_t>(m), 0.0);
+    floor = in.range(0, 3) != 0;
+    for (int i = 0; i < m; ++i) {
+        tlo[i] = in.flag() ? in.value() : in.range(0, 4) / 2.0;
+        thi[i] = in.flag() ? in.value() : tlo[i] + in.range(1, 16) / 2.0;
+    }
+}
+
+void check_force_map(const tendon_kinematics &kin, int m, const std::vector<double> &A, int k,
+                     const double *Qp, const tendon_settings &st, const std::vector<double> &tlo,
+                     const std::vector<double> &thi, bool floor) {
+    const double *t_min = floor ? tlo.data() : nullptr;
+    const size_t kk = static_cast<size_t>(k) + 1;
+    std::vector<double> fa[2];
+    tendon_error err[2] = {};
+    int rc[2];
+    for (int t = 0; t < 2; ++t) {
+        fa[t].assign(kk, -7.0);
+        rc[t] = tendon_force_map(&kin, m, A.data(), t_min, thi.data(), k, Qp, t + 1, &st, fa[t].data(),
+                                 &err[t]);
+        check_status(rc[t], err[t], t ? "tendon_force_map (2 threads)" : "tendon_force_map");
+    }
+    FUZZ_CHECK(rc[0] == rc[1] && std::strcmp(err[0].message, err[1].message) == 0,
+               "force map, 1 thread: %d '%s'; 2 threads: %d '%s'", rc[0], err[0].message, rc[1],
+               err[1].message);
+    if (rc[0] != TENDON_OK) return;
+    FUZZ_CHECK(same_bits(fa[0].data(), fa[1].data(), kk), "f_a differs between 1 and 2 threads");
+    check_no_nan(fa[0].data(), static_cast<size_t>(k), "f_a");
+    int d = 0;
+    tendon_error e{};
+    FUZZ_CHECK(tendon_task_dim(&kin, &d, &e) == TENDON_OK, "task_dim fails after force map ok: %s",
+               e.message);
+    std::vector<double> J(static_cast<size_t>(d) * kin.n_joints);
+    for (int c = 0; c < k; ++c) {
+        int r = tendon_jacobian(&kin, Qp + static_cast<size_t>(c) * kin.n_joints, J.data(), &e);
+        FUZZ_CHECK(r == TENDON_OK, "force map ok but tendon_jacobian at q_%d fails: %s", c, e.message);
+        double f = -7.0;
+        r = tendon_dexterous_force(m, kin.n_joints, A.data(), d, J.data(), t_min, thi.data(), &st, &f,
+                                   nullptr, &e);
+        check_status(r, e, "tendon_dexterous_force");
+        FUZZ_CHECK(r == TENDON_OK, "force map ok but tendon_dexterous_force at q_%d fails (%d): %s", c,
+                   r, e.message);
+        FUZZ_CHECK(same_bits(&f, &fa[0][c], 1) && f >= 0.0,
+                   "map f_a[%d] = %.17g but tendon_dexterous_force = %.17g", c, fa[0][c], f);
+    }
 }
 
 }  // namespace
@@ -67,6 +121,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     bool hostile = false;
     const tendon_settings st = settings(in, &hostile);
     const unsigned want = in.byte();  // which outputs (bit 0 v_a, 1 volume, 2 condition, 3 residual)
+    std::vector<double> tlo, thi;
+    bool floor = false;
+    tension_limits(in, m, tlo, thi, floor);
+    check_force_map(kin, m, A, k, Qp, st, tlo, thi, floor);
 
     dump("params", params.data(), 1, np);
     dump("A", A.data(), m, n);

@@ -320,6 +320,22 @@ TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const d
                                     double *volume, double *condition,
                                     double *isotropy_residual, tendon_error *err);
 
+/**
+ * The dexterous force over k configurations in one call:
+ *   f_a[i] = tendon_dexterous_force(A, J(q_i), t_min, t_max)         [N]
+ * bit for bit (the same routine: Z = A^T [t_min, t_max]'s facets {N_k, b_k}
+ * are built once per call, then f_a(q) = max(0, min_k b_k / |J(q) N_k^T|)
+ * with no allocation per configuration). kin, A, k, Q and threads as in
+ * tendon_dexterity_map; t_min (NULL = all 0) and t_max: m tension limits,
+ * 0 <= t_min < t_max [N]; f_a: k doubles (may be NULL only when k = 0).
+ * A separate entry point, not more arguments of tendon_dexterity_map, so
+ * the velocity map's callers are unchanged.
+ */
+TENDON_API int tendon_force_map(const tendon_kinematics *kin, int m, const double *A,
+                                const double *t_min, const double *t_max, int k, const double *Q,
+                                int threads, const tendon_settings *settings, double *f_a,
+                                tendon_error *err);
+
 /* ------------------------------------------------------------------------ */
 /* Routing: shared by the isotropic synthesis and the best radii            */
 /* ------------------------------------------------------------------------ */
