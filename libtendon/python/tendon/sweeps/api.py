@@ -199,7 +199,8 @@ def ranking(table: dict[str, np.ndarray], spec: SweepSpec, top: int | None = Non
 def format_ranking(table: dict[str, np.ndarray], spec: SweepSpec, top: int | None = None) -> str:
     rows = ranking(table, spec, top)
     cols = ["design", *spec.parameter_columns]
-    for c in (spec.rank_by, "va_min", "va_mean", "share_above", "va_best", "isotropy_residual", "c"):
+    for c in (spec.rank_by, "va_min", "va_mean", "share_above", "va_best", "fa_min",
+              "isotropy_residual", "c"):
         if c in table and c not in cols:
             cols.append(c)
     n_ok = int(np.count_nonzero(np.asarray(table["error"]) == ""))

@@ -6,6 +6,7 @@ plain function of the spec and the block number, so it runs the same in this
 process, on a local cluster or on a remote worker.
 
 Per design it calls :func:`tendon.dexterity_map` over the configuration grid
+(v_a, and f_a when the base design has tension limits)
 (in chunks of at most ``CHUNK`` configurations, so memory stays bounded), and
 a few per-design calls at the working configuration. A design whose
 evaluation raises gets a row with NaN values and the message in ``error``;
@@ -22,6 +23,7 @@ import numpy as np
 
 from ..ellipsoid import isotropy
 from ..errors import TendonError
+from ..force import dexterous_force
 from ..kinematics import Model
 from ..maps import dexterity_map
 from ..optimize import best_configuration
@@ -49,6 +51,40 @@ def _grid_chunk(spec: SweepSpec, start: int) -> np.ndarray:
     return Q
 
 
+def _grid_measures(spec: SweepSpec, model: Model, A: np.ndarray, s_max: np.ndarray,
+                   s_min: np.ndarray | None, row: dict[str, Any]) -> None:
+    """The columns over the configuration grid: v_a's minimum, mean, maximum
+    (and where), the share above the threshold, and with tension limits f_a's
+    minimum and mean."""
+    k = spec.grid.size
+    force = spec.base.has_tension_limits
+    extra = {"measures": ("v_a", "f_a"), "t_max": spec.base.t_max, "t_min": spec.base.t_min} \
+        if force else {"measures": ("v_a",)}
+    va_min, va_max, total, above, arg = math.inf, -math.inf, 0.0, 0, 0
+    fa_min, fa_total = math.inf, 0.0
+    for start in range(0, k, CHUNK):
+        Q = _grid_chunk(spec, start)
+        M = dexterity_map(model, A, s_max, Q, s_min=s_min, threads=1, **extra)
+        va = M.v_a
+        i = int(np.argmax(va))
+        if va[i] > va_max:
+            va_max, arg = float(va[i]), start + i
+        va_min = min(va_min, float(va.min()))
+        total += float(va.sum())
+        if spec.threshold is not None:
+            above += int(np.count_nonzero(va > spec.threshold))
+        if force:
+            fa_min, fa_total = min(fa_min, float(M.f_a.min())), fa_total + float(M.f_a.sum())
+    row["va_min"], row["va_mean"], row["va_max"] = va_min, total / k, va_max
+    q_arg = spec.grid.points(arg, arg + 1)[0]
+    for j in range(model.n):
+        row[f"q_va_max[{j}]"] = float(q_arg[j])
+    if spec.threshold is not None:
+        row["share_above"] = above / k
+    if force:
+        row["fa_min"], row["fa_mean"] = fa_min, fa_total / k
+
+
 def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
     """All result columns of one design (raises TendonError on a bad design)."""
     kin, A, s_max, s_min = spec.design(design)
@@ -59,28 +95,13 @@ def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
     row["controllable"] = bool(rep.controllable)
     row["tension_margin"] = float(rep.tension_margin)
 
-    k = spec.grid.size
-    va_min, va_max, total, above, arg = math.inf, -math.inf, 0.0, 0, 0
-    for start in range(0, k, CHUNK):
-        Q = _grid_chunk(spec, start)
-        va = dexterity_map(model, A, s_max, Q, s_min=s_min, threads=1, measures=("v_a",)).v_a
-        i = int(np.argmax(va))
-        if va[i] > va_max:
-            va_max, arg = float(va[i]), start + i
-        va_min = min(va_min, float(va.min()))
-        total += float(va.sum())
-        if spec.threshold is not None:
-            above += int(np.count_nonzero(va > spec.threshold))
-    row["va_min"], row["va_mean"], row["va_max"] = va_min, total / k, va_max
-    q_arg = spec.grid.points(arg, arg + 1)[0]
-    for j in range(n):
-        row[f"q_va_max[{j}]"] = float(q_arg[j])
-    if spec.threshold is not None:
-        row["share_above"] = above / k
-
+    _grid_measures(spec, model, A, s_max, s_min, row)
     work = dexterity_map(model, A, s_max, spec.q_work.reshape(1, n), s_min=s_min, threads=1)
     row["va_work"] = float(work.v_a[0])
     row["condition_work"] = float(work.condition[0])
+    if spec.base.has_tension_limits:
+        row["fa_work"] = float(dexterous_force(A, model.jacobian(spec.q_work), spec.base.t_max,
+                                               spec.base.t_min))
     iso = isotropy(A, model.jacobian(spec.q_work))
     row["isotropy_residual"] = float(iso.residual)
     row["c"] = float(iso.c)
@@ -97,7 +118,7 @@ def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
 
 def _empty(spec: SweepSpec) -> dict[str, Any]:
     n = spec.base.A.shape[1]
-    cols = result_columns(spec.threshold, spec.best_configuration, n)
+    cols = result_columns(spec.threshold, spec.best_configuration, n, spec.base.has_tension_limits)
     row: dict[str, Any] = {c: math.nan for c in cols}
     row["controllable"] = False
     if spec.best_configuration:
@@ -126,7 +147,8 @@ def evaluate_block(spec: SweepSpec, block: int) -> dict[str, np.ndarray]:
         row.update(spec.values(i))
         rows.append(row)
     names = ["design", "block", *spec.parameter_columns,
-             *[c for c in result_columns(spec.threshold, spec.best_configuration, n)
+             *[c for c in result_columns(spec.threshold, spec.best_configuration, n,
+                                         spec.base.has_tension_limits)
                if c not in ("design", "block")]]
     out: dict[str, np.ndarray] = {}
     for c in names:

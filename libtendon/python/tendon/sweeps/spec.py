@@ -447,7 +447,8 @@ def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None
     combine = _combine(r, d.get("combine", "product"), params)
     grid = _grid(r, d.get("grid"), base)
     threshold, q_work, best, seed = _compute(r, d.get("compute", {}), base)
-    numeric = set(result_columns(threshold, best, base.A.shape[1])) - {"error", "block", "design"}
+    numeric = set(result_columns(threshold, best, base.A.shape[1], base.has_tension_limits)) \
+        - {"error", "block", "design"}
     rank_by, order, top = _rank(r, d.get("rank", {}), numeric)
     bs = _block_size(r, d.get("block_size", "auto"), grid, _n_designs(params, combine))
     name = d.get("name", Path(source).stem)
@@ -468,14 +469,17 @@ def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None
                      digest=_digest(fingerprint))
 
 
-def result_columns(threshold: float | None, best: bool, n: int) -> list[str]:
-    """Names of the result columns (parameter columns excluded)."""
+def result_columns(threshold: float | None, best: bool, n: int, force: bool = False) -> list[str]:
+    """Names of the result columns (parameter columns excluded); ``force``:
+    the base design has tension limits (f_a columns)."""
     cols = ["design", "block", "error", "controllable", "tension_margin",
             "va_min", "va_mean", "va_max"]
     cols += [f"q_va_max[{j}]" for j in range(n)]
     if threshold is not None:
         cols.append("share_above")
     cols += ["va_work", "condition_work", "isotropy_residual", "c"]
+    if force:
+        cols += ["fa_min", "fa_mean", "fa_work"]
     if best:
         cols += ["va_best", "best_evaluations"] + [f"q_best[{j}]" for j in range(n)]
     return cols
