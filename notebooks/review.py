@@ -279,3 +279,61 @@ if full_rank:
                  "sampled point of each panel; circle: the working configuration." + opt_text
                  + " v_a = 0 marks singular configurations where S_v flattens.", "Figure 5")
 out
+
+# %%
+from tendon.reporting import forces as FC
+
+force = FC.force_side(d) if full_rank and d.has_tension_limits else None
+out = None
+if force is not None:
+    Fp, fu = force.F, force.unit
+    out = T.md(f"""## 6. Force capability
+
+With tensions {FC.tension_limits_text(force)} [{fu}] (tendons only pull), the tip can
+exert the forces $F = \\{{f : J^T f = A^T t,\\ t_{{min}} \\le t \\le t_{{max}}\\}}$
+({'the zonotope $J^{-T}A^T[t_{min}, t_{max}]$' if dim == n else
+  'a slice of the torque zonotope $A^T[t_{min}, t_{max}]$ by range($J^T$), as d < n'}).
+The origin is **{Fp.origin}** to F; the **dexterous force** f<sub>a</sub> = {Fp.f_a:.6f} {fu}
+(the force the tip exerts in every direction, the force-side counterpart of v<sub>a</sub>),
+f<sub>max</sub> = {Fp.f_max:.6g} {fu}, capacity margin {Fp.capacity_margin:.6g} {fu}.""")
+out
+
+# %%
+out = None
+if force is not None:
+    out = F.show(FC.force_figure(force), f"Force polytope F (left) with the {'circle' if dim == 2 else 'ball'} "
+                 f"of radius f_a = {Fp.f_a:.4g} {fu}, beside the fingertip velocity polytope S_v (right) "
+                 f"with that of radius v_a = {force.Sv.v_a:.4g} {u}; F's vertices labelled as in Table 8.",
+                 "Figure 6")
+out
+
+# %%
+out = None
+if force is not None:
+    out = FC.force_summary_table(force, caption="Table 7. Force capability at the working configuration.")
+out
+
+# %%
+out = None
+if force is not None:
+    out = FC.force_vertex_table(force, caption=f"Table 8. Vertices f1… of F [{fu}] and tensions that "
+                                f"produce them (Aᵀt = Jᵀf, each within its limits).")
+out
+
+# %%
+out = None
+if force is not None:
+    out = FC.force_facet_table(force, caption=f"Table 9. Facets of F: outward unit normal, signed "
+                               f"distance h [{fu}], vertices on it. Highlighted: the closest (distance f_a).")
+out
+
+# %%
+out = None
+if force is not None:
+    fmap = FC.fa_map(d, vmap)
+    out = F.show(F.va_map_figure(fmap, fu, measure="f_a"),
+                 f"Dexterous force f_a over the same joint angles as Figure 5 (the v_a map beside it: "
+                 f"same slices, held joints and markers). Star: best sampled point of each panel, "
+                 f"f_a = {fmap.best_va:.4g} {fu}; circle: the working configuration, f_a = "
+                 f"{fmap.work_va:.4g} {fu}. f_a = 0 where the origin leaves F's interior.", "Figure 7")
+out

@@ -360,11 +360,12 @@ def grid_search(design: object, lo: np.ndarray, hi: np.ndarray, points: int) -> 
 
 def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
                   work_label: str = "working q", width: float = 3.3,
-                  optimum_label: str | None = None) -> plt.Figure:
+                  optimum_label: str | None = None, measure: str = "v_a") -> plt.Figure:
     """Heat map(s) of v_a with the best sampled point (star), the working
     configuration (circle) and, if given, the optimiser's optimum
     (:class:`tendon.BestConfiguration`, diamond; in a slice its projection
-    when the held joints differ from the optimum's)."""
+    when the held joints differ from the optimum's). ``measure`` names the
+    mapped quantity on the colour bar (``"f_a"`` for :func:`.forces.fa_map`)."""
     k = len(M.pairs)
     fig, axes = plt.subplots(1, k, figsize=(min(width * k, 10.0), 3.8 if optimum is not None else 3.6),
                              squeeze=False, layout="constrained")
@@ -396,7 +397,7 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False,
                   fontsize=8 if k < 3 else 9, handletextpad=0.3, borderaxespad=0.2)
     cb = fig.colorbar(im, ax=axes[0].tolist(), shrink=0.9, pad=0.01)
-    cb.set_label(f"$v_a$ [{unit}]")
+    cb.set_label(f"${measure}$ [{unit}]")
     return fig
 
 
