@@ -106,8 +106,8 @@ def test_paper_html_is_self_contained(paper):
     # Only a reader without the local MathJax loads a network copy.
     assert '<script onerror="tendonMathjaxFallback()" src="file:///usr/share/javascript/mathjax/' in html
     assert "import tendon" not in html and "F.show(" not in html  # readers see no code
-    assert html.count('<figure class="tendon-figure"><svg') == 10
-    for k in range(1, 11):
+    assert html.count('<figure class="tendon-figure"><svg') == 11
+    for k in range(1, 12):
         assert f"Figure R{k}." in html
 
 
@@ -208,7 +208,7 @@ def test_review_default_design(reviews):
     assert "Verdict: the structure matrix is valid" in html
     assert re.search(r"v<sub>a</sub> = 7\.698004 mm/s", html)
     assert re.search(r"v<sub>max</sub> = 16\.329932 mm/s", html)
-    assert html.count('class="tendon-table vertices"') == 2  # S_s and S_v
+    assert html.count('class="tendon-table vertices"') == 3  # S_s, S_v and the force polytope F
     assert len(table_rows(html, "vertices")) == 12
     assert len(table_rows(html, "facets")) == 8
     assert "Best sampled configuration" in html and "Figure 5." in html
@@ -221,6 +221,9 @@ def test_review_default_design(reviews):
     assert float(rows[-1][2]) >= max(float(r[2]) for r in rows[:-1]) - 1e-9  # no worse than the grids
     assert f"v<sub>a</sub> = {opt.v_a:.6f} mm/s" in html
     assert "Diamond: the optimum found by NLopt" in html
+    # The force side (tensions 1..10 N): docs/force.md's closed form f_a = 27 sqrt(2) / 20 N.
+    assert "6. Force capability" in html and "Figure 6." in html and "Figure 7." in html
+    assert f"f<sub>a</sub> = {27 * np.sqrt(2) / 20:.6f} N" in html
 
 
 def test_every_review_draws_the_finger_and_its_routing(reviews):
@@ -240,7 +243,8 @@ def test_review_of_the_four_joint_finger(reviews):
     va = tendon.dexterous_velocity(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
     assert f"v<sub>a</sub> = {va:.6f} mm/s" in html
     assert "over the joint limits of the design file" in html
-    assert html.count('<figure class="tendon-figure">') == 5  # finger, routing, ellipsoid, S_v, map
+    # finger, routing, ellipsoid, S_v, v_a map, then the force side: F beside S_v, f_a map
+    assert html.count('<figure class="tendon-figure">') == 7
     assert "The dh finger at its working configuration" in html and "drawn in 3-D" in html
     assert "4-dimensional" in html
     assert len(table_rows(html, "facets")) == 14
@@ -262,6 +266,7 @@ def test_review_of_a_planar_design(reviews):
     html = (reviews[0] / "review-paper_example1_k2.html").read_text()
     assert "does not hold" in html  # A_k2 is not isotropic
     assert "a full grid" in html
+    assert "Force capability" not in html  # the design has no tension limits
 
 
 def test_design_file_error_is_one_line_naming_the_key(tmp_path):
