@@ -1,5 +1,6 @@
 // Workspace maps: v_a, ellipsoid volume and condition number and the
-// isotropy residual over k configurations in one call, optionally on several
+// isotropy residual (tendon_dexterity_map), and the dexterous force f_a
+// (tendon_force_map), over k configurations in one call, optionally on several
 // threads. Each thread owns its scratch buffers, allocated once before its
 // loop; the v_a path then allocates nothing per configuration.
 //
@@ -246,7 +247,12 @@ void run_force_range(const tendon_kinematics &kin, int n, int d, const ForceDesi
     const CMap Jm(J.data(), d, n);
     for (long k = begin; k < end; ++k) {
         evaluate_kinematics(kin, Q + k * n, nullptr, J.data());
-        f_a[k] = dexterous_force_at(D, Jm, st, work.data(), nullptr);
+        try {
+            f_a[k] = dexterous_force_at(D, Jm, st, work.data(), nullptr);
+        } catch (const Error &e) {
+            // Which of the k configurations: the caller cannot tell otherwise.
+            fail(e.code, format("configuration %ld: %s", k, e.what()));
+        }
     }
 }
 

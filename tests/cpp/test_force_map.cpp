@@ -114,3 +114,20 @@ TEST(ForceMap, ZeroConfigurationsAndBadInputs) {
                                    nullptr, out, err),
                   TENDON_E_RANK_DEFICIENT, "rank");
 }
+
+// Links of 1e-305 give |J| ~ 1e-305 and forces beyond 2^1000 N: refused, as
+// tendon_dexterous_force refuses them, with the configuration named.
+TEST(ForceMap, AForceScaleOutsideTheDoubleRangeNamesTheConfiguration) {
+    const std::vector<double> tiny = {1e-305, 1e-305, 1e-305};
+    const tendon_kinematics kin{TENDON_MODEL_PLANAR, 3, tiny.data()};
+    const std::vector<double> tmax(4, 12.0), Q = {0.5, 0.7, 0.4, 0.1, 0.2, 0.3};
+    double out[2], J[6];
+    ASSERT_EQ(tendon_jacobian(&kin, Q.data(), J, nullptr), TENDON_OK);
+    double f = 0;
+    EXPECT_STATUS(tendon_dexterous_force(4, 3, A4p.data(), 2, J, nullptr, tmax.data(), nullptr, &f,
+                                         nullptr, err),
+                  TENDON_E_NUMERICAL, "outside the double range");
+    EXPECT_STATUS(tendon_force_map(&kin, 4, A4p.data(), nullptr, tmax.data(), 2, Q.data(), 1, nullptr,
+                                   out, err),
+                  TENDON_E_NUMERICAL, "configuration 0: force polytope: the force scale");
+}
