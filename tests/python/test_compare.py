@@ -75,8 +75,42 @@ def test_compare_report_lists_each_reason_and_draws_S_v_and_the_maps(compared):
     # finger3, dh and planar fingers: no common task space, and the figure says so
     assert "do not all share one" in text["Figure 2"]
     assert "on one colour scale" in text["Figure 3"]
-    assert "Force capability" not in html  # no design here has tension limits
     assert figures_wider_than_the_page(html) == []
+
+
+def _linprog_f_a(design):
+    """f_a from LPs and scipy's hull, independent of the library's zonotope
+    facets: the maximisers of u.f over F = {f : J^T f = A^T t, t_min <= t <=
+    t_max} along many directions u are F's vertices; f_a is the smallest
+    distance from the origin to a facet of their hull."""
+    from scipy.optimize import linprog
+    from scipy.spatial import ConvexHull
+    A, J = np.asarray(design.A, float), tendon.jacobian(design.kinematics, design.q)
+    hi = design.t_max
+    lo = np.zeros_like(hi) if design.t_min is None else design.t_min
+    d, m = J.shape[0], A.shape[0]
+    points = []
+    for u in np.random.default_rng(7).normal(size=(1500, d)):
+        # variables (f, t): maximise u.f subject to J^T f - A^T t = 0
+        res = linprog(np.r_[-u, np.zeros(m)], A_eq=np.c_[J.T, -A.T], b_eq=np.zeros(A.shape[1]),
+                      bounds=[(None, None)] * d + list(zip(lo, hi)), method="highs-ds")
+        points.append(res.x[:d])
+    return float(np.min(-ConvexHull(np.array(points)).equations[:, -1]))
+
+
+def test_compare_report_shows_the_force_table_for_designs_with_tension_limits(compared):
+    out, _ = compared
+    html = (out / "compare.html").read_text()
+    force = re.search(r"Table \d+\. Force capability.*?</table>", html, re.S).group(0)
+    cells = [re.sub("<[^>]+>", "", c) for c in re.findall(r"<td>(.*?)</td>", force, re.S)]
+    rows = [cells[i:i + 1 + len(C.FORCE_COLUMNS)] for i in range(0, len(cells), 1 + len(C.FORCE_COLUMNS))]
+    by_name = {r[0]: r for r in rows}
+    assert by_name["uncontrollable"][1:] == ["–"] * len(C.FORCE_COLUMNS)  # no tension limits
+    for name in ("paper_example2", "finger4"):
+        design = load_design(name)
+        f_a = float(by_name[name][1].split()[0])
+        assert f_a == pytest.approx(_linprog_f_a(design), abs=6e-5), name  # printed to 4 decimals
+        assert by_name[name][1].endswith(" N")
 
 
 def test_task_spaces_are_shared_by_same_model_and_dimension_only():
@@ -132,13 +166,13 @@ def test_force_measures_join_the_table_when_a_design_has_tension_limits(monkeypa
             r["force"] = dict(FORCE)
         return r
 
-    names = ("paper_example2", "finger4")
-    assert C.force_rows([C.summary(load_design(n), n) for n in names]) is None
+    names = ("paper_example1_k1", "finger4")  # Example 1 ships without tension limits
+    assert C.force_rows([C.summary(load_design(n), n) for n in names[:1]]) is None
     monkeypatch.setattr(C, "analyze", with_force)
     rows = [C.summary(load_design(n), n) for n in names]
     assert rows[0].force is None and rows[1].force == FORCE
     table = C.force_rows(rows)
-    assert table[0] == ["paper_example2"] + ["–"] * len(C.FORCE_COLUMNS)
+    assert table[0] == ["paper_example1_k1"] + ["–"] * len(C.FORCE_COLUMNS)
     assert table[1] == ["finger4", "1.9092 N", "2.7000 N", "0.5", "yes", "bounded", "8", "6"]
     assert len(table[1]) == 1 + len(C.FORCE_COLUMNS)
     unbounded = dataclasses.replace(rows[1], force=dict(FORCE, f_max="inf", bounded=False))
@@ -171,7 +205,7 @@ def test_compare_report_gains_the_force_table_when_analyze_gives_a_force_entry(t
     env = dict(ENV, PYTHONPATH=str(tmp_path),
                TENDON_TEST_FORCE=json.dumps({load_design("finger4").name: FORCE}))
     out = tmp_path / "out"
-    proc = subprocess.run([sys.executable, "-m", "tendon.cli", "report", "compare", "paper_example2",
+    proc = subprocess.run([sys.executable, "-m", "tendon.cli", "report", "compare", "paper_example1_k1",
                            "finger4", "--out", str(out), "--no-pdf"], cwd=ROOT, env=env,
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
@@ -179,6 +213,6 @@ def test_compare_report_gains_the_force_table_when_analyze_gives_a_force_entry(t
     assert "Table 4. Force capability" in html and "Table 5. Ranking" in html
     force = re.search(r"Table 4\. Force capability.*?</table>", html, re.S).group(0)
     cells = [re.sub("<[^>]+>", "", c) for c in re.findall(r"<td>(.*?)</td>", force, re.S)]
-    assert cells[:2] == ["paper_example2", "–"]
+    assert cells[:2] == ["paper_example1_k1", "–"]
     assert cells[len(C.FORCE_COLUMNS) + 1:] == ["finger4", "1.9092 N", "2.7000 N", "0.5", "yes", "bounded",
                                                 "8", "6"]

@@ -101,7 +101,7 @@ def force_figure(side: ForceSide) -> plt.Figure:
     F, Sv, dim = side.F, side.Sv, side.F.dim
     state = "empty" if F.empty else "unbounded" if not F.bounded else "flat"
     if dim == 2:
-        fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.0, 3.9))
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(7.2, 3.7))
         if side.drawable:
             polygon_2d(a1, F, COLORS[3], vertex_labels=[f"f{i + 1}" for i in range(len(F.vertices))])
             circle_2d(a1, F.f_a, f"$f_a$ = {F.f_a:.4g} {side.unit}", color=COLORS[1])
@@ -118,7 +118,7 @@ def force_figure(side: ForceSide) -> plt.Figure:
         a2.legend(loc="lower center", bbox_to_anchor=(0.5, -0.34), frameon=False)
         fig.tight_layout()
         return fig
-    fig = plt.figure(figsize=(10.0, 4.8))
+    fig = plt.figure(figsize=(7.2, 3.7))
     a1 = axes3d(fig, 121, _force_labels(side.unit, 3),
                 f"tip forces $F$, ball $f_a$ = {F.f_a:.4g} {side.unit}" if side.drawable
                 else f"tip forces $F$ ({state})")
