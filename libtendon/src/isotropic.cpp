@@ -1,11 +1,15 @@
 // Isotropic radius sets: pulley radii within bounds, with the routing's sign
-// pattern fixed, such that c^2 A^T A = J^T J (eq. 10) for some c > 0 while a
-// strictly positive tension vector keeps every tendon taut.
+// pattern fixed, such that the velocity ellipsoid is a sphere for some c > 0
+// while a strictly positive tension vector keeps every tendon taut. The
+// criterion is tendon_isotropy's: c^2 A^T A = J^T J (eq. 10) for a square J;
+// J (A^T A)^-1 J^T = c^2 I_d for a redundant finger (d < n), where eq. 10 can
+// never hold (J^T J has rank d < n, A^T A rank n).
 //
 // Nonlinear programme solved by Ipopt (TNLP interface), unknowns
 //   x = [ r (radii) | L (link lengths, optional) | w = c^2 | t (m tensions) | z (min-max only) ]
 // with equality constraints
-//   (w (A^T A)_jk - (J^T J)_jk) / ||J^T J||_F = 0   (j <= k, the isotropy condition)
+//   d = n: (w (A^T A)_jk - (J^T J)_jk) / g_scale = 0   (j <= k, n(n+1)/2 of them)
+//   d < n: (S_jk - w delta_jk) / g_scale = 0,  S = J (A^T A)^-1 J^T   (j <= k, d(d+1)/2)
 //   (A^T t)_j / r_scale = 0,  sum(t) = m            (internal tension, mean 1)
 // and bounds r_min <= r <= r_max, L_min <= L <= L_max, w > 0, t >= margin (so
 // min(t)/mean(t) >= margin). Objective: sum ((r - r_nom)/r_nom)^2, or the
@@ -26,6 +30,7 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <mutex>
 #include <random>
@@ -78,21 +83,45 @@ constexpr std::size_t longest_ipopt_status_name() {
 static_assert(longest_ipopt_status_name() < TENDON_SOLVER_STATUS_NAME_SIZE,
               "tendon_isotropic_result.solver_status_name must hold every Ipopt status name");
 
-// The kinematic part: J = J(q; L). With free lengths, J is linear in L for the
-// planar and finger3 models, J = sum_l L_l B_l, with B_l = J at unit length l.
+// The kinematic part: J = J(q; L), d x n. With free lengths, J is linear in L
+// for the planar and finger3 models, J = sum_l L_l B_l, with B_l = J at unit length l.
 struct JacobianModel {
-    int n = 0, n_len = 0;
+    int n = 0, d = 0, n_len = 0;
     bool free_lengths = false;
     RowMat J0;                 // fixed J (or J at the nominal lengths)
     std::vector<RowMat> B;     // n_len basis matrices when lengths are free
     Vec L0, Lmin, Lmax;
     RowMat at(const double *L) const {
         if (!free_lengths) return J0;
-        RowMat J = RowMat::Zero(n, n);
+        RowMat J = RowMat::Zero(d, n);
         for (int l = 0; l < n_len; ++l) J += L[l] * B[l];
         return J;
     }
 };
+
+// Thrown where S = J (A^T A)^-1 J^T is undefined (A without full column
+// rank): the evaluation reports failure and Ipopt cuts its step back, or
+// skips the start when it is the starting point. Not a callback error.
+struct UndefinedPoint {};
+
+// S and its factors for the redundant criterion: Y = J W^-1 (d x n) and
+// Z = A Y^T (m x d), W = A^T A (positive definite for a full-rank A).
+struct RedundantTerms {
+    RowMat Y, Z;
+    Mat S;
+};
+
+RedundantTerms redundant_terms(const RowMat &A, const RowMat &J) {
+    Eigen::LLT<Mat> llt(Mat(A.transpose() * A));
+    if (llt.info() != Eigen::Success) throw UndefinedPoint{};
+    RedundantTerms t;
+    t.Y = llt.solve(Mat(J.transpose())).transpose();
+    t.Z = A * t.Y.transpose();
+    const Mat S = t.Y * J.transpose();
+    t.S = 0.5 * (S + S.transpose());
+    if (!t.S.allFinite() || !t.Y.allFinite()) throw UndefinedPoint{};
+    return t;
+}
 
 struct Problem {
     Routing R;
@@ -109,7 +138,7 @@ struct Problem {
         it = iw + 1;
         iz = objective == TENDON_ISO_MIN_MAX_RADIUS ? it + R.m : -1;
         nvar = it + R.m + (iz >= 0 ? 1 : 0);
-        niso = R.n * (R.n + 1) / 2;
+        niso = K.d * (K.d + 1) / 2;
         ncon = niso + R.n + 1 + (iz >= 0 ? P : 0);
     }
 };
@@ -174,12 +203,7 @@ class IsoNLP : public Ipopt::TNLP {
             const int m = p_.R.m, n = p_.R.n;
             RowMat A(m, n);
             p_.R.build(x, A.data());
-            const RowMat J = p_.K.at(x + p_.P);
-            const Mat W = A.transpose() * A, G = J.transpose() * J;
-            const double w = x[p_.iw];
-            int c = 0;
-            for (int j = 0; j < n; ++j)
-                for (int k = j; k < n; ++k) g[c++] = (w * W(j, k) - G(j, k)) / p_.gscale;
+            int c = isotropy_values(A, p_.K.at(x + p_.P), x[p_.iw], g);
             for (int j = 0; j < n; ++j) {
                 double s = 0.0;
                 for (int i = 0; i < m; ++i) s += A(i, j) * x[p_.it + i];
@@ -214,12 +238,15 @@ class IsoNLP : public Ipopt::TNLP {
     const Problem &p_;
     Vec x0_;
 
-    // Trampoline: no exception may escape into Ipopt; returning false makes it stop.
+    // Trampoline: no exception may escape into Ipopt; returning false makes it
+    // stop (a callback error) or, at an undefined point, cut its step back.
     template <class F>
     bool safely(F &&f) {
         try {
             f();
             return true;
+        } catch (const UndefinedPoint &) {
+            return false;
         } catch (const std::exception &e) {
             callback_error = e.what();
         } catch (...) {
@@ -238,14 +265,51 @@ class IsoNLP : public Ipopt::TNLP {
         return f;
     }
 
-    void jacobian(const double *x, double *val) const {
+    // The isotropy constraints' values (the first niso entries of g).
+    int isotropy_values(const RowMat &A, const RowMat &J, double w, double *g) const {
+        const int n = p_.R.n, d = p_.K.d;
+        int c = 0;
+        if (d == n) {
+            const Mat W = A.transpose() * A, G = J.transpose() * J;
+            for (int j = 0; j < n; ++j)
+                for (int k = j; k < n; ++k) g[c++] = (w * W(j, k) - G(j, k)) / p_.gscale;
+        } else {
+            const Mat S = redundant_terms(A, J).S;
+            for (int j = 0; j < d; ++j)
+                for (int k = j; k < d; ++k) g[c++] = (S(j, k) - (j == k ? w : 0.0)) / p_.gscale;
+        }
+        return c;
+    }
+
+    // d < n: dS/dr_p = -Y (D_p^T A + A^T D_p) Y^T with D_p = dA/dr_p (the signs
+    // of radius p's entries), dS/dL_l = B_l Y^T + Y B_l^T, dS_jj/dw = -1.
+    void redundant_isotropy_jacobian(const RowMat &A, const RowMat &J, double *val) const {
+        const int m = p_.R.m, n = p_.R.n, d = p_.K.d, nv = p_.nvar;
+        const RedundantTerms t = redundant_terms(A, J);
+        auto at = [&](int c, int v) -> double & { return val[c * nv + v]; };
+        int c = 0;
+        for (int j = 0; j < d; ++j)
+            for (int k = j; k < d; ++k, ++c) {
+                for (int i = 0; i < m; ++i)
+                    for (int l = 0; l < n; ++l) {
+                        const int e = i * n + l;
+                        if (p_.R.sign[e])
+                            at(c, p_.R.group[e]) -=
+                                p_.R.sign[e] * (t.Y(j, l) * t.Z(i, k) + t.Z(i, j) * t.Y(k, l)) / p_.gscale;
+                    }
+                for (int q = 0; q < p_.nL; ++q) {
+                    const RowMat &B = p_.K.B[q];
+                    double dS = 0.0;
+                    for (int r = 0; r < n; ++r) dS += B(j, r) * t.Y(k, r) + t.Y(j, r) * B(k, r);
+                    at(c, p_.P + q) = dS / p_.gscale;
+                }
+                if (j == k) at(c, p_.iw) = -1.0 / p_.gscale;
+            }
+    }
+
+    void square_isotropy_jacobian(const RowMat &A, const RowMat &J, double w, double *val) const {
         const int m = p_.R.m, n = p_.R.n, nv = p_.nvar;
-        RowMat A(m, n);
-        p_.R.build(x, A.data());
-        const RowMat J = p_.K.at(x + p_.P);
         const Mat W = A.transpose() * A;
-        const double w = x[p_.iw];
-        std::fill(val, val + p_.ncon * nv, 0.0);
         auto at = [&](int c, int v) -> double & { return val[c * nv + v]; };
         int c = 0;
         for (int j = 0; j < n; ++j)
@@ -265,6 +329,20 @@ class IsoNLP : public Ipopt::TNLP {
                 }
                 at(c, p_.iw) = W(j, k) / p_.gscale;
             }
+    }
+
+    void jacobian(const double *x, double *val) const {
+        const int m = p_.R.m, n = p_.R.n, nv = p_.nvar;
+        RowMat A(m, n);
+        p_.R.build(x, A.data());
+        const RowMat J = p_.K.at(x + p_.P);
+        std::fill(val, val + p_.ncon * nv, 0.0);
+        auto at = [&](int c, int v) -> double & { return val[c * nv + v]; };
+        if (p_.K.d == n)
+            square_isotropy_jacobian(A, J, x[p_.iw], val);
+        else
+            redundant_isotropy_jacobian(A, J, val);
+        int c = p_.niso;
         for (int j = 0; j < n; ++j, ++c)
             for (int i = 0; i < m; ++i) {
                 const int e = i * n + j;
@@ -298,7 +376,7 @@ Candidate verify(const Problem &p, const Vec &x, double residual_tol, const tend
     c.A.resize(p.R.m, p.R.n);
     p.R.build(c.radii.data(), c.A.data());
     const RowMat J = p.K.at(c.lengths.data());
-    const CMap Am(c.A.data(), p.R.m, p.R.n), Jm(J.data(), p.R.n, p.R.n);
+    const CMap Am(c.A.data(), p.R.m, p.R.n), Jm(J.data(), p.K.d, p.R.n);
     if (numerical_rank(Mat(c.A), st.rank_tol) < p.R.n) return c;
     const tendon_isotropy_result iso = isotropy(Am, Jm, st);
     c.residual = iso.residual;
@@ -374,31 +452,37 @@ void read_free_lengths(JacobianModel &K, const tendon_kinematics &kin, const dou
         unit[l] = 1.0;
         tendon_kinematics k1 = kin;
         k1.params = unit.data();
-        RowMat B(n, n);
+        RowMat B(K.d, n);
         evaluate_kinematics(k1, q, nullptr, B.data());
         K.B.push_back(B);
     }
 }
 
-// The kinematic part: a fixed J, or J(kin, q) with optional free link lengths.
+// The kinematic part: a fixed d x n J, or J(kin, q) with optional free link lengths.
 JacobianModel read_jacobian(const tendon_isotropic_problem &pr, int n) {
     JacobianModel K;
     K.n = n;
     if (!pr.kin) {
         require_ptr(pr.J, "J (or kinematics and q)");
-        require_finite(pr.J, n * n, "J", n);
-        K.J0 = Eigen::Map<const RowMat>(pr.J, n, n);
+        if (pr.J_rows < 0 || pr.J_rows > n)
+            fail(TENDON_E_DIMENSION,
+                 format("J_rows = %d must be 0 (a square J) or 1..n = %d: a Jacobian with more rows "
+                        "than joints cannot be isotropic", pr.J_rows, n));
+        K.d = pr.J_rows ? pr.J_rows : n;
+        require_finite(pr.J, K.d * n, "J", n);
+        K.J0 = Eigen::Map<const RowMat>(pr.J, K.d, n);
         return K;
     }
     const tendon_kinematics &kin = *pr.kin;
     check_kinematics(&kin);
-    if (kin.n_joints != n || task_dim(kin) != n)
+    if (kin.n_joints != n)
         fail(TENDON_E_DIMENSION,
-             format("kinematics has %d joints and a %d-dimensional task space; isotropy "
-                    "synthesis needs a square %dx%d Jacobian", kin.n_joints, task_dim(kin), n, n));
+             format("kinematics has %d joints but the routing has n = %d columns", kin.n_joints, n));
+    K.d = task_dim(kin);
+    require_task_dim(K.d, n);
     require_ptr(pr.q, "q");
     require_finite(pr.q, n, "q");
-    K.J0.resize(n, n);
+    K.J0.resize(K.d, n);
     evaluate_kinematics(kin, pr.q, nullptr, K.J0.data());
     if (pr.length_min || pr.length_max) {
         read_free_lengths(K, kin, pr.q, pr.length_min, pr.length_max);
@@ -407,6 +491,21 @@ JacobianModel read_jacobian(const tendon_isotropic_problem &pr, int n) {
         K.L0 = K.n_len ? Vec(Eigen::Map<const Vec>(kin.params, K.n_len)) : Vec();
     }
     return K;
+}
+
+// The size of the isotropy constraints' terms at the nominal point: ||J^T J||
+// (d = n); ||S|| at the nominal radii (d < n), or ||J J^T|| / max(r)^2 where
+// those radii give a rank-deficient A.
+double isotropy_scale(const Problem &p, const RowMat &J0) {
+    if (p.K.d == p.R.n) return (J0.transpose() * J0).norm();
+    RowMat A(p.R.m, p.R.n);
+    p.R.build(p.rnom.cwiseMax(p.rmin).cwiseMin(p.rmax).eval().data(), A.data());
+    try {
+        const double s = redundant_terms(A, J0).S.norm();
+        if (s > 0.0 && std::isfinite(s)) return s;
+    } catch (const UndefinedPoint &) {
+    }
+    return (J0 * J0.transpose()).norm() / (p.rscale * p.rscale);
 }
 
 Problem read_problem(const tendon_isotropic_problem &pr, const tendon_isotropic_options &opt) {
@@ -422,10 +521,24 @@ Problem read_problem(const tendon_isotropic_problem &pr, const tendon_isotropic_
     p.layout();
     const RowMat J0 =
         p.K.free_lengths ? p.K.at(p.K.L0.cwiseMax(p.K.Lmin).cwiseMin(p.K.Lmax).eval().data()) : p.K.J0;
-    p.gscale = (J0.transpose() * J0).norm();
-    if (!(p.gscale > 0.0))
+    if (!((J0.transpose() * J0).norm() > 0.0))
         fail(TENDON_E_INVALID_ARGUMENT, "J^T J is zero: the fingertip cannot move, no c > 0 exists");
+    p.gscale = isotropy_scale(p, J0);
     return p;
+}
+
+// The least-squares c^2 at a start: <W, G>/<W, W> (d = n), trace(S)/d (d < n;
+// the scale of S where A is rank-deficient there).
+double start_c2(const Problem &p, const RowMat &A0, const RowMat &J0) {
+    if (p.K.d == p.R.n) {
+        const Mat W = A0.transpose() * A0, G = J0.transpose() * J0;
+        return std::max(1e-6, (W.array() * G.array()).sum() / (W.array() * W.array()).sum());
+    }
+    try {
+        return std::max(1e-12, redundant_terms(A0, J0).S.trace() / p.K.d);
+    } catch (const UndefinedPoint &) {
+        return std::max(1e-12, p.gscale / std::sqrt(double(p.K.d)));
+    }
 }
 
 // Start 0 from the nominal radii (and lengths), start s > 0 from a point drawn
@@ -443,9 +556,7 @@ Vec start_point(const Problem &p, int s, unsigned seed) {
                            : p.K.Lmin[l] + u(rng) * (p.K.Lmax[l] - p.K.Lmin[l]);
     RowMat A0(m, n);
     p.R.build(x0.data(), A0.data());
-    const RowMat J0 = p.K.at(x0.data() + P);
-    const Mat W = A0.transpose() * A0, G = J0.transpose() * J0;
-    x0[p.iw] = std::max(1e-6, (W.array() * G.array()).sum() / (W.array() * W.array()).sum());
+    x0[p.iw] = start_c2(p, A0, p.K.at(x0.data() + P));
     for (int i = 0; i < m; ++i) x0[p.it + i] = 1.0;
     if (p.iz >= 0) x0[p.iz] = x0.head(P).maxCoeff();
     return x0;
@@ -507,7 +618,7 @@ void run_start(const Problem &p, const tendon_isotropic_options &opt, const tend
         if (status == int(Ipopt::Not_Enough_Degrees_Of_Freedom))
             search->last_error += format(": %d equality constraints (isotropy, A^T t = 0, sum t = m) "
                                          "for %d unknowns; share fewer radii",
-                                         p.R.n * (p.R.n + 1) / 2 + p.R.n + 1, p.nvar);
+                                         p.niso + p.R.n + 1, p.nvar);
         return;
     }
     ++search->ok_solves;
@@ -600,6 +711,7 @@ TENDON_API void tendon_isotropic_problem_default(tendon_isotropic_problem *p) {
     p->r_min = nullptr;
     p->r_max = nullptr;
     p->r_nominal = nullptr;
+    p->J_rows = 0;
 }
 
 TENDON_API int tendon_isotropic_radii(const tendon_isotropic_problem *problem,

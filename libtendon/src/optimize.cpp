@@ -317,8 +317,6 @@ void read_design_goal(RadiiProblem &p, const tendon_best_radii_problem &pr) {
         fail(TENDON_E_INVALID_ARGUMENT,
              format("isotropic_at = %d must be -1 (no isotropy) or a configuration index 0..%d",
                     pr.isotropic_at, p.k - 1));
-    if (pr.isotropic_at >= 0 && task_dim(*p.kin) != p.n)
-        fail(TENDON_E_DIMENSION, "isotropy at a configuration needs a square Jacobian (d = n)");
     p.aggregate = pr.aggregate;
     p.margin = pr.tension_margin;
     p.isotropic_at = pr.isotropic_at;
@@ -360,7 +358,7 @@ struct RadiiDesign {
     RadiiDesign(const RadiiProblem &p_, const tendon_settings &s)
         : p(p_), st(s), va(p_.kin, p_.m, p_.lo, p_.hi, s), A(p_.m, p_.n), scaled(p_.P) {
         if (p.isotropic_at >= 0) {
-            Jiso.resize(p.n, p.n);
+            Jiso.resize(task_dim(*p.kin), p.n);
             evaluate_kinematics(*p.kin, p.Q + p.isotropic_at * p.n, nullptr, Jiso.data());
         }
     }
@@ -409,7 +407,8 @@ struct RadiiDesign {
 
     double iso_residual(const double *r) {
         p.R.build(r, A.data());
-        return isotropy(CMap(A.data(), p.m, p.n), CMap(Jiso.data(), p.n, p.n), st).residual;
+        // tendon_isotropy's criterion: eq. 10 for d = n, J (A^T A)^-1 J^T = c^2 I for d < n.
+        return isotropy(CMap(A.data(), p.m, p.n), CMap(Jiso.data(), Jiso.rows(), p.n), st).residual;
     }
 };
 

@@ -295,8 +295,76 @@ TEST(IsotropicRadii, ProblemDefaultSetsEveryField) {
     EXPECT_FIELD_SET(p, r_min);
     EXPECT_FIELD_SET(p, r_max);
     EXPECT_FIELD_SET(p, r_nominal);
+    EXPECT_FIELD_SET(p, J_rows);
     EXPECT_EQ(p.routing.pattern, nullptr);
     EXPECT_EQ(p.r_nominal, nullptr);
+    EXPECT_EQ(p.J_rows, 0);
+}
+
+// d < n: the criterion is tendon_isotropy's, J (A^T A)^-1 J^T = c^2 I. Checked
+// here in closed form, independently of the library's QR-based ellipsoid: W^-1
+// by cofactors, then the 2x2 S's eigenvalue gap sqrt((a - c)^2 + 4 b^2).
+TEST(IsotropicRadii, RedundantPlanarFingerMeetsTheEllipseCriterion) {
+    const double L[3] = {40, 30, 20}, q[3] = {M_PI / 6, M_PI / 4, M_PI / 6};
+    const tendon_kinematics kin{TENDON_MODEL_PLANAR, 3, L};
+    double J[6];
+    ASSERT_EQ(tendon_jacobian(&kin, q, J, nullptr), TENDON_OK);
+    std::vector<double> rmin(9, 1.0), rmax(9, 8.0), A(12), radii(9), t(4);
+    tendon_isotropic_problem p = iso_problem(4, 3, pattern2, nullptr, 9, J, rmin.data(), rmax.data());
+    p.J_rows = 2;
+    tendon_isotropic_result res{};
+    tendon_error e{};
+    ASSERT_EQ(tendon_isotropic_radii(&p, nullptr, A.data(), radii.data(), nullptr, t.data(), &res, &e),
+              TENDON_OK) << e.message;
+    ASSERT_EQ(res.feasible, 1) << res.message;
+    for (int k = 0; k < 12; ++k) {
+        EXPECT_EQ(A[k] > 0, pattern2[k] > 0);
+        EXPECT_EQ(A[k] < 0, pattern2[k] < 0);
+        EXPECT_LE(std::abs(A[k]), 8.0);
+        if (pattern2[k] != 0) {
+            EXPECT_GE(std::abs(A[k]), 1.0);
+        }
+    }
+    double W[3][3] = {}, Wi[3][3], S[2][2] = {};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 3; ++k) W[j][k] += A[i * 3 + j] * A[i * 3 + k];
+    const double det = W[0][0] * (W[1][1] * W[2][2] - W[1][2] * W[2][1]) -
+                       W[0][1] * (W[1][0] * W[2][2] - W[1][2] * W[2][0]) +
+                       W[0][2] * (W[1][0] * W[2][1] - W[1][1] * W[2][0]);
+    for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) {
+            const int a = (k + 1) % 3, b = (k + 2) % 3, c = (j + 1) % 3, d = (j + 2) % 3;
+            Wi[j][k] = (W[a][c] * W[b][d] - W[a][d] * W[b][c]) / det;  // adjugate / det
+        }
+    for (int r = 0; r < 2; ++r)
+        for (int s = 0; s < 2; ++s)
+            for (int j = 0; j < 3; ++j)
+                for (int k = 0; k < 3; ++k) S[r][s] += J[r * 3 + j] * Wi[j][k] * J[s * 3 + k];
+    const double gap = std::sqrt((S[0][0] - S[1][1]) * (S[0][0] - S[1][1]) + 4 * S[0][1] * S[0][1]);
+    const double mean = 0.5 * (S[0][0] + S[1][1]);
+    EXPECT_LE(gap, 1e-8 * mean);
+    EXPECT_NEAR(std::sqrt(mean), res.c, 1e-8 * res.c);
+    // The same finger through kinematics and q.
+    tendon_isotropic_problem pk = iso_problem(4, 3, pattern2, nullptr, 9, nullptr, rmin.data(), rmax.data());
+    pk.kin = &kin;
+    pk.q = q;
+    tendon_isotropic_result rk{};
+    ASSERT_EQ(tendon_isotropic_radii(&pk, nullptr, A.data(), radii.data(), nullptr, t.data(), &rk, &e),
+              TENDON_OK) << e.message;
+    EXPECT_EQ(rk.feasible, 1) << rk.message;
+}
+
+TEST(IsotropicRadii, JacobianRowsOutsideOneToNAreRefused) {
+    const double J[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
+    std::vector<double> rmin(9, 1.0), rmax(9, 8.0), A(12);
+    tendon_isotropic_problem p = iso_problem(4, 3, pattern2, nullptr, 9, J, rmin.data(), rmax.data());
+    tendon_isotropic_result res{};
+    for (int rows : {4, -1}) {
+        p.J_rows = rows;
+        EXPECT_STATUS(tendon_isotropic_radii(&p, nullptr, A.data(), nullptr, nullptr, nullptr, &res, err),
+                      TENDON_E_DIMENSION, "J_rows = " + std::to_string(rows) + " must be 0");
+    }
 }
 
 TEST(IsotropicRadii, ResultCarriesIpoptStatusName) {

@@ -48,5 +48,5 @@ def test_best_config_and_best_radii_json(ex2):
 def test_errors_are_one_line():
     r = run("best-config", "no_such_design")
     assert r.returncode == 2 and r.stderr.startswith("tendon: error:")
-    r = run("isotropic", "finger4")
-    assert r.returncode == 2 and "square Jacobian" in r.stderr
+    r = run("isotropic", "finger4", "--starts", "0")
+    assert r.returncode == 2 and "options.n_starts = 0 must be in 1..10000" in r.stderr

@@ -233,10 +233,10 @@ def test_design_tools_refuse_an_uncontrollable_design_with_its_reasons(tmp_path)
         assert expect in err.getvalue()
 
 
-def test_isotropic_radii_refuses_a_jacobian_that_is_not_square():
-    e = raised(tendon.isotropic_radii, J_PLANAR, np.sign(A_PLANAR), 1, 8)
+def test_isotropic_radii_refuses_a_jacobian_with_more_rows_than_joints():
+    e = raised(tendon.isotropic_radii, np.vstack([J_PLANAR, J_PLANAR]), np.sign(A_PLANAR), 1, 8)
     assert e.code == Status.DIMENSION
-    assert "J is 2x3, but the isotropic synthesis needs a square Jacobian" in str(e)
+    assert "J is 4x3: a Jacobian with more task rows than joints (d > n = 3) cannot be isotropic" in str(e)
 
 
 def test_a_dh_table_of_the_wrong_width_names_its_columns():

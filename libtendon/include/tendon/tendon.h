@@ -366,10 +366,11 @@ typedef struct tendon_routing {
  */
 typedef struct tendon_isotropic_problem {
     tendon_routing routing;          /**< the routing; routing.m >= routing.n + 1 */
-    const double *J;                 /**< n x n Jacobian, row-major [L/rad]; used when kin is NULL;
+    const double *J;                 /**< d x n Jacobian, row-major [L/rad] (d = n unless
+                                          J_rows says otherwise); used when kin is NULL;
                                           default NULL */
     const tendon_kinematics *kin;    /**< NULL (default: J is used), or the model giving
-                                          J = J(kin, q); its task dimension must equal n */
+                                          J = J(kin, q); its task dimension d <= n */
     const double *q;                 /**< n joint angles [rad] when kin is given; default NULL */
     const double *length_min;        /**< NULL (default: link lengths fixed at kin->params), or
                                           the lower bounds of free link lengths [L]: 3 for
@@ -380,6 +381,9 @@ typedef struct tendon_isotropic_problem {
     const double *r_max;             /**< n_radii upper radius bounds [L]; default NULL (must be set) */
     const double *r_nominal;         /**< NULL (default: the midpoints of the bounds), or n_radii
                                           radii > 0 [L] that TENDON_ISO_NOMINAL stays close to */
+    int J_rows;                      /**< rows d of J when J is given: 0 (default) means d = n,
+                                          otherwise 1..n (a redundant finger, d < n); ignored
+                                          when kin is given */
 } tendon_isotropic_problem;
 
 /** Fill every field of *p with its default (zero sizes, NULL pointers). */
@@ -418,7 +422,9 @@ typedef struct tendon_isotropic_result {
 
 /**
  * Pulley radii r (in [r_min, r_max]) for the fixed routing of *problem such
- * that c^2 A^T A = J^T J (eq. 10) for some c > 0 and some tension vector t > 0
+ * that the finger is isotropic for some c > 0 - square J (d = n): c^2 A^T A =
+ * J^T J (eq. 10); redundant finger (d < n): J (A^T A)^-1 J^T = c^2 I_d, the
+ * criterion of tendon_isotropy - and some tension vector t > 0
  * with A^T t = 0 has min(t)/mean(t) >= options.tension_margin. With
  * problem->length_min/length_max the link lengths are unknowns too, started
  * from kin->params. problem NULL fails with TENDON_E_NULL_ARGUMENT; options
@@ -516,7 +522,8 @@ typedef struct tendon_best_radii_problem {
     double tension_margin;        /**< required min(t)/mean(t) of a tension vector, in (0,1);
                                        default 0.05 */
     int isotropic_at;             /**< -1 (default): no isotropy; otherwise a configuration index
-                                       0..k-1 at which isotropy is imposed (needs d = n) */
+                                       0..k-1 at which isotropy (tendon_isotropy's criterion,
+                                       also for d < n) is imposed */
 } tendon_best_radii_problem;
 
 /** Fill every field of *p with its default (zero sizes, NULL pointers, see the fields). */

@@ -144,6 +144,7 @@ class IsotropicProblem(C.Structure):
         ("r_min", C.c_void_p),
         ("r_max", C.c_void_p),
         ("r_nominal", C.c_void_p),
+        ("J_rows", C.c_int),
     ]
 
 

@@ -2,8 +2,10 @@ r"""Optimisers of a routing: isotropic radius sets (Ipopt), the most dexterous c
 and the best radii (NLopt).
 
 * :func:`isotropic_radii`: pulley radii :math:`r \in [r_{min}, r_{max}]` for a
-  fixed routing (the sign pattern of A) such that :math:`c^2A^TA = J^TJ`
-  (eq. 10) for some :math:`c > 0`, with a tension vector :math:`t > 0`,
+  fixed routing (the sign pattern of A) such that the finger is isotropic for
+  some :math:`c > 0` by :func:`tendon.isotropy`'s criterion: :math:`c^2A^TA = J^TJ`
+  (eq. 10) for a square J, :math:`J(A^TA)^{-1}J^T = c^2I_d` for a redundant
+  finger (d < n, where eq. 10 cannot hold), with a tension vector :math:`t > 0`,
   :math:`A^Tt = 0`, :math:`\min t/\mathrm{mean}\, t \ge` ``tension_margin``.
   Every returned set is re-checked by :func:`tendon.isotropy` and the
   structure analysis before ``feasible`` is set; "none in these bounds" is a
@@ -13,8 +15,8 @@ and the best radii (NLopt).
   largest radius; start 0 of ``n_starts`` is the nominal point, start s > 0 is
   drawn from ``std::mt19937_64(seed + s)``. ``share`` is None (each non-zero
   entry of ``pattern`` its own radius, numbered row-major), ``"joint"`` (one
-  radius per joint) or an m x n array of radius indices. J must be square
-  (d = n); with ``kinematics`` and ``q`` it is :math:`J(q)`, and with
+  radius per joint) or an m x n array of radius indices. J is d x n, d <= n;
+  with ``kinematics`` and ``q`` it is :math:`J(q)`, and with
   ``length_min``/``length_max`` (planar, finger3) the link lengths are unknowns too.
 * :func:`best_configuration`: :math:`\arg\max_{q_{min} \le q \le q_{max}} v_a(q)`.
 * :func:`best_radii`: radii maximising the worst-case or mean :math:`v_a` over
@@ -106,7 +108,7 @@ class IsotropicRadii:
     A: np.ndarray  #: m x n structure matrix of the returned radii
     radii: np.ndarray  #: one per radius (shared radii once)
     c: float  #: fingertip speed per unit tendon-speed norm
-    residual: float  #: ||c^2 A^T A - J^T J||_F / ||J^T J||_F (smallest found if infeasible)
+    residual: float  #: tendon.isotropy's residual of A (smallest found if infeasible)
     tension_vector: np.ndarray  #: positive t with A^T t = 0, smallest entry 1 (zeros if none)
     tension_margin: float  #: min(t)/mean(t) of the best tension vector
     lengths: np.ndarray | None  #: link lengths used (free or fixed), None when J was given
@@ -124,7 +126,7 @@ def _jacobian_source(J: ArrayLike | None, kinematics: KinematicsSpec | Model | N
                      q: ArrayLike | None, n: int) -> tuple[Model | None, np.ndarray | None,
                                                            np.ndarray | None]:
     """(model, J, q) for the isotropic synthesis: a model and angles, or an
-    explicit J, which must be square because the C call reads n x n doubles."""
+    explicit d x n J with d <= n."""
     if kinematics is not None:
         model = _model(kinematics)
         qv = _ffi.vector(q, "q (joint angles, rad)", model.n)
@@ -134,10 +136,10 @@ def _jacobian_source(J: ArrayLike | None, kinematics: KinematicsSpec | Model | N
     if J is None:
         raise TendonError("give the Jacobian J, or kinematics and q")
     jm = _ffi.matrix(J, "J", cols=n)
-    if jm.shape[0] != n:
-        raise TendonError(f"J is {jm.shape[0]}x{n}, but the isotropic synthesis needs a square "
-                          f"Jacobian (the tip moving in as many dimensions as the finger has "
-                          f"joints, d = n = {n})", Status.DIMENSION)
+    if jm.shape[0] > n:
+        raise TendonError(f"J is {jm.shape[0]}x{n}: a Jacobian with more task rows than joints "
+                          f"(d > n = {n}) cannot be isotropic; J has one column per joint and "
+                          f"one row per task direction", Status.DIMENSION)
     return None, jm, None
 
 
@@ -148,13 +150,14 @@ def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r
                     kinematics: KinematicsSpec | Model | None = None, q: ArrayLike | None = None,
                     length_min: ArrayLike | None = None, length_max: ArrayLike | None = None,
                     ) -> IsotropicRadii:
-    r"""Radii :math:`r \in [r_{min}, r_{max}]` of a routing with :math:`c^2A^TA = J^TJ` (eq. 10),
-    :math:`c > 0`, and :math:`t > 0`, :math:`A^Tt = 0`, :math:`\min t/\bar t \ge` ``tension_margin``.
+    r"""Radii :math:`r \in [r_{min}, r_{max}]` of a routing making the finger isotropic,
+    :math:`c^2A^TA = J^TJ` (eq. 10; d < n: :math:`J(A^TA)^{-1}J^T = c^2I`), :math:`c > 0`,
+    and :math:`t > 0`, :math:`A^Tt = 0`, :math:`\min t/\bar t \ge` ``tension_margin``.
 
     Parameters
     ----------
-    J, pattern : array_like, shapes (n, n) and (m, n)
-        J [L/rad], square (None: from ``kinematics``, ``q``); pattern: signs of A, m > n.
+    J, pattern : array_like, shapes (d, n) and (m, n)
+        J [L/rad], d <= n (None: from ``kinematics``, ``q``); pattern: signs of A, m > n.
     r_min, r_max, r_nominal, share : float or array_like, one per radius [L]; share (m, n)
         Bounds; radii ``"nominal"`` stays near (midpoints); share: None, ``"joint"`` or indices.
     objective, tension_margin, residual_tol, n_starts, seed, max_iter : str, float, int
@@ -170,7 +173,7 @@ def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r
     Raises
     ------
     TendonError
-        Bad routing, bounds, options or shapes; a non-square J(q); Ipopt failed (OPTIMIZER).
+        Bad routing, bounds, options or shapes; J with d > n; Ipopt failed (OPTIMIZER).
     """
     pat, sh, n_radii = _routing(pattern, share)
     m, n = pat.shape
@@ -192,6 +195,7 @@ def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r
     _ffi.lib.tendon_isotropic_problem_default(C.byref(prob))
     prob.routing = _routing_struct(pat, sh, n_radii)
     prob.J, prob.q = _ffi.address(jm), _ffi.address(qv)
+    prob.J_rows = 0 if jm is None else jm.shape[0]
     prob.kin = C.addressof(model.c) if model is not None else None
     prob.length_min, prob.length_max = _ffi.address(lmin), _ffi.address(lmax)
     prob.r_min, prob.r_max, prob.r_nominal = _ffi.address(rmin), _ffi.address(rmax), _ffi.address(rnom)
@@ -359,7 +363,7 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
     \min_i v_a(q_i; r)` (or the mean over i), keeping :math:`\min t/\mathrm{mean}\,t \ge`
     ``tension_margin`` and, with ``isotropic_at=i``, isotropy at ``Q[i]`` (then the polish
     is LN_COBYLA under both constraints). NLopt, as :func:`best_configuration`; d < n is
-    supported except with ``isotropic_at``.
+    supported, isotropy then by :func:`tendon.isotropy`'s criterion :math:`J(A^TA)^{-1}J^T = c^2I`.
 
     Parameters
     ----------
@@ -389,7 +393,7 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
     ------
     TendonError
         Pattern columns != n joints, bad bounds, limits, Q or names;
-        ``isotropic_at`` not a row of Q or with d < n; an NLopt failure.
+        ``isotropic_at`` not a row of Q; an NLopt failure.
     """
     model = _model(kinematics)
     pat, sh, n_radii = _routing(pattern, share)

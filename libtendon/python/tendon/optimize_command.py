@@ -79,10 +79,9 @@ def _isotropic(args: argparse.Namespace) -> int:
     from .kinematics import jacobian
 
     d = _load(args.design, radii_free=True)
+    # d < n (a redundant finger) is synthesised with tendon.isotropy's
+    # criterion J (A^T A)^-1 J^T = c^2 I.
     J = jacobian(d.kinematics, d.q)
-    if J.shape[0] != J.shape[1]:
-        raise TendonError(f"{d.name}: isotropy synthesis needs a square Jacobian, this finger's is "
-                          f"{J.shape[0]}x{J.shape[1]}")
     pattern = np.sign(d.A).astype(int)
     lo, hi = _bounds(args, d)
     share = None if args.share == "entry" else "joint"
