@@ -149,3 +149,21 @@ def test_best_radii_keeps_a_redundant_finger_isotropic():
     J = tendon.planar_jacobian([40, 30, 20], q)
     ev = np.linalg.eigvalsh(J @ np.linalg.inv(b.A.T @ b.A) @ J.T)
     assert ev.max() - ev.min() <= 4e-8 * ev.max()
+
+
+def test_a_fixed_seed_gives_one_answer_after_best_radii():
+    """best_radii then isotropic_radii (square and redundant), five times in one
+    process: bit-identical results every time (no state carried between calls)."""
+    J2 = tendon.finger3_jacobian([10 / 2**.5, 10, 10 / 2**.5], np.radians([90, 45, 135]))
+    J3 = tendon.planar_jacobian([40, 30, 20], np.radians([30, 45, 30]))
+    runs = []
+    for _ in range(5):
+        b = tendon.best_radii(("planar", [40, 30, 20]), PATTERN3, 2, 8, [40] * 4,
+                              np.radians([[0, 100, 80]]), global_evaluations=200, local_evaluations=100)
+        out = [b.A.tobytes(), b.v_a]
+        for J, lo, hi in ((J2, 0.2, 5.0), (J3, 1.0, 8.0)):
+            r = tendon.isotropic_radii(J, PATTERN3, lo, hi, n_starts=3)
+            assert r.feasible, r.message
+            out += [r.A.tobytes(), r.residual, r.iterations, r.best_start, r.solver_status]
+        runs.append(out)
+    assert all(run == runs[0] for run in runs[1:])
