@@ -81,12 +81,16 @@ const char *short_name(nlopt_algorithm a) {
     }
 }
 
-// One objective to maximise over a box, with the trampoline state.
+// One objective to maximise over a box, with the trampoline state and the
+// caller's progress callback.
 struct Objective {
     std::function<double(const double *)> f;  // value to maximise
     int evaluations = 0;
     std::string error;
     nlopt_opt current = nullptr;
+    tendon_progress_fn progress = nullptr;
+    void *progress_data = nullptr;
+    int progress_every = 100, budget = 0;
 };
 
 double trampoline(unsigned n, const double *x, double *grad, void *data) {
@@ -95,6 +99,8 @@ double trampoline(unsigned n, const double *x, double *grad, void *data) {
     if (grad) return 0.0;  // derivative-free algorithms only
     try {
         ++o->evaluations;
+        if (o->progress && o->evaluations % o->progress_every == 0)
+            o->progress(o->evaluations, o->budget, o->progress_data);
         return -o->f(x);  // NLopt minimises
     } catch (const std::exception &e) {
         o->error = e.what();
@@ -176,6 +182,10 @@ OptResult maximise(Objective &obj, const std::vector<double> &lo, const std::vec
     const unsigned n = unsigned(lo.size());
     const nlopt_algorithm ga = global_algorithm(opt.global_algorithm);
     const nlopt_algorithm la = !ineq.empty() ? NLOPT_LN_COBYLA : local_algorithm(opt.local_algorithm);
+    obj.progress = opt.progress;
+    obj.progress_data = opt.progress_data;
+    obj.progress_every = opt.progress_every;
+    obj.budget = opt.global_evaluations + (la != NLOPT_NUM_ALGORITHMS ? opt.local_evaluations : 0);
     OptResult out;
     std::vector<double> x(n);
     for (unsigned i = 0; i < n; ++i) x[i] = 0.5 * (lo[i] + hi[i]);
@@ -246,6 +256,10 @@ tendon_optimize_options read_options(const tendon_optimize_options *options) {
              format("options.local_evaluations = %d must be >= 0", opt.local_evaluations));
     if (!(opt.xtol_rel > 0.0 && opt.xtol_rel < 1.0))
         fail(TENDON_E_INVALID_ARGUMENT, format("options.xtol_rel = %g must be in (0, 1)", opt.xtol_rel));
+    if (opt.progress_every < 1)
+        fail(TENDON_E_INVALID_ARGUMENT,
+             format("options.progress_every = %d must be >= 1 (evaluations between progress calls)",
+                    opt.progress_every));
     return opt;
 }
 
@@ -280,6 +294,17 @@ struct VaEvaluator {
             return square_dexterous_velocity(m, n, A, J.data(), lo.data(), hi.data(), st.rank_tol,
                                              work.data(), nullptr);
         return dexterous_velocity(CMap(A, m, n), CMap(J.data(), d, n), lo, hi, st, nullptr);
+    }
+    // The library's singularity rule at q, the one operator() applies: d < n,
+    // rank J < d by jacobian_rank (the polytope's test); d = n, the closed
+    // form's reciprocal-condition test, which reads J only (A is any full-rank
+    // structure matrix). Either way S_v is flat and v_a = 0 for every A.
+    bool singular(const double *A, const double *q) {
+        evaluate_kinematics(*kin, q, nullptr, J.data());
+        if (d < n) return jacobian_rank(CMap(J.data(), d, n), st.rank_tol) < d;
+        bool flat = false;
+        square_dexterous_velocity(m, n, A, J.data(), lo.data(), hi.data(), st.rank_tol, work.data(), &flat);
+        return flat;
     }
 };
 
@@ -354,6 +379,8 @@ struct RadiiDesign {
     VaEvaluator va;
     RowMat A, Jiso;
     std::vector<double> scaled;
+    std::vector<int> active;  // the configurations that are not singular
+    int failed = 0;           // v_a evaluations that raised an error
 
     RadiiDesign(const RadiiProblem &p_, const tendon_settings &s)
         : p(p_), st(s), va(p_.kin, p_.m, p_.lo, p_.hi, s), A(p_.m, p_.n), scaled(p_.P) {
@@ -384,14 +411,39 @@ struct RadiiDesign {
         return scaled.data();
     }
 
-    // The design value: the aggregate of v_a over the configurations.
+    // Leaves out the configurations where v_a = 0 for every radius set (a
+    // singular J): they would pin the worst case at 0 and make the search flat.
+    void exclude_singular() {
+        p.R.build(p.rh.data(), A.data());
+        for (int c = 0; c < p.k; ++c)
+            if (!va.singular(A.data(), p.Q + c * p.n)) active.push_back(c);
+        if (active.empty())
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("all %d configurations are singular (rank J < d = %d, e.g. Q[0]): v_a = 0 "
+                        "there for every radius set, so there is nothing to maximise; choose "
+                        "configurations away from the singularities (a straight finger is one)",
+                        p.k, va.d));
+    }
+
+    // v_a at configuration c; an error there counts as 0 (v_a's lower bound)
+    // instead of ending the search.
+    double va_at(int c) {
+        try {
+            return va(A.data(), p.Q + c * p.n);
+        } catch (const Error &) {
+            ++failed;
+            return 0.0;
+        }
+    }
+
+    // The design value: the aggregate of v_a over the configurations that are not singular.
     double value(const double *r) {
         p.R.build(rescale(r), A.data());
         const bool worst = p.aggregate == TENDON_AGGREGATE_MIN;
         double agg = worst ? std::numeric_limits<double>::infinity() : 0.0;
-        for (int c = 0; c < p.k; ++c) {
-            const double v = va(A.data(), p.Q + c * p.n);
-            agg = worst ? std::min(agg, v) : agg + v / p.k;
+        for (int c : active) {
+            const double v = va_at(c);
+            agg = worst ? std::min(agg, v) : agg + v / double(active.size());
         }
         return agg;
     }
@@ -439,12 +491,20 @@ void write_radii_result(tendon_optimum *r, RadiiDesign &d, const double *radii, 
     r->isotropy_residual = p.isotropic_at >= 0 ? d.iso_residual(radii) : -1.0;
     r->feasible = r->tension_margin >= p.margin * (1.0 - 1e-9) &&
                   (p.isotropic_at < 0 || r->isotropy_residual <= 1e-8);
+    r->excluded_configurations = p.k - int(d.active.size());
+    r->failed_evaluations = d.failed;
     const std::string iso =
         p.isotropic_at >= 0 ? format(", isotropy residual %.2e", r->isotropy_residual) : std::string();
+    std::string notes;
+    if (r->excluded_configurations)
+        notes += format("; %d of %d configurations excluded: J singular there (v_a = 0 for any radii)",
+                        r->excluded_configurations, p.k);
+    if (d.failed) notes += format("; %d v_a evaluations failed and counted as 0", d.failed);
     std::snprintf(r->message, sizeof r->message,
-                  "%s radii: %s v_a = %.10g, tension margin %.3g%s after %d evaluations (%s, %s)",
+                  "%s radii: %s v_a = %.10g, tension margin %.3g%s after %d evaluations (%s, %s)%s",
                   r->feasible ? "best" : "no feasible", p.aggregate == TENDON_AGGREGATE_MIN ? "worst-case" : "mean",
-                  r->v_a, r->tension_margin, iso.c_str(), o.evaluations, r->global_algorithm, r->local_algorithm);
+                  r->v_a, r->tension_margin, iso.c_str(), o.evaluations, r->global_algorithm, r->local_algorithm,
+                  notes.c_str());
 }
 
 }  // namespace
@@ -463,6 +523,9 @@ TENDON_API void tendon_optimize_options_default(tendon_optimize_options *o) {
     o->local_evaluations = 2000;
     o->xtol_rel = 1e-10;
     o->seed = 0;
+    o->progress = nullptr;
+    o->progress_data = nullptr;
+    o->progress_every = 100;
 }
 
 TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, const double *A,
@@ -531,6 +594,7 @@ TENDON_API int tendon_best_radii(const tendon_best_radii_problem *problem,
         const RadiiProblem p = read_radii_problem(*problem, radii_out, result);
         const tendon_optimize_options opt = read_options(options);
         RadiiDesign d(p, st);
+        d.exclude_singular();
         const bool constrained = p.isotropic_at >= 0;
         OptResult o = search_radii(d, opt);
         for (int r = 0; r < p.P; ++r) o.x[r] = std::min(std::max(o.x[r], p.rl[r]), p.rh[r]);

@@ -67,10 +67,13 @@ TEST(FuzzRegress, OptimisersRejectTaskDimensionAboveJoints) {
 
 // Scaling the candidate down to its lower bound, r / (r / r_min), rounded to
 // 3.8749999999999996 for r_min = 3.875: a radius one ulp outside the box
-// (corpus/design/regress_best_radii_rescale_below_r_min).
+// (corpus/design/regress_best_radii_rescale_below_r_min). That input's first
+// link has length 0, so J is singular at both configurations and the search
+// now refuses it (nothing to maximise); with a first link of 0.5 the same
+// two DIRECT samples and the same rescale run.
 TEST(FuzzRegress, BestRadiiStayInsideTheirBounds) {
-    const double len[2] = {0.0, 0.25};
-    const tendon_kinematics planar{TENDON_MODEL_PLANAR, 2, len};
+    const double len0[2] = {0.0, 0.25}, len[2] = {0.5, 0.25};
+    const tendon_kinematics planar0{TENDON_MODEL_PLANAR, 2, len0}, planar{TENDON_MODEL_PLANAR, 2, len};
     const int pattern[2] = {0, -1}, share[2] = {0, 0};
     const double r_min[1] = {3.875}, r_max[1] = {6.875}, s_max[1] = {1.5}, Q[4] = {20, 0.25, -16, -16};
     tendon_optimize_options o;
@@ -80,6 +83,10 @@ TEST(FuzzRegress, BestRadiiStayInsideTheirBounds) {
     double radii[1] = {-7}, A[2];
     tendon_optimum res{};
     tendon_error err{};
+    const tendon_best_radii_problem p0 = radii_problem(planar0, 1, pattern, share, 1, r_min, r_max, s_max, 2, Q,
+                                                       0.05, -1);
+    EXPECT_STATUS(tendon_best_radii(&p0, &o, radii, A, &res, err), TENDON_E_INVALID_ARGUMENT,
+                  "all 2 configurations are singular");
     const tendon_best_radii_problem p = radii_problem(planar, 1, pattern, share, 1, r_min, r_max, s_max, 2, Q,
                                                       0.05, -1);
     ASSERT_EQ(tendon_best_radii(&p, &o, radii, A, &res, &err), TENDON_OK)
@@ -110,9 +117,10 @@ TEST(FuzzRegress, BestRadiiStayInsideTheirBounds) {
 // r_max = 1e300: NLopt's LN_COBYLA (the isotropy polish) never returns, its
 // steps of the box size overflow when squared (NLopt issues 118, 370).
 // Bounds above 1e100 must be rejected; 1e100 itself must return at once
-// (corpus/design/regress_best_radii_cobyla_huge_r_max).
+// (corpus/design/regress_best_radii_cobyla_huge_r_max; its middle link of
+// length 0 made J singular, which the search now refuses, so it is 4 here).
 TEST(FuzzRegress, BestRadiiRejectsBoundsThatHangCobyla) {
-    const double len[3] = {11.375, 0, -15.5};
+    const double len[3] = {11.375, 4, -15.5};
     const tendon_kinematics finger3{TENDON_MODEL_FINGER3, 3, len};
     const int pattern[3] = {0, -1, 1}, share[3] = {1, 1, 0};
     double r_min[2] = {24.75, 2.375}, r_max[2] = {1e300, 4};

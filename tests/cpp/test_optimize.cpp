@@ -552,6 +552,63 @@ TEST(BestRadii, OptionsDefaultSetsEveryField) {
     EXPECT_FIELD_SET(o, local_evaluations);
     EXPECT_FIELD_SET(o, xtol_rel);
     EXPECT_FIELD_SET(o, seed);
+    EXPECT_FIELD_SET(o, progress);
+    EXPECT_FIELD_SET(o, progress_data);
+    EXPECT_FIELD_SET(o, progress_every);
+}
+
+// A straight planar 3R (rank J = 1 < d = 2) has v_a = 0 for every radius set:
+// it is counted and left out, the worst case is the other configuration's
+// v_a (tendon_dexterous_velocity at the returned A), and progress is reported.
+TEST(BestRadii, SingularConfigurationsAreExcludedAndCounted) {
+    const double L[3] = {40, 30, 20};
+    const tendon_kinematics kin{TENDON_MODEL_PLANAR, 3, L};
+    const double Q[6] = {0, 0, 0, M_PI / 6, M_PI / 4, M_PI / 6}, smax[4] = {40, 40, 40, 40};
+    std::vector<double> lo(9, 2.0), hi(9, 8.0), radii(9), A(12);
+    tendon_best_radii_problem p;
+    tendon_best_radii_problem_default(&p);
+    p.kin = &kin;
+    p.routing = {4, 3, pattern2, nullptr, 9};
+    p.r_min = lo.data();
+    p.r_max = hi.data();
+    p.s_max = smax;
+    p.k = 2;
+    p.Q = Q;
+    tendon_optimize_options o;
+    tendon_optimize_options_default(&o);
+    o.global_evaluations = 300;
+    o.local_evaluations = 100;
+    std::vector<int> seen;
+    o.progress = [](int done, int budget, void *data) {
+        EXPECT_EQ(budget, 400);
+        static_cast<std::vector<int> *>(data)->push_back(done);
+    };
+    o.progress_data = &seen;
+    o.progress_every = 50;
+    tendon_optimum r{};
+    tendon_error e{};
+    ASSERT_EQ(tendon_best_radii(&p, &o, radii.data(), A.data(), &r, &e), TENDON_OK) << e.message;
+    EXPECT_EQ(r.excluded_configurations, 1);
+    EXPECT_EQ(r.failed_evaluations, 0);
+    EXPECT_NE(std::string(r.message).find("1 of 2 configurations excluded"), std::string::npos) << r.message;
+    double J[6], va = 0;
+    int flat = 0;
+    ASSERT_EQ(tendon_jacobian(&kin, Q + 3, J, nullptr), TENDON_OK);
+    ASSERT_EQ(tendon_dexterous_velocity(4, 3, A.data(), 2, J, nullptr, smax, nullptr, &va, &flat, nullptr),
+              TENDON_OK);
+    EXPECT_GT(va, 0.0);
+    EXPECT_EQ(r.v_a, va);
+    ASSERT_FALSE(seen.empty());
+    for (size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], 50 * int(i + 1));
+    // Every configuration singular: nothing to maximise.
+    const double Q0[6] = {0, 0, 0, 0.3, 0, 0};
+    p.Q = Q0;
+    EXPECT_STATUS(tendon_best_radii(&p, &o, radii.data(), nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "all 2 configurations are singular (rank J < d = 2");
+    o.progress_every = 0;
+    p.Q = Q;
+    EXPECT_STATUS(tendon_best_radii(&p, &o, radii.data(), nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "options.progress_every = 0 must be >= 1");
 }
 
 TEST(BestRadii, BadInputs) {

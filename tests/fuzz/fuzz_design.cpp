@@ -398,20 +398,31 @@ void fuzz_best_radii(Bytes &in) {
     std::vector<double> J(static_cast<size_t>(f.d) * n);
     double v = -7.0;
     bool full_rank = true;
-    double agg = aggregate == TENDON_AGGREGATE_MIN ? HUGE_VAL : 0.0;
+    // Singular configurations (flat S_v, v_a = 0) are left out of the
+    // aggregate and counted; the comparison is bit for bit when the count is
+    // that of the flat configurations (a flat S_v of a full-rank J is not excluded).
+    std::vector<double> vs;
+    int n_flat = 0;
     for (int c = 0; c < k && full_rank; ++c) {
         FUZZ_CHECK(tendon_jacobian(&f.kin, &Q[static_cast<size_t>(c) * n], J.data(), &e) == TENDON_OK, "J");
+        int flat = 0;
         const int r = tendon_dexterous_velocity(m, n, A.data(), f.d, J.data(), s_min, hi.data(), nullptr, &v,
-                                                nullptr, &e);
+                                                &flat, &e);
         if (r == TENDON_E_RANK_DEFICIENT) {
             full_rank = false;
             break;
         }
         FUZZ_CHECK(r == TENDON_OK, "tendon_dexterous_velocity on the returned A fails (%d): %s", r, e.message);
-        agg = aggregate == TENDON_AGGREGATE_MIN ? std::min(agg, v) : agg + v / k;
+        if (flat && v == 0.0) ++n_flat;
+        else vs.push_back(v);
     }
-    if (full_rank)
+    FUZZ_CHECK(res.excluded_configurations >= 0 && res.excluded_configurations < k,
+               "excluded %d of %d configurations", res.excluded_configurations, k);
+    if (full_rank && res.excluded_configurations == n_flat) {
+        double agg = aggregate == TENDON_AGGREGATE_MIN ? HUGE_VAL : 0.0;
+        for (double x : vs) agg = aggregate == TENDON_AGGREGATE_MIN ? std::min(agg, x) : agg + x / double(vs.size());
         FUZZ_CHECK(same_bits(agg, res.v_a), "reported v_a %.17g, per-configuration calls give %.17g", res.v_a, agg);
+    }
 
     const double mg = margin_of(m, n, A.data(), nullptr);
     if (full_rank)
@@ -421,7 +432,7 @@ void fuzz_best_radii(Bytes &in) {
     if (iso_at >= 0) {
         FUZZ_CHECK(tendon_jacobian(&f.kin, &Q[static_cast<size_t>(iso_at) * n], J.data(), &e) == TENDON_OK, "J");
         tendon_isotropy_result iso{};
-        const int r = tendon_isotropy(m, n, A.data(), n, J.data(), nullptr, &iso, &e);
+        const int r = tendon_isotropy(m, n, A.data(), f.d, J.data(), nullptr, &iso, &e);
         FUZZ_CHECK(r == TENDON_OK || (r == TENDON_E_RANK_DEFICIENT && !full_rank),
                    "tendon_isotropy on the returned A fails (%d): %s", r, e.message);
         if (r == TENDON_OK) {

@@ -36,7 +36,7 @@ STRUCTS = [obj for _, obj in inspect.getmembers(_ffi, inspect.isclass)
 SCALARS = {C.c_int: "int", C.c_uint: "uint", C.c_double: "double", C.c_void_p: "pointer"}
 # Pointer types the header uses in structs: each is a "pointer" (c_void_p in the binding).
 C_POINTERS = ["void *", "const void *", "double *", "const double *", "int *", "const int *",
-              "const tendon_kinematics *"]
+              "const tendon_kinematics *", "tendon_progress_fn"]
 
 
 def ctypes_kind(t: type) -> str:

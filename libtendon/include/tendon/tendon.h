@@ -459,6 +459,14 @@ TENDON_API int tendon_isotropic_radii(const tendon_isotropic_problem *problem,
 #define TENDON_LOCAL_BOBYQA 2     /**< NLOPT_LN_BOBYQA */
 #define TENDON_LOCAL_NONE 3       /**< no polish */
 
+/**
+ * Progress of an NLopt search: called on the calling thread, between two
+ * objective evaluations, with the evaluations done so far and the budget
+ * (global_evaluations + local_evaluations). The library itself never prints;
+ * a caller that wants a progress line prints it here.
+ */
+typedef void (*tendon_progress_fn)(int evaluations, int budget, void *data);
+
 typedef struct tendon_optimize_options {
     int global_algorithm;   /**< TENDON_GLOBAL_*; default DIRECT_L */
     int local_algorithm;    /**< TENDON_LOCAL_*; default SBPLX (LN_COBYLA when constraints apply) */
@@ -466,6 +474,10 @@ typedef struct tendon_optimize_options {
     int local_evaluations;  /**< evaluation budget of the polish; default 2000 */
     double xtol_rel;        /**< relative x tolerance of the polish; default 1e-10 */
     unsigned seed;          /**< nlopt_srand seed for the stochastic algorithms; default 0 */
+    tendon_progress_fn progress; /**< NULL (default: silent) or called every progress_every
+                                      evaluations */
+    void *progress_data;    /**< passed to progress; default NULL */
+    int progress_every;     /**< evaluations between two progress calls, >= 1; default 100 */
 } tendon_optimize_options;
 
 /** Fill every field of *o with its default. */
@@ -484,6 +496,10 @@ typedef struct tendon_optimum {
     double tension_margin;      /**< best radii: min(t)/mean(t) of the returned A */
     double isotropy_residual;   /**< best radii: residual at the isotropy configuration, -1 if none */
     char message[TENDON_MESSAGE_SIZE];
+    int excluded_configurations; /**< best radii: configurations left out of the aggregate because
+                                      J is singular there (v_a = 0 for every radius set) */
+    int failed_evaluations;     /**< best radii: v_a evaluations that raised an error (counted as
+                                      v_a = 0, its lower bound; the search goes on) */
 } tendon_optimum;
 
 /**
@@ -541,6 +557,14 @@ TENDON_API void tendon_best_radii_problem_default(tendon_best_radii_problem *p);
  * v_a scales as 1/r while isotropy and the tension margin do not depend on the
  * scale of r, so every candidate is scaled down until a radius meets its
  * lower bound: the optimiser searches over radius ratios.
+ * Configurations where J is singular by the library's rule (d < n: rank J < d
+ * by tendon_dexterous_velocity's singular-value test; d = n: its reciprocal
+ * condition test) have v_a = 0 for every radius set: they are found before the
+ * search, left out of both aggregates and counted in
+ * result->excluded_configurations (the message says so); when every
+ * configuration is singular the call fails with TENDON_E_INVALID_ARGUMENT. A v_a
+ * evaluation that raises an error does not stop the search: it counts as 0
+ * and in result->failed_evaluations.
  */
 TENDON_API int tendon_best_radii(const tendon_best_radii_problem *problem,
                                  const tendon_optimize_options *options, double *radii_out,

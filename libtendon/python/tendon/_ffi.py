@@ -214,7 +214,14 @@ class OptimizeOptions(C.Structure):
         ("local_evaluations", C.c_int),
         ("xtol_rel", C.c_double),
         ("seed", C.c_uint),
+        ("progress", C.c_void_p),
+        ("progress_data", C.c_void_p),
+        ("progress_every", C.c_int),
     ]
+
+
+#: void (*tendon_progress_fn)(int evaluations, int budget, void *data)
+PROGRESS_FN = C.CFUNCTYPE(None, C.c_int, C.c_int, C.c_void_p)
 
 
 class BestRadiiProblem(C.Structure):
@@ -249,6 +256,8 @@ class Optimum(C.Structure):
         ("tension_margin", C.c_double),
         ("isotropy_residual", C.c_double),
         ("message", C.c_char * 256),
+        ("excluded_configurations", C.c_int),
+        ("failed_evaluations", C.c_int),
     ]
 
 

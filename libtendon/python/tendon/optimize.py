@@ -350,6 +350,37 @@ class BestRadii:
     algorithm: str
     seed: int
     message: str
+    #: configurations left out of the aggregate: J singular there, v_a = 0 for any radii
+    excluded_configurations: int = 0
+    #: v_a evaluations that raised an error inside the search (counted as 0)
+    failed_evaluations: int = 0
+
+    def __repr__(self) -> str:
+        extra = (f", {self.excluded_configurations} singular configurations excluded"
+                 if self.excluded_configurations else "")
+        return (f"BestRadii(v_a={self.v_a:.6g}, feasible={self.feasible}, "
+                f"{self.evaluations} evaluations{extra})")
+
+
+def _progress_callback(progress):
+    """The C callback of a Python progress(evaluations, budget), or None."""
+    if progress is None:
+        return None
+    if not callable(progress):
+        raise TendonError(f"progress = {progress!r} must be a callable (evaluations, budget) or None")
+    return _ffi.PROGRESS_FN(lambda done, budget, _data: progress(int(done), int(budget)))
+
+
+def _best_radii_problem(model: Model, routing: _ffi.Routing, arrays: tuple) -> _ffi.BestRadiiProblem:
+    """The C problem of (r_min, r_max, s_min, s_max, Q); the arrays must outlive the call."""
+    rmin, rmax, lo, hi, Qa = arrays
+    prob = _ffi.BestRadiiProblem()
+    _ffi.lib.tendon_best_radii_problem_default(C.byref(prob))
+    prob.kin, prob.routing = C.addressof(model.c), routing
+    prob.r_min, prob.r_max = _ffi.address(rmin), _ffi.address(rmax)
+    prob.s_min, prob.s_max = _ffi.address(lo), _ffi.address(hi)
+    prob.k, prob.Q = Qa.shape[0], _ffi.address(Qa)
+    return prob
 
 
 def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: ArrayLike,
@@ -358,7 +389,8 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
                tension_margin: float = 0.05, isotropic_at: int | None = None, seed: int = 0,
                global_algorithm: str = "DIRECT_L", local_algorithm: str = "SBPLX",
                global_evaluations: int | None = None,
-               local_evaluations: int | None = None) -> BestRadii:
+               local_evaluations: int | None = None, progress=None,
+               progress_every: int = 100) -> BestRadii:
     r"""Radii maximising dexterity over configurations: :math:`\arg\max_{r_{min} \le r \le r_{max}}
     \min_i v_a(q_i; r)` (or the mean over i), keeping :math:`\min t/\mathrm{mean}\,t \ge`
     ``tension_margin`` and, with ``isotropic_at=i``, isotropy at ``Q[i]`` (then the polish
@@ -381,19 +413,24 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
         ``"min"`` (worst case) or ``"mean"``; default 0.05; a 0-based row of Q.
     seed, global_algorithm, local_algorithm, global_evaluations, local_evaluations
         As in :func:`best_configuration`.
+    progress, progress_every : callable(evaluations, budget) or None, int
+        Called every ``progress_every`` (default 100, >= 1) objective evaluations,
+        from the calling thread (the library prints nothing; the CLI prints here).
 
     Returns
     -------
     BestRadii
         ``.radii``, ``.A``, ``.v_a`` (the aggregate [L/s]), ``.feasible`` (the
         constraints hold), ``.tension_margin``, ``.isotropy_residual`` (None
-        without ``isotropic_at``), ``.evaluations``, ``.algorithm``, ``.seed``.
+        without ``isotropic_at``), ``.evaluations``, ``.algorithm``, ``.seed``,
+        ``.excluded_configurations`` (rows of Q where J is singular: v_a = 0 for
+        any radii, left out of the aggregate), ``.failed_evaluations``.
 
     Raises
     ------
     TendonError
         Pattern columns != n joints, bad bounds, limits, Q or names;
-        ``isotropic_at`` not a row of Q; an NLopt failure.
+        ``isotropic_at`` not a row of Q; every configuration singular; an NLopt failure.
     """
     model = _model(kinematics)
     pat, sh, n_radii = _routing(pattern, share)
@@ -407,13 +444,10 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
     Qa = _ffi.matrix(np.atleast_2d(np.asarray(Q, dtype=float)), "Q", cols=n)
     opts = _optimize_options(seed, global_algorithm, local_algorithm, global_evaluations,
                              local_evaluations)
-    prob = _ffi.BestRadiiProblem()
-    _ffi.lib.tendon_best_radii_problem_default(C.byref(prob))
-    prob.kin = C.addressof(model.c)
-    prob.routing = _routing_struct(pat, sh, n_radii)
-    prob.r_min, prob.r_max = _ffi.address(rmin), _ffi.address(rmax)
-    prob.s_min, prob.s_max = _ffi.address(lo), _ffi.address(hi)
-    prob.k, prob.Q = Qa.shape[0], _ffi.address(Qa)
+    callback = _progress_callback(progress)  # referenced until the call returns
+    opts.progress = C.cast(callback, C.c_void_p) if callback is not None else None
+    opts.progress_every = int(progress_every)
+    prob = _best_radii_problem(model, _routing_struct(pat, sh, n_radii), (rmin, rmax, lo, hi, Qa))
     prob.aggregate = _choice(aggregate, _AGGREGATE, "aggregate")
     prob.tension_margin = float(tension_margin)
     prob.isotropic_at = -1 if isotropic_at is None else int(isotropic_at)
@@ -426,4 +460,5 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
         isotropy_residual=None if isotropic_at is None else r.isotropy_residual,
         evaluations=r.evaluations,
         algorithm=f"{r.global_algorithm.decode()} + {r.local_algorithm.decode()}", seed=r.seed,
-        message=r.message.decode(errors="replace"))
+        message=r.message.decode(errors="replace"),
+        excluded_configurations=r.excluded_configurations, failed_evaluations=r.failed_evaluations)

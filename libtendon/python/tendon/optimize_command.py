@@ -124,6 +124,21 @@ def _best_config(args: argparse.Namespace) -> int:
     return 0
 
 
+class _Ticker:
+    """A progress line on stderr at most every `every` seconds: the NLopt
+    search calls back from inside one C call (every 100 evaluations), so the
+    line comes from the library's callback, not from Python-side chunks."""
+
+    def __init__(self, t0: float, every: float = 3.0) -> None:
+        self.t0, self.every, self.last = t0, every, t0
+
+    def __call__(self, evaluations: int, budget: int) -> None:
+        now = time.perf_counter()
+        if now - self.last >= self.every:
+            self.last = now
+            _progress(f"{evaluations} of at most {budget} evaluations, {now - self.t0:.1f} s")
+
+
 def _best_radii(args: argparse.Namespace) -> int:
     from .optimize import best_radii
 
@@ -141,10 +156,15 @@ def _best_radii(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     r = best_radii(d.kinematics, pattern, lo, hi, d.s_max, Q, s_min=d.s_min, aggregate=args.aggregate,
                    tension_margin=args.margin, isotropic_at=0 if args.isotropic else None,
-                   seed=args.seed)
+                   seed=args.seed, progress=_Ticker(t0))
     _progress(f"done in {time.perf_counter() - t0:.2f} s ({r.evaluations} evaluations)")
+    if r.excluded_configurations:
+        _progress(f"note: {r.excluded_configurations} of {len(Q)} configurations left out of the "
+                  f"{args.aggregate}: J is singular there (v_a = 0 for any radii)")
     _emit({"design": d.name, "feasible": r.feasible, "A": r.A.tolist(), "radii": r.radii.tolist(),
            "v_a": r.v_a, "aggregate": args.aggregate, "configurations": len(Q),
+           "excluded_configurations": r.excluded_configurations,
+           "failed_evaluations": r.failed_evaluations,
            "tension_margin": r.tension_margin, "isotropy_residual": r.isotropy_residual,
            "evaluations": r.evaluations, "algorithm": r.algorithm, "seed": r.seed,
            "message": r.message}, args.json)
