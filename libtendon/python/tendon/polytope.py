@@ -126,10 +126,18 @@ def _limits(s_max: ArrayLike, s_min: ArrayLike | None, m: int) -> tuple[np.ndarr
     return hi, lo
 
 
+#: First-call capacities. Buffers are sized from what the library found, never
+#: from worst-case counts (C(m, n) 2^n vertices is 1e13 for m = 50, n = 7): a
+#: larger answer comes back as TENDON_E_BUFFER_TOO_SMALL with its exact counts,
+#: and the second call gets exactly that much.
+_FIRST_VERTICES, _FIRST_FACETS = 256, 256
+
+
 def _solve(fn: str, dim: int, guess_v: int, guess_f: int, args: tuple, tail: tuple = ()) -> _Buffers:
-    """Call fn with buffers of the guessed size; on buffer-too-small, once more
-    with the exact counts the library reported."""
-    buf = _Buffers(dim, guess_v, guess_f, guess_v * guess_f)
+    """Call fn with buffers of at most the first-call capacities; on
+    buffer-too-small, once more with the exact counts the library reported."""
+    guess_v, guess_f = min(guess_v, _FIRST_VERTICES), min(guess_f, _FIRST_FACETS)
+    buf = _Buffers(dim, guess_v, guess_f, min(guess_v * guess_f, (dim + 1) * max(guess_v, guess_f)))
     if _ffi.call(fn, *args, C.byref(buf.c), *tail) == _ffi.E_BUFFER_TOO_SMALL:
         c = buf.c
         buf = _Buffers(dim, c.n_vertices, c.n_facets, c.n_incidences)
