@@ -295,8 +295,76 @@ TEST(IsotropicRadii, ProblemDefaultSetsEveryField) {
     EXPECT_FIELD_SET(p, r_min);
     EXPECT_FIELD_SET(p, r_max);
     EXPECT_FIELD_SET(p, r_nominal);
+    EXPECT_FIELD_SET(p, J_rows);
     EXPECT_EQ(p.routing.pattern, nullptr);
     EXPECT_EQ(p.r_nominal, nullptr);
+    EXPECT_EQ(p.J_rows, 0);
+}
+
+// d < n: the criterion is tendon_isotropy's, J (A^T A)^-1 J^T = c^2 I. Checked
+// here in closed form, independently of the library's QR-based ellipsoid: W^-1
+// by cofactors, then the 2x2 S's eigenvalue gap sqrt((a - c)^2 + 4 b^2).
+TEST(IsotropicRadii, RedundantPlanarFingerMeetsTheEllipseCriterion) {
+    const double L[3] = {40, 30, 20}, q[3] = {M_PI / 6, M_PI / 4, M_PI / 6};
+    const tendon_kinematics kin{TENDON_MODEL_PLANAR, 3, L};
+    double J[6];
+    ASSERT_EQ(tendon_jacobian(&kin, q, J, nullptr), TENDON_OK);
+    std::vector<double> rmin(9, 1.0), rmax(9, 8.0), A(12), radii(9), t(4);
+    tendon_isotropic_problem p = iso_problem(4, 3, pattern2, nullptr, 9, J, rmin.data(), rmax.data());
+    p.J_rows = 2;
+    tendon_isotropic_result res{};
+    tendon_error e{};
+    ASSERT_EQ(tendon_isotropic_radii(&p, nullptr, A.data(), radii.data(), nullptr, t.data(), &res, &e),
+              TENDON_OK) << e.message;
+    ASSERT_EQ(res.feasible, 1) << res.message;
+    for (int k = 0; k < 12; ++k) {
+        EXPECT_EQ(A[k] > 0, pattern2[k] > 0);
+        EXPECT_EQ(A[k] < 0, pattern2[k] < 0);
+        EXPECT_LE(std::abs(A[k]), 8.0);
+        if (pattern2[k] != 0) {
+            EXPECT_GE(std::abs(A[k]), 1.0);
+        }
+    }
+    double W[3][3] = {}, Wi[3][3], S[2][2] = {};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 3; ++k) W[j][k] += A[i * 3 + j] * A[i * 3 + k];
+    const double det = W[0][0] * (W[1][1] * W[2][2] - W[1][2] * W[2][1]) -
+                       W[0][1] * (W[1][0] * W[2][2] - W[1][2] * W[2][0]) +
+                       W[0][2] * (W[1][0] * W[2][1] - W[1][1] * W[2][0]);
+    for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) {
+            const int a = (k + 1) % 3, b = (k + 2) % 3, c = (j + 1) % 3, d = (j + 2) % 3;
+            Wi[j][k] = (W[a][c] * W[b][d] - W[a][d] * W[b][c]) / det;  // adjugate / det
+        }
+    for (int r = 0; r < 2; ++r)
+        for (int s = 0; s < 2; ++s)
+            for (int j = 0; j < 3; ++j)
+                for (int k = 0; k < 3; ++k) S[r][s] += J[r * 3 + j] * Wi[j][k] * J[s * 3 + k];
+    const double gap = std::sqrt((S[0][0] - S[1][1]) * (S[0][0] - S[1][1]) + 4 * S[0][1] * S[0][1]);
+    const double mean = 0.5 * (S[0][0] + S[1][1]);
+    EXPECT_LE(gap, 1e-8 * mean);
+    EXPECT_NEAR(std::sqrt(mean), res.c, 1e-8 * res.c);
+    // The same finger through kinematics and q.
+    tendon_isotropic_problem pk = iso_problem(4, 3, pattern2, nullptr, 9, nullptr, rmin.data(), rmax.data());
+    pk.kin = &kin;
+    pk.q = q;
+    tendon_isotropic_result rk{};
+    ASSERT_EQ(tendon_isotropic_radii(&pk, nullptr, A.data(), radii.data(), nullptr, t.data(), &rk, &e),
+              TENDON_OK) << e.message;
+    EXPECT_EQ(rk.feasible, 1) << rk.message;
+}
+
+TEST(IsotropicRadii, JacobianRowsOutsideOneToNAreRefused) {
+    const double J[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
+    std::vector<double> rmin(9, 1.0), rmax(9, 8.0), A(12);
+    tendon_isotropic_problem p = iso_problem(4, 3, pattern2, nullptr, 9, J, rmin.data(), rmax.data());
+    tendon_isotropic_result res{};
+    for (int rows : {4, -1}) {
+        p.J_rows = rows;
+        EXPECT_STATUS(tendon_isotropic_radii(&p, nullptr, A.data(), nullptr, nullptr, nullptr, &res, err),
+                      TENDON_E_DIMENSION, "J_rows = " + std::to_string(rows) + " must be 0");
+    }
 }
 
 TEST(IsotropicRadii, ResultCarriesIpoptStatusName) {
@@ -484,6 +552,63 @@ TEST(BestRadii, OptionsDefaultSetsEveryField) {
     EXPECT_FIELD_SET(o, local_evaluations);
     EXPECT_FIELD_SET(o, xtol_rel);
     EXPECT_FIELD_SET(o, seed);
+    EXPECT_FIELD_SET(o, progress);
+    EXPECT_FIELD_SET(o, progress_data);
+    EXPECT_FIELD_SET(o, progress_every);
+}
+
+// A straight planar 3R (rank J = 1 < d = 2) has v_a = 0 for every radius set:
+// it is counted and left out, the worst case is the other configuration's
+// v_a (tendon_dexterous_velocity at the returned A), and progress is reported.
+TEST(BestRadii, SingularConfigurationsAreExcludedAndCounted) {
+    const double L[3] = {40, 30, 20};
+    const tendon_kinematics kin{TENDON_MODEL_PLANAR, 3, L};
+    const double Q[6] = {0, 0, 0, M_PI / 6, M_PI / 4, M_PI / 6}, smax[4] = {40, 40, 40, 40};
+    std::vector<double> lo(9, 2.0), hi(9, 8.0), radii(9), A(12);
+    tendon_best_radii_problem p;
+    tendon_best_radii_problem_default(&p);
+    p.kin = &kin;
+    p.routing = {4, 3, pattern2, nullptr, 9};
+    p.r_min = lo.data();
+    p.r_max = hi.data();
+    p.s_max = smax;
+    p.k = 2;
+    p.Q = Q;
+    tendon_optimize_options o;
+    tendon_optimize_options_default(&o);
+    o.global_evaluations = 300;
+    o.local_evaluations = 100;
+    std::vector<int> seen;
+    o.progress = [](int done, int budget, void *data) {
+        EXPECT_EQ(budget, 400);
+        static_cast<std::vector<int> *>(data)->push_back(done);
+    };
+    o.progress_data = &seen;
+    o.progress_every = 50;
+    tendon_optimum r{};
+    tendon_error e{};
+    ASSERT_EQ(tendon_best_radii(&p, &o, radii.data(), A.data(), &r, &e), TENDON_OK) << e.message;
+    EXPECT_EQ(r.excluded_configurations, 1);
+    EXPECT_EQ(r.failed_evaluations, 0);
+    EXPECT_NE(std::string(r.message).find("1 of 2 configurations excluded"), std::string::npos) << r.message;
+    double J[6], va = 0;
+    int flat = 0;
+    ASSERT_EQ(tendon_jacobian(&kin, Q + 3, J, nullptr), TENDON_OK);
+    ASSERT_EQ(tendon_dexterous_velocity(4, 3, A.data(), 2, J, nullptr, smax, nullptr, &va, &flat, nullptr),
+              TENDON_OK);
+    EXPECT_GT(va, 0.0);
+    EXPECT_EQ(r.v_a, va);
+    ASSERT_FALSE(seen.empty());
+    for (size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], 50 * int(i + 1));
+    // Every configuration singular: nothing to maximise.
+    const double Q0[6] = {0, 0, 0, 0.3, 0, 0};
+    p.Q = Q0;
+    EXPECT_STATUS(tendon_best_radii(&p, &o, radii.data(), nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "all 2 configurations are singular (rank J < d = 2");
+    o.progress_every = 0;
+    p.Q = Q;
+    EXPECT_STATUS(tendon_best_radii(&p, &o, radii.data(), nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
+                  "options.progress_every = 0 must be >= 1");
 }
 
 TEST(BestRadii, BadInputs) {

@@ -382,10 +382,11 @@ typedef struct tendon_routing {
  */
 typedef struct tendon_isotropic_problem {
     tendon_routing routing;          /**< the routing; routing.m >= routing.n + 1 */
-    const double *J;                 /**< n x n Jacobian, row-major [L/rad]; used when kin is NULL;
+    const double *J;                 /**< d x n Jacobian, row-major [L/rad] (d = n unless
+                                          J_rows says otherwise); used when kin is NULL;
                                           default NULL */
     const tendon_kinematics *kin;    /**< NULL (default: J is used), or the model giving
-                                          J = J(kin, q); its task dimension must equal n */
+                                          J = J(kin, q); its task dimension d <= n */
     const double *q;                 /**< n joint angles [rad] when kin is given; default NULL */
     const double *length_min;        /**< NULL (default: link lengths fixed at kin->params), or
                                           the lower bounds of free link lengths [L]: 3 for
@@ -396,6 +397,9 @@ typedef struct tendon_isotropic_problem {
     const double *r_max;             /**< n_radii upper radius bounds [L]; default NULL (must be set) */
     const double *r_nominal;         /**< NULL (default: the midpoints of the bounds), or n_radii
                                           radii > 0 [L] that TENDON_ISO_NOMINAL stays close to */
+    int J_rows;                      /**< rows d of J when J is given: 0 (default) means d = n,
+                                          otherwise 1..n (a redundant finger, d < n); ignored
+                                          when kin is given */
 } tendon_isotropic_problem;
 
 /** Fill every field of *p with its default (zero sizes, NULL pointers). */
@@ -434,7 +438,9 @@ typedef struct tendon_isotropic_result {
 
 /**
  * Pulley radii r (in [r_min, r_max]) for the fixed routing of *problem such
- * that c^2 A^T A = J^T J (eq. 10) for some c > 0 and some tension vector t > 0
+ * that the finger is isotropic for some c > 0 - square J (d = n): c^2 A^T A =
+ * J^T J (eq. 10); redundant finger (d < n): J (A^T A)^-1 J^T = c^2 I_d, the
+ * criterion of tendon_isotropy - and some tension vector t > 0
  * with A^T t = 0 has min(t)/mean(t) >= options.tension_margin. With
  * problem->length_min/length_max the link lengths are unknowns too, started
  * from kin->params. problem NULL fails with TENDON_E_NULL_ARGUMENT; options
@@ -469,6 +475,14 @@ TENDON_API int tendon_isotropic_radii(const tendon_isotropic_problem *problem,
 #define TENDON_LOCAL_BOBYQA 2     /**< NLOPT_LN_BOBYQA */
 #define TENDON_LOCAL_NONE 3       /**< no polish */
 
+/**
+ * Progress of an NLopt search: called on the calling thread, between two
+ * objective evaluations, with the evaluations done so far and the budget
+ * (global_evaluations + local_evaluations). The library itself never prints;
+ * a caller that wants a progress line prints it here.
+ */
+typedef void (*tendon_progress_fn)(int evaluations, int budget, void *data);
+
 typedef struct tendon_optimize_options {
     int global_algorithm;   /**< TENDON_GLOBAL_*; default DIRECT_L */
     int local_algorithm;    /**< TENDON_LOCAL_*; default SBPLX (LN_COBYLA when constraints apply) */
@@ -476,6 +490,10 @@ typedef struct tendon_optimize_options {
     int local_evaluations;  /**< evaluation budget of the polish; default 2000 */
     double xtol_rel;        /**< relative x tolerance of the polish; default 1e-10 */
     unsigned seed;          /**< nlopt_srand seed for the stochastic algorithms; default 0 */
+    tendon_progress_fn progress; /**< NULL (default: silent) or called every progress_every
+                                      evaluations */
+    void *progress_data;    /**< passed to progress; default NULL */
+    int progress_every;     /**< evaluations between two progress calls, >= 1; default 100 */
 } tendon_optimize_options;
 
 /** Fill every field of *o with its default. */
@@ -494,6 +512,10 @@ typedef struct tendon_optimum {
     double tension_margin;      /**< best radii: min(t)/mean(t) of the returned A */
     double isotropy_residual;   /**< best radii: residual at the isotropy configuration, -1 if none */
     char message[TENDON_MESSAGE_SIZE];
+    int excluded_configurations; /**< best radii: configurations left out of the aggregate because
+                                      J is singular there (v_a = 0 for every radius set) */
+    int failed_evaluations;     /**< best radii: v_a evaluations that raised an error (counted as
+                                      v_a = 0, its lower bound; the search goes on) */
 } tendon_optimum;
 
 /**
@@ -532,7 +554,8 @@ typedef struct tendon_best_radii_problem {
     double tension_margin;        /**< required min(t)/mean(t) of a tension vector, in (0,1);
                                        default 0.05 */
     int isotropic_at;             /**< -1 (default): no isotropy; otherwise a configuration index
-                                       0..k-1 at which isotropy is imposed (needs d = n) */
+                                       0..k-1 at which isotropy (tendon_isotropy's criterion,
+                                       also for d < n) is imposed */
 } tendon_best_radii_problem;
 
 /** Fill every field of *p with its default (zero sizes, NULL pointers, see the fields). */
@@ -550,6 +573,14 @@ TENDON_API void tendon_best_radii_problem_default(tendon_best_radii_problem *p);
  * v_a scales as 1/r while isotropy and the tension margin do not depend on the
  * scale of r, so every candidate is scaled down until a radius meets its
  * lower bound: the optimiser searches over radius ratios.
+ * Configurations where J is singular by the library's rule (d < n: rank J < d
+ * by tendon_dexterous_velocity's singular-value test; d = n: its reciprocal
+ * condition test) have v_a = 0 for every radius set: they are found before the
+ * search, left out of both aggregates and counted in
+ * result->excluded_configurations (the message says so); when every
+ * configuration is singular the call fails with TENDON_E_INVALID_ARGUMENT. A v_a
+ * evaluation that raises an error does not stop the search: it counts as 0
+ * and in result->failed_evaluations.
  */
 TENDON_API int tendon_best_radii(const tendon_best_radii_problem *problem,
                                  const tendon_optimize_options *options, double *radii_out,
