@@ -118,7 +118,13 @@ struct Kernel {
                                  bool want_ellipsoid, bool want_isotropy, EllipsoidResult *full) {
         const int ej = pow2_exponent(J), k = ej - D.ea;
         const Pow2 down(-ej);
-        const MatDN M = unit_image(D, J, down);
+        // c^2 A^T A = J^T J (d = n) needs no R: A may then have m < n rows.
+        const bool need_M = want_ellipsoid || full || (want_isotropy && J.rows() < J.cols());
+        if (need_M && D.R.rows() != J.cols())
+            fail(TENDON_E_RANK_DEFICIENT,
+                 format("structure matrix A has %d rows, fewer than n = %d: its rank is below n",
+                        int(D.R.rows()) == 0 ? D.m : int(D.R.rows()), int(J.cols())));
+        const MatDN M = need_M ? unit_image(D, J, down) : MatDN(0, 0);
         EllipsoidMeasures out;
         if (want_ellipsoid || full) ellipsoid(M, k, st, out, full);
         if (want_isotropy) {
@@ -147,9 +153,12 @@ EllipsoidDesign ellipsoid_design(const CMap &A) {
     const int n = int(A.cols());
     EllipsoidDesign D;
     D.ea = pow2_exponent(A);
+    D.m = int(A.rows());
     const Mat As = A.unaryExpr(Pow2(-D.ea));
-    Eigen::HouseholderQR<Mat> qr{As};
-    D.R = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+    if (D.m >= n) {  // else A has rank < n and no n x n R (isotropy for d = n needs none)
+        Eigen::HouseholderQR<Mat> qr{As};
+        D.R = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+    }
     D.W = As.transpose() * As;
     D.ww = (D.W.array() * D.W.array()).sum();
     return D;

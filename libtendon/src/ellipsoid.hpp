@@ -18,7 +18,7 @@ struct EllipsoidResult {
 // The configuration-independent part of a design's ellipsoid and isotropy:
 // A scaled by 2^-ea (exact), the R of its QR, W = A^T A and <W, W>.
 struct EllipsoidDesign {
-    int ea = 0;
+    int ea = 0, m = 0;  // R is empty when m < n
     Mat R, W;
     double ww = 0.0;
 };
