@@ -74,3 +74,10 @@ def test_relative_links_resolve(page):
     for target in re.findall(r"\]\(([^)#]+)\)", page.read_text()):
         if "://" not in target:
             assert (page.parent / target).exists(), f"{page.name} links to missing {target}"
+
+
+def test_readme_names_every_report():
+    from tendon.reporting.command import REPORTS
+    row = next(line for line in README.read_text().splitlines() if "(libtendon/docs/reports.md)" in line)
+    missing = [r for r in REPORTS if r not in row]
+    assert not missing, f"the README's reports row does not name `tendon report {missing}`"
