@@ -101,10 +101,12 @@ T.table(["rank", "design", "v_a", "speed unit", "verdict"],
 
 # %%
 fig, shared = C.sv_figure(ds, rows)
+scale_notes = C.sv_scale_notes(ds, rows)
 F.show(fig, "Fingertip velocity polytopes S_v of the designs at their working configurations"
        + (", overlaid (they share one task space); dotted (planar fingers): each design's circle of radius v_a."
           if shared else ", overlaid where they share a task space (kinematics family, task "
-          "dimension d and speed unit); the designs do not all share one, as the figure says."),
+          "dimension d and speed unit); the designs do not all share one, as the figure says.")
+       + (" " + scale_notes if scale_notes else ""),
        "Figure 2")
 
 # %%

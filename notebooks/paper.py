@@ -65,19 +65,21 @@ V = PE.label_vertices(d2.A, J2, Ss, Sv, P2["printed_vertices_p1_to_p12"])
 s_names = [f"s{i + 1}" for i in Ss.independent]
 v_names = ["vx", "vy", "vz"]
 
-# %% [markdown]
-# ## The fingers and their tendon routing (paper figures 1, 2 and 5)
-#
-# Drawn from the design files, not copied from the paper.
+# %%
+T.md(f"""## The fingers and their tendon routing (paper figures 1, 2 and 5)
+
+Drawn from the design files, not copied from the paper. In a routing figure joint j is the
+column q_j; tendon s_i runs from its actuator (left) over (a_ij > 0) or under (a_ij < 0) a
+pulley of radius ∝ |a_ij| at each joint it acts on (the number is a_ij [{d2.length_unit}]) and is
+anchored (square) after the last one.""")
 
 # %%
+# The reading key is in the paragraph above, not in Figure R1's caption: in the narrow
+# caption column it made the row so tall that Figure R3 would not fit the first page.
 F.show_row([(D.routing_figure(d2.A), "Regenerates paper figure 1: the open-end tendon transmission of "
-             "an n-joint finger (each tendon's path over the joint pulleys), here Example 2's, read from "
-             "its structure matrix A_k. Joint j is the column q_j; tendon s_i runs from its actuator "
-             "(left) over (a_ij > 0) or under (a_ij < 0) a pulley of radius ∝ |a_ij| at each joint it "
-             f"acts on (the number is a_ij [{d2.length_unit}]) and is anchored (square) after the last "
-             "one: the pseudo-triangular n + 1 routing of eq. 3, in which tendon s_1 acts on joint 1 "
-             "only.", "Figure R1"),
+             "an n-joint finger, here Example 2's, read from its structure matrix A_k: the "
+             "pseudo-triangular n + 1 routing of eq. 3, in which tendon s_1 acts on joint 1 only.",
+             "Figure R1"),
             (D.finger_figure(d_k1), "Regenerates paper figure 2: the planar 2-DOF finger of Example 1 "
              f"with links l1 = {d_k1.kinematics[1][0]:.4g} and l2 = {d_k1.kinematics[1][1]:.4g} "
              f"{d_k1.length_unit} at θ = ({', '.join(f'{np.degrees(x):.0f}°' for x in d_k1.q)}): base, "

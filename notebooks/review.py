@@ -96,7 +96,7 @@ T.table(["condition (section 2)", "result", "holds"],
           + f", margin min/mean {rep.tension_margin:.3f}", T.verdict_badge(rep.tension_vector is not None, "yes", "no")],
          ["routing over consecutive joints", "", T.verdict_badge(rep.contiguous, "yes", "no")],
          ["pseudo-triangular form (eq. 3)", "", "yes" if rep.pseudo_triangular else "no (not required)"]],
-        caption="Table 2. Conditions for full control of the finger by its tendons.", css="wrap")
+        caption="Table 2. Conditions for full control of the finger by its tendons.", css="wrap conditions")
 
 # %%
 if full_rank:
@@ -275,16 +275,18 @@ out
 # %%
 out = None
 if full_rank:
+    # Three lines: the legend gives the markers' values, and a longer caption would take
+    # the figure off the page its section starts on.
     opt_text = ("" if opt is None else
                 f" Diamond: the optimum found by NLopt ({opt.algorithm}, seed {opt.seed}, "
-                f"{opt.evaluations} evaluations), v_a = {opt.v_a:.4f} {u}"
-                + ("." if n == 2 else "; in a slice whose held joints differ from the optimum's it is "
-                   "the optimum's projection (labelled so) and need not lie on a bright cell."))
+                f"{opt.evaluations} evaluations)"
+                + ("." if n == 2 else ", projected into a slice whose held joints differ from its own "
+                   "(need not lie on a bright cell)."))
     out = F.show(F.va_map_figure(vmap, u, optimum=opt),
                  "Dexterous manipulating velocity v_a over joint angles (heat map"
                  + ("" if n == 2 else "s: slices through the working configuration") + "). Star: best "
-                 "sampled point of each panel; circle: the working configuration." + opt_text
-                 + " v_a = 0 marks singular configurations where S_v flattens.", "Figure 5")
+                 "sampled point of each panel (value above it); circle: the working configuration."
+                 + opt_text + " v_a = 0: singular configurations (S_v flat).", "Figure 5")
 out
 
 # %%

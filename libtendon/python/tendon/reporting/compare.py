@@ -202,6 +202,49 @@ def _sv_notes(groups: dict, summaries: Sequence[Summary], polys: Sequence[Polyto
     return "\n".join(notes)
 
 
+#: An S_v whose largest vertex norm is below this fraction of the largest in its
+#: panel is hard to see in the overlay: the caption says so.
+SMALL_SV = 0.2
+
+
+def sv_scale_notes(designs: Sequence[Any], summaries: Sequence[Summary],
+                   polytopes: Sequence[Polytope | None] | None = None) -> str:
+    """A sentence for each S_v overlaid (same task space) with one at least
+    1/:data:`SMALL_SV` times larger, which it then looks like a dot beside;
+    "" when every overlaid S_v is drawn at a readable size.
+
+    Parameters
+    ----------
+    designs : sequence of Design
+        The designs of :func:`sv_figure`.
+    summaries : sequence of Summary
+        Their :func:`summary`.
+    polytopes : sequence of Polytope or None, optional
+        Their S_v (default: :func:`velocity_polytopes`).
+
+    Returns
+    -------
+    str
+        E.g. "In the finger3 panel, S_v of A (v_max 0.5 mm/s) is 30x smaller
+        than that of B (v_max 15 mm/s): read its size from Table 3."
+    """
+    polys = velocity_polytopes(designs, summaries) if polytopes is None else polytopes
+    groups: dict[tuple, list] = {}
+    for d, s, P in zip(designs, summaries, polys):
+        if P is not None and len(P.vertices):
+            groups.setdefault(task_space(d, s.speed_unit), []).append((s, P.v_max))
+    notes = []
+    for (model, _dim, unit), items in groups.items():
+        big, top = max(items, key=lambda it: it[1])
+        for s, size in items:
+            if size < SMALL_SV * top:
+                ratio = top / size if size > 0 else float("inf")
+                notes.append(f"In the {model} panel, S_v of {s.name} (v_max {size:.4g} {unit}) is "
+                             f"{ratio:.0f}x smaller than that of {big.name} (v_max {top:.4g} {unit}) "
+                             "and nearly a dot on their common scale: read its size from Table 3.")
+    return " ".join(notes)
+
+
 def sv_figure(designs: Sequence[Any], summaries: Sequence[Summary],
               polytopes: Sequence[Polytope | None] | None = None) -> tuple[plt.Figure, bool]:
     """S_v of the designs overlaid, one panel per task space (:func:`task_space`,
@@ -292,4 +335,4 @@ def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> p
 
 
 __all__ = ["Summary", "summary", "COLUMNS", "FORCE_COLUMNS", "force_rows", "STRUCTURE_COLUMNS", "VELOCITY_COLUMNS", "table_rows", "ranking", "best", "speeds_figure",
-           "task_space", "velocity_polytopes", "sv_figure", "compare_map", "maps_figure"]
+           "task_space", "velocity_polytopes", "sv_figure", "sv_scale_notes", "SMALL_SV", "compare_map", "maps_figure"]

@@ -79,7 +79,9 @@ def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Fig
     # would leave the rest of a square figure empty.
     pts = np.vstack([ellipse_points(E) for _, E in items])
     aspect = float(np.clip(np.ptp(pts[:, 1]) / max(np.ptp(pts[:, 0]), 1e-300), 0.3, 1.2))
-    fig, ax = plt.subplots(figsize=(4.2, min(4.0, 0.7 + 2.7 * aspect + 0.2 * len(items))),
+    # At most 3.3 in high: a 4 in circle would not fit below a table and would leave
+    # a third of the page empty.
+    fig, ax = plt.subplots(figsize=(3.7, min(3.3, 0.7 + 2.2 * aspect + 0.2 * len(items))),
                            layout="constrained")
     for i, (name, E) in enumerate(items):
         P = ellipse_points(E)
@@ -451,12 +453,14 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
     mapped quantity on the colour bar (``"f_a"`` for :func:`.forces.fa_map`)."""
     k = len(M.pairs)
     # At most the printed page's width (7 in), so the 8 pt text is printed at 8 pt.
-    fig, axes = plt.subplots(1, k, figsize=(min(width * k, 7.0), 3.4 if optimum is not None else 3.2),
+    # 2.45 in high at most: a taller map would not fit below the text of its section
+    # and would leave a page half empty.
+    fig, axes = plt.subplots(1, k, figsize=(min(width * k, 7.0), 2.45 if optimum is not None else 2.4),
                              squeeze=False, layout="constrained")
     vmax = max(float(np.max(Z)) for Z in M.values)
     if optimum is not None:
         vmax = max(vmax, float(optimum.v_a))
-    im = None
+    im, projected = None, False
     for ax, (i, j), (gi, gj), Z in zip(axes[0], M.pairs, M.grids, M.values):
         # Rasterised: vector cells leave white seams between them in PDF viewers.
         im = ax.pcolormesh(np.degrees(gi), np.degrees(gj), Z.T, shading="nearest",
@@ -465,20 +469,29 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
                    alpha=0.7)
         a, b = np.unravel_index(np.argmax(Z), Z.shape)
         ax.plot(np.degrees(gi[a]), np.degrees(gj[b]), "*", ms=11, mfc="#E69F00", mec="k",
-                mew=0.8, zorder=7, clip_on=False, label=f"best in slice: {Z[a, b]:.3f}")
+                mew=0.8, zorder=7, clip_on=False, label="best in slice (value above the panel)")
         ax.plot(np.degrees(M.q_work[i]), np.degrees(M.q_work[j]), "o", ms=6, mfc="w", mec="k",
                 label=f"{work_label}: {M.work_va:.3f}")
         if optimum is not None:
             held = [h for h in range(len(M.q_work)) if h not in (i, j)]
-            in_plane = all(abs(optimum.q[h] - M.q_work[h]) < 1e-9 for h in held)
-            name = optimum_label or f"optimum{'' if in_plane else ' (projected)'}"
+            projected |= not all(abs(optimum.q[h] - M.q_work[h]) < 1e-9 for h in held)
             ax.plot(np.degrees(optimum.q[i]), np.degrees(optimum.q[j]), "D", ms=11, mfc="#CC79A7",
-                    mec="k", mew=0.8, clip_on=False, zorder=6, label=f"{name}: {optimum.v_a:.3f}")
+                    mec="k", mew=0.8, clip_on=False, zorder=6)
+        # The only per-panel value goes above the panel, the markers into one legend
+        # line below the figure: three legend lines under each panel would make the
+        # figure too tall to fit below its section's text.
+        ax.set_title(f"best in slice: {Z[a, b]:.3f}", fontsize=8)
         ax.set_xlabel(f"joint angle $q_{i + 1}$ [deg]")
         ax.set_ylabel(f"joint angle $q_{j + 1}$ [deg]")
         ax.grid(False)
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), frameon=False,
-                  fontsize=8, handletextpad=0.3, borderaxespad=0.2)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    if optimum is not None:
+        from matplotlib.lines import Line2D
+        handles.append(Line2D([], [], ls="", marker="D", ms=9, mfc="#CC79A7", mec="k", mew=0.8))
+        name = optimum_label or ("optimum (projected)" if projected else "optimum")
+        labels.append(f"{name}: {optimum.v_a:.3f}")
+    fig.legend(handles, labels, loc="outside lower center", ncol=len(labels), frameon=False,
+               fontsize=8, handletextpad=0.3, columnspacing=1.2)
     cb = fig.colorbar(im, ax=axes[0].tolist(), shrink=0.9, pad=0.01)
     cb.set_label(f"${measure}$ [{unit}]")
     return fig
@@ -498,8 +511,11 @@ def ellipsoid_3d(ax: plt.Axes, E: Ellipsoid, alpha: float) -> None:
 
 def ellipsoid_figure_3d(E: Ellipsoid, unit: str) -> plt.Figure:
     """The velocity ellipsoid (eq. 8) alone, on equal axes."""
-    fig = plt.figure(figsize=(3.4, 3.2))
-    ax = axes3d(fig, 111, velocity_labels(unit), "velocity ellipsoid")
+    # 2.1 in high and no title (the caption names it): it follows section 3's text,
+    # and a taller one would go to the next page and leave a quarter of the page
+    # before it empty.
+    fig = plt.figure(figsize=(2.8, 2.1))
+    ax = axes3d(fig, 111, velocity_labels(unit), "")
     ellipsoid_3d(ax, E, 0.5)
     r = E.radii.max()
     equal_3d(ax, np.vstack([-r * np.ones(3), r * np.ones(3)]))
@@ -577,11 +593,14 @@ def velocity_polytopes_figure_planar(Ss: Polytope | None, Sv: Polytope, unit: st
     and the polygon S_v (right) with the circle of radius v_a."""
     three = Ss is not None
     fig = plt.figure(figsize=(7.2, 3.9) if three else (4.8, 4.4))
+    # S_v gets the wider cell: a planar S_v is usually long and flat, and on equal
+    # axes in half the width it would be drawn much smaller than the 3-D S_s beside it.
+    gs = fig.add_gridspec(1, 2, width_ratios=[1, 1.5], wspace=0.5) if three else None
     if three:
-        a1 = axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
+        a1 = axes3d(fig, (gs[0],), [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
                     "tendon velocities $S_s$")
         polytope_3d(a1, Ss, COLORS[0], vertex_labels=ss_labels)
-    a2 = fig.add_subplot(122 if three else 111)
+    a2 = fig.add_subplot(gs[1] if three else 111)
     polygon_2d(a2, Sv, COLORS[2], vertex_labels=sv_labels)
     circle_2d(a2, Sv.v_a, None, color=COLORS[1])
     a2.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
@@ -589,7 +608,7 @@ def velocity_polytopes_figure_planar(Ss: Polytope | None, Sv: Polytope, unit: st
     # v_a in the title, as in the 3-D figure: a legend below a flat polygon's short
     # axes would sit on the x label.
     a2.set_title(f"fingertip velocities $S_v$, circle $v_a$ = {Sv.v_a:.4g}")
-    fig.subplots_adjust(left=0.02 if three else 0.16, right=0.97, bottom=0.12, top=0.92, wspace=0.4)
+    fig.subplots_adjust(left=0.02 if three else 0.16, right=0.98, bottom=0.12, top=0.92)
     return fig
 
 

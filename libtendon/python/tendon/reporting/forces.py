@@ -118,7 +118,9 @@ def force_figure(side: ForceSide) -> plt.Figure:
         a2.legend(loc="lower center", bbox_to_anchor=(0.5, -0.34), frameon=False)
         fig.tight_layout()
         return fig
-    fig = plt.figure(figsize=(7.2, 3.7))
+    # 3.2 in high: the 3-D panels are square, and a taller figure only added white
+    # space and would not fit below the section's text.
+    fig = plt.figure(figsize=(7.0, 3.2))
     a1 = axes3d(fig, 121, _force_labels(side.unit, 3),
                 f"tip forces $F$, ball $f_a$ = {F.f_a:.4g} {side.unit}" if side.drawable
                 else f"tip forces $F$ ({state})")
