@@ -13,7 +13,6 @@ from __future__ import annotations
 import ctypes as C
 from dataclasses import dataclass, field
 from functools import cached_property
-from math import comb
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -119,6 +118,13 @@ class _Buffers:
         )
 
 
+#: First-call capacities. Buffers are sized from what the library found, never
+#: from worst-case counts (2^m tension corners is 1e15 for m = 50): a larger F
+#: comes back as TENDON_E_BUFFER_TOO_SMALL with its exact counts, and the second
+#: call gets exactly that much.
+_FIRST_VERTICES, _FIRST_FACETS = 256, 256
+
+
 def _args(A: ArrayLike, J: ArrayLike, t_max: ArrayLike, t_min: ArrayLike | None):
     """The C arguments, and t_min's array: the arguments hold only its address,
     so the caller must keep the array alive for the call."""
@@ -162,14 +168,14 @@ def force_polytope(A: ArrayLike, J: ArrayLike, t_max: ArrayLike,
     Raises
     ------
     TendonError
-        Shapes that disagree, NaN, t_min < 0 or t_min >= t_max (status LIMITS or DIMENSION).
+        Shapes that disagree, NaN, t_min < 0 or t_min >= t_max (status LIMITS or DIMENSION);
+        an enumeration above ``settings.max_combinations`` (status TOO_LARGE, the message
+        gives the count), so a large design (m = 50 tendons) never exhausts memory.
     """
     args, _lo = _args(A, J, t_max, t_min)
-    m, n, d = args[0], args[1], args[3]
-    k = comb(m, n - 1) if n > 1 else 1
-    guess_f = 2 * k
-    guess_v = 2 ** m if d == n else 2 * guess_f
-    buf = _Buffers(m, d, guess_v, guess_f, guess_v * guess_f)
+    m, d = args[0], args[3]
+    first_v, first_f = _FIRST_VERTICES, _FIRST_FACETS
+    buf = _Buffers(m, d, first_v, first_f, (d + 1) * max(first_v, first_f))
     if _ffi.call("tendon_force_polytope", *args, C.byref(buf.c)) == _ffi.E_BUFFER_TOO_SMALL:
         c = buf.c
         buf = _Buffers(m, d, c.n_vertices, c.n_facets, c.n_incidences)
