@@ -6,7 +6,7 @@ plain function of the spec and the block number, so it runs the same in this
 process, on a local cluster or on a remote worker.
 
 Per design it calls :func:`tendon.dexterity_map` over the configuration grid
-(v_a, and f_a when the base design has tension limits)
+(v_a, and f_a with the design's tension limits when the base design has them)
 (in chunks of at most ``CHUNK`` configurations, so memory stays bounded), and
 a few per-design calls at the working configuration. A design whose
 evaluation raises gets a row with NaN values and the message in ``error``;
@@ -51,14 +51,15 @@ def _grid_chunk(spec: SweepSpec, start: int) -> np.ndarray:
     return Q
 
 
-def _grid_measures(spec: SweepSpec, model: Model, A: np.ndarray, s_max: np.ndarray,
-                   s_min: np.ndarray | None, row: dict[str, Any]) -> None:
+def _grid_measures(spec: SweepSpec, model: Model, A: np.ndarray, limits: tuple,
+                   row: dict[str, Any]) -> None:
     """The columns over the configuration grid: v_a's minimum, mean, maximum
     (and where), the share above the threshold, and with tension limits f_a's
-    minimum and mean."""
+    minimum and mean. ``limits`` is (s_max, s_min, t_max, t_min) of the design."""
     k = spec.grid.size
-    force = spec.base.has_tension_limits
-    extra = {"measures": ("v_a", "f_a"), "t_max": spec.base.t_max, "t_min": spec.base.t_min} \
+    s_max, s_min, t_max, t_min = limits
+    force = t_max is not None
+    extra = {"measures": ("v_a", "f_a"), "t_max": t_max, "t_min": t_min} \
         if force else {"measures": ("v_a",)}
     va_min, va_max, total, above, arg = math.inf, -math.inf, 0.0, 0, 0
     fa_min, fa_total = math.inf, 0.0
@@ -88,6 +89,7 @@ def _grid_measures(spec: SweepSpec, model: Model, A: np.ndarray, s_max: np.ndarr
 def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
     """All result columns of one design (raises TendonError on a bad design)."""
     kin, A, s_max, s_min = spec.design(design)
+    t_max, t_min = spec.tensions(design)
     model = Model(kin)
     n = model.n
     row: dict[str, Any] = {}
@@ -95,13 +97,12 @@ def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
     row["controllable"] = bool(rep.controllable)
     row["tension_margin"] = float(rep.tension_margin)
 
-    _grid_measures(spec, model, A, s_max, s_min, row)
+    _grid_measures(spec, model, A, (s_max, s_min, t_max, t_min), row)
     work = dexterity_map(model, A, s_max, spec.q_work.reshape(1, n), s_min=s_min, threads=1)
     row["va_work"] = float(work.v_a[0])
     row["condition_work"] = float(work.condition[0])
-    if spec.base.has_tension_limits:
-        row["fa_work"] = float(dexterous_force(A, model.jacobian(spec.q_work), spec.base.t_max,
-                                               spec.base.t_min))
+    if t_max is not None:
+        row["fa_work"] = float(dexterous_force(A, model.jacobian(spec.q_work), t_max, t_min))
     iso = isotropy(A, model.jacobian(spec.q_work))
     row["isotropy_residual"] = float(iso.residual)
     row["c"] = float(iso.c)
@@ -118,7 +119,7 @@ def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:
 
 def _empty(spec: SweepSpec) -> dict[str, Any]:
     n = spec.base.A.shape[1]
-    cols = result_columns(spec.threshold, spec.best_configuration, n, spec.base.has_tension_limits)
+    cols = result_columns(spec.threshold, spec.best_configuration, n, spec.has_tension_limits)
     row: dict[str, Any] = {c: math.nan for c in cols}
     row["controllable"] = False
     if spec.best_configuration:
@@ -148,7 +149,7 @@ def evaluate_block(spec: SweepSpec, block: int) -> dict[str, np.ndarray]:
         rows.append(row)
     names = ["design", "block", *spec.parameter_columns,
              *[c for c in result_columns(spec.threshold, spec.best_configuration, n,
-                                         spec.base.has_tension_limits)
+                                         spec.has_tension_limits)
                if c not in ("design", "block")]]
     out: dict[str, np.ndarray] = {}
     for c in names:

@@ -21,7 +21,7 @@ import numpy as np
 
 from .. import __version__
 from ..design_file import Design, _Reader, builtin_designs, load_design, parse_design, read_document
-from ..errors import TendonError
+from ..errors import Status, TendonError
 
 TOP_KEYS = {"name", "description", "base", "parameters", "combine", "grid", "compute", "rank",
             "block_size"}
@@ -35,10 +35,15 @@ _TARGETS = {
     "dh": re.compile(r"^dh\[(\d+)\]\.(a|d)$"),
     "s_max": re.compile(rf"^s_max{_INDEX}$"),
     "s_min": re.compile(rf"^s_min{_INDEX}$"),
+    "t_max": re.compile(rf"^t_max{_INDEX}$"),
+    "t_min": re.compile(rf"^t_min{_INDEX}$"),
 }
+#: Kinds written to the tension limits rather than to (kinematics, A, s_max, s_min).
+TENSION_KINDS = ("t_max", "t_min")
 TARGET_HELP = ("structure_matrix[i][j], structure_matrix[i] (a whole row), radius[i][j] / "
                "radius[*][j] / radius[i][*] (|A| entries, signs of the base kept), lengths[i], "
-               "dh[i].a, dh[i].d, s_max[i] / s_max[*], s_min[i] / s_min[*]")
+               "dh[i].a, dh[i].d, s_max[i] / s_max[*], s_min[i] / s_min[*], t_max[i] / t_max[*], "
+               "t_min[i] / t_min[*] (base with tension_limits)")
 
 
 def _n_designs(parameters: tuple[Parameter, ...], combine: str) -> int:
@@ -59,7 +64,7 @@ class Parameter:
     """
 
     target: str
-    kind: str  #: structure_matrix | radius | lengths | dh | s_max | s_min
+    kind: str  #: structure_matrix | radius | lengths | dh | s_max | s_min | t_max | t_min
     values: np.ndarray
     cells: tuple[tuple[int, ...], ...]
     signs: tuple[float, ...]
@@ -149,29 +154,58 @@ class SweepSpec:
         vals = ", ".join(f"{k}={v:.6g}" for k, v in self.values(design).items())
         return f"design {design}" + (f" ({vals})" if vals else "")
 
-    def design(self, design: int) -> tuple[Any, np.ndarray, np.ndarray, np.ndarray | None]:
-        """(kinematics, A, s_max, s_min) of design number ``design``."""
-        base = self.base
-        kind, params = base.kinematics
-        kin = np.array(params, dtype=float, copy=True)
-        A = base.A.copy()
-        s_max = base.s_max.copy()
-        s_min = None if base.s_min is None else base.s_min.copy()
-        # s_min parameters last: an s_min the base design does not give starts at -s_max
-        # of this design
-        chosen = sorted(zip(self.parameters, self.choice(design)), key=lambda pi: pi[0].kind == "s_min")
+    def _write(self, design: int, arrays: dict[str, np.ndarray | None]) -> None:
+        """Write design number ``design``'s parameter values into ``arrays`` (by
+        kind; kinds not given are left alone). A lower limit the base design does
+        not give starts at the default of this design: -s_max, or a tension of 0."""
+        # lower-limit parameters last, so that -s_max is this design's
+        chosen = sorted(zip(self.parameters, self.choice(design)),
+                        key=lambda pi: pi[0].kind in ("s_min", "t_min"))
         for p, i in chosen:
-            v = p.values[i]
-            if p.kind == "s_min" and s_min is None:
-                s_min = -s_max
-            target = {"structure_matrix": A, "radius": A, "lengths": kin, "dh": kin,
-                      "s_max": s_max, "s_min": s_min}[p.kind]
+            if p.kind not in arrays:
+                continue
+            if arrays[p.kind] is None:
+                arrays[p.kind] = -arrays["s_max"] if p.kind == "s_min" else np.zeros(self.base.A.shape[0])
+            target, v = arrays[p.kind], p.values[i]
             if p.values.ndim == 2:
                 target[p.cells[0][0], :] = v
             else:
                 for cell, sign in zip(p.cells, p.signs):
                     target[cell] = sign * v
-        return (kind, kin), A, s_max, s_min
+
+    def design(self, design: int) -> tuple[Any, np.ndarray, np.ndarray, np.ndarray | None]:
+        """(kinematics, A, s_max, s_min) of design number ``design``."""
+        base = self.base
+        kind, params = base.kinematics
+        kin = np.array(params, dtype=float, copy=True)
+        arrays = {"structure_matrix": base.A.copy(), "lengths": kin, "dh": kin,
+                  "s_max": base.s_max.copy(), "s_min": None if base.s_min is None else base.s_min.copy()}
+        arrays["radius"] = arrays["structure_matrix"]
+        self._write(design, arrays)
+        return (kind, kin), arrays["structure_matrix"], arrays["s_max"], arrays["s_min"]
+
+    @property
+    def has_tension_limits(self) -> bool:
+        """Whether the designs have tension limits (the base design's), so f_a is computed."""
+        return self.base.has_tension_limits
+
+    def tensions(self, design: int) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """(t_max, t_min) of design number ``design`` (t_min None: 0; both None
+        without tension limits). Raises TendonError (status LIMITS) when a
+        tendon's swept limits leave no range, t_min >= t_max."""
+        base = self.base
+        if not base.has_tension_limits:
+            return None, None
+        arrays = {"t_max": base.t_max.copy(), "t_min": None if base.t_min is None else base.t_min.copy()}
+        self._write(design, arrays)
+        hi, lo = arrays["t_max"], arrays["t_min"]
+        bad = np.nonzero(~(hi > (0.0 if lo is None else lo)))[0]
+        if bad.size:
+            i = int(bad[0])
+            low = f"t_min[{i}] = {lo[i]:g}" if lo is not None else "t_min (0 when not given)"
+            raise TendonError(f"t_max[{i}] = {hi[i]:g} {base.tension_unit} must be above {low}",
+                              Status.LIMITS)
+        return hi, lo
 
     def design_dict(self, design: int, name: str | None = None) -> dict:
         """The design file (as a dict) of design number ``design``: the base
@@ -183,6 +217,10 @@ class SweepSpec:
                             + ", ".join(f"{k} = {v:.6g}" for k, v in self.values(design).items()))
         d["structure_matrix"] = A.tolist()
         d["limits"] = {"s_max": s_max.tolist(), **({"s_min": s_min.tolist()} if s_min is not None else {})}
+        t_max, t_min = self.tensions(design)
+        if t_max is not None:
+            d["tension_limits"] = {"unit": self.base.tension_unit, "t_max": t_max.tolist(),
+                                   **({"t_min": t_min.tolist()} if t_min is not None else {})}
         if kin[0] in ("planar", "finger3"):
             d["kinematics"]["lengths"] = np.asarray(kin[1]).tolist()
         else:
@@ -253,6 +291,9 @@ def _cells(r: _Reader, key: str, target: str, kind: str, g: tuple[str | None, ..
             raise r.fail(f"{key}.target", f"{target}: the base design's model is {model}, not dh")
         i = _index(r, key, target, g[0], np.asarray(kparams).shape[0], "the DH table has {} rows")[0]
         return [(i, 0 if g[1] == "a" else 2)], [1.0], False
+    if kind in TENSION_KINDS and not base.has_tension_limits:
+        raise r.fail(f"{key}.target", f"{target}: the base design has no tension_limits; give it "
+                                      "a tension_limits section (design-files.md) to vary them")
     cells = [(i,) for i in _index(r, key, target, g[0], m, "the finger has {} tendons")]
     return cells, [1.0] * len(cells), False
 
@@ -299,7 +340,21 @@ def _parameter(r: _Reader, entry: Any, key: str, base: Design) -> Parameter:
         bad = float(values[values <= 0][0])
         raise r.fail(f"{key}.values", f"a pulley radius must be > 0 (got {bad:g}); the sign comes "
                                       "from the base design")
+    if kind in TENSION_KINDS:
+        _check_tensions(r, f"{key}.values", kind, values, base.tension_unit)
     return Parameter(target=target, kind=kind, values=values, cells=tuple(cells), signs=tuple(signs))
+
+
+def _check_tensions(r: _Reader, key: str, kind: str, values: np.ndarray, unit: str) -> None:
+    """Tension values that no design could use (status LIMITS, as in design
+    files): t_min < 0 or t_max <= 0. Whether t_min < t_max depends on the
+    combination, so that is checked per design and fails that design alone."""
+    bad = np.nonzero(values < 0 if kind == "t_min" else ~(values > 0))[0]
+    if bad.size:
+        i = int(bad[0])
+        need = "must be >= 0 (tendons only pull)" if kind == "t_min" else "must be > 0 (above t_min >= 0)"
+        raise r.fail(f"{key}[{i}]" if len(values) > 1 else key, f"{values[i]:g} {unit} {need}",
+                     Status.LIMITS)
 
 
 def _grid(r: _Reader, g: Any, base: Design) -> Grid:
