@@ -68,3 +68,45 @@ def test_f_a_map_shape_and_errors():
         tendon.dexterity_map(kin, A, s_max, Q, t_max=t_max, t_min=[0, 20, 0, 0])
     assert e.value.code == Status.LIMITS
     assert tendon.dexterity_map(kin, A, s_max, np.zeros((0, 3)), t_max=t_max).f_a.shape == (0,)
+
+
+# ---- DexterityMap.argmax ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("case", list(map_cases()), ids=lambda c: c[0])
+def test_argmax_of_each_measure_against_per_configuration_calls(case):
+    _, kin, A, s_max, t_max, t_min, lo, hi = case
+    rng = np.random.default_rng(5)
+    Q = (lo + (hi - lo) * rng.random((4, 6, len(lo))))
+    model = tendon.Model(kin)
+    M = tendon.dexterity_map(kin, A, s_max, Q, t_max=t_max, t_min=t_min)
+    rows = Q.reshape(-1, len(lo))
+    direct = {
+        "f_a": [tendon.dexterous_force(A, model.jacobian(q), t_max, t_min) for q in rows],
+        "v_a": [tendon.dexterous_velocity(A, model.jacobian(q), s_max) for q in rows],
+        "isotropy_residual": [tendon.isotropy(A, model.jacobian(q)).residual for q in rows],
+    }
+    for measure, values in direct.items():
+        k = int(np.argmax(values))
+        q, value = M.argmax(measure)
+        assert q.tolist() == rows[k].tolist()
+        assert value == pytest.approx(values[k], rel=1e-12)
+    assert M.argmax()[1] == M.argmax("v_a")[1]
+
+
+def test_argmax_refuses_a_measure_the_map_did_not_compute():
+    kin, A, s_max, t_max, _ = PLANAR
+    Q = np.radians([[10, 20, 30], [30, 40, 50]])
+    no_force = tendon.dexterity_map(kin, A, s_max, Q)
+    with pytest.raises(TendonError, match=r"did not compute f_a; pass t_max= \(and t_min=\)"):
+        no_force.argmax("f_a")
+    only_force = tendon.dexterity_map(kin, A, s_max, Q, measures=("f_a",), t_max=t_max)
+    with pytest.raises(TendonError, match=r"did not compute v_a; include 'v_a' in measures="):
+        only_force.argmax()
+    assert only_force.argmax("f_a")[1] == only_force.f_a.max()
+    with pytest.raises(TendonError, match=r"'speed' is not a measure of a dexterity map \(choose "
+                                          r"from v_a, volume, condition, isotropy_residual, f_a\)"):
+        no_force.argmax("speed")
+    empty = tendon.dexterity_map(kin, A, s_max, np.zeros((0, 3)), t_max=t_max)
+    with pytest.raises(TendonError, match="no configurations"):
+        empty.argmax("f_a")

@@ -50,9 +50,42 @@ class DexterityMap:
         return (f"DexterityMap({self.v_a.size} configurations of shape {self.v_a.shape}, "
                 f"measures {', '.join(computed)}{best})")
 
-    def argmax(self) -> tuple[np.ndarray, float]:
-        """The configuration of largest v_a in the map and that v_a."""
-        flat = self.v_a.reshape(-1)
+    def argmax(self, measure: str = "v_a") -> tuple[np.ndarray, float]:
+        """The configuration where a measure of the map is largest, and its value there.
+
+        Parameters
+        ----------
+        measure : str, optional
+            ``"v_a"`` (default), ``"f_a"``, ``"volume"``, ``"condition"`` or
+            ``"isotropy_residual"``; it must be one the map computed
+            (``dexterity_map(..., measures=)``, ``t_max=`` for ``"f_a"``).
+            For ``condition`` and ``isotropy_residual`` larger is worse, so
+            this finds the worst configuration.
+
+        Returns
+        -------
+        q : numpy.ndarray, shape (n,)
+            The configuration [rad] (a copy of that row of ``Q``; the first
+            one on a tie).
+        value : float
+            The measure there.
+
+        Raises
+        ------
+        TendonError
+            An unknown measure, one the map did not compute, or a map without
+            configurations.
+        """
+        if measure not in _MEASURES:
+            raise TendonError(f"argmax: {measure!r} is not a measure of a dexterity map "
+                              f"(choose from {', '.join(_MEASURES)})")
+        values = getattr(self, measure)
+        if values is None or (values.size and np.all(np.isnan(values))):
+            how = "pass t_max= (and t_min=)" if measure == "f_a" else f"include {measure!r} in measures="
+            raise TendonError(f"argmax: this map did not compute {measure}; {how} to dexterity_map")
+        if values.size == 0:
+            raise TendonError("argmax: the map has no configurations (Q is empty)")
+        flat = values.reshape(-1)
         i = int(np.argmax(flat))
         return self.Q.reshape(-1, self.Q.shape[-1])[i].copy(), float(flat[i])
 
@@ -62,6 +95,7 @@ def _model(kinematics: KinematicsSpec | Model) -> Model:
 
 
 _VELOCITY_MEASURES = ("v_a", "volume", "condition", "isotropy_residual")
+_MEASURES = (*_VELOCITY_MEASURES, "f_a")
 
 
 def _configurations(Q: ArrayLike, n: int) -> np.ndarray:
