@@ -144,9 +144,12 @@ ZonoH zonotope_facets(const CMap &A, const Vec &lo, const Vec &hi, const tendon_
     return Z;
 }
 
-double row_dot(const RowMat &N, int k, const Eigen::Ref<const Vec> &x) {
+// Row k of the row-major N times x (x.size() == N.cols()), on raw storage:
+// called for every (facet, point) pair.
+double row_dot(const RowMat &N, int k, const double *x) {
+    const double *row = N.data() + size_t(k) * N.cols();
     double s = 0.0;
-    for (int c = 0; c < N.cols(); ++c) s += N(k, c) * x[c];
+    for (int c = 0; c < N.cols(); ++c) s += row[c] * x[c];
     return s;
 }
 
@@ -155,14 +158,31 @@ double row_dot(const RowMat &N, int k, const Eigen::Ref<const Vec> &x) {
 void tight_direction(const ZonoH &Z, const Vec &tau, double tol, Vec &w) {
     w.setZero(Z.N.cols());
     for (int k = 0; k < Z.rows(); ++k)
-        if (std::abs(row_dot(Z.N, k, tau) - Z.b[k]) <= tol)
+        if (std::abs(row_dot(Z.N, k, tau.data()) - Z.b[k]) <= tol)
             for (int c = 0; c < Z.N.cols(); ++c) w[c] += Z.N(k, c);
 }
 
-// |w . a_i| above this counts as non-zero (the generator is fixed by w).
-bool fixes(const Vec &w, const CMap &A, int i, double tol) {
-    const double p = A.row(i).dot(w);
-    return std::abs(p) > tol * w.norm() * A.row(i).norm();
+// |w . a_i| = |p| above this counts as non-zero (the generator is fixed by w).
+bool fixes(double p, double wnorm, double anorm, double tol) { return std::abs(p) > tol * wnorm * anorm; }
+
+// tau = A^T t, written out: Eigen's product allocates a temporary per corner.
+void torque_of(const CMap &A, const Vec &t, Vec &tau) {
+    tau.setZero();
+    for (int i = 0; i < A.rows(); ++i)
+        for (int c = 0; c < A.cols(); ++c) tau[c] += A(i, c) * t[i];
+}
+
+// Whether tension corner s (bit a: generator nz[a] at hi) is a vertex of Z:
+// every generator is fixed by the tight direction w (the norms |a_i| in
+// anorm) with the sign of its side.
+bool corner_is_vertex(const CMap &A, const std::vector<int> &nz, const Vec &anorm, unsigned long s,
+                      const Vec &w, double tol) {
+    const double wnorm = w.norm();
+    for (size_t a = 0; a < nz.size(); ++a) {
+        const double p = A.row(nz[a]).dot(w);
+        if (!fixes(p, wnorm, anorm[nz[a]], tol) || (p > 0.0) != bool(s >> a & 1ul)) return false;
+    }
+    return true;
 }
 
 // d = n, J invertible: the extreme corners A^T t of the tension box, t at
@@ -171,6 +191,7 @@ void zonotope_vertices(const CMap &A, const Vec &lo, const Vec &hi, const ZonoH 
                        const tendon_settings &st, RowMat &T, RowMat &Ten) {
     const int m = int(A.rows()), n = int(A.cols());
     std::vector<int> nz;
+    const Vec anorm = A.rowwise().norm();
     for (int i = 0; i < m; ++i)
         if (A.row(i).cwiseAbs().maxCoeff() > 0.0) nz.push_back(i);
     const int q = int(nz.size());
@@ -187,14 +208,9 @@ void zonotope_vertices(const CMap &A, const Vec &lo, const Vec &hi, const ZonoH 
         t = lo;
         for (int a = 0; a < q; ++a)
             if (s >> a & 1ul) t[nz[a]] = hi[nz[a]];
-        tau.noalias() = A.transpose() * t;
+        torque_of(A, t, tau);
         tight_direction(Z, tau, tol, w);
-        bool vertex = true;
-        for (int a = 0; a < q && vertex; ++a) {
-            const double p = A.row(nz[a]).dot(w);
-            vertex = fixes(w, A, nz[a], st.vertex_tol) && ((p > 0.0) == bool(s >> a & 1ul));
-        }
-        if (!vertex) continue;
+        if (!corner_is_vertex(A, nz, anorm, s, w, st.vertex_tol)) continue;
         if (nv == T.rows()) {
             T.conservativeResize(2 * nv, n);
             Ten.conservativeResize(2 * nv, m);
@@ -290,7 +306,7 @@ HPoly hpolytope(const RowMat &G, const Vec &b, double tol, const tendon_settings
     for (int k = 0; k < G.rows(); ++k) {
         std::vector<int> tight;
         for (int v = 0; v < nv; ++v)
-            if (std::abs(row_dot(G, k, P.V.row(v).transpose()) - b[k]) <= tol) tight.push_back(v);
+            if (std::abs(row_dot(G, k, P.V.data() + size_t(v) * P.V.cols()) - b[k]) <= tol) tight.push_back(v);
         if (int(tight.size()) < r) continue;
         if (affine_rank_of(P.V, tight, G, st.vertex_tol) != r - 1) continue;
         if (std::find(P.facets.begin(), P.facets.end(), tight) != P.facets.end()) continue;
@@ -369,7 +385,7 @@ Vec vertex_tensions(const CMap &A, const Vec &lo, const Vec &hi, const ZonoH &Z,
         Vec res = tau;
         for (int i = 0; i < m; ++i) {
             if (!(A.row(i).cwiseAbs().maxCoeff() > 0.0)) continue;
-            if (attempt == 0 && fixes(w, A, i, st.vertex_tol)) {
+            if (attempt == 0 && fixes(A.row(i).dot(w), w.norm(), A.row(i).norm(), st.vertex_tol)) {
                 t[i] = A.row(i).dot(w) > 0.0 ? hi[i] : lo[i];
                 res -= A.row(i).transpose() * t[i];
             } else {
@@ -387,9 +403,12 @@ void check_tensions(const CMap &A, const Vec &lo, const Vec &hi, const RowMat &T
                     double zscale) {
     for (int v = 0; v < Ten.rows(); ++v) {
         for (int i = 0; i < Ten.cols(); ++i) Ten(v, i) = std::min(hi[i], std::max(lo[i], Ten(v, i)));
-        const double res = (A.transpose() * Ten.row(v).transpose() - T.row(v).transpose())
-                               .cwiseAbs()
-                               .maxCoeff();
+        double res = 0.0;
+        for (int c = 0; c < A.cols(); ++c) {
+            double tau = 0.0;
+            for (int i = 0; i < A.rows(); ++i) tau += A(i, c) * Ten(v, i);
+            res = std::max(res, std::abs(tau - T(v, c)));
+        }
         if (!(res <= 1e-9 * zscale))
             fail(TENDON_E_NUMERICAL,
                  format("force polytope: the tensions of vertex %d miss its torque by %g (scale %g)", v,
@@ -513,13 +532,14 @@ void square_case(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi, con
     if (!F.vertices.allFinite()) fail(TENDON_E_NUMERICAL, "a force polytope vertex exceeds the double range");
     F.affine_dim = F.dim;
     const double tol = st.vertex_tol * Z.scale;
-    std::vector<int> rows;
+    std::vector<int> rows(Z.rows());
+    F.facets.resize(Z.rows());
     for (int k = 0; k < Z.rows(); ++k) {
-        std::vector<int> tight;
+        std::vector<int> &tight = F.facets[k];
+        tight.reserve(T.rows());
         for (int v = 0; v < T.rows(); ++v)
-            if (std::abs(row_dot(Z.N, k, T.row(v).transpose()) - Z.b[k]) <= tol) tight.push_back(v);
-        F.facets.push_back(tight);
-        rows.push_back(k);
+            if (std::abs(row_dot(Z.N, k, T.data() + size_t(v) * T.cols()) - Z.b[k]) <= tol) tight.push_back(v);
+        rows[k] = k;
     }
     facets_from_rows(Z, J, rows, F);
     check_tensions(A, lo, hi, T, F.tensions, Z.scale);
