@@ -24,7 +24,9 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace tendon {
 
@@ -89,14 +91,59 @@ void add_facet_pair(const CMap &A, const Vec &lo, const Vec &hi, const double *n
     Z.add(neg, n, hm);
 }
 
-bool parallel_to_any(const ZonoH &Z, const double *nu, int n, double tol) {
-    for (int k = 0; k < Z.rows(); k += 2) {
-        double diff = 0.0;
-        for (int c = 0; c < n; ++c) diff = std::max(diff, std::abs(Z.N(k, c) - nu[c]));
-        if (diff <= tol) return true;
-    }
-    return false;
+bool parallel_to_row(const ZonoH &Z, int k, const double *nu, int n, double tol) {
+    double diff = 0.0;
+    for (int c = 0; c < n; ++c) diff = std::max(diff, std::abs(Z.N(k, c) - nu[c]));
+    return diff <= tol;
 }
+
+// Whether nu is within tol (max norm) of a normal already in Z. Normals are
+// sign-normalised, so a parallel generator subset gives the same unit vector.
+// Up to kLinearScan pairs the rows are scanned; beyond, the pairs are bucketed
+// by their projection on a fixed generic direction, so that C(m, n-1)
+// subsets (324 632 for 35 tendons, 6 joints) cost linear, not quadratic, time
+// and Z keeps the same rows in the same order as the scan would.
+class NormalIndex {
+  public:
+    NormalIndex(int n, double tol) : n_(n), tol_(tol), w_(n) {
+        double w1 = 0.0;
+        for (int c = 0; c < n; ++c) w1 += (w_[c] = 1.0 / std::sqrt(2.0 + c));  // generic, fixed
+        cell_ = std::max(2.0 * w1 * tol, 4.0 * DBL_EPSILON * w1);
+    }
+    bool seen(const ZonoH &Z, const double *nu) const {
+        if (Z.rows() <= 2 * kLinearScan) {
+            for (int k = 0; k < Z.rows(); k += 2)
+                if (parallel_to_row(Z, k, nu, n_, tol_)) return true;
+            return false;
+        }
+        const long long key = key_of(nu);
+        for (long long b = key - 1; b <= key + 1; ++b) {
+            const auto it = buckets_.find(b);
+            if (it == buckets_.end()) continue;
+            for (int k : it->second)
+                if (parallel_to_row(Z, k, nu, n_, tol_)) return true;
+        }
+        return false;
+    }
+    // Row k (the first of a new pair) of Z.
+    void add(const ZonoH &Z, int k) {
+        if (Z.rows() > 2 * kLinearScan && buckets_.empty())
+            for (int j = 0; j < k; j += 2) buckets_[key_of(&Z.N(j, 0))].push_back(j);
+        if (!buckets_.empty()) buckets_[key_of(&Z.N(k, 0))].push_back(k);
+    }
+
+  private:
+    static constexpr int kLinearScan = 64;
+    long long key_of(const double *nu) const {
+        double p = 0.0;
+        for (int c = 0; c < n_; ++c) p += w_[c] * nu[c];
+        return (long long)std::floor(p / cell_);
+    }
+    int n_;
+    double tol_, cell_ = 0.0;
+    std::vector<double> w_;
+    std::unordered_map<long long, std::vector<int>> buckets_;
+};
 
 ZonoH zonotope_facets(const CMap &A, const Vec &lo, const Vec &hi, const tendon_settings &st) {
     const int m = int(A.rows()), n = int(A.cols());
@@ -121,18 +168,23 @@ ZonoH zonotope_facets(const CMap &A, const Vec &lo, const Vec &hi, const tendon_
         fail(TENDON_E_NUMERICAL,
              format("force polytope: only %d of A's rows are non-zero at double precision, %d needed",
                     q, n - 1));
-    if (binomial(q, n - 1) > st.max_combinations)
+    // Z keeps up to 2 C(q, n-1) rows (a pair per generator subset): capped
+    // as stored rows, so a request is refused before it takes gigabytes.
+    if (2.0 * binomial(q, n - 1) > st.max_combinations)
         fail(TENDON_E_TOO_LARGE,
-             format("force polytope: C(%d,%d) generator subsets exceed settings.max_combinations = %g",
-                    q, n - 1, st.max_combinations));
+             format("force polytope: C(%d,%d) generator subsets (up to %.4g facets of A^T [t_min, "
+                    "t_max]) exceed settings.max_combinations = %g",
+                    q, n - 1, 2.0 * binomial(q, n - 1), st.max_combinations));
     Z.N.resize(int(std::min(2.0 * binomial(q, n - 1), 1024.0)), n);
     std::vector<int> idx(n - 1);
     for (int a = 0; a < n - 1; ++a) idx[a] = a;
     std::vector<double> nu(n);
+    NormalIndex seen(n, st.vertex_tol);
     do {
         if (!hyperplane_normal(U, idx.data(), n, st.rank_tol, nu.data())) continue;
-        if (parallel_to_any(Z, nu.data(), n, st.vertex_tol)) continue;
+        if (seen.seen(Z, nu.data())) continue;
         add_facet_pair(A, lo, hi, nu.data(), Z);
+        seen.add(Z, Z.rows() - 2);
     } while (next_combination(idx, q));
     // A bounded full-dimensional zonotope in R^n has at least 2n facets; fewer
     // means near-dependent generators fell below rank_tol in every subset.
@@ -185,20 +237,28 @@ bool corner_is_vertex(const CMap &A, const std::vector<int> &nz, const Vec &anor
     return true;
 }
 
-// d = n, J invertible: the extreme corners A^T t of the tension box, t at
-// lo_i or hi_i (zero rows at lo). Rows of T are tau, rows of Ten are t.
-void zonotope_vertices(const CMap &A, const Vec &lo, const Vec &hi, const ZonoH &Z,
-                       const tendon_settings &st, RowMat &T, RowMat &Ten) {
-    const int m = int(A.rows()), n = int(A.cols());
+// The non-zero rows of A, whose 2^q tension corners the d = n case
+// enumerates: TOO_LARGE when 2^q exceeds max_combinations.
+std::vector<int> corner_generators(const CMap &A, const tendon_settings &st) {
     std::vector<int> nz;
-    const Vec anorm = A.rowwise().norm();
-    for (int i = 0; i < m; ++i)
+    for (int i = 0; i < A.rows(); ++i)
         if (A.row(i).cwiseAbs().maxCoeff() > 0.0) nz.push_back(i);
     const int q = int(nz.size());
     if (q > 30 || std::ldexp(1.0, q) > st.max_combinations)
         fail(TENDON_E_TOO_LARGE,
              format("force polytope: 2^%d tension corners exceed settings.max_combinations = %g", q,
                     st.max_combinations));
+    return nz;
+}
+
+// d = n, J invertible: the extreme corners A^T t of the tension box, t at
+// lo_i or hi_i (zero rows at lo). Rows of T are tau, rows of Ten are t.
+void zonotope_vertices(const CMap &A, const Vec &lo, const Vec &hi, const ZonoH &Z,
+                       const tendon_settings &st, RowMat &T, RowMat &Ten) {
+    const int m = int(A.rows()), n = int(A.cols());
+    const std::vector<int> nz = corner_generators(A, st);
+    const Vec anorm = A.rowwise().norm();
+    const int q = int(nz.size());
     const double tol = st.vertex_tol * Z.scale;
     T.resize(std::min(1ul << q, 4096ul), n);
     Ten.resize(T.rows(), m);
@@ -647,6 +707,10 @@ void scale_back(const UnitScaled &u, const Vec &lo, const Vec &hi, ForcePolytope
 ForcePolytope unit_force_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                                   const tendon_settings &st) {
     const int d = int(J.rows());
+    const int r = jacobian_rank(J, st);
+    // Refused before Z's C(m, n-1) subsets are spent on a request the
+    // corner enumeration cannot answer.
+    if (r == d && d == int(A.cols())) corner_generators(A, st);
     const ZonoH Z = zonotope_facets(A, lo, hi, st);
     ForcePolytope F;
     F.dim = d;
@@ -654,7 +718,6 @@ ForcePolytope unit_force_polytope(const CMap &A, const CMap &J, const Vec &lo, c
     const OriginInfo o = origin_info(Z, J, st, g.data());
     F.origin = o.origin;
     F.inscribed_radius = o.f_a;
-    const int r = jacobian_rank(J, st);
     if (r < d) singular_case(J, Z, r, st, F);
     else if (d == int(A.cols())) square_case(A, J, lo, hi, Z, st, F);
     else slice_case(A, J, lo, hi, Z, st, F);

@@ -216,6 +216,26 @@ def test_two_parallel_tendons():
     check_vertices(P, A.astype(float), np.eye(2), np.array(lo, float), np.array(hi, float))
 
 
+def test_many_parallel_tendons_merge_facets():
+    """Nine generator directions in R^4, each driven by two parallel tendons
+    (the second 2.5x the first, another tension range): Z has 2 C(9, 3) = 168
+    facets (general position), more than the linear scan's 64 pairs, so the
+    bucketed parallel test decides which of the C(18, 3) subsets repeat one."""
+    rng = np.random.default_rng(11)
+    base = rng.normal(size=(9, 4))
+    A = np.vstack([base, 2.5 * base])
+    lo = rng.uniform(0.0, 1.0, 18)
+    hi = lo + rng.uniform(0.5, 3.0, 18)
+    J = rng.normal(size=(4, 4))
+    P = tendon.force_polytope(A, J, hi, lo)
+    assert len(P.offsets) == 168
+    check_against_lp(P, A, J, lo, hi, rng)
+    J2 = rng.normal(size=(2, 4))
+    P2 = tendon.force_polytope(A, J2, hi, lo)
+    check_against_lp(P2, A, J2, lo, hi, rng)
+    assert tendon.dexterous_force(A, J2, hi, lo) == P2.f_a
+
+
 # ---- seeded random designs against linprog ---------------------------------------
 
 def random_design(rng, n, m, d):
