@@ -21,6 +21,7 @@
 #include "force.hpp"
 
 #include "ellipsoid.hpp"
+#include "polytope.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -347,8 +348,85 @@ void enumerate_vertices(const RowMat &G, const Vec &b, double tol, const tendon_
     for (size_t v = 0; v < verts.size(); ++v) P.V.row(v) = verts[v].transpose();
 }
 
+// ---- the slice as the polar of a point hull, for many rows ----------------------
+//
+// With the origin interior (every b_k > tol), F = { f : G f <= b } is the
+// polar of Y = conv{ G_k / b_k }: a facet { y : n.y = c } of Y (c > 0) is the
+// vertex n / c of F, and a vertex G_k / b_k of Y is F's facet row k, tight at
+// the vertices of the facets of Y through it. One hull of K points instead of
+// C(K, r) bases.
+
+// Whether the polar route is used: many bases, the origin interior and well
+// inside (every facet plane within 1e4 of the nearest one's distance: the
+// points G_k / b_k then span at most 1e4 in size, and the hull's rounding
+// stays far below vertex_tol).
+bool polar_route(const RowMat &G, const Vec &b, double tol, const tendon_settings &st,
+                 std::vector<int> &rows) {
+    if (binomial(int(G.rows()), int(G.cols())) <= 5000.0) return false;
+    double gmax = 0.0, dmin = kInf, dmax = 0.0;
+    for (int k = 0; k < G.rows(); ++k) gmax = std::max(gmax, G.row(k).norm());
+    for (int k = 0; k < G.rows(); ++k) {
+        const double g = G.row(k).norm();
+        if (!(g > st.rank_tol * gmax)) {
+            if (b[k] < -tol) return false;  // F empty
+            continue;                       // no constraint on f
+        }
+        if (!(b[k] > tol)) return false;
+        dmin = std::min(dmin, b[k] / g);
+        dmax = std::max(dmax, b[k] / g);
+        rows.push_back(k);
+    }
+    return int(rows.size()) > G.cols() && dmax <= 1e4 * dmin;
+}
+
+// The input row of Y equal to (else nearest to) y: point_hull returns
+// copies of its input rows.
+int row_of(const RowMat &Y, const Eigen::Ref<const Vec> &y) {
+    int best = 0;
+    double dist = kInf;
+    for (int i = 0; i < Y.rows() && dist > 0.0; ++i) {
+        const double e = (Y.row(i).transpose() - y).cwiseAbs().maxCoeff();
+        if (e < dist) {
+            dist = e;
+            best = i;
+        }
+    }
+    return best;
+}
+
+// F by polarity; false when the hull of Y is not full-dimensional or out of
+// reach (TOO_LARGE), so the caller enumerates bases instead.
+bool polar_slice(const RowMat &G, const Vec &b, const std::vector<int> &rows,
+                 const tendon_settings &st, HPoly &P) {
+    const int r = int(G.cols());
+    RowMat Y(rows.size(), r);
+    for (size_t i = 0; i < rows.size(); ++i) Y.row(i) = G.row(rows[i]) / b[rows[i]];
+    Polytope H;
+    try {
+        H = point_hull(Y, st);
+    } catch (const Error &e) {
+        if (e.code == TENDON_E_TOO_LARGE) return false;
+        throw;
+    }
+    if (H.flat || H.facets.empty() || !(H.offsets.minCoeff() > 0.0)) return false;
+    P.V.resize(H.normals.rows(), r);
+    for (int f = 0; f < H.normals.rows(); ++f) P.V.row(f) = H.normals.row(f) / H.offsets[f];
+    std::vector<std::vector<int>> through(H.vertices.rows());
+    for (size_t f = 0; f < H.facets.size(); ++f)
+        for (int v : H.facets[f]) through[v].push_back(int(f));
+    for (int v = 0; v < H.vertices.rows(); ++v) {
+        P.facet_rows.push_back(rows[row_of(Y, H.vertices.row(v).transpose())]);
+        P.facets.push_back(through[v]);
+    }
+    P.affine_dim = r;
+    return true;
+}
+
 HPoly hpolytope(const RowMat &G, const Vec &b, double tol, const tendon_settings &st) {
     HPoly P;
+    std::vector<int> rows;
+    if (polar_route(G, b, tol, st, rows) && polar_slice(G, b, rows, st, P)) return P;
+    P = HPoly();
     enumerate_vertices(G, b, tol, st, P);
     const int nv = int(P.V.rows()), r = int(G.cols());
     if (nv == 0) {

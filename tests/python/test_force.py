@@ -265,6 +265,31 @@ def test_random_designs_against_linprog(seed):
             assert P.capacity_margin == pytest.approx(P.f_a)
 
 
+@pytest.mark.parametrize("seed", range(8))
+def test_many_rows_slice_against_linprog(seed):
+    """d = 3 < n = 4 with 2 C(m, 3) = 70 or 112 rows of Z (m = 7, 8): past 5000
+    bases the slice is taken as the polar of a point hull when the origin is
+    well inside (even seeds: A^T p = 0 for a positive p within the limits, so
+    the finger can hold zero force), by bases otherwise; either way it must
+    match linprog's support values, and f_a the formula's."""
+    rng = np.random.default_rng(300 + seed)
+    m = 7 + seed % 4 // 2
+    A = rng.normal(size=(m, 4))
+    p = rng.uniform(0.5, 1.5, m)
+    if seed % 2 == 0:
+        A -= np.outer(p, p @ A) / (p @ p)
+    lo = p * rng.uniform(0.0, 0.5, m)
+    hi = p + rng.uniform(1.0, 3.0, m)
+    J = rng.normal(size=(3, 4))
+    P = tendon.force_polytope(A, J, hi, lo)
+    if seed % 2 == 0:
+        assert P.origin == "interior"
+    check_against_lp(P, A, J, lo, hi, rng)
+    assert tendon.dexterous_force(A, J, hi, lo) == P.f_a
+    if P.origin == "interior":
+        assert P.capacity_margin == pytest.approx(P.f_a, rel=1e-12)
+
+
 def test_planar_3r_with_4_tendons():
     rng = np.random.default_rng(7)
     A = np.array([[1.0, 1.0, 1.0], [-1.0, 1.0, 1.0], [0.0, -1.0, 1.0], [0.0, 0.0, -1.0]]) * 0.8
