@@ -10,7 +10,7 @@ from __future__ import annotations
 import ctypes as C
 import os
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
@@ -371,6 +371,19 @@ def call(name: str, *args: Any) -> int:
     if rc != 0 and rc != E_BUFFER_TOO_SMALL:
         raise TendonError(err.message.decode(errors="replace"), rc, status_string(rc))
     return rc
+
+
+def call_sized(name: str, make: Callable[[int, int, int], Any], first: tuple[int, int, int],
+               args: tuple, tail: tuple = ()) -> Any:
+    """Call ``name(*args, &buffers.c, *tail)`` with ``make(*first)`` (vertex, facet and
+    incidence capacities); on buffer-too-small, once more with ``make`` of the exact
+    counts the library reported: output sized from the answer, not the worst case."""
+    buf = make(*first)
+    if call(name, *args, C.byref(buf.c), *tail) == E_BUFFER_TOO_SMALL:
+        c = buf.c
+        buf = make(c.n_vertices, c.n_facets, c.n_incidences)
+        call(name, *args, C.byref(buf.c), *tail)
+    return buf
 
 
 def matrix(x: Any, name: str, cols: int | None = None, columns: str = "one per joint") -> np.ndarray:

@@ -174,13 +174,9 @@ def force_polytope(A: ArrayLike, J: ArrayLike, t_max: ArrayLike,
     """
     args, _lo = _args(A, J, t_max, t_min)
     m, d = args[0], args[3]
-    first_v, first_f = _FIRST_VERTICES, _FIRST_FACETS
-    buf = _Buffers(m, d, first_v, first_f, (d + 1) * max(first_v, first_f))
-    if _ffi.call("tendon_force_polytope", *args, C.byref(buf.c)) == _ffi.E_BUFFER_TOO_SMALL:
-        c = buf.c
-        buf = _Buffers(m, d, c.n_vertices, c.n_facets, c.n_incidences)
-        _ffi.call("tendon_force_polytope", *args, C.byref(buf.c))
-    return buf.result()
+    first = (_FIRST_VERTICES, _FIRST_FACETS, (d + 1) * max(_FIRST_VERTICES, _FIRST_FACETS))
+    return _ffi.call_sized("tendon_force_polytope", lambda nv, nf, ni: _Buffers(m, d, nv, nf, ni),
+                           first, args).result()
 
 
 def dexterous_force(A: ArrayLike, J: ArrayLike, t_max: ArrayLike,

@@ -137,12 +137,8 @@ def _solve(fn: str, dim: int, guess_v: int, guess_f: int, args: tuple, tail: tup
     """Call fn with buffers of at most the first-call capacities; on
     buffer-too-small, once more with the exact counts the library reported."""
     guess_v, guess_f = min(guess_v, _FIRST_VERTICES), min(guess_f, _FIRST_FACETS)
-    buf = _Buffers(dim, guess_v, guess_f, min(guess_v * guess_f, (dim + 1) * max(guess_v, guess_f)))
-    if _ffi.call(fn, *args, C.byref(buf.c), *tail) == _ffi.E_BUFFER_TOO_SMALL:
-        c = buf.c
-        buf = _Buffers(dim, c.n_vertices, c.n_facets, c.n_incidences)
-        _ffi.call(fn, *args, C.byref(buf.c), *tail)
-    return buf
+    first = (guess_v, guess_f, min(guess_v * guess_f, (dim + 1) * max(guess_v, guess_f)))
+    return _ffi.call_sized(fn, lambda nv, nf, ni: _Buffers(dim, nv, nf, ni), first, args, tail)
 
 
 def tendon_polytope(A: ArrayLike, s_max: ArrayLike, s_min: ArrayLike | None = None,
