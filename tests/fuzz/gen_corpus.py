@@ -315,6 +315,12 @@ def main():
     out["force"]["force_underflow"] = force([[-16]], [[2.774480017616305e+180]], None, [1e-300])
     out["force"]["parallel"] = force([[1, 0], [2, 0], [0, 1], [-1, -1]], [[1, 0], [0, 1]], [0, 1, 0, 1],
                                      [2, 3, 1, 2])
+    # d = 3 < n = 4 with 7 tendons whose columns sum to 0 (t = 1 is an internal
+    # tension inside [0.5, 3]): 70 rows of Z, the slice taken as a polar hull.
+    A_polar = [[3, 1, 0, 2], [-1, 2, 1, -1], [1, -2, 2, 1], [-2, 1, -3, 1], [2, -1, 1, -3],
+               [-1, 0, 2, 2], [-2, -1, -3, -2]]
+    out["force"]["polar_slice"] = force(A_polar, [[1, 0, 2, 1], [0, 1, -1, 2], [2, 1, 0, -1]],
+                                        [0.5] * 7, [3] * 7)
     d = math.radians
     out["kinematics"]["planar_ex1"] = kinematics(1, [10, 10 / s2], [d(30), d(135)], 2)
     out["kinematics"]["finger3_ex2"] = kinematics(2, [10 / s2, 10, 10 / s2], [d(90), d(45), d(135)], 3)
