@@ -238,34 +238,84 @@ bool corner_is_vertex(const CMap &A, const std::vector<int> &nz, const Vec &anor
     return true;
 }
 
-// The non-zero rows of A, whose 2^q tension corners the d = n case
-// enumerates: TOO_LARGE when 2^q exceeds max_combinations.
-std::vector<int> corner_generators(const CMap &A, const tendon_settings &st) {
+// The non-zero rows of A: the generators whose tension corners the d = n
+// case visits.
+std::vector<int> corner_generators(const CMap &A) {
     std::vector<int> nz;
     for (int i = 0; i < A.rows(); ++i)
         if (A.row(i).cwiseAbs().maxCoeff() > 0.0) nz.push_back(i);
-    const int q = int(nz.size());
-    if (q > 30 || std::ldexp(1.0, q) > st.max_combinations)
-        fail(TENDON_E_TOO_LARGE,
-             format("force polytope: 2^%d tension corners exceed settings.max_combinations = %g", q,
-                    st.max_combinations));
     return nz;
 }
 
+// Corners visited for q generators and (up to) k facets of Z in R^n: all 2^q,
+// or 2^(n-1) per facet when that is fewer (corners_from_facets).
+double corners_to_visit(int q, double k, int n) { return std::min(std::ldexp(1.0, q), k * std::ldexp(1.0, n - 1)); }
+
+void require_corners_within(int q, double k, int n, const tendon_settings &st) {
+    const double count = corners_to_visit(q, k, n);
+    if (q > 63 || count > st.max_combinations)
+        fail(TENDON_E_TOO_LARGE,
+             format("force polytope: %.4g tension corners (2^%d, or 2^%d on each of %.4g facets) "
+                    "exceed settings.max_combinations = %g",
+                    count, q, n - 1, k, st.max_combinations));
+}
+
+// Candidate corners (bit a: generator nz[a] at hi) from Z's facets: every
+// vertex of Z lies on a facet, and a facet spanned by exactly n-1 generators
+// is the parallelotope of their ranges, shifted by the other generators at
+// the limit its normal picks, so its vertices are 2^(n-1) known corners.
+// Sorted, each once. False when a facet holds more than n-1 generators.
+bool corners_from_facets(const CMap &A, const std::vector<int> &nz, const Vec &anorm,
+                         const ZonoH &Z, double tol, std::vector<unsigned long> &corners) {
+    const int n = int(A.cols()), q = int(nz.size());
+    std::vector<int> S;
+    for (int k = 0; k < Z.rows(); ++k) {
+        unsigned long base = 0;
+        S.clear();
+        for (int a = 0; a < q; ++a) {
+            const double p = row_dot(Z.N, k, A.data() + size_t(nz[a]) * n);
+            if (!fixes(p, 1.0, anorm[nz[a]], tol)) S.push_back(a);
+            else if (p > 0.0) base |= 1ul << a;
+        }
+        if (int(S.size()) != n - 1) return false;
+        for (unsigned long c = 0; c < (1ul << (n - 1)); ++c) {
+            unsigned long s = base;
+            for (int j = 0; j < n - 1; ++j)
+                if (c >> j & 1ul) s |= 1ul << S[j];
+            corners.push_back(s);
+        }
+    }
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    return true;
+}
+
 // d = n, J invertible: the extreme corners A^T t of the tension box, t at
-// lo_i or hi_i (zero rows at lo). Rows of T are tau, rows of Ten are t.
+// lo_i or hi_i (zero rows at lo), visited in increasing bit order. Rows of T
+// are tau, rows of Ten are t.
 void zonotope_vertices(const CMap &A, const Vec &lo, const Vec &hi, const ZonoH &Z,
                        const tendon_settings &st, RowMat &T, RowMat &Ten) {
     const int m = int(A.rows()), n = int(A.cols());
-    const std::vector<int> nz = corner_generators(A, st);
+    const std::vector<int> nz = corner_generators(A);
     const Vec anorm = A.rowwise().norm();
     const int q = int(nz.size());
+    require_corners_within(q, Z.rows(), n, st);
+    std::vector<unsigned long> corners;
+    const bool by_facets = std::ldexp(1.0, q) > corners_to_visit(q, Z.rows(), n) &&
+                           corners_from_facets(A, nz, anorm, Z, st.vertex_tol, corners);
+    if (!by_facets && (q > 30 || std::ldexp(1.0, q) > st.max_combinations))
+        fail(TENDON_E_TOO_LARGE,
+             format("force polytope: 2^%d tension corners (a facet of A^T [t_min, t_max] holds more "
+                    "than %d generators) exceed settings.max_combinations = %g",
+                    q, n - 1, st.max_combinations));
+    const double count = by_facets ? double(corners.size()) : std::ldexp(1.0, q);
     const double tol = st.vertex_tol * Z.scale;
-    T.resize(std::min(1ul << q, 4096ul), n);
+    T.resize(int(std::min(count, 4096.0)), n);
     Ten.resize(T.rows(), m);
     int nv = 0;
     Vec t(m), tau(n), w(n);
-    for (unsigned long s = 0; s < (1ul << q); ++s) {
+    for (unsigned long i = 0; i < (unsigned long)count; ++i) {
+        const unsigned long s = by_facets ? corners[i] : i;
         t = lo;
         for (int a = 0; a < q; ++a)
             if (s >> a & 1ul) t[nz[a]] = hi[nz[a]];
@@ -788,7 +838,10 @@ ForcePolytope unit_force_polytope(const CMap &A, const CMap &J, const Vec &lo, c
     const int r = jacobian_rank(J, st);
     // Refused before Z's C(m, n-1) subsets are spent on a request the
     // corner enumeration cannot answer.
-    if (r == d && d == int(A.cols())) corner_generators(A, st);
+    if (r == d && d == int(A.cols())) {
+        const int q = int(corner_generators(A).size()), n = int(A.cols());
+        require_corners_within(q, 2.0 * binomial(q, n - 1), n, st);
+    }
     const ZonoH Z = zonotope_facets(A, lo, hi, st);
     ForcePolytope F;
     F.dim = d;

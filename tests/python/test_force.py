@@ -290,6 +290,35 @@ def test_many_rows_slice_against_linprog(seed):
         assert P.capacity_margin == pytest.approx(P.f_a, rel=1e-12)
 
 
+@pytest.mark.parametrize("parallel", [False, True])
+def test_square_many_tendons_against_hull_of_all_corners(parallel):
+    """d = n = 4 with 14 tendons: the vertices are the extreme points among all
+    2^14 tension corners mapped to forces, found here by scipy's hull of all of
+    them. libtendon visits only the corners of Z's facets (2^3 per facet, 2912
+    in all) when each facet holds n-1 generators; with tendons in parallel
+    pairs (facets of 6 generators) it visits every corner."""
+    from scipy.spatial import ConvexHull
+
+    rng = np.random.default_rng(21)
+    A = rng.normal(size=(7, 4)) if parallel else rng.normal(size=(14, 4))
+    if parallel:
+        A = np.vstack([A, 1.5 * A])
+    lo = rng.uniform(0.0, 1.0, 14)
+    hi = lo + rng.uniform(0.5, 3.0, 14)
+    J = rng.normal(size=(4, 4))
+    P = tendon.force_polytope(A, J, hi, lo)
+    corners = np.array(list(product(*zip(lo, hi))))
+    forces = np.linalg.solve(J.T, A.T @ corners.T).T
+    hull = ConvexHull(forces)
+    extreme = forces[hull.vertices]
+    assert len(P.vertices) == len(extreme)
+    scale = np.abs(forces).max()
+    for v in P.vertices:
+        assert np.abs(extreme - v).max(axis=1).min() <= 1e-9 * scale
+    check_vertices(P, A, J, lo, hi)
+    check_against_lp(P, A, J, lo, hi, rng, directions=8)
+
+
 def test_planar_3r_with_4_tendons():
     rng = np.random.default_rng(7)
     A = np.array([[1.0, 1.0, 1.0], [-1.0, 1.0, 1.0], [0.0, -1.0, 1.0], [0.0, 0.0, -1.0]]) * 0.8
