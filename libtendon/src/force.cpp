@@ -839,7 +839,9 @@ ForcePolytope unit_force_polytope(const CMap &A, const CMap &J, const Vec &lo, c
     // Refused before Z's C(m, n-1) subsets are spent on a request the
     // corner enumeration cannot answer.
     if (r == d && d == int(A.cols())) {
-        const int q = int(corner_generators(A).size()), n = int(A.cols());
+        int q = 0;
+        for (int i = 0; i < A.rows(); ++i) q += A.row(i).cwiseAbs().maxCoeff() > 0.0;
+        const int n = int(A.cols());
         require_corners_within(q, 2.0 * binomial(q, n - 1), n, st);
     }
     const ZonoH Z = zonotope_facets(A, lo, hi, st);
