@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -197,6 +198,229 @@ inline bool invert_small(int n, const double *J, double *inv, double *lu, bool *
         return true;
     }
     return invert_gauss_jordan(n, J, inv, lu);
+}
+
+// Multiplication by 2^e, as common.hpp's Pow2 (the same correctly rounded
+// result as ldexp), with the factor built from its bits: no libm call per
+// configuration in the maps' kernels.
+struct BitPow2 {
+    int e;
+    bool normal;
+    double f;
+    explicit BitPow2(int e_) : e(e_), normal(e_ >= -1022 && e_ <= 1022), f(0.0) {
+        if (normal) {
+            const unsigned long long bits = static_cast<unsigned long long>(e_ + 1023) << 52;
+            std::memcpy(&f, &bits, sizeof f);
+        }
+    }
+    double operator()(double v) const { return normal ? v * f : std::ldexp(v, e); }
+};
+
+// Larger eigenvalue of the symmetric positive semi-definite [[a, b], [b, c]]
+// (LAPACK dlae2): a + c >= 0 and the root term are added, never subtracted,
+// so it is accurate to a few ulps relative.
+inline double sym2_max_eigenvalue(double a, double b, double c) {
+    const double sm = a + c, adf = std::abs(a - c), ab = std::abs(b + b);
+    double rt;
+    if (adf > ab)
+        rt = adf * std::sqrt(1.0 + (ab / adf) * (ab / adf));
+    else if (adf < ab)
+        rt = ab * std::sqrt(1.0 + (adf / ab) * (adf / ab));
+    else
+        rt = ab * std::sqrt(2.0);
+    return 0.5 * (sm + rt);
+}
+
+// Two steps of Halley's iteration (cubic convergence) for a simple root of
+// f(x) = x^3 - 3 x - 2 r from x (within 0.01 of it, where |f'| >= 4).
+inline double cubic_root_halley(double x, double r) {
+    for (int it = 0; it < 2; ++it) {
+        const double f = x * (x * x - 3.0) - 2.0 * r, fp = 3.0 * (x * x - 1.0);
+        x -= 2.0 * f * fp / (2.0 * fp * fp - 6.0 * x * f);
+    }
+    return x;
+}
+
+// Largest eigenvalue of the symmetric positive semi-definite 3x3 matrix
+// [[a00, a01, a02], [a01, a11, a12], [a02, a12, a22]] to a few ulps relative.
+// With q = trace / 3, p the spread and B = (A - q I) / p, the eigenvalues are
+// q + 2 p cos(acos(det(B) / 2) / 3 + 2 pi j / 3): for the largest both terms
+// are >= 0 (no cancellation), and an absolute error eps q / p in det(B)
+// moves it by O(eps q) except where acos is steep, det(B) / 2 near -1 (the
+// two largest eigenvalues close). There the smallest eigenvalue is well
+// separated (and the formula flat in it): its eigenvector w comes from a
+// cross product of two rows of A - lambda_3 I, accurate to eps q / p, and the
+// largest eigenvalue is that of A on the plane orthogonal to w (a 2x2, by
+// dlae2), which misses it by O((eps q / p)^2 p) only.
+inline double sym3_max_eigenvalue(double a00, double a11, double a22, double a01, double a02,
+                                  double a12) {
+    const double p1 = a01 * a01 + a02 * a02 + a12 * a12;
+    if (p1 == 0.0) return std::max(a00, std::max(a11, a22));
+    const double q = (a00 + a11 + a22) / 3.0;
+    const double b00 = a00 - q, b11 = a11 - q, b22 = a22 - q;
+    const double p = std::sqrt((b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * p1) / 6.0);
+    const double ip = 1.0 / p;
+    const double c00 = b00 * ip, c11 = b11 * ip, c22 = b22 * ip, c01 = a01 * ip, c02 = a02 * ip,
+                 c12 = a12 * ip;
+    const double det = c00 * (c11 * c22 - c12 * c12) - c01 * (c01 * c22 - c12 * c02) +
+                       c02 * (c01 * c12 - c11 * c02);
+    const double r = std::min(1.0, std::max(-1.0, 0.5 * det));
+    if (r >= -0.5) {
+        // x = 2 cos(acos(r) / 3) is the root in [1.53, 2] of x^3 - 3 x = 2 r,
+        // where the slope 3 (x^2 - 1) >= 4: Halley's iteration from a
+        // quadratic fit (within 0.009) reaches the rounding level in two steps.
+        const double x = cubic_root_halley(1.7320508075688772 + r * (0.35594 - 0.08804 * r), r);
+        return q + p * x;
+    }
+    // Below 8 eps q the spread is rounding level: any point of [q + p, q + 2 p]
+    // is then within O(eps q).
+    if (!(p > 0x1p-49 * q)) return q + 2.0 * p;
+    // x3 = 2 cos(acos(r) / 3 + 2 pi / 3), the root in [-2, -1.87] of
+    // x^3 - 3 x = 2 r (slope >= 7.6), from a quadratic fit (within 1e-4).
+    const double x3 = cubic_root_halley(-1.73862796 + r * (0.3020482 + 0.04074807 * r), r);
+    const double l3 = q + p * x3;
+    const double r0[3] = {a00 - l3, a01, a02}, r1[3] = {a01, a11 - l3, a12}, r2[3] = {a02, a12, a22 - l3};
+    const double *pairs[3][2] = {{r0, r1}, {r0, r2}, {r1, r2}};
+    double w[3] = {0.0, 0.0, 0.0}, ww = 0.0;
+    for (auto &pr : pairs) {
+        const double *x = pr[0], *y = pr[1];
+        const double c[3] = {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+        const double cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        if (cc > ww) {
+            ww = cc;
+            for (int i = 0; i < 3; ++i) w[i] = c[i];
+        }
+    }
+    // A - lambda_3 I of rank <= 1: lambda_1 = lambda_2 = q - p x3 / 2 (the roots sum to 0).
+    if (!(ww > 0.0) || !std::isfinite(ww)) return q - 0.5 * p * x3;
+    const double iw = 1.0 / std::sqrt(ww);
+    for (double &x : w) x *= iw;
+    // u = e_k x w for the axis k least aligned with w, v = w x u.
+    const int k = std::abs(w[0]) <= std::abs(w[1]) ? (std::abs(w[0]) <= std::abs(w[2]) ? 0 : 2)
+                                                    : (std::abs(w[1]) <= std::abs(w[2]) ? 1 : 2);
+    double u[3] = {0.0, 0.0, 0.0};
+    u[(k + 1) % 3] = -w[(k + 2) % 3];
+    u[(k + 2) % 3] = w[(k + 1) % 3];
+    const double iu = 1.0 / std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (double &x : u) x *= iu;
+    const double v[3] = {w[1] * u[2] - w[2] * u[1], w[2] * u[0] - w[0] * u[2], w[0] * u[1] - w[1] * u[0]};
+    const double Au[3] = {a00 * u[0] + a01 * u[1] + a02 * u[2], a01 * u[0] + a11 * u[1] + a12 * u[2],
+                          a02 * u[0] + a12 * u[1] + a22 * u[2]};
+    const double Av[3] = {a00 * v[0] + a01 * v[1] + a02 * v[2], a01 * v[0] + a11 * v[1] + a12 * v[2],
+                          a02 * v[0] + a12 * v[1] + a22 * v[2]};
+    const double l1 = sym2_max_eigenvalue(u[0] * Au[0] + u[1] * Au[1] + u[2] * Au[2],
+                                          u[0] * Av[0] + u[1] * Av[1] + u[2] * Av[2],
+                                          v[0] * Av[0] + v[1] * Av[1] + v[2] * Av[2]);
+    // In exact arithmetic q + p <= lambda_1 <= q + 2 p (the largest root of x^3 - 3 x = 2 r is in [1, 2]).
+    return std::min(q + 2.0 * p, std::max(q + p, l1));
+}
+
+// Singular values of the 2x2 upper triangular [[f, g], [0, h]] (LAPACK
+// dlas2): both to full relative accuracy, smax * smin = |f h|. f, h != 0.
+inline void triangular2_singular_values(double f, double g, double h, double &smax, double &smin) {
+    const double fa = std::abs(f), ga = std::abs(g), ha = std::abs(h);
+    const double fhmn = std::min(fa, ha), fhmx = std::max(fa, ha);
+    if (ga < fhmx) {
+        const double as = 1.0 + fhmn / fhmx, at = (fhmx - fhmn) / fhmx, au = (ga / fhmx) * (ga / fhmx);
+        const double c = 2.0 / (std::sqrt(as * as + au) + std::sqrt(at * at + au));
+        smin = fhmn * c;
+        smax = fhmx / c;
+        return;
+    }
+    const double au = fhmx / ga;
+    if (au == 0.0) {  // ga is huge next to fhmx: the product is the answer
+        smin = (fhmn * fhmx) / ga;
+        smax = ga;
+        return;
+    }
+    const double as = 1.0 + fhmn / fhmx, at = (fhmx - fhmn) / fhmx;
+    const double c = 1.0 / (std::sqrt(1.0 + (as * au) * (as * au)) + std::sqrt(1.0 + (at * au) * (at * au)));
+    smin = 2.0 * ((fhmn * c) * au);
+    smax = ga / (c + c);
+}
+
+// Reciprocal condition number sigma_d / sigma_1 below which
+// small_singular_values declines (the caller's SVD decides there).
+constexpr double kFastSvdRcond = 1e-8;
+
+// Singular values (descending, sv[0..d)) and |det| of the square d x d T
+// (row-major, d = 1..3) without iteration, as accurate as a backward-stable
+// SVD of T (absolute error O(eps sigma_1) per value):
+//   d = 2: upper triangular T by dlas2; otherwise sigma_1 from
+//   lambda_max(T^T T) (dlae2) and sigma_2 = |det T| / sigma_1;
+//   d = 3: sigma_1 = sqrt(lambda_max(T^T T)); the adjugate C = det(T) T^-1
+//   has singular values sigma_i sigma_j, so sigma_1 sigma_2 =
+//   sqrt(lambda_max(C^T C)); then sigma_2 = that / sigma_1 and
+//   sigma_3 = |det T| / (sigma_1 sigma_2).
+// C's entries are 2x2 minors of T, each with absolute error O(eps sigma_1^2),
+// so sigma_1 sigma_2 is relatively accurate to O(eps sigma_1 / sigma_2); det T
+// by cofactors along row 0 has absolute error O(eps sigma_1 * sigma_1
+// sigma_2), i.e. O(eps sigma_1 / sigma_3) relative (3 ulps for a triangular
+// T): both put the error of sigma_2 and sigma_3 at O(eps sigma_1).
+// Returns false, leaving the decision to an SVD, for a zero determinant,
+// non-finite results, or sigma_d / sigma_1 below max(kFastSvdRcond,
+// 4 rank_tol): there a rank decision at rank_tol could go either way between
+// the two methods.
+inline bool small_singular_values(int d, const double *T, double rank_tol, double *sv, double &absdet) {
+    if (d == 1) {
+        sv[0] = absdet = std::abs(T[0]);
+    } else if (d == 2) {
+        const double a = T[0], b = T[1], c = T[2], e = T[3];
+        absdet = std::abs(a * e - b * c);
+        if (c == 0.0 && a != 0.0 && e != 0.0) {
+            triangular2_singular_values(a, b, e, sv[0], sv[1]);
+        } else {
+            sv[0] = std::sqrt(sym2_max_eigenvalue(a * a + c * c, a * b + c * e, b * b + e * e));
+            sv[1] = std::min(sv[0], absdet / sv[0]);
+        }
+    } else if (d == 3) {
+        const double *t = T;
+        const double s1 = sym3_max_eigenvalue(
+            t[0] * t[0] + t[3] * t[3] + t[6] * t[6], t[1] * t[1] + t[4] * t[4] + t[7] * t[7],
+            t[2] * t[2] + t[5] * t[5] + t[8] * t[8], t[0] * t[1] + t[3] * t[4] + t[6] * t[7],
+            t[0] * t[2] + t[3] * t[5] + t[6] * t[8], t[1] * t[2] + t[4] * t[5] + t[7] * t[8]);
+        // Cofactors of T (row-major); C C^T and C^T C have the same eigenvalues.
+        const double c[9] = {t[4] * t[8] - t[5] * t[7], t[5] * t[6] - t[3] * t[8], t[3] * t[7] - t[4] * t[6],
+                             t[2] * t[7] - t[1] * t[8], t[0] * t[8] - t[2] * t[6], t[1] * t[6] - t[0] * t[7],
+                             t[1] * t[5] - t[2] * t[4], t[2] * t[3] - t[0] * t[5], t[0] * t[4] - t[1] * t[3]};
+        const double s12 = sym3_max_eigenvalue(
+            c[0] * c[0] + c[3] * c[3] + c[6] * c[6], c[1] * c[1] + c[4] * c[4] + c[7] * c[7],
+            c[2] * c[2] + c[5] * c[5] + c[8] * c[8], c[0] * c[1] + c[3] * c[4] + c[6] * c[7],
+            c[0] * c[2] + c[3] * c[5] + c[6] * c[8], c[1] * c[2] + c[4] * c[5] + c[7] * c[8]);
+        sv[0] = std::sqrt(s1);
+        const double p12 = std::sqrt(s12);
+        absdet = std::abs(t[0] * c[0] + t[1] * c[1] + t[2] * c[2]);
+        sv[2] = absdet / p12;
+        sv[1] = std::min(sv[0], std::max(sv[2], p12 / sv[0]));
+    } else {
+        return false;
+    }
+    for (int i = 0; i < d; ++i)
+        if (!(std::isfinite(sv[i]) && sv[i] > 0.0)) return false;
+    return sv[d - 1] >= std::max(kFastSvdRcond, 4.0 * rank_tol) * sv[0] && std::isfinite(absdet);
+}
+
+// Rotates the rows of the row-major rows x cols T (rows >= cols) to upper
+// triangular form by Givens rotations (a QR factorization: the top cols x
+// cols block is the R factor, the rest zero; singular values unchanged,
+// backward stable). False when a rotation's norm under- or overflows: T is
+// then partly rotated and the caller starts again from its own copy.
+inline bool givens_triangularize(int rows, int cols, double *T) {
+    for (int col = 0; col < cols; ++col)
+        for (int row = col + 1; row < rows; ++row) {
+            const double x = T[col * cols + col], y = T[row * cols + col];
+            if (y == 0.0) continue;
+            const double rho = std::sqrt(x * x + y * y);
+            if (!(rho > 0x1p-500 && rho < 0x1p500)) return false;
+            const double c = x / rho, s = y / rho;
+            for (int j = col; j < cols; ++j) {
+                const double tc = T[col * cols + j], tr = T[row * cols + j];
+                T[col * cols + j] = c * tc + s * tr;
+                T[row * cols + j] = c * tr - s * tc;
+            }
+            T[row * cols + col] = 0.0;
+        }
+    return true;
 }
 
 // Affine dimension of the points V[idx[k] * cols .. + cols) (rows of a

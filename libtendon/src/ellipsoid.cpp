@@ -2,15 +2,198 @@
 // c^2 A^T A = J^T J (eq. 10).
 #include "ellipsoid.hpp"
 
+#include "dense.hpp"
+
 namespace tendon {
 
 namespace {
 
-// Fingers (d <= 3 task directions, n <= 8 joints) run on fixed-capacity
-// matrices: the batch maps then evaluate the ellipsoid without touching the
-// heap. Both the single calls and the maps dispatch on (d, n) the same way,
-// so a map's value is the single call's bit for bit.
+// Fingers (d <= 3 task directions, n <= 8 joints) run on raw fixed-capacity
+// arrays (Small below): the batch maps then evaluate the ellipsoid without
+// touching the heap. Both the single calls and the maps dispatch on (d, n)
+// the same way, so a map's value is the single call's bit for bit; larger
+// problems take the dynamic-size Kernel.
 constexpr int kSmallD = 3, kSmallN = 8;
+
+// pi^(d/2) / Gamma(d/2 + 1), the volume of the unit d-ball; d <= 3 from a
+// table filled once by the same expression.
+double ball_volume_formula(int d) { return std::pow(M_PI, d / 2.0) / std::tgamma(d / 2.0 + 1.0); }
+const double kUnitBall[4] = {1.0, ball_volume_formula(1), ball_volume_formula(2), ball_volume_formula(3)};
+inline double unit_ball_volume(int d) { return d <= 3 ? kUnitBall[d] : ball_volume_formula(d); }
+
+// Jacobi SVD of the square T: singular values (descending) and right
+// singular vectors; fixed-size (unrolled) for d = 2 and 3.
+using SmallSq = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;  // no heap
+template <int D>
+void fixed_svd(const SmallSq &T, double *sv, SmallSq &V) {
+    const Eigen::Matrix<double, D, D> Tf = T;
+    Eigen::JacobiSVD<Eigen::Matrix<double, D, D>, Eigen::NoQRPreconditioner> svd(Tf, Eigen::ComputeFullV);
+    for (int i = 0; i < D; ++i) sv[i] = svd.singularValues()[i];
+    V = svd.matrixV();
+}
+
+// The fingers of the maps (d <= 3, n <= 8) on raw row-major arrays; DD,
+// NN > 0 fix d and n at compile time (unrolled loops), 0 takes them at run
+// time. A wide M^T is brought to a square triangular factor by Givens
+// rotations; the singular values come from small_singular_values (dense.hpp)
+// and the Jacobi SVD only where that declines or the full result needs the
+// axes.
+template <int DD, int NN>
+struct Small {
+    static constexpr int CD = kSmallD, CN = kSmallN;
+
+    // A square d x d (row-major) T with M^T = Q T: M^T itself for d = n, else
+    // the R factor by Givens rotations, or Eigen's Householder QR where a
+    // rotation's norm leaves the safe range.
+    static void square_factor(const double *M, int d, int n, double *T) {
+        double W[CN * CD];
+        for (int r = 0; r < n; ++r)
+            for (int c = 0; c < d; ++c) W[r * d + c] = M[c * n + r];
+        if (n == d || givens_triangularize(n, d, W)) {
+            std::copy(W, W + d * d, T);
+            return;
+        }
+        Mat Mt(n, d);
+        for (int r = 0; r < n; ++r)
+            for (int c = 0; c < d; ++c) Mt(r, c) = M[c * n + r];
+        const Eigen::HouseholderQR<Mat> qr(Mt);
+        for (int r = 0; r < d; ++r)
+            for (int c = 0; c < d; ++c) T[r * d + c] = c >= r ? qr.matrixQR()(r, c) : 0.0;
+    }
+
+    static void ellipsoid(const double *M, int k, const tendon_settings &st, EllipsoidMeasures &out,
+                          EllipsoidResult *full, int d_rt, int n_rt) {
+        const int d = DD > 0 ? DD : d_rt, n = NN > 0 ? NN : n_rt;
+        double T[CD * CD], radii[CD], absdet = 0.0;
+        square_factor(M, d, n, T);
+        const bool closed = small_singular_values(d, T, st.rank_tol, radii, absdet);
+        SmallSq V;
+        if (!closed || full) {
+            SmallSq Tm(d, d);
+            for (int r = 0; r < d; ++r)
+                for (int c = 0; c < d; ++c) Tm(r, c) = T[r * d + c];
+            double sv[CD];
+            if (d == 3) fixed_svd<3>(Tm, sv, V);
+            else if (d == 2) fixed_svd<2>(Tm, sv, V);
+            else fixed_svd<1>(Tm, sv, V);
+            if (!closed) std::copy(sv, sv + d, radii);
+        }
+        out.rank = 0;
+        for (int i = 0; i < d; ++i)
+            if (radii[i] > st.rank_tol * radii[0] && radii[0] > 0.0) ++out.rank;
+        if (out.rank < d) {
+            out.volume = 0.0;
+            out.condition = std::numeric_limits<double>::infinity();
+        } else {
+            double prod = 1.0;
+            for (int i = 0; i < d; ++i) prod *= radii[i];
+            out.volume = BitPow2(d * k)(unit_ball_volume(d) * (closed ? absdet : prod));
+            out.condition = radii[0] / radii[d - 1];
+        }
+        if (full) fill_full(M, d, n, k, radii, V, out, *full);
+    }
+
+    static void fill_full(const double *M, int d, int n, int k, const double *radii, const SmallSq &V,
+                          const EllipsoidMeasures &out, EllipsoidResult &full) {
+        const BitPow2 up(k), up2(2 * k);
+        full.radii.resize(d);
+        for (int i = 0; i < d; ++i) full.radii[i] = up(radii[i]);
+        full.axes = V;
+        full.shape.resize(d, d);
+        for (int a = 0; a < d; ++a)
+            for (int b = 0; b < d; ++b) {
+                double s = 0.0;
+                for (int j = 0; j < n; ++j) s += M[a * n + j] * M[b * n + j];
+                full.shape(a, b) = up2(s);
+            }
+        full.rank = out.rank;
+        full.volume = out.volume;
+        full.condition = out.condition;
+    }
+
+    // c^2 A^T A = J^T J (d = n, on Js = J / 2^ej) or J (A^T A)^-1 J^T = c^2 I
+    // (d < n, S = M M^T), as the Frobenius residual relative to the right side.
+    static void isotropy(const EllipsoidDesign &D, const double *Js, const double *M, int d, int n,
+                         EllipsoidMeasures &out) {
+        out.c = 0.0;
+        out.residual = 1.0;
+        if (d == n) {
+            double G[CN * CN], gg = 0.0, wg = 0.0;
+            for (int a = 0; a < n; ++a)
+                for (int b = 0; b < n; ++b) {
+                    double g = 0.0;
+                    for (int r = 0; r < d; ++r) g += Js[r * n + a] * Js[r * n + b];
+                    G[a * n + b] = g;
+                    gg += g * g;
+                    wg += D.W(a, b) * g;
+                }
+            if (gg == 0.0) return;  // the tip cannot move: no c, residual 1
+            const double c2 = wg / D.ww;
+            double rr = 0.0;
+            for (int a = 0; a < n; ++a)
+                for (int b = 0; b < n; ++b) {
+                    const double e = c2 * D.W(a, b) - G[a * n + b];
+                    rr += e * e;
+                }
+            out.c = std::sqrt(c2);
+            out.residual = std::sqrt(rr) / std::sqrt(gg);
+            return;
+        }
+        double S[CD * CD], ss = 0.0, tr = 0.0;
+        for (int a = 0; a < d; ++a)
+            for (int b = 0; b < d; ++b) {
+                double v = 0.0;
+                for (int j = 0; j < n; ++j) v += M[a * n + j] * M[b * n + j];
+                S[a * d + b] = v;
+                ss += v * v;
+            }
+        for (int a = 0; a < d; ++a) tr += S[a * d + a];
+        if (ss == 0.0) return;
+        const double c2 = tr / d;
+        double rr = 0.0;
+        for (int a = 0; a < d; ++a)
+            for (int b = 0; b < d; ++b) {
+                const double e = S[a * d + b] - (a == b ? c2 : 0.0);
+                rr += e * e;
+            }
+        out.c = std::sqrt(c2);
+        out.residual = std::sqrt(rr) / std::sqrt(ss);
+    }
+
+    static EllipsoidMeasures run(const EllipsoidDesign &D, const double *J, int d_rt, int n_rt,
+                                 const tendon_settings &st, bool want_ellipsoid, bool want_isotropy,
+                                 EllipsoidResult *full) {
+        const int d = DD > 0 ? DD : d_rt, n = NN > 0 ? NN : n_rt;
+        double big = 0.0;
+        for (int e = 0; e < d * n; ++e) big = std::max(big, std::abs(J[e]));
+        const int ej = big > 0.0 ? std::ilogb(big) : 0, k = ej - D.ea;
+        const BitPow2 down(-ej);
+        double Js[CD * CN], M[CD * CN];
+        for (int e = 0; e < d * n; ++e) Js[e] = down(J[e]);
+        // c^2 A^T A = J^T J (d = n) needs no R: A may then have m < n rows.
+        const bool need_M = want_ellipsoid || full || (want_isotropy && d < n);
+        if (need_M && D.R.rows() != n)
+            fail(TENDON_E_RANK_DEFICIENT,
+                 format("structure matrix A has %d rows, fewer than n = %d: its rank is below n",
+                        int(D.R.rows()) == 0 ? D.m : int(D.R.rows()), n));
+        // M = J R^-1 by forward substitution on R^T M^T = J^T.
+        if (need_M)
+            for (int r = 0; r < d; ++r)
+                for (int i = 0; i < n; ++i) {
+                    double x = Js[r * n + i];
+                    for (int j = 0; j < i; ++j) x -= D.R(j, i) * M[r * n + j];
+                    M[r * n + i] = x * D.R_inv_diag[i];
+                }
+        EllipsoidMeasures out;
+        if (want_ellipsoid || full) ellipsoid(M, k, st, out, full, d, n);
+        if (want_isotropy) {
+            isotropy(D, Js, M, d, n, out);
+            out.c = BitPow2(ej - D.ea)(out.c);
+            out.isotropic = out.residual <= st.isotropy_tol;
+        }
+        return out;
+    }
+};
 
 template <int MD, int MN>
 struct Kernel {
@@ -34,18 +217,8 @@ struct Kernel {
         return M;
     }
 
-    // Singular values (descending) and right singular vectors of the square
-    // T; fixed-size (unrolled) for d = 2 and 3.
-    template <int D>
-    static void fixed_svd(const MatDD &T, VecD &sv, MatDD &V) {
-        const Eigen::Matrix<double, D, D> Tf = T;
-        Eigen::JacobiSVD<Eigen::Matrix<double, D, D>, Eigen::NoQRPreconditioner> svd(Tf, Eigen::ComputeFullV);
-        sv = svd.singularValues();
-        V = svd.matrixV();
-    }
+    // Singular values (descending) and right singular vectors of the square T.
     static void square_svd(const MatDD &T, VecD &sv, MatDD &V) {
-        if (MD != Eigen::Dynamic && T.rows() == 3) return fixed_svd<3>(T, sv, V);
-        if (MD != Eigen::Dynamic && T.rows() == 2) return fixed_svd<2>(T, sv, V);
         Eigen::JacobiSVD<MatDD, Eigen::NoQRPreconditioner> svd(T, Eigen::ComputeFullV);
         sv = svd.singularValues();
         V = svd.matrixV();
@@ -54,6 +227,9 @@ struct Kernel {
     // The semi-axes are the singular values of M (d x n), those of the d x d
     // T in M^T = Q T (Householder QR), a square SVD without preconditioning:
     // M = V_T S (Q U_T)^T, so M's left singular vectors are T's right ones.
+    // (Here n > 8, or d > 3.) For d <= 3 the singular values come without
+    // iteration (small_singular_values, dense.hpp) and the volume from
+    // |det T|; the Jacobi SVD decides where that declines and gives the axes.
     static void ellipsoid(const MatDN &M, int k, const tendon_settings &st, EllipsoidMeasures &out,
                           EllipsoidResult *full) {
         const int d = int(M.rows());
@@ -64,9 +240,19 @@ struct Kernel {
             const Eigen::HouseholderQR<MatND> qr(M.transpose());
             T = qr.matrixQR().topRows(d).template triangularView<Eigen::Upper>();
         }
+        double Tr[9];  // row-major copy of T for the closed forms (d <= 3)
+        if (d <= 3)
+            for (int r = 0; r < d; ++r)
+                for (int c = 0; c < d; ++c) Tr[r * d + c] = T(r, c);
         VecD radii(d);  // of the scaled problem
+        double absdet = 0.0;
+        const bool closed = d <= 3 && small_singular_values(d, Tr, st.rank_tol, radii.data(), absdet);
         MatDD V(d, d);
-        square_svd(T, radii, V);
+        if (!closed || full) {
+            VecD sv(d);
+            square_svd(T, sv, V);
+            if (!closed) radii = sv;
+        }
         out.rank = 0;
         for (int i = 0; i < d; ++i)
             if (radii[i] > st.rank_tol * radii[0] && radii[0] > 0.0) ++out.rank;
@@ -74,8 +260,8 @@ struct Kernel {
             out.volume = 0.0;
             out.condition = std::numeric_limits<double>::infinity();
         } else {
-            // Volume of the unit d-ball, pi^(d/2) / Gamma(d/2 + 1), times the semi-axes.
-            out.volume = std::ldexp(std::pow(M_PI, d / 2.0) / std::tgamma(d / 2.0 + 1.0) * radii.prod(), d * k);
+            // Volume of the unit d-ball times the semi-axes' product.
+            out.volume = std::ldexp(unit_ball_volume(d) * (closed ? absdet : radii.prod()), d * k);
             out.condition = radii[0] / radii[d - 1];
         }
         if (!full) return;
@@ -138,8 +324,16 @@ struct Kernel {
 
 EllipsoidMeasures dispatch(const EllipsoidDesign &D, const CMap &J, const tendon_settings &st,
                            bool want_ellipsoid, bool want_isotropy, EllipsoidResult *full) {
-    if (J.rows() <= kSmallD && J.cols() <= kSmallN)
-        return Kernel<kSmallD, kSmallN>::run(D, J, st, want_ellipsoid, want_isotropy, full);
+    const int d = int(J.rows()), n = int(J.cols());
+    const double *Jp = J.data();
+    if (d <= kSmallD && n <= kSmallN) {
+        const bool e = want_ellipsoid, i = want_isotropy;
+        if (d == 3 && n == 3) return Small<3, 3>::run(D, Jp, d, n, st, e, i, full);
+        if (d == 3 && n == 4) return Small<3, 4>::run(D, Jp, d, n, st, e, i, full);
+        if (d == 2 && n == 2) return Small<2, 2>::run(D, Jp, d, n, st, e, i, full);
+        if (d == 2 && n == 3) return Small<2, 3>::run(D, Jp, d, n, st, e, i, full);
+        return Small<0, 0>::run(D, Jp, d, n, st, e, i, full);
+    }
     return Kernel<Eigen::Dynamic, Eigen::Dynamic>::run(D, J, st, want_ellipsoid, want_isotropy, full);
 }
 
@@ -158,6 +352,7 @@ EllipsoidDesign ellipsoid_design(const CMap &A) {
     if (D.m >= n) {  // else A has rank < n and no n x n R (isotropy for d = n needs none)
         Eigen::HouseholderQR<Mat> qr{As};
         D.R = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+        D.R_inv_diag = D.R.diagonal().cwiseInverse();
     }
     D.W = As.transpose() * As;
     D.ww = (D.W.array() * D.W.array()).sum();

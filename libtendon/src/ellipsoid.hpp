@@ -20,6 +20,7 @@ struct EllipsoidResult {
 struct EllipsoidDesign {
     int ea = 0, m = 0;  // R is empty when m < n
     Mat R, W;
+    Vec R_inv_diag;     // 1 / R(i, i): the maps' forward substitution multiplies
     double ww = 0.0;
 };
 EllipsoidDesign ellipsoid_design(const CMap &A);

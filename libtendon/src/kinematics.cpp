@@ -82,10 +82,17 @@ void finger3(const tendon_kinematics &kin, const double *q, double *p, double *J
         p[2] = h;
     }
     if (J) {
-        const double row[9] = {-r * s1, -h * c1, -l3 * s23 * c1,  //
-                               r * c1,  -h * s1, -l3 * s1 * s23,  //
-                               0.0,     l2 * c2 + l3 * c23, l3 * c23};
-        std::memcpy(J, row, sizeof row);
+        // Entry by entry: a copy from a local array reads 16 bytes over two
+        // 8-byte stores, which the CPU cannot forward (a stall per copy).
+        J[0] = -r * s1;
+        J[1] = -h * c1;
+        J[2] = -l3 * s23 * c1;
+        J[3] = r * c1;
+        J[4] = -h * s1;
+        J[5] = -l3 * s1 * s23;
+        J[6] = 0.0;
+        J[7] = l2 * c2 + l3 * c23;
+        J[8] = l3 * c23;
     }
 }
 

@@ -60,7 +60,19 @@ const std::vector<double> dh4 = {0, M_PI / 2, 0, 0, 5, 0, 0, 0, 4, 0, 0, 0, 3, 0
 const std::vector<double> planar4 = {4, 3, 2, 1};
 const std::vector<double> A5 = {1, 0, 0, 0, -1, 1, 0, 0, -1, -1, 1, 0, -1, -1, -1, 1, 1, -1, -1, -1};
 
+// The shipped 4-joint finger (DH, d = 3 < n = 4, m = 5) and a planar 3R
+// finger with 4 tendons (d = 2 < n = 3).
+const std::vector<double> dh_finger4 = {2, M_PI / 2, 0, 0, 40, 0, 0, 0, 25, 0, 0, 0, 18, 0, 0, 0};
+const std::vector<double> A_finger4 = {6, 0, 0, 0, -4, 7, 0, 0, -4, -5, 5, 0, -4, -5, -4, 4, -4, -5, -4, -4};
+const std::vector<double> planar3 = {40, 30, 20};
+const std::vector<double> A_planar3 = {6, 0, 0, -5, 4, 0, -5, -4, 3, -5, -4, -3};
+
 }  // namespace
+
+TEST(DexterityMap, EqualsPerConfigurationCallsFinger4AndPlanar3R) {
+    expect_map_equals_calls({{TENDON_MODEL_DH, 4, dh_finger4.data()}, 5, 3, A_finger4, {40, 40, 40, 40, 60}}, 1);
+    expect_map_equals_calls({{TENDON_MODEL_PLANAR, 3, planar3.data()}, 4, 2, A_planar3, {1, 1, 1, 1}}, 2);
+}
 
 TEST(DexterityMap, EqualsPerConfigurationCallsPlanar) {
     expect_map_equals_calls(example1(), 1);
