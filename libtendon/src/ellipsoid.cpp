@@ -21,6 +21,25 @@ double ball_volume_formula(int d) { return std::pow(M_PI, d / 2.0) / std::tgamma
 const double kUnitBall[4] = {1.0, ball_volume_formula(1), ball_volume_formula(2), ball_volume_formula(3)};
 inline double unit_ball_volume(int d) { return d <= 3 ? kUnitBall[d] : ball_volume_formula(d); }
 
+// Rank (semi-axes above rank_tol times the largest), volume (the unit d-ball
+// times |det T| from the closed forms, or times the SVD's semi-axes) and
+// condition number from the radii of the problem scaled by 2^-k.
+void rank_volume_condition(int d, const double *radii, bool closed, double absdet, int k, double rank_tol,
+                           EllipsoidMeasures &out) {
+    out.rank = 0;
+    for (int i = 0; i < d; ++i)
+        if (radii[i] > rank_tol * radii[0] && radii[0] > 0.0) ++out.rank;
+    if (out.rank < d) {
+        out.volume = 0.0;
+        out.condition = std::numeric_limits<double>::infinity();
+        return;
+    }
+    double prod = 1.0;
+    for (int i = 0; i < d; ++i) prod *= radii[i];
+    out.volume = BitPow2(d * k)(unit_ball_volume(d) * (closed ? absdet : prod));
+    out.condition = radii[0] / radii[d - 1];
+}
+
 // Jacobi SVD of the square T: singular values (descending) and right
 // singular vectors; fixed-size (unrolled) for d = 2 and 3.
 using SmallSq = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;  // no heap
@@ -78,18 +97,7 @@ struct Small {
             else fixed_svd<1>(Tm, sv, V);
             if (!closed) std::copy(sv, sv + d, radii);
         }
-        out.rank = 0;
-        for (int i = 0; i < d; ++i)
-            if (radii[i] > st.rank_tol * radii[0] && radii[0] > 0.0) ++out.rank;
-        if (out.rank < d) {
-            out.volume = 0.0;
-            out.condition = std::numeric_limits<double>::infinity();
-        } else {
-            double prod = 1.0;
-            for (int i = 0; i < d; ++i) prod *= radii[i];
-            out.volume = BitPow2(d * k)(unit_ball_volume(d) * (closed ? absdet : prod));
-            out.condition = radii[0] / radii[d - 1];
-        }
+        rank_volume_condition(d, radii, closed, absdet, k, st.rank_tol, out);
         if (full) fill_full(M, d, n, k, radii, V, out, *full);
     }
 
@@ -253,17 +261,7 @@ struct Kernel {
             square_svd(T, sv, V);
             if (!closed) radii = sv;
         }
-        out.rank = 0;
-        for (int i = 0; i < d; ++i)
-            if (radii[i] > st.rank_tol * radii[0] && radii[0] > 0.0) ++out.rank;
-        if (out.rank < d) {
-            out.volume = 0.0;
-            out.condition = std::numeric_limits<double>::infinity();
-        } else {
-            // Volume of the unit d-ball times the semi-axes' product.
-            out.volume = std::ldexp(unit_ball_volume(d) * (closed ? absdet : radii.prod()), d * k);
-            out.condition = radii[0] / radii[d - 1];
-        }
+        rank_volume_condition(d, radii.data(), closed, absdet, k, st.rank_tol, out);
         if (!full) return;
         full->radii = Vec(radii).unaryExpr(Pow2(k));
         full->axes = V;

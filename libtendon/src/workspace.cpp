@@ -91,7 +91,11 @@ inline double closed_form(int m, int n_rt, const double *A, const double *J, con
 template <int NN>
 double square_va(int m, int n, const double *A, const double *J, const double *lo,
                  const double *hi, double rank_tol, double *work, bool *flat) {
-    double *inv = work, *lu = work + n * n, *row = work + 2 * n * n, *Js = work + 2 * n * n + n;
+    // For fixed n the inverse lives in a local array, so that it can stay in
+    // registers (a pointer into work might alias J); the values are the same.
+    double inv_local[NN > 0 ? NN * NN : 1];
+    double *inv = NN > 0 ? inv_local : work, *lu = work + n * n, *row = work + 2 * n * n,
+           *Js = work + 2 * n * n + n;
     const int nn = NN > 0 ? NN : n;
     // J of extreme scale (|J| outside 2^-200..2^200) is inverted as J' = J / 2^eJ,
     // a power of two, so the adjugate's products neither overflow nor underflow.

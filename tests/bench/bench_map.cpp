@@ -260,11 +260,20 @@ int main(int argc, char **argv) {
         std::fflush(stdout);
     }
 
+    // The four measures beside the hand loop and the v_a map, alternating
+    // so that the three see the same load; the best of each is compared.
     const long kf = std::min(max_k, 100000L);
     std::vector<double> vol(kf), cond(kf), res(kf);
-    const double f1 = time_ns(kf, [&] { run_map(kf, 1, map.data(), vol.data(), cond.data(), res.data()); });
-    const double f2 = time_ns(kf, [&] { run_map(kf, 2, map.data(), vol.data(), cond.data(), res.data()); });
-    std::printf("\nall four measures (v_a, volume, condition, isotropy residual), k = %ld:\n", kf);
-    std::printf("  1 thread %.1f ns/config, 2 threads %.1f ns/config\n", f1, f2);
+    double f1 = 1e300, f2 = 1e300, fh = 1e300, fv = 1e300;
+    for (int round = 0; round < 5; ++round) {
+        fh = std::min(fh, time_ns(kf, [&] { hand_loop(Q.data(), kf, hand.data()); }));
+        fv = std::min(fv, time_ns(kf, [&] { run_map(kf, 1, map.data(), nullptr, nullptr, nullptr); }));
+        f1 = std::min(f1, time_ns(kf, [&] { run_map(kf, 1, map.data(), vol.data(), cond.data(), res.data()); }));
+        f2 = std::min(f2, time_ns(kf, [&] { run_map(kf, 2, map.data(), vol.data(), cond.data(), res.data()); }));
+    }
+    std::printf("\nall four measures (v_a, volume, condition, isotropy residual), k = %ld, best of 5 rounds:\n", kf);
+    std::printf("  1 thread %.1f ns/config, 2 threads %.1f ns/config; hand loop %.1f, v_a map %.1f ns/config\n",
+                f1, f2, fh, fv);
+    std::printf("  all four / hand loop = %.2f, v_a map / hand loop = %.2f\n", f1 / fh, fv / fh);
     return 0;
 }
