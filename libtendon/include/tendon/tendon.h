@@ -310,8 +310,9 @@ TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d,
  * on contiguous chunks, 0 = one per hardware core. Inputs are checked once;
  * the v_a loop then allocates nothing per configuration (for d < n the
  * design-fixed data is built once per call; configurations within about 1e-5
- * of a singularity, relative, go through the exact polytope). The ellipsoid measures use the SVD of the
- * per-configuration routine, which allocates Eigen temporaries.
+ * of a singularity, relative, go through the exact polytope). The ellipsoid and
+ * isotropy measures run on the design's R (A = QR) and A^T A, computed once
+ * per call; for d <= 3 and n <= 8 they allocate nothing per configuration.
  */
 TENDON_API int tendon_dexterity_map(const tendon_kinematics *kin, int m, const double *A,
                                     const double *s_min, const double *s_max, int k,
