@@ -27,6 +27,8 @@ add_library(tendon SHARED
   libtendon/src/kinematics.cpp
   libtendon/src/ellipsoid.cpp
   libtendon/src/polytope.cpp
+  libtendon/src/support.cpp
+  libtendon/src/hull.cpp
   libtendon/src/force.cpp
   libtendon/src/redundant.cpp
   libtendon/src/workspace.cpp
@@ -43,8 +45,12 @@ find_package(Threads REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# qhull's reentrant library (Debian libqhull-dev): the hulls of many points.
+find_path(QHULL_R_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
+target_include_directories(tendon PRIVATE ${QHULL_R_INCLUDE_DIR})
 target_link_libraries(tendon PRIVATE Eigen3::Eigen tendon_warnings Threads::Threads NLopt::nlopt
-                                     PkgConfig::IPOPT)
+                                     PkgConfig::IPOPT ${QHULL_R_LIBRARY})
 target_compile_definitions(tendon PRIVATE BUILDING_TENDON PUBLIC TENDON_SHARED)
 set_target_properties(tendon PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # libtendon never reads errno: sqrt and friends may then be inlined.

@@ -11,6 +11,7 @@ add_executable(tendon_tests
   cpp/test_hardening.cpp
   cpp/test_map.cpp
   cpp/test_redundant.cpp
+  cpp/test_support.cpp
   cpp/test_optimize.cpp
   cpp/test_fuzz_regress.cpp)
 target_compile_features(tendon_tests PRIVATE cxx_std_17)

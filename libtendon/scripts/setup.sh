@@ -8,6 +8,7 @@ cd "$(dirname "$0")/../.."
 APT_PACKAGES=(
   build-essential cmake ninja-build pkg-config libgtest-dev
   libeigen3-dev libnlopt-dev libnlopt-cxx-dev coinor-libipopt-dev libblas-dev liblapack-dev
+  libqhull-dev
   python3-venv python3-dev
   chromium libjs-mathjax poppler-utils fonts-dejavu-core
   valgrind clang libclang-rt-14-dev  # libFuzzer + sanitizer runtimes: only a Recommends of clang

@@ -14,7 +14,9 @@
 
 #include "dense.hpp"
 #include "ellipsoid.hpp"
+#include "hull.hpp"
 #include "structure.hpp"
+#include "support.hpp"
 #include "workspace.hpp"
 
 #include <algorithm>
@@ -25,6 +27,11 @@ namespace tendon {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+// Above these counts the enumerations give way to qhull (C(k, d) k for a
+// hull of k points) and to support queries (C(m, n) 2^n bases of P), even
+// below settings.max_combinations: measured crossovers, docs/benchmarks.md.
+constexpr double kHullCrossover = 1e6, kEnumerationCrossover = 1e5;
+constexpr int kMaxSupportJoints = 12;
 
 // Candidate halfspaces normals.row(h) . x <= offsets[h], unit normals, all
 // valid for the polytope (a row of M scaled, one side of it).
@@ -511,6 +518,18 @@ Halfspaces hull_halfspaces(const RowMat &W, const tendon_settings &st, double to
     return hs;
 }
 
+// The facets qhull finds on W, as candidate halfspaces (collect_facets then
+// merges coplanar ones and applies the same tightness rule as for the
+// enumerated candidates).
+Halfspaces qhull_halfspaces(const RowMat &W) {
+    const int dim = int(W.cols());
+    const std::vector<HullFacet> F = qhull_facets(W);
+    Halfspaces hs{RowMat(F.size(), dim), {}};
+    hs.offsets.reserve(F.size());
+    for (const HullFacet &f : F) hs.add(f.normal.data(), dim, f.offset, 1.0);
+    return hs;
+}
+
 // Keeps only the extreme points of P (its vertices are all of W, its facets
 // found on them) and re-indexes the facets: a point is a vertex when the
 // facets through it have normals spanning the space.
@@ -563,11 +582,10 @@ Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
     Polytope P;
     P.dim = dim;
     P.affine_dim = dim;
-    if (binomial(k, dim) * k > st.max_combinations)
-        fail(TENDON_E_TOO_LARGE,
-             format("convex hull of %d points in %d dimensions exceeds settings.max_combinations = %g",
-                    k, dim, st.max_combinations));
-    const Halfspaces hs = hull_halfspaces(W, st, tol);
+    // qhull's facets above the crossover (or the cap): below it the subset
+    // enumeration, whose results the small cases keep bit for bit.
+    const bool many = dim >= 2 && binomial(k, dim) * k > std::min(st.max_combinations, kHullCrossover);
+    const Halfspaces hs = many ? qhull_halfspaces(W) : hull_halfspaces(W, st, tol);
     // Facets on all points, then keep only extreme points and re-index.
     P.vertices = W;
     collect_facets(P, hs, tol, st.vertex_tol);
@@ -702,13 +720,54 @@ Polytope projected_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo
 
 }  // namespace
 
+namespace {
+
+// S_v from support queries (support.cpp): the hull of the points they found,
+// or, when flat, its extreme points (J times vertices of P, as flat_hull).
+Polytope support_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                                   const tendon_settings &st, bool j_singular) {
+    const int d = int(J.rows());
+    int r = jacobian_rank(J, st.rank_tol);
+    if (j_singular) r = std::min(r, d - 1);
+    const SupportHull H = support_hull(A, J, lo, hi, r, st);
+    if (H.affine_dim == d) return point_hull(H.W, st);
+    Polytope P;
+    P.dim = d;
+    P.affine_dim = H.affine_dim;
+    P.flat = true;
+    P.vertices.resize(H.extreme.size(), d);
+    for (size_t a = 0; a < H.extreme.size(); ++a) P.vertices.row(a) = H.W.row(H.extreme[a]);
+    finish_measures(P);
+    return P;
+}
+
+}  // namespace
+
+bool support_path(const CMap &A, int d, const tendon_settings &st) {
+    // d <= 3; n <= kMaxSupportJoints: the oracle's dense simplex refactors
+    // its n x n basis at every pivot.
+    if (d > 3 || A.cols() > kMaxSupportJoints) return false;
+    int kept = 0;
+    for (int i = 0; i < A.rows(); ++i) kept += A.row(i).cwiseAbs().maxCoeff() > 0.0;
+    const int n = int(A.cols());
+    return n > 30 || binomial(kept, n) * std::ldexp(1.0, n) > std::min(st.max_combinations, kEnumerationCrossover);
+}
+
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st) {
     bool j_singular = false;
+    // Beyond the enumeration of P's vertices, S_v from support queries.
+    const bool support = support_path(A, int(J.rows()), st);
     if (J.rows() == A.cols()) {
         Polytope P;
-        if (square_velocity_polytope(A, J, lo, hi, st, P, &j_singular)) return P;
+        if (!support && square_velocity_polytope(A, J, lo, hi, st, P, &j_singular)) return P;
+        if (support) {
+            Mat Ms;
+            std::vector<int> k;
+            j_singular = !scaled_task_matrix(A, J, st, Ms, k);
+        }
     }
+    if (support) return support_velocity_polytope(A, J, lo, hi, st, j_singular);
     return projected_velocity_polytope(A, J, lo, hi, st, j_singular);
 }
 

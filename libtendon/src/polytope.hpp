@@ -24,6 +24,10 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
 Polytope point_hull(const RowMat &W, const tendon_settings &st);
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st);
+// Whether S_v (task dimension d) is built from support queries: d <= 3, n <=
+// 12, and enumerating the vertices of P = { q : lo <= A q <= hi } (C(m, n)
+// 2^n bases over A's non-zero rows) is beyond the crossover or the cap.
+bool support_path(const CMap &A, int d, const tendon_settings &st);
 // The rank of J by singular values relative to the largest (> rank_tol):
 // the singularity rule of every d < n path.
 int jacobian_rank(const CMap &J, double rank_tol);

@@ -111,6 +111,9 @@ RedundantDesign redundant_design(const CMap &A, const Vec &lo, const Vec &hi, in
     for (int i = 0; i < A.rows(); ++i)
         if (unit_row(A, i, U.data() + kept * D.n)) ++kept;
     U.conservativeResize(kept, D.n);
+    // Too many bases to enumerate: every configuration takes velocity_polytope,
+    // which builds S_v from support queries.
+    if (support_path(A, d, st)) return D;
     // P does not depend on J: an error here (too many bases, no well-conditioned
     // basis) is the one the polytope raises for every configuration.
     if (!design_vertices(A, lo, hi, st, D)) return D;

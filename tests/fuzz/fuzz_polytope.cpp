@@ -62,11 +62,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (!s_min)
         for (int i = 0; i < m; ++i) lo[i] = -hi[i];
     bool hostile = false;
-    const tendon_settings st = settings(in, &hostile);
+    tendon_settings st = settings(in, &hostile);
     std::vector<int> ind(static_cast<size_t>(n));
     const bool explicit_set = in.flag();
     for (int a = 0; a < n; ++a) ind[a] = in.range(-1, m);
     const int first_cap = in.range(0, 40);
+    // Size mode: max_combinations just below P's C(m, n) 2^n bases, so that
+    // S_v and v_a (d <= 3) take the support-query path of large designs,
+    // checked by the same invariants.
+    if (!hostile && in.flag()) {
+        double bases = std::ldexp(1.0, n);
+        for (int k = 0; k < n; ++k) bases = bases * (m - k) / (k + 1);
+        st.max_combinations = std::max(1.0, bases - 1.0);
+    }
 
     dump("A", A.data(), m, n);
     dump("J", J.data(), d, n);

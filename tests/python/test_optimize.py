@@ -222,10 +222,13 @@ def test_bad_inputs_raise_tendon_error(ex1, call, message):
 
 def test_objective_failure_inside_nlopt_comes_back_as_tendon_error():
     """The trampoline: an error inside the objective stops NLopt and is reported after."""
-    dh = [[1, 0, 0, 0]] * 8  # 8 joints, 3-D task: v_a through the exact polytope
-    A = np.random.default_rng(0).normal(size=(20, 8))  # C(20,8)*2^8 bases: above the cap
+    # 13 joints, 3-D task: v_a through the exact polytope, whose C(20,13)*2^13
+    # bases are above the cap, with more joints than the support-query path
+    # takes (12).
+    dh = [[1, 0, 0, 0]] * 13
+    A = np.random.default_rng(0).normal(size=(20, 13))
     with pytest.raises(tendon.TendonError, match="NLOPT_FORCED_STOP: the objective failed: "
                                                  "vertex enumeration") as info:
-        tendon.best_configuration(("dh", dh), A, np.ones(20), -np.ones(8), np.ones(8))
+        tendon.best_configuration(("dh", dh), A, np.ones(20), -np.ones(13), np.ones(13))
     assert info.value.args[0].startswith("NLopt global search (GN_DIRECT_L)")
     assert info.value.code == -301 and info.value.status == "optimiser failure"

@@ -69,10 +69,18 @@ def test_a_polytope_larger_than_the_first_buffers_comes_back_whole():
         assert b == pytest.approx(support(A, np.eye(n), s_max, u), rel=1e-8)
 
 
+def run_under_address_limit(body: str, limit: int = 2 << 30) -> subprocess.CompletedProcess:
+    """Runs the Python code body in a fresh interpreter whose address space is
+    capped at limit bytes (RLIMIT_AS): an allocation beyond it fails there,
+    as MemoryError or a failed new, instead of swapping this machine."""
+    head = f"import resource\nresource.setrlimit(resource.RLIMIT_AS, ({limit}, {limit}))\n"
+    return subprocess.run([sys.executable, "-c", head + textwrap.dedent(body)], capture_output=True,
+                          text=True, timeout=600)
+
+
 def test_no_call_allocates_beyond_its_answer_under_a_2_gib_limit():
     script = textwrap.dedent(f"""
-        import resource, numpy as np, tendon
-        resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+        import numpy as np, tendon
         for m, n in {SIZES!r}:
             rng = np.random.default_rng(m + n)
             A = rng.uniform(-1, 1, size=(m, n))
@@ -88,7 +96,7 @@ def test_no_call_allocates_beyond_its_answer_under_a_2_gib_limit():
                 except tendon.TendonError as e:
                     print("TendonError", m, n, e.code)
     """)
-    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600)
+    r = run_under_address_limit(script)
     assert r.returncode == 0, r.stderr
     assert "MemoryError" not in r.stderr
     assert len(r.stdout.splitlines()) == 2 * len(SIZES) - 1

@@ -1,0 +1,58 @@
+// The support oracle of P = { q : lo <= A q <= hi } (a dense bounded-row
+// simplex), and S_v = J P built from support queries alone, run to
+// exactness: the path for designs whose vertex enumeration (C(m, n) 2^n
+// bases) is out of reach, e.g. musculoskeletal sizes m 20-50, n 5-7.
+#pragma once
+
+#include "common.hpp"
+
+namespace tendon {
+
+// max c . q over P by the primal simplex on the rows of A: a basis is n
+// linearly independent rows, each tight at one of its limits, and the
+// answer is the vertex solved from its basis (exact to rounding, never a
+// point inside a face). Warm-started from the previous query's basis; Bland's
+// rule (smallest row index enters and leaves) against cycling; all buffers
+// sized at construction, none allocated while pivoting. P must be bounded
+// (rank A = n, checked by the callers) and contain 0.
+class SupportOracle {
+public:
+    SupportOracle(const CMap &A, const Vec &lo, const Vec &hi, double rank_tol);
+    // The support value c . q and the maximising vertex q (n doubles).
+    double maximise(const double *c, double *q);
+    long pivots() const { return pivots_; }
+    int rows() const { return m_; }
+
+private:
+    int m_, n_;
+    double rank_tol_;
+    long pivots_ = 0;
+    bool have_basis_ = false;
+    std::vector<double> U_, lo_, hi_;         // unit rows and their limits
+    std::vector<int> basis_, side_, perm_;    // side +1: at hi, -1: at lo
+    std::vector<char> in_basis_;
+    std::vector<double> B_, LU_, LUt_, x_, lam_, dx_, col_;
+    void first_vertex(const double *c);
+    void factor_basis();
+    int leaving_row(const double *c);
+    bool enter(int k);
+};
+
+// The points that span S_v = J P, from support queries: J times the vertices
+// of P found (every extreme point of S_v among them), the origin last.
+// affine_dim is S_v's dimension (< d: flat, by its width along the thin
+// directions against vertex_tol); when flat, extreme lists the rows of W that
+// are S_v's extreme points. rank is the number of directions of range(J) to
+// explore (jacobian_rank, less when J is declared singular). Raises
+// TENDON_E_TOO_LARGE when the queries exceed the cap from
+// settings.max_combinations.
+struct SupportHull {
+    RowMat W;
+    int affine_dim = 0;
+    std::vector<int> extreme;
+    long queries = 0;
+};
+SupportHull support_hull(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi, int rank,
+                         const tendon_settings &st);
+
+}  // namespace tendon
