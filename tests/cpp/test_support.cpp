@@ -124,3 +124,26 @@ TEST(SupportPath, EqualsTheEnumerationOnSmallDesigns) {
     EXPECT_EQ(compared, 2 * 3 * 2 * 6);
     EXPECT_GE(flats, 2 * 3 * 2 * 2);
 }
+
+// The number of support queries is capped from max_combinations (never below
+// 1000): a design that needs more is refused with the numbers, and the same
+// design answers under the default cap.
+TEST(SupportPath, QueryCapRefusesWithTheNumbers) {
+    std::mt19937 g(60);
+    const Case c = random_case(60, 9, 3, false, false, g);
+    tendon_settings tiny;
+    tendon_settings_default(&tiny);
+    tiny.max_combinations = 1.0;
+    PolyBuf buf(4096, 4096, 40000, 3);
+    EXPECT_STATUS(tendon_velocity_polytope(c.m, c.n, c.A.data(), c.d, c.J.data(), c.lo.data(), c.hi.data(),
+                                           &tiny, &buf.p, err),
+                  TENDON_E_TOO_LARGE,
+                  "S_v by support queries needs more than 1000 LPs (the cap from settings.max_combinations = 1 "
+                  "for 60 tendons)");
+    tendon_error err{};
+    EXPECT_EQ(tendon_velocity_polytope(c.m, c.n, c.A.data(), c.d, c.J.data(), c.lo.data(), c.hi.data(), nullptr,
+                                       &buf.p, &err),
+              TENDON_OK)
+        << err.message;
+    EXPECT_GT(buf.p.n_vertices, 100);
+}
