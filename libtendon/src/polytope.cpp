@@ -20,6 +20,7 @@
 #include "workspace.hpp"
 
 #include <algorithm>
+#include <unordered_map>
 #include <limits>
 
 namespace tendon {
@@ -458,20 +459,60 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
 
 namespace {
 
+// The candidates among pts for a point within tol of p, when there are many:
+// pts bucketed by their projection on a fixed generic direction (two points
+// within tol in max norm fall into the same or adjacent buckets), so
+// removing duplicates from k points costs O(k), not O(k^2).
+class PointBuckets {
+  public:
+    PointBuckets(int dim, double tol) : w_(dim) {
+        double w1 = 0.0;
+        for (int c = 0; c < dim; ++c) w1 += (w_[c] = 1.0 / std::sqrt(2.0 + c));
+        cell_ = std::max(2.0 * w1 * tol, 4.0 * kEps * w1);
+    }
+    long long key(const Vec &p) const {
+        double x = 0.0;
+        for (int c = 0; c < p.size(); ++c) x += w_[c] * p[c];
+        return (long long)std::floor(x / cell_);
+    }
+    std::unordered_map<long long, std::vector<int>> buckets;
+
+  private:
+    std::vector<double> w_;
+    double cell_ = 0.0;
+};
+
+// Whether p is within tol of one of pts (all of them up to 256 points, else
+// those in p's and the adjacent buckets).
+bool seen_point(const Vec &p, const std::vector<Vec> &pts, PointBuckets &B, double tol) {
+    if (pts.size() <= 256) {
+        for (const Vec &q : pts)
+            if (same_point(p, q, tol)) return true;
+        return false;
+    }
+    if (B.buckets.empty())
+        for (size_t i = 0; i < pts.size(); ++i) B.buckets[B.key(pts[i])].push_back(int(i));
+    const long long key = B.key(p);
+    for (long long b = key - 1; b <= key + 1; ++b) {
+        const auto it = B.buckets.find(b);
+        if (it == B.buckets.end()) continue;
+        for (int i : it->second)
+            if (same_point(p, pts[i], tol)) return true;
+    }
+    return false;
+}
+
 // The rows of W_in without the ones within tol (max norm) of an earlier one:
-// the hull's candidate points, each once.
+// the hull's candidate points, each once, in their order.
 RowMat distinct_points(const RowMat &W_in, double tol) {
     const int dim = int(W_in.cols());
     std::vector<Vec> pts;
+    PointBuckets B(dim, tol);
     for (int i = 0; i < W_in.rows(); ++i) {
         Vec p = W_in.row(i).transpose();
-        bool dup = false;
-        for (const Vec &q : pts)
-            if (same_point(p, q, tol)) {
-                dup = true;
-                break;
-            }
-        if (!dup) pts.push_back(p);
+        if (seen_point(p, pts, B, tol)) continue;
+        if (!B.buckets.empty()) B.buckets[B.key(p)].push_back(int(pts.size()));
+        pts.push_back(p);
     }
     const int k = int(pts.size());
     // Fewer than dim+1 distinct points span no dim-dimensional hull; the
@@ -536,11 +577,11 @@ Halfspaces qhull_halfspaces(const RowMat &W) {
 void keep_extreme_points(Polytope &P, const RowMat &W) {
     const int dim = P.dim, k = int(W.rows());
     std::vector<int> keep, new_index(k, -1);
+    std::vector<std::vector<int>> through(k);  // the facets through each point, in order
+    for (size_t f = 0; f < P.facets.size(); ++f)
+        for (int v : P.facets[f]) through[v].push_back(int(f));
     for (int v = 0; v < k; ++v) {
-        std::vector<int> on;
-        for (size_t f = 0; f < P.facets.size(); ++f)
-            if (std::find(P.facets[f].begin(), P.facets[f].end(), v) != P.facets[f].end())
-                on.push_back(int(f));
+        const std::vector<int> &on = through[v];
         Mat Nv(on.size(), dim);
         for (size_t a = 0; a < on.size(); ++a) Nv.row(a) = P.normals.row(on[a]);
         if (on.size() >= size_t(dim) && Eigen::FullPivLU<Mat>(Nv).rank() == dim) {

@@ -319,6 +319,24 @@ def test_square_many_tendons_against_hull_of_all_corners(parallel):
     check_against_lp(P, A, J, lo, hi, rng, directions=8)
 
 
+@pytest.mark.parametrize("m, n", [(12, 5), (20, 5)])
+def test_large_slice_by_polar_hull_against_linprog(m, n):
+    """d = 3 < n with 2 C(m, n-1) = 990 and 9690 rows of Z, C(K, 3) bases far above
+    the cap: F comes from the polar hull of the rows (qhull), checked against
+    linprog at every facet normal and along random directions."""
+    rng = np.random.default_rng(40 + m)
+    A = rng.normal(size=(m, n))
+    p = rng.uniform(0.5, 1.5, m)
+    A -= np.outer(p, p @ A) / (p @ p)
+    lo = p * rng.uniform(0.0, 0.5, m)
+    hi = p + rng.uniform(1.0, 3.0, m)
+    J = rng.normal(size=(3, n))
+    P = tendon.force_polytope(A, J, hi, lo)
+    assert P.origin == "interior" and P.bounded and not P.flat
+    check_against_lp(P, A, J, lo, hi, rng, directions=20)
+    assert tendon.dexterous_force(A, J, hi, lo) == pytest.approx(P.capacity_margin, rel=1e-12)
+
+
 def test_planar_3r_with_4_tendons():
     rng = np.random.default_rng(7)
     A = np.array([[1.0, 1.0, 1.0], [-1.0, 1.0, 1.0], [0.0, -1.0, 1.0], [0.0, 0.0, -1.0]]) * 0.8
