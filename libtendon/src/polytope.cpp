@@ -771,6 +771,9 @@ Polytope support_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, 
     int r = jacobian_rank(J, st.rank_tol);
     if (j_singular) r = std::min(r, d - 1);
     const SupportHull H = support_hull(A, J, lo, hi, r, st);
+    // As the enumerating path: J times a vertex of P beyond the double range
+    // is an error, never an infinite vertex (a v_a of 0 by the hull's rules).
+    if (!H.W.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
     if (H.affine_dim == d) return point_hull(H.W, st);
     Polytope P;
     P.dim = d;
