@@ -748,6 +748,9 @@ Polytope projected_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo
     RowMat W(joint.vertices.rows() + 1, d);
     W.topRows(joint.vertices.rows()) = joint.vertices * J.transpose();
     W.row(joint.vertices.rows()).setZero();
+    // An image beyond the double range is an error: inf points make the
+    // hull's tolerances and comparisons meaningless (NaN differences).
+    if (!W.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
     int r = jacobian_rank(J, st.rank_tol);
     // The points' own rank at vertex_tol (the hull contains the origin, so its
     // affine hull is their span): a J of full rank can still map P onto a set
@@ -797,8 +800,31 @@ bool support_path(const CMap &A, int d, const tendon_settings &st) {
     return n > 30 || binomial(kept, n) * std::ldexp(1.0, n) > std::min(st.max_combinations, kEnumerationCrossover);
 }
 
+namespace {
+
+// Every path's result: a vertex or facet offset beyond the double range is an
+// error (as the enumeration reports it), never an infinite vertex whose hull
+// rules would give v_a = 0.
+Polytope finite_or_fail(Polytope P) {
+    if (!P.vertices.allFinite() || !P.offsets.allFinite() || !P.normals.allFinite())
+        fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+    return P;
+}
+
+Polytope any_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                               const tendon_settings &st);
+
+}  // namespace
+
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st) {
+    return finite_or_fail(any_velocity_polytope(A, J, lo, hi, st));
+}
+
+namespace {
+
+Polytope any_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                               const tendon_settings &st) {
     bool j_singular = false;
     // Beyond the enumeration of P's vertices, S_v from support queries.
     const bool support = support_path(A, int(J.rows()), st);
@@ -814,6 +840,8 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
     if (support) return support_velocity_polytope(A, J, lo, hi, st, j_singular);
     return projected_velocity_polytope(A, J, lo, hi, st, j_singular);
 }
+
+}  // namespace
 
 Polytope tendon_space_polytope(const CMap &A, const Vec &lo, const Vec &hi, const int *independent,
                                const tendon_settings &st, std::vector<int> &used) {
