@@ -573,8 +573,11 @@ Halfspaces qhull_halfspaces(const RowMat &W) {
 
 // Keeps only the extreme points of P (its vertices are all of W, its facets
 // found on them) and re-indexes the facets: a point is a vertex when the
-// facets through it have normals spanning the space.
-void keep_extreme_points(Polytope &P, const RowMat &W) {
+// facets through it have normals spanning the space. Returns what makes the
+// result no d-polytope (empty when it is one): rounding in a nearly degenerate
+// point set can leave too few facets or vertices, or a facet through fewer
+// than dim vertices (its points judged non-extreme by the other facets).
+std::string keep_extreme_points(Polytope &P, const RowMat &W) {
     const int dim = P.dim, k = int(W.rows());
     std::vector<int> keep, new_index(k, -1);
     std::vector<std::vector<int>> through(k);  // the facets through each point, in order
@@ -589,13 +592,8 @@ void keep_extreme_points(Polytope &P, const RowMat &W) {
             keep.push_back(v);
         }
     }
-    // Rounding in a nearly degenerate point set can leave no facet through
-    // enough points: report it rather than return a polytope with no vertex.
     if (int(keep.size()) < dim + 1 || int(P.facets.size()) < dim + 1)
-        fail(TENDON_E_NUMERICAL,
-             format("convex hull of %d points in %d dimensions is numerically degenerate "
-                    "(%d extreme points, %d facets)",
-                    k, dim, int(keep.size()), int(P.facets.size())));
+        return format("%d extreme points, %d facets", int(keep.size()), int(P.facets.size()));
     RowMat V(keep.size(), dim);
     for (size_t a = 0; a < keep.size(); ++a) V.row(a) = W.row(keep[a]);
     P.vertices = V;
@@ -603,8 +601,42 @@ void keep_extreme_points(Polytope &P, const RowMat &W) {
         std::vector<int> g;
         for (int v : f)
             if (new_index[v] >= 0) g.push_back(new_index[v]);
+        if (int(g.size()) < dim) return format("a facet through %d extreme points", int(g.size()));
         f = g;
     }
+    return "";
+}
+
+// P from qhull's facets as qhull found them (each with its own vertices), so
+// that the face lattice is consistent by construction; the same check as
+// keep_extreme_points.
+std::string qhull_polytope(Polytope &P, const RowMat &W) {
+    const int dim = P.dim;
+    const std::vector<HullFacet> F = qhull_facets(W);
+    std::vector<char> on(W.rows(), 0);
+    for (const HullFacet &f : F)
+        for (int v : f.points) on[v] = 1;
+    std::vector<int> new_index(W.rows(), -1), keep;
+    for (int v = 0; v < int(W.rows()); ++v)
+        if (on[v]) {
+            new_index[v] = int(keep.size());
+            keep.push_back(v);
+        }
+    if (int(keep.size()) < dim + 1 || int(F.size()) < dim + 1)
+        return format("%d extreme points, %d facets", int(keep.size()), int(F.size()));
+    P.vertices.resize(keep.size(), dim);
+    for (size_t a = 0; a < keep.size(); ++a) P.vertices.row(a) = W.row(keep[a]);
+    P.normals.resize(F.size(), dim);
+    P.offsets.resize(F.size());
+    P.facets.assign(F.size(), {});
+    for (size_t f = 0; f < F.size(); ++f) {
+        if (int(F[f].points.size()) < dim)
+            return format("a facet through %d extreme points", int(F[f].points.size()));
+        for (int c = 0; c < dim; ++c) P.normals(f, c) = F[f].normal[c];
+        P.offsets[f] = F[f].offset;
+        for (int v : F[f].points) P.facets[f].push_back(new_index[v]);
+    }
+    return "";
 }
 
 // Convex hull of points (rows of W_in) that span all `dim` dimensions, on
@@ -626,11 +658,23 @@ Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
     // qhull's facets above the crossover (or the cap): below it the subset
     // enumeration, whose results the small cases keep bit for bit.
     const bool many = dim >= 2 && binomial(k, dim) * k > std::min(st.max_combinations, kHullCrossover);
-    const Halfspaces hs = many ? qhull_halfspaces(W) : hull_halfspaces(W, st, tol);
     // Facets on all points, then keep only extreme points and re-index.
-    P.vertices = W;
-    collect_facets(P, hs, tol, st.vertex_tol);
-    keep_extreme_points(P, W);
+    const auto build = [&](const Halfspaces &hs) {
+        P.vertices = W;
+        collect_facets(P, hs, tol, st.vertex_tol);
+        return keep_extreme_points(P, W);
+    };
+    std::string problem = build(many ? qhull_halfspaces(W) : hull_halfspaces(W, st, tol));
+    // A sliver whose short edges are near the tolerance can give facets that
+    // disagree on which points are extreme (each facet's tight set is taken at
+    // tol); qhull's own facets and their vertices decide there.
+    if (!problem.empty() && dim >= 2) problem = qhull_polytope(P, W);
+    if (!problem.empty())
+        fail(TENDON_E_NUMERICAL,
+             format("convex hull of %d points in %d dimensions is numerically degenerate (%s): the "
+                    "points form a sliver thinner than settings.vertex_tol can resolve; rescale J or A, "
+                    "or raise vertex_tol",
+                    k, dim, problem.c_str()));
     finish_measures(P);
     return P;
 }

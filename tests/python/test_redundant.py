@@ -108,3 +108,29 @@ def test_best_radii_of_a_redundant_planar_finger_does_not_abort():
     J = tendon.Model(("planar", [40, 30, 20])).jacobian(np.radians([0, 100, 80]))
     ref, _ = _scipy_va(A, J, -40 * np.ones(4), 40 * np.ones(4))
     assert r.v_a == pytest.approx(ref, rel=1e-9)
+
+
+def test_long_sliver_hull_has_a_consistent_face_lattice():
+    """S_v 8e8 long and 24.5 wide (J with an entry of 5e9 beside 16-32): a
+    short edge of 2.4 beside edges of 6.6e8 put a vertex 0.16 from the line of
+    its neighbours, within vertex_tol times the size, and the subset
+    enumeration once returned a facet through a single vertex. The result must
+    be scipy's octagon, every facet through 2 vertices, v_a its inradius."""
+    A = np.array([[-16, 17.75, 17.75, 17.75],
+                  [17.75, 17.75, 31.75, -30.000000000381],
+                  [31.750000000403226] * 3 + [31.750000000200028],
+                  [31.750000000403226, 31.750000000403226, 31.749999999819025, 17.75]])
+    J = np.array([[17.75, 31.75, 2.3094010767585034, 0], [4959401049.0124788, 15.25, 0, -16]])
+    hi = np.array([0.5, 0.5, 4, 0.5])
+    lo = -hi
+    W = np.array([np.linalg.solve(A, np.where(np.array(s) > 0, hi, lo))
+                  for s in np.ndindex(2, 2, 2, 2)]) @ J.T
+    ref = ConvexHull(W)
+    P = tendon.velocity_polytope(A, J, hi, lo)
+    assert not P.flat and len(P.vertices) == len(ref.vertices) == 8
+    assert all(len(f) == 2 for f in P.facet_vertices)
+    gap = np.linalg.norm(P.vertices[:, None, :] - W[ref.vertices][None, :, :], axis=2).min(axis=1)
+    assert gap.max() <= 1e-12 * np.abs(W).max()
+    ref_va = float(np.min(-ref.equations[:, -1]))
+    assert P.inscribed_radius == pytest.approx(ref_va, rel=1e-9)
+    assert tendon.dexterous_velocity(A, J, hi, lo) == pytest.approx(ref_va, rel=1e-9)
