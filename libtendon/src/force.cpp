@@ -20,6 +20,7 @@
 // The small dense solves use Eigen on fixed-capacity matrices (no heap).
 #include "force.hpp"
 
+#include "buckets.hpp"
 #include "ellipsoid.hpp"
 #include "polytope.hpp"
 
@@ -27,7 +28,6 @@
 #include <cfloat>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 namespace tendon {
 
@@ -101,49 +101,32 @@ bool parallel_to_row(const ZonoH &Z, int k, const double *nu, int n, double tol)
 // Whether nu is within tol (max norm) of a normal already in Z. Normals are
 // sign-normalised, so a parallel generator subset gives the same unit vector.
 // Up to kLinearScan pairs the rows are scanned; beyond, the pairs are bucketed
-// by their projection on a fixed generic direction, so that C(m, n-1)
-// subsets (324 632 for 35 tendons, 6 joints) cost linear, not quadratic, time
+// (ProjectionBuckets, buckets.hpp), so that C(m, n-1) subsets (324 632 for 35 tendons, 6 joints) cost linear, not quadratic, time
 // and Z keeps the same rows in the same order as the scan would.
 class NormalIndex {
   public:
-    NormalIndex(int n, double tol) : n_(n), tol_(tol), w_(n) {
-        double w1 = 0.0;
-        for (int c = 0; c < n; ++c) w1 += (w_[c] = 1.0 / std::sqrt(2.0 + c));  // generic, fixed
-        cell_ = std::max(2.0 * w1 * tol, 4.0 * DBL_EPSILON * w1);
-    }
+    NormalIndex(int n, double tol) : n_(n), tol_(tol), buckets_(n, tol) {}
     bool seen(const ZonoH &Z, const double *nu) const {
+        const auto near = [&](int k) { return parallel_to_row(Z, k, nu, n_, tol_); };
         if (Z.rows() <= 2 * kLinearScan) {
             for (int k = 0; k < Z.rows(); k += 2)
-                if (parallel_to_row(Z, k, nu, n_, tol_)) return true;
+                if (near(k)) return true;
             return false;
         }
-        const long long key = key_of(nu);
-        for (long long b = key - 1; b <= key + 1; ++b) {
-            const auto it = buckets_.find(b);
-            if (it == buckets_.end()) continue;
-            for (int k : it->second)
-                if (parallel_to_row(Z, k, nu, n_, tol_)) return true;
-        }
-        return false;
+        return buckets_.any(nu, near);
     }
     // Row k (the first of a new pair) of Z.
     void add(const ZonoH &Z, int k) {
         if (Z.rows() > 2 * kLinearScan && buckets_.empty())
-            for (int j = 0; j < k; j += 2) buckets_[key_of(&Z.N(j, 0))].push_back(j);
-        if (!buckets_.empty()) buckets_[key_of(&Z.N(k, 0))].push_back(k);
+            for (int j = 0; j < k; j += 2) buckets_.insert(&Z.N(j, 0), j);
+        if (!buckets_.empty()) buckets_.insert(&Z.N(k, 0), k);
     }
 
   private:
     static constexpr int kLinearScan = 64;
-    long long key_of(const double *nu) const {
-        double p = 0.0;
-        for (int c = 0; c < n_; ++c) p += w_[c] * nu[c];
-        return (long long)std::floor(p / cell_);
-    }
     int n_;
-    double tol_, cell_ = 0.0;
-    std::vector<double> w_;
-    std::unordered_map<long long, std::vector<int>> buckets_;
+    double tol_;
+    ProjectionBuckets buckets_;
 };
 
 ZonoH zonotope_facets(const CMap &A, const Vec &lo, const Vec &hi, const tendon_settings &st) {

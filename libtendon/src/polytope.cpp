@@ -12,6 +12,7 @@
 #include "polytope.hpp"
 #include "redundant.hpp"
 
+#include "buckets.hpp"
 #include "dense.hpp"
 #include "ellipsoid.hpp"
 #include "hull.hpp"
@@ -20,7 +21,6 @@
 #include "workspace.hpp"
 
 #include <algorithm>
-#include <unordered_map>
 #include <limits>
 
 namespace tendon {
@@ -49,6 +49,18 @@ struct Halfspaces {
 
 bool same_point(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b, double tol) {
     return (a - b).cwiseAbs().maxCoeff() <= tol;
+}
+
+// What makes a full-dimensional P's face lattice no d-polytope's (empty when
+// it is one): fewer than dim + 1 vertices or facets, or a facet through fewer
+// than dim vertices. Rounding in a nearly degenerate point set, or limits
+// spanning more than a double's precision, can produce either.
+std::string lattice_problem(const Polytope &P) {
+    const int dim = P.dim, nv = int(P.vertices.rows()), nf = int(P.facets.size());
+    if (nv < dim + 1 || nf < dim + 1) return format("%d vertices, %d facets", nv, nf);
+    for (const auto &f : P.facets)
+        if (int(f.size()) < dim) return format("a facet through %d vertices", int(f.size()));
+    return "";
 }
 
 // Facets of a full-dimensional polytope given its vertices and candidate
@@ -433,6 +445,13 @@ Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &
     P.vertices = Eigen::Map<const RowMat>(verts.data(), nv, n);
     mark_if_flat(P, st.vertex_tol);
     if (!P.flat) box_facets(P, R, tol_floor, st.vertex_tol);
+    const std::string problem = P.flat ? "" : lattice_problem(P);
+    if (!problem.empty())
+        fail(TENDON_E_NUMERICAL,
+             format("the polytope of %d constraint rows in %d dimensions is numerically degenerate (%s; "
+                    "the constraint distances span 2^%d): rescale the rows of A or the limits, or raise "
+                    "settings.vertex_tol",
+                    kept, n, problem.c_str(), emax - emin));
     unscale(P, el);
     finish_measures(P);
     return P;
@@ -459,47 +478,17 @@ Polytope point_hull(const RowMat &W_in, const tendon_settings &st) {
 
 namespace {
 
-// The candidates among pts for a point within tol of p, when there are many:
-// pts bucketed by their projection on a fixed generic direction (two points
-// within tol in max norm fall into the same or adjacent buckets), so
-// removing duplicates from k points costs O(k), not O(k^2).
-class PointBuckets {
-  public:
-    PointBuckets(int dim, double tol) : w_(dim) {
-        double w1 = 0.0;
-        for (int c = 0; c < dim; ++c) w1 += (w_[c] = 1.0 / std::sqrt(2.0 + c));
-        cell_ = std::max(2.0 * w1 * tol, 4.0 * kEps * w1);
-    }
-    long long key(const Vec &p) const {
-        double x = 0.0;
-        for (int c = 0; c < p.size(); ++c) x += w_[c] * p[c];
-        return (long long)std::floor(x / cell_);
-    }
-    std::unordered_map<long long, std::vector<int>> buckets;
-
-  private:
-    std::vector<double> w_;
-    double cell_ = 0.0;
-};
-
 // Whether p is within tol of one of pts (all of them up to 256 points, else
-// those in p's and the adjacent buckets).
-bool seen_point(const Vec &p, const std::vector<Vec> &pts, PointBuckets &B, double tol) {
+// those B finds near p).
+bool seen_point(const Vec &p, const std::vector<Vec> &pts, ProjectionBuckets &B, double tol) {
     if (pts.size() <= 256) {
         for (const Vec &q : pts)
             if (same_point(p, q, tol)) return true;
         return false;
     }
-    if (B.buckets.empty())
-        for (size_t i = 0; i < pts.size(); ++i) B.buckets[B.key(pts[i])].push_back(int(i));
-    const long long key = B.key(p);
-    for (long long b = key - 1; b <= key + 1; ++b) {
-        const auto it = B.buckets.find(b);
-        if (it == B.buckets.end()) continue;
-        for (int i : it->second)
-            if (same_point(p, pts[i], tol)) return true;
-    }
-    return false;
+    if (B.empty())
+        for (size_t i = 0; i < pts.size(); ++i) B.insert(pts[i].data(), int(i));
+    return B.any(p.data(), [&](int i) { return same_point(p, pts[i], tol); });
 }
 
 // The rows of W_in without the ones within tol (max norm) of an earlier one:
@@ -507,11 +496,11 @@ bool seen_point(const Vec &p, const std::vector<Vec> &pts, PointBuckets &B, doub
 RowMat distinct_points(const RowMat &W_in, double tol) {
     const int dim = int(W_in.cols());
     std::vector<Vec> pts;
-    PointBuckets B(dim, tol);
+    ProjectionBuckets B(dim, tol);
     for (int i = 0; i < W_in.rows(); ++i) {
         Vec p = W_in.row(i).transpose();
         if (seen_point(p, pts, B, tol)) continue;
-        if (!B.buckets.empty()) B.buckets[B.key(p)].push_back(int(pts.size()));
+        if (!B.empty()) B.insert(p.data(), int(pts.size()));
         pts.push_back(p);
     }
     const int k = int(pts.size());
@@ -573,11 +562,8 @@ Halfspaces qhull_halfspaces(const RowMat &W) {
 
 // Keeps only the extreme points of P (its vertices are all of W, its facets
 // found on them) and re-indexes the facets: a point is a vertex when the
-// facets through it have normals spanning the space. Returns what makes the
-// result no d-polytope (empty when it is one): rounding in a nearly degenerate
-// point set can leave too few facets or vertices, or a facet through fewer
-// than dim vertices (its points judged non-extreme by the other facets).
-std::string keep_extreme_points(Polytope &P, const RowMat &W) {
+// facets through it have normals spanning the space.
+void keep_extreme_points(Polytope &P, const RowMat &W) {
     const int dim = P.dim, k = int(W.rows());
     std::vector<int> keep, new_index(k, -1);
     std::vector<std::vector<int>> through(k);  // the facets through each point, in order
@@ -592,8 +578,6 @@ std::string keep_extreme_points(Polytope &P, const RowMat &W) {
             keep.push_back(v);
         }
     }
-    if (int(keep.size()) < dim + 1 || int(P.facets.size()) < dim + 1)
-        return format("%d extreme points, %d facets", int(keep.size()), int(P.facets.size()));
     RowMat V(keep.size(), dim);
     for (size_t a = 0; a < keep.size(); ++a) V.row(a) = W.row(keep[a]);
     P.vertices = V;
@@ -601,16 +585,13 @@ std::string keep_extreme_points(Polytope &P, const RowMat &W) {
         std::vector<int> g;
         for (int v : f)
             if (new_index[v] >= 0) g.push_back(new_index[v]);
-        if (int(g.size()) < dim) return format("a facet through %d extreme points", int(g.size()));
         f = g;
     }
-    return "";
 }
 
 // P from qhull's facets as qhull found them (each with its own vertices), so
-// that the face lattice is consistent by construction; the same check as
-// keep_extreme_points.
-std::string qhull_polytope(Polytope &P, const RowMat &W) {
+// that the face lattice is consistent by construction.
+void qhull_polytope(Polytope &P, const RowMat &W) {
     const int dim = P.dim;
     const std::vector<HullFacet> F = qhull_facets(W);
     std::vector<char> on(W.rows(), 0);
@@ -622,21 +603,16 @@ std::string qhull_polytope(Polytope &P, const RowMat &W) {
             new_index[v] = int(keep.size());
             keep.push_back(v);
         }
-    if (int(keep.size()) < dim + 1 || int(F.size()) < dim + 1)
-        return format("%d extreme points, %d facets", int(keep.size()), int(F.size()));
     P.vertices.resize(keep.size(), dim);
     for (size_t a = 0; a < keep.size(); ++a) P.vertices.row(a) = W.row(keep[a]);
     P.normals.resize(F.size(), dim);
     P.offsets.resize(F.size());
     P.facets.assign(F.size(), {});
     for (size_t f = 0; f < F.size(); ++f) {
-        if (int(F[f].points.size()) < dim)
-            return format("a facet through %d extreme points", int(F[f].points.size()));
         for (int c = 0; c < dim; ++c) P.normals(f, c) = F[f].normal[c];
         P.offsets[f] = F[f].offset;
         for (int v : F[f].points) P.facets[f].push_back(new_index[v]);
     }
-    return "";
 }
 
 // Convex hull of points (rows of W_in) that span all `dim` dimensions, on
@@ -659,16 +635,17 @@ Polytope point_hull_scaled(const RowMat &W_in, const tendon_settings &st) {
     // enumeration, whose results the small cases keep bit for bit.
     const bool many = dim >= 2 && binomial(k, dim) * k > std::min(st.max_combinations, kHullCrossover);
     // Facets on all points, then keep only extreme points and re-index.
-    const auto build = [&](const Halfspaces &hs) {
-        P.vertices = W;
-        collect_facets(P, hs, tol, st.vertex_tol);
-        return keep_extreme_points(P, W);
-    };
-    std::string problem = build(many ? qhull_halfspaces(W) : hull_halfspaces(W, st, tol));
+    P.vertices = W;
+    collect_facets(P, many ? qhull_halfspaces(W) : hull_halfspaces(W, st, tol), tol, st.vertex_tol);
+    keep_extreme_points(P, W);
+    std::string problem = lattice_problem(P);
     // A sliver whose short edges are near the tolerance can give facets that
     // disagree on which points are extreme (each facet's tight set is taken at
     // tol); qhull's own facets and their vertices decide there.
-    if (!problem.empty() && dim >= 2) problem = qhull_polytope(P, W);
+    if (!problem.empty() && dim >= 2) {
+        qhull_polytope(P, W);
+        problem = lattice_problem(P);
+    }
     if (!problem.empty())
         fail(TENDON_E_NUMERICAL,
              format("convex hull of %d points in %d dimensions is numerically degenerate (%s): the "

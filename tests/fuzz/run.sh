@@ -37,8 +37,10 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSA
 norandom=(env)
 if [ "${FUZZ_DETERMINISTIC:-0}" = 1 ] && setarch -R true 2>/dev/null; then norandom=(setarch -R); fi
 
-status=0
-for t in "${TARGETS[@]}"; do
+# One target: its replay, its mutation run and its summary lines; returns
+# non-zero when the target fails.
+run_target() {
+  local t=$1 status=0
   corpus="$BUILD/corpus/$t" art="$BUILD/artifacts/$t"
   if [ "${FUZZ_DETERMINISTIC:-0}" = 1 ]; then
     corpus="$BUILD/corpus-ci/$t"
@@ -61,8 +63,7 @@ for t in "${TARGETS[@]}"; do
     if ! "$BUILD/tests/fuzz/fuzz_$t" tests/fuzz/corpus/"$t"/* >"$log.replay" 2>&1; then
       echo "fuzz_$t: committed corpus replay FAILED"
       grep -E 'INVARIANT|ERROR|runtime error|SUMMARY|Running' "$log.replay" | tail -5
-      status=1
-      continue
+      return 1
     fi
     echo "fuzz_$t: committed corpus replay ok ($(ls tests/fuzz/corpus/"$t" | wc -l) inputs)"
   fi
@@ -96,5 +97,21 @@ for t in "${TARGETS[@]}"; do
   if [ "$res" != ok ]; then
     grep -E 'INVARIANT|ERROR|runtime error|SUMMARY|Test unit written' "$log" | head -20
   fi
+  return $status
+}
+
+# The targets run side by side, JOBS at a time (each is one process, and each
+# deterministic run is independent of the others); their summaries are
+# printed in target order once all are done.
+jobs_max=${JOBS:-$(nproc)}
+for t in "${TARGETS[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs_max" ]; do wait -n || true; done
+  ( rc=0; run_target "$t" >"$BUILD/fuzz-$t.summary" 2>&1 || rc=$?; echo "$rc" >"$BUILD/fuzz-$t.rc" ) &
+done
+wait
+status=0
+for t in "${TARGETS[@]}"; do
+  cat "$BUILD/fuzz-$t.summary"
+  [ "$(cat "$BUILD/fuzz-$t.rc")" = 0 ] || status=1
 done
 exit $status
