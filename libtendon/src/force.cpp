@@ -396,17 +396,17 @@ void enumerate_vertices(const RowMat &G, const Vec &b, double tol, const tendon_
 bool polar_route(const RowMat &G, const Vec &b, double tol, const tendon_settings &st,
                  std::vector<int> &rows) {
     if (binomial(int(G.rows()), int(G.cols())) <= 5000.0) return false;
+    Vec g(G.rows());
     double gmax = 0.0, dmin = kInf, dmax = 0.0;
-    for (int k = 0; k < G.rows(); ++k) gmax = std::max(gmax, G.row(k).norm());
+    for (int k = 0; k < G.rows(); ++k) gmax = std::max(gmax, g[k] = G.row(k).norm());
     for (int k = 0; k < G.rows(); ++k) {
-        const double g = G.row(k).norm();
-        if (!(g > st.rank_tol * gmax)) {
+        if (!(g[k] > st.rank_tol * gmax)) {
             if (b[k] < -tol) return false;  // F empty
             continue;                       // no constraint on f
         }
         if (!(b[k] > tol)) return false;
-        dmin = std::min(dmin, b[k] / g);
-        dmax = std::max(dmax, b[k] / g);
+        dmin = std::min(dmin, b[k] / g[k]);
+        dmax = std::max(dmax, b[k] / g[k]);
         rows.push_back(k);
     }
     return int(rows.size()) > G.cols() && dmax <= 1e4 * dmin;
@@ -822,9 +822,7 @@ ForcePolytope unit_force_polytope(const CMap &A, const CMap &J, const Vec &lo, c
     // Refused before Z's C(m, n-1) subsets are spent on a request the
     // corner enumeration cannot answer.
     if (r == d && d == int(A.cols())) {
-        int q = 0;
-        for (int i = 0; i < A.rows(); ++i) q += A.row(i).cwiseAbs().maxCoeff() > 0.0;
-        const int n = int(A.cols());
+        const int q = int(corner_generators(A).size()), n = int(A.cols());
         require_corners_within(q, 2.0 * binomial(q, n - 1), n, st);
     }
     const ZonoH Z = zonotope_facets(A, lo, hi, st);
