@@ -801,6 +801,21 @@ double force_in_units(double f, const Pow2 &up) {
     return v;
 }
 
+// The same for a measure of the whole set (its largest vertex, f_a): one
+// that the scaling takes from non-zero to below the normal range (the force
+// scale max|A| max(t_max) / max|J| can be in range while the set is not,
+// e.g. the long row of A with the tiny limit) would come back as 0, the
+// vertices as the origin. Refused, as beyond the range.
+double force_measure_in_units(double f, const Pow2 &up) {
+    const double v = force_in_units(f, up);
+    if (f != 0.0 && !(std::abs(v) >= DBL_MIN))
+        fail(TENDON_E_NUMERICAL,
+             format("force polytope: tip forces fall below the double range (about 2^%d); express "
+                    "A, J or the tension limits in other units",
+                    std::ilogb(f) + up.e));
+    return v;
+}
+
 // Clamped to the caller's limits: scaling a subnormal limit is not exact, a
 // tension at its limit in the unit problem may round just outside it.
 void scale_back(const UnitScaled &u, const Vec &lo, const Vec &hi, ForcePolytope &F) {
@@ -811,7 +826,7 @@ void scale_back(const UnitScaled &u, const Vec &lo, const Vec &hi, ForcePolytope
         for (int i = 0; i < F.tensions.cols(); ++i)
             F.tensions(v, i) = std::clamp(tension(F.tensions(v, i)), lo[i], hi[i]);
     F.inscribed_radius = force_in_units(F.inscribed_radius, up);
-    F.max_force = force_in_units(F.max_force, up);
+    F.max_force = force_measure_in_units(F.max_force, up);
     F.capacity_margin = force_in_units(F.capacity_margin, up);
 }
 
@@ -883,7 +898,7 @@ double dexterous_force_at(const ForceDesign &D, const CMap &J, const tendon_sett
     for (int e = 0; e < d * n; ++e) Js[e] = down(J.data()[e]);
     const OriginInfo o = origin_info(D.Z, CMap(Js, d, n), st, work + d * n);
     if (origin) *origin = o.origin;
-    return force_in_units(o.f_a, Pow2(D.ea + D.et - ej));
+    return force_measure_in_units(o.f_a, Pow2(D.ea + D.et - ej));
 }
 
 double dexterous_force(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,

@@ -405,6 +405,20 @@ def test_bad_sizes_and_weights():
         tendon.dexterous_force(EX2_A, np.eye(4), np.full(4, 10.0))
 
 
+def test_forces_below_the_double_range_are_refused_not_zero():
+    """F = J^-T A^T [0, t]: with A = (1e-300, -16), t_max = (3, 1e-300) and
+    J = 1e300 the force scale max|A| max(t) / J is 5e-299 (in range) but F is
+    [-1.6e-599, 3e-600], below it: a clear error, never F = {0} and f_a = 0.
+    The same finger with J = 1 has F = [-1.6e-299, 3e-300], in range."""
+    A, t_max = np.array([[1e-300], [-16.0]]), np.array([3.0, 1e-300])
+    for call in (tendon.force_polytope, tendon.dexterous_force):
+        with pytest.raises(TendonError, match="fall below the double range") as info:
+            call(A, [[1e300]], t_max, np.zeros(2))
+        assert info.value.code == -201
+    F = tendon.force_polytope(A, [[1.0]], t_max, np.zeros(2))
+    assert sorted(F.vertices[:, 0]) == pytest.approx([-1.6e-299, 3e-300], rel=1e-15)
+
+
 def test_repr_one_line():
     r = repr(tendon.force_polytope(EX2_A, EX2_J, np.full(4, 10.0), np.ones(4)))
     assert "\n" not in r and "14 vertices" in r and "origin interior" in r
