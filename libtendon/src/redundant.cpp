@@ -12,6 +12,7 @@
 #include "redundant.hpp"
 
 #include "polytope.hpp"
+#include "support.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -111,9 +112,10 @@ RedundantDesign redundant_design(const CMap &A, const Vec &lo, const Vec &hi, in
     for (int i = 0; i < A.rows(); ++i)
         if (unit_row(A, i, U.data() + kept * D.n)) ++kept;
     U.conservativeResize(kept, D.n);
-    // Too many bases to enumerate: every configuration takes velocity_polytope,
-    // which builds S_v from support queries.
-    if (support_path(A, d, st)) return D;
+    // Too many bases to enumerate: every configuration takes v_a from
+    // support queries (support_dexterous_velocity).
+    D.support = support_path(A, d, st);
+    if (D.support) return D;
     // P does not depend on J: an error here (too many bases, no well-conditioned
     // basis) is the one the polytope raises for every configuration.
     if (!design_vertices(A, lo, hi, st, D)) return D;
@@ -271,6 +273,8 @@ double redundant_dexterous_velocity(const RedundantDesign &D, const CMap &A, con
         if (flat) *flat = true;
         return 0.0;
     }
+    // Beyond the enumeration of P's vertices: v_a from support queries alone.
+    if (D.support) return support_dexterous_velocity(A, J, lo, hi, st, flat);
     const Polytope P = velocity_polytope(A, J, lo, hi, st);
     if (flat) *flat = P.flat;
     return P.inscribed_radius;

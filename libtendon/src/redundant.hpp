@@ -14,6 +14,7 @@ namespace tendon {
 struct RedundantDesign {
     int n = 0, d = 0, nv = 0, ne = 0;
     bool usable = false;     // false: every configuration takes the exact path
+    bool support = false;    // beyond the enumeration: v_a by support queries
     int eV = 0;              // vertices are V' 2^eV
     double rhoV = 0.0;       // sigma_min / sigma_max of the vertex matrix
     std::vector<double> V;   // nv x n, row-major, scaled

@@ -299,7 +299,10 @@ struct Search {
 // The number of singular values of W above vertex_tol times the largest
 // (the flatness rule of projected_velocity_polytope), V its right vectors.
 int point_rank(const RowMat &W, double vertex_tol, Mat &V) {
-    Eigen::JacobiSVD<Mat> svd(Mat(W), Eigen::ComputeFullV);
+    // On W scaled by a power of two (exact) to unit size: the singular values
+    // of points near 1e308 would overflow to inf, and the rank come out 0.
+    const Pow2 down(-pow2_exponent(W));
+    Eigen::JacobiSVD<Mat> svd(Mat(W.unaryExpr(down)), Eigen::ComputeFullV);
     V = svd.matrixV();
     const Vec &sv = svd.singularValues();
     int r = 0;
@@ -369,6 +372,29 @@ std::vector<HullFacet> refine_facets(Search &S) {
 }
 
 }  // namespace
+
+double support_dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                                  const tendon_settings &st, bool *flat) {
+    const int d = int(J.rows());
+    Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
+    Search S(A, lo, hi, st, Mat(svd.matrixU().transpose() * Mat(J)));
+    span_subspace(S);
+    if (!S.Wk.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+    if (flat) *flat = int(S.K.rows()) < d;
+    if (int(S.K.rows()) < d) return 0.0;
+    // The hull of the points found lies inside S_v, so its closest facet is
+    // no farther than S_v's: once that facet's support value is its offset
+    // it is a facet of S_v, and its offset is v_a. Only the closest facet is
+    // refined, not all of them (support_hull).
+    for (;;) {
+        const std::vector<HullFacet> F = qhull_facets(S.Wk);
+        const HullFacet *closest = &F.front();
+        for (const HullFacet &f : F)
+            if (f.offset < closest->offset) closest = &f;
+        if (!S.query(closest->normal.data(), closest->offset)) return std::max(0.0, closest->offset);
+        if (!S.Wk.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+    }
+}
 
 SupportHull support_hull(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi, int rank,
                          const tendon_settings &st) {

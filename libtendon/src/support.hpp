@@ -55,4 +55,12 @@ struct SupportHull {
 SupportHull support_hull(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi, int rank,
                          const tendon_settings &st);
 
+// v_a of S_v = J P from support queries, for a J of full rank d (the caller
+// decides singularity): the closest facet of the points' hull refined until
+// its support value is its offset. *flat (if given) is set when S_v is
+// thinner than vertex_tol in some direction (v_a = 0), the flatness rule of
+// support_hull. Same cap and errors as support_hull.
+double support_dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                                  const tendon_settings &st, bool *flat);
+
 }  // namespace tendon

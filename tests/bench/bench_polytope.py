@@ -93,21 +93,23 @@ def musculoskeletal(pch) -> None:
     two-way limits): libtendon's exact S_v from support queries against
     pycapacity's iterative convex hull (tolerance 1e-5, an approximation)."""
     print("Musculoskeletal sizes, S_v = J P exact (support queries; P's C(m, n) 2^n bases never enumerated)")
-    print(f"{'(m, n, d)':11s} {'libtendon':>11s} {'pycapacity':>11s} {'ratio':>6s}  vertices (libtendon, "
-          "pycapacity distinct, pycapacity's within 1e-4 v_max of libtendon's)")
+    print(f"{'(m, n, d)':11s} {'libtendon':>11s} {'pycapacity':>11s} {'ratio':>6s} {'v_a alone':>10s}  "
+          "vertices (libtendon, pycapacity distinct, pycapacity's within 1e-4 v_max of libtendon's)")
     for m, n in [(20, 5), (35, 6), (50, 7)]:
         rng = np.random.default_rng(1000 * m + n)
         A = rng.uniform(-1, 1, size=(m, n))
         J = rng.uniform(-1, 1, size=(3, n))
         hi, lo = rng.uniform(0.5, 2.0, size=m), -rng.uniform(0.3, 2.5, size=m)
         lt = min(timeit.repeat(lambda: tendon.velocity_polytope(A, J, hi, lo), number=1, repeat=5))
+        # v_a without S_v (closest facet refined only), as the maps take it for d < n
+        va = min(timeit.repeat(lambda: tendon.dexterous_velocity(A, J, hi, lo), number=1, repeat=5))
         pc = min(timeit.repeat(lambda: pch.velocity_polytope(J, N=-A.T, dl_min=lo, dl_max=hi), number=1,
                                repeat=3))
         P = tendon.velocity_polytope(A, J, hi, lo)
         qv = np.unique(np.round(np.asarray(pch.velocity_polytope(J, N=-A.T, dl_min=lo, dl_max=hi).vertices).T,
                                 9), axis=0)
         near = np.abs(qv[:, None, :] - P.vertices[None]).max(axis=2).min(axis=1) < 1e-4 * P.v_max
-        print(f"({m}, {n}, 3){'':2s} {lt * 1e3:8.1f} ms {pc * 1e3:8.1f} ms {pc / lt:5.1f}x  "
+        print(f"({m}, {n}, 3){'':2s} {lt * 1e3:8.1f} ms {pc * 1e3:8.1f} ms {pc / lt:5.1f}x {va * 1e3:7.2f} ms  "
               f"{len(P.vertices)}, {len(qv)}, {near.sum()}")
 
 

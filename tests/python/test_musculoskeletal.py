@@ -118,3 +118,24 @@ def test_the_largest_size_computes_under_a_2_gib_address_limit():
     assert r.returncode == 0, r.stderr
     P = tendon.velocity_polytope(A, J, s_max, s_min)
     assert r.stdout.split() == [str(len(P.vertices)), repr(P.v_a)]
+
+
+@pytest.mark.parametrize("one_way", [False, True], ids=["two-way", "one-way"])
+def test_v_a_map_at_the_largest_size_equals_calls_and_the_lp(one_way):
+    """The map over a 7-joint DH arm with 50 tendons takes v_a from support
+    queries (closest facet first) without building S_v: equal bit for bit to
+    the per-configuration calls, and the ball of radius v_a touches S_v
+    (HiGHS support values along the full polytope's facet normals)."""
+    rng = np.random.default_rng(20261215)
+    A, _, s_max, s_min = design(50, 7, one_way, seed=5007 + one_way)
+    table = [[30.0 - 3 * i, np.pi / 2 if i % 2 == 0 else -np.pi / 2, 0, 0] for i in range(7)]
+    model = tendon.Model(("dh", table))
+    Q = rng.uniform(-1.2, 1.2, size=(6, 7))
+    va = tendon.dexterity_map(model, A, s_max, Q, s_min=s_min, measures=("v_a",)).v_a
+    for i, q in enumerate(Q):
+        J = model.jacobian(q)
+        assert va[i] == tendon.dexterous_velocity(A, J, s_max, s_min), i
+        P = tendon.velocity_polytope(A, J, s_max, s_min)
+        assert va[i] == pytest.approx(P.offsets.min(), rel=1e-12, abs=1e-12 * P.v_max), i
+        h = np.array([support(A, J, s_max, s_min, u) for u in P.normals])
+        assert h.min() == pytest.approx(va[i], rel=1e-9, abs=1e-9 * P.v_max), i
