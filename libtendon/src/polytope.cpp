@@ -844,6 +844,23 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
 
 namespace {
 
+// A square J invertible by the condition test, whose S_v came from J P (no
+// basis of A J^-1 was well enough conditioned): P's vertices carry errors
+// of about cond(A) eps, which J can spread beyond S_v's own thickness. The
+// closed-form v_a is right to cond(J) eps; a hull that disagrees with it by
+// more than the resolution vertex_tol v_max is refused, never returned.
+void require_closed_form_agrees(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
+                                const tendon_settings &st, const Polytope &P) {
+    bool flat = false;
+    const double va = dexterous_velocity(A, J, lo, hi, st, &flat);
+    if (flat || std::abs(va - P.inscribed_radius) <= st.vertex_tol * P.max_speed) return;
+    fail(TENDON_E_NUMERICAL,
+         format("S_v cannot be resolved to settings.vertex_tol: its hull from J times P's vertices "
+                "has v_a = %.6g, the closed form %.6g; A and J are too ill-conditioned together "
+                "(check their condition numbers)",
+                P.inscribed_radius, va));
+}
+
 Polytope any_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                                const tendon_settings &st) {
     bool j_singular = false;
@@ -859,7 +876,9 @@ Polytope any_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, cons
         }
     }
     if (support) return support_velocity_polytope(A, J, lo, hi, st, j_singular);
-    return projected_velocity_polytope(A, J, lo, hi, st, j_singular);
+    Polytope P = projected_velocity_polytope(A, J, lo, hi, st, j_singular);
+    if (J.rows() == A.cols() && !j_singular && !P.flat) require_closed_form_agrees(A, J, lo, hi, st, P);
+    return P;
 }
 
 }  // namespace

@@ -255,3 +255,28 @@ def test_tendon_polytope_of_a_rational_structure_matrix():
     _match(P.vertices, verts, 1e-12)
     assert len(P.offsets) == len(facets)
     assert P.inscribed_radius == pytest.approx(float(va2) ** 0.5, rel=1e-12)
+
+
+def test_square_sv_from_inexact_vertices_is_refused_while_v_a_is_exact():
+    """J of cond 2.2e12 (inside 1/rank_tol) and A of cond 6.6e12: A J^-1 has no
+    well-conditioned basis, so S_v would be J times P's vertices, whose errors
+    (about cond(A) eps) exceed S_v's thickness; that hull said v_a = 3.4e-5.
+    The closed form against exact rational arithmetic, and the hull refused."""
+    A = [[17.75, 17.75, -15.75, 0], [17.75, 17.75, 17.75, 19.75],
+         [31.75, 31.750000000403226, 31.749999999593602, -16],
+         [31.750000000374648, 31.750000000200028, -19.500000000122853, 31.750000000403226],
+         [63.500000000749296, 63.500000000400057, -39.000000000245706, 63.500000000806452],
+         [31.750000000403226] * 4]
+    J = [[31.750000000403226, 31.750000000403226, 17.75, 17.75],
+         [31.750000000403226, 31.7500000000508, -15.5, -15.5], [-15.5] * 4,
+         [31.750000000403226, 31.750000000403226, 31.750000000403226, 31.749999999596778]]
+    lo, hi = [-0.5, -2.5, -0.5, -1.5, -1, -0.5], [0.5, 2.5, 2.5, 2.5, 0.5, 1]
+    rows = _matmul_inv(A, J)  # exact A J^-1
+    exact = min(min(h, -l) / math.sqrt(float(sum(x * x for x in row)))
+                for row, l, h in zip(rows, lo, hi))
+    va = tendon.dexterous_velocity(np.array(A), np.array(J), hi, lo)
+    assert va == pytest.approx(exact, rel=1e-5)  # cond(J) eps = 5e-4 at worst
+    with pytest.raises(tendon.TendonError, match="cannot be resolved to settings.vertex_tol") as info:
+        tendon.velocity_polytope(np.array(A), np.array(J), hi, lo)
+    assert info.value.code == -201
+
