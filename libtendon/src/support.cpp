@@ -388,6 +388,7 @@ double support_dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, c
     // refined, not all of them (support_hull).
     for (;;) {
         const std::vector<HullFacet> F = qhull_facets(S.Wk);
+        if (F.empty()) fail(TENDON_E_NUMERICAL, "v_a by support queries: qhull returned no facet");
         const HullFacet *closest = &F.front();
         for (const HullFacet &f : F)
             if (f.offset < closest->offset) closest = &f;
