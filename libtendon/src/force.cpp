@@ -101,8 +101,9 @@ bool parallel_to_row(const ZonoH &Z, int k, const double *nu, int n, double tol)
 // Whether nu is within tol (max norm) of a normal already in Z. Normals are
 // sign-normalised, so a parallel generator subset gives the same unit vector.
 // Up to kLinearScan pairs the rows are scanned; beyond, the pairs are bucketed
-// (ProjectionBuckets, buckets.hpp), so that C(m, n-1) subsets (324 632 for 35 tendons, 6 joints) cost linear, not quadratic, time
-// and Z keeps the same rows in the same order as the scan would.
+// (ProjectionBuckets, buckets.hpp), so that C(m, n-1) subsets (324 632 for 35
+// tendons, 6 joints) cost linear, not quadratic, time and Z keeps the same
+// rows in the same order as the scan would.
 class NormalIndex {
   public:
     NormalIndex(int n, double tol) : n_(n), tol_(tol), buckets_(n, tol) {}

@@ -769,9 +769,7 @@ Polytope projected_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo
     RowMat W(joint.vertices.rows() + 1, d);
     W.topRows(joint.vertices.rows()) = joint.vertices * J.transpose();
     W.row(joint.vertices.rows()).setZero();
-    // An image beyond the double range is an error: inf points make the
-    // hull's tolerances and comparisons meaningless (NaN differences).
-    if (!W.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+    require_finite_velocities(W);  // before the hull compares inf points
     int r = jacobian_rank(J, st.rank_tol);
     // The points' own rank at vertex_tol (the hull contains the origin, so its
     // affine hull is their span): a J of full rank can still map P onto a set
@@ -795,9 +793,7 @@ Polytope support_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, 
     int r = jacobian_rank(J, st.rank_tol);
     if (j_singular) r = std::min(r, d - 1);
     const SupportHull H = support_hull(A, J, lo, hi, r, st);
-    // As the enumerating path: J times a vertex of P beyond the double range
-    // is an error, never an infinite vertex (a v_a of 0 by the hull's rules).
-    if (!H.W.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+    require_finite_velocities(H.W);
     if (H.affine_dim == d) return point_hull(H.W, st);
     Polytope P;
     P.dim = d;
@@ -827,8 +823,9 @@ namespace {
 // error (as the enumeration reports it), never an infinite vertex whose hull
 // rules would give v_a = 0.
 Polytope finite_or_fail(Polytope P) {
-    if (!P.vertices.allFinite() || !P.offsets.allFinite() || !P.normals.allFinite())
-        fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+    require_finite_velocities(P.vertices);
+    require_finite_velocities(P.normals);
+    require_finite_velocities(P.offsets);
     return P;
 }
 

@@ -379,7 +379,7 @@ double support_dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, c
     Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
     Search S(A, lo, hi, st, Mat(svd.matrixU().transpose() * Mat(J)));
     span_subspace(S);
-    if (!S.Wk.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+    require_finite_velocities(S.Wk);
     if (flat) *flat = int(S.K.rows()) < d;
     if (int(S.K.rows()) < d) return 0.0;
     // The hull of the points found lies inside S_v, so its closest facet is
@@ -393,7 +393,7 @@ double support_dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, c
         for (const HullFacet &f : F)
             if (f.offset < closest->offset) closest = &f;
         if (!S.query(closest->normal.data(), closest->offset)) return std::max(0.0, closest->offset);
-        if (!S.Wk.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+        require_finite_velocities(S.Wk);
     }
 }
 

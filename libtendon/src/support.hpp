@@ -8,6 +8,14 @@
 
 namespace tendon {
 
+// An image J q beyond the double range is an error on every path, never an
+// infinite vertex (whose hull rules would give v_a = 0, and whose
+// differences are NaN).
+template <class M>
+void require_finite_velocities(const M &W) {
+    if (!W.allFinite()) fail(TENDON_E_NUMERICAL, "a velocity polytope vertex exceeds the double range");
+}
+
 // max c . q over P by the primal simplex on the rows of A: a basis is n
 // linearly independent rows, each tight at one of its limits, and the
 // answer is the vertex solved from its basis (exact to rounding, never a
