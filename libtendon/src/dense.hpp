@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "lanes.hpp"
+
 namespace tendon {
 
 // In-place LU with partial pivoting of the row-major n x n matrix a (the
@@ -232,46 +234,51 @@ inline double sym2_max_eigenvalue(double a, double b, double c) {
 }
 
 // Two steps of Halley's iteration (cubic convergence) for a simple root of
-// f(x) = x^3 - 3 x - 2 r from x (within 0.01 of it, where |f'| >= 4).
-inline double cubic_root_halley(double x, double r) {
+// f(x) = x^3 - 3 x - 2 r from x (within 0.01 of it, where |f'| >= 4); on
+// either lane type of lanes.hpp.
+template <class V>
+inline V cubic_root_halley(V x, V r) {
     for (int it = 0; it < 2; ++it) {
-        const double f = x * (x * x - 3.0) - 2.0 * r, fp = 3.0 * (x * x - 1.0);
+        const V f = x * (x * x - 3.0) - 2.0 * r, fp = 3.0 * (x * x - 1.0);
         x -= 2.0 * f * fp / (2.0 * fp * fp - 6.0 * x * f);
     }
     return x;
 }
 
-// Largest eigenvalue of the symmetric positive semi-definite 3x3 matrix
-// [[a00, a01, a02], [a01, a11, a12], [a02, a12, a22]] to a few ulps relative.
-// With q = trace / 3, p the spread and B = (A - q I) / p, the eigenvalues are
-// q + 2 p cos(acos(det(B) / 2) / 3 + 2 pi j / 3): for the largest both terms
-// are >= 0 (no cancellation), and an absolute error eps q / p in det(B)
-// moves it by O(eps q) except where acos is steep, det(B) / 2 near -1 (the
-// two largest eigenvalues close). There the smallest eigenvalue is well
-// separated (and the formula flat in it): its eigenvector w comes from a
-// cross product of two rows of A - lambda_3 I, accurate to eps q / p, and the
-// largest eigenvalue is that of A on the plane orthogonal to w (a 2x2, by
-// dlae2), which misses it by O((eps q / p)^2 p) only.
-inline double sym3_max_eigenvalue(double a00, double a11, double a22, double a01, double a02,
-                                  double a12) {
-    const double p1 = a01 * a01 + a02 * a02 + a12 * a12;
-    if (p1 == 0.0) return std::max(a00, std::max(a11, a22));
-    const double q = (a00 + a11 + a22) / 3.0;
-    const double b00 = a00 - q, b11 = a11 - q, b22 = a22 - q;
-    const double p = std::sqrt((b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * p1) / 6.0);
-    const double ip = 1.0 / p;
-    const double c00 = b00 * ip, c11 = b11 * ip, c22 = b22 * ip, c01 = a01 * ip, c02 = a02 * ip,
-                 c12 = a12 * ip;
-    const double det = c00 * (c11 * c22 - c12 * c12) - c01 * (c01 * c22 - c12 * c02) +
-                       c02 * (c01 * c12 - c11 * c02);
-    const double r = std::min(1.0, std::max(-1.0, 0.5 * det));
-    if (r >= -0.5) {
-        // x = 2 cos(acos(r) / 3) is the root in [1.53, 2] of x^3 - 3 x = 2 r,
-        // where the slope 3 (x^2 - 1) >= 4: Halley's iteration from a
-        // quadratic fit (within 0.009) reaches the rounding level in two steps.
-        const double x = cubic_root_halley(1.7320508075688772 + r * (0.35594 - 0.08804 * r), r);
-        return q + p * x;
-    }
+// The start of sym3_max_eigenvalue for p1 = a01^2 + a02^2 + a12^2 != 0:
+// q = trace / 3, the spread p and r = det(B) / 2 clamped to [-1, 1].
+template <class V>
+inline void sym3_spread(V a00, V a11, V a22, V a01, V a02, V a12, V p1, V &q, V &p, V &r) {
+    q = (a00 + a11 + a22) / 3.0;
+    const V b00 = a00 - q, b11 = a11 - q, b22 = a22 - q;
+    p = lane_sqrt((b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * p1) / 6.0);
+    const V ip = 1.0 / p;
+    const V c00 = b00 * ip, c11 = b11 * ip, c22 = b22 * ip, c01 = a01 * ip, c02 = a02 * ip, c12 = a12 * ip;
+    const V det = c00 * (c11 * c22 - c12 * c12) - c01 * (c01 * c22 - c12 * c02) + c02 * (c01 * c12 - c11 * c02);
+    r = lane_min(1.0, lane_max(-1.0, 0.5 * det));
+}
+
+// The branch point of sym3_max_eigenvalue: r = det(B) / 2 from -0.99 up
+// takes the closed form below (an error e in det(B) moves its root x by at
+// most 2 e there), r below it the deflation of sym3_close_top.
+constexpr double kSym3CloseBelow = -0.99;
+
+// The largest eigenvalue q + p x for r >= kSym3CloseBelow: x = 2 cos(acos(r)
+// / 3) is the root in [1.08, 2] of x^3 - 3 x = 2 r. As a function of s =
+// sqrt(1 + r) it is smooth on [0.1, sqrt 2] (the square root takes away the
+// branch point at r = -1), and the quadratic fit in s below is within 1.1e-3
+// of it; Halley's error there is at most 40 e^3 per step, so two steps reach
+// 6e-21, below the rounding level.
+template <class V>
+inline V sym3_upper_root(V q, V p, V r) {
+    const V s = lane_sqrt(1.0 + r);
+    return q + p * cubic_root_halley(1.00312973 + s * (0.79149353 - 0.06168457 * s), r);
+}
+
+// The largest eigenvalue for r < kSym3CloseBelow (the two largest close;
+// see sym3_max_eigenvalue).
+inline double sym3_close_top(double a00, double a11, double a22, double a01, double a02, double a12,
+                             double q, double p, double r) {
     // Below 8 eps q the spread is rounding level: any point of [q + p, q + 2 p]
     // is then within O(eps q).
     if (!(p > 0x1p-49 * q)) return q + 2.0 * p;
@@ -315,6 +322,66 @@ inline double sym3_max_eigenvalue(double a00, double a11, double a22, double a01
     return std::min(q + 2.0 * p, std::max(q + p, l1));
 }
 
+// Largest eigenvalue of the symmetric positive semi-definite 3x3 matrix
+// [[a00, a01, a02], [a01, a11, a12], [a02, a12, a22]] to a few ulps relative.
+// With q = trace / 3, p the spread and B = (A - q I) / p, the eigenvalues are
+// q + 2 p cos(acos(det(B) / 2) / 3 + 2 pi j / 3): for the largest both terms
+// are >= 0 (no cancellation), and an absolute error eps q / p in det(B)
+// moves it by O(eps q) except where acos is steep, det(B) / 2 near -1
+// (below kSym3CloseBelow; the two largest eigenvalues close). There the smallest eigenvalue is well
+// separated (and the formula flat in it): its eigenvector w comes from a
+// cross product of two rows of A - lambda_3 I, accurate to eps q / p, and the
+// largest eigenvalue is that of A on the plane orthogonal to w (a 2x2, by
+// dlae2), which misses it by O((eps q / p)^2 p) only.
+inline double sym3_max_eigenvalue(double a00, double a11, double a22, double a01, double a02,
+                                  double a12) {
+    const double p1 = a01 * a01 + a02 * a02 + a12 * a12;
+    if (p1 == 0.0) return std::max(a00, std::max(a11, a22));
+    double q, p, r;
+    sym3_spread(a00, a11, a22, a01, a02, a12, p1, q, p, r);
+    if (r >= kSym3CloseBelow) return sym3_upper_root(q, p, r);
+    return sym3_close_top(a00, a11, a22, a01, a02, a12, q, p, r);
+}
+
+#if TENDON_HAVE_PAIR
+// sym3_max_eigenvalue on each lane of a = (a00, a11, a22, a01, a02, a12):
+// side by side where both lanes take the common branch (p1 != 0, r >=
+// kSym3CloseBelow), else one lane after the other. The same bits as two
+// calls, in about the time of one: the cost is the dependency chain of two
+// square roots and four divisions, which the lanes share.
+inline Pair sym3_max_eigenvalue_lanes(const Pair *a) {
+    const Pair p1 = a[3] * a[3] + a[4] * a[4] + a[5] * a[5];
+    if (!(p1[0] == 0.0) && !(p1[1] == 0.0)) {
+        Pair q, p, r;
+        sym3_spread(a[0], a[1], a[2], a[3], a[4], a[5], p1, q, p, r);
+        if (r[0] >= kSym3CloseBelow && r[1] >= kSym3CloseBelow) return sym3_upper_root(q, p, r);
+    }
+    return pair_of(sym3_max_eigenvalue(a[0][0], a[1][0], a[2][0], a[3][0], a[4][0], a[5][0]),
+                   sym3_max_eigenvalue(a[0][1], a[1][1], a[2][1], a[3][1], a[4][1], a[5][1]));
+}
+
+// The largest eigenvalues of g and h (6 entries each, as above), lane by lane.
+inline void sym3_max_both(const Pair *g, const Pair *h, Pair &lg, Pair &lh) {
+    lg = sym3_max_eigenvalue_lanes(g);
+    lh = sym3_max_eigenvalue_lanes(h);
+}
+#endif
+
+// The largest eigenvalues of g and h, solved side by side on the two lanes
+// of a Pair where there is one.
+inline void sym3_max_both(const double *g, const double *h, double &lg, double &lh) {
+#if TENDON_HAVE_PAIR
+    Pair a[6];
+    for (int i = 0; i < 6; ++i) a[i] = pair_of(g[i], h[i]);
+    const Pair l = sym3_max_eigenvalue_lanes(a);
+    lg = l[0];
+    lh = l[1];
+#else
+    lg = sym3_max_eigenvalue(g[0], g[1], g[2], g[3], g[4], g[5]);
+    lh = sym3_max_eigenvalue(h[0], h[1], h[2], h[3], h[4], h[5]);
+#endif
+}
+
 // Singular values of the 2x2 upper triangular [[f, g], [0, h]] (LAPACK
 // dlas2): both to full relative accuracy, smax * smin = |f h|. f, h != 0.
 inline void triangular2_singular_values(double f, double g, double h, double &smax, double &smin) {
@@ -342,6 +409,35 @@ inline void triangular2_singular_values(double f, double g, double h, double &sm
 // Reciprocal condition number sigma_d / sigma_1 below which
 // small_singular_values declines (the caller's SVD decides there).
 constexpr double kFastSvdRcond = 1e-8;
+
+// small_singular_values for d = 3 on either lane type (lanes.hpp): false
+// when any lane declines.
+template <class V>
+inline bool small_singular_values3(const V *t, double rank_tol, V *sv, V &absdet) {
+    // Cofactors of T (row-major); C C^T and C^T C have the same eigenvalues.
+    const V c[9] = {t[4] * t[8] - t[5] * t[7], t[5] * t[6] - t[3] * t[8], t[3] * t[7] - t[4] * t[6],
+                    t[2] * t[7] - t[1] * t[8], t[0] * t[8] - t[2] * t[6], t[1] * t[6] - t[0] * t[7],
+                    t[1] * t[5] - t[2] * t[4], t[2] * t[3] - t[0] * t[5], t[0] * t[4] - t[1] * t[3]};
+    // T^T T and C^T C as (a00, a11, a22, a01, a02, a12), solved side by side.
+    const V g[6] = {t[0] * t[0] + t[3] * t[3] + t[6] * t[6], t[1] * t[1] + t[4] * t[4] + t[7] * t[7],
+                    t[2] * t[2] + t[5] * t[5] + t[8] * t[8], t[0] * t[1] + t[3] * t[4] + t[6] * t[7],
+                    t[0] * t[2] + t[3] * t[5] + t[6] * t[8], t[1] * t[2] + t[4] * t[5] + t[7] * t[8]};
+    const V h[6] = {c[0] * c[0] + c[3] * c[3] + c[6] * c[6], c[1] * c[1] + c[4] * c[4] + c[7] * c[7],
+                    c[2] * c[2] + c[5] * c[5] + c[8] * c[8], c[0] * c[1] + c[3] * c[4] + c[6] * c[7],
+                    c[0] * c[2] + c[3] * c[5] + c[6] * c[8], c[1] * c[2] + c[4] * c[5] + c[7] * c[8]};
+    V s1, s12;
+    sym3_max_both(g, h, s1, s12);
+    sv[0] = lane_sqrt(s1);
+    const V p12 = lane_sqrt(s12);
+    absdet = lane_abs(t[0] * c[0] + t[1] * c[1] + t[2] * c[2]);
+    sv[2] = absdet / p12;
+    sv[1] = lane_min(sv[0], lane_max(sv[2], p12 / sv[0]));
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i)
+        if (!all_lanes(lane_abs(sv[i]) < inf) || !all_lanes(sv[i] > 0.0)) return false;
+    return all_lanes(sv[2] >= std::max(kFastSvdRcond, 4.0 * rank_tol) * sv[0]) &&
+           all_lanes(lane_abs(absdet) < inf);
+}
 
 // Singular values (descending, sv[0..d)) and |det| of the square d x d T
 // (row-major, d = 1..3) without iteration, as accurate as a backward-stable
@@ -374,24 +470,7 @@ inline bool small_singular_values(int d, const double *T, double rank_tol, doubl
             sv[1] = std::min(sv[0], absdet / sv[0]);
         }
     } else if (d == 3) {
-        const double *t = T;
-        const double s1 = sym3_max_eigenvalue(
-            t[0] * t[0] + t[3] * t[3] + t[6] * t[6], t[1] * t[1] + t[4] * t[4] + t[7] * t[7],
-            t[2] * t[2] + t[5] * t[5] + t[8] * t[8], t[0] * t[1] + t[3] * t[4] + t[6] * t[7],
-            t[0] * t[2] + t[3] * t[5] + t[6] * t[8], t[1] * t[2] + t[4] * t[5] + t[7] * t[8]);
-        // Cofactors of T (row-major); C C^T and C^T C have the same eigenvalues.
-        const double c[9] = {t[4] * t[8] - t[5] * t[7], t[5] * t[6] - t[3] * t[8], t[3] * t[7] - t[4] * t[6],
-                             t[2] * t[7] - t[1] * t[8], t[0] * t[8] - t[2] * t[6], t[1] * t[6] - t[0] * t[7],
-                             t[1] * t[5] - t[2] * t[4], t[2] * t[3] - t[0] * t[5], t[0] * t[4] - t[1] * t[3]};
-        const double s12 = sym3_max_eigenvalue(
-            c[0] * c[0] + c[3] * c[3] + c[6] * c[6], c[1] * c[1] + c[4] * c[4] + c[7] * c[7],
-            c[2] * c[2] + c[5] * c[5] + c[8] * c[8], c[0] * c[1] + c[3] * c[4] + c[6] * c[7],
-            c[0] * c[2] + c[3] * c[5] + c[6] * c[8], c[1] * c[2] + c[4] * c[5] + c[7] * c[8]);
-        sv[0] = std::sqrt(s1);
-        const double p12 = std::sqrt(s12);
-        absdet = std::abs(t[0] * c[0] + t[1] * c[1] + t[2] * c[2]);
-        sv[2] = absdet / p12;
-        sv[1] = std::min(sv[0], std::max(sv[2], p12 / sv[0]));
+        return small_singular_values3(T, rank_tol, sv, absdet);
     } else {
         return false;
     }

@@ -133,6 +133,23 @@ def test_repeated_singular_values():
         assert list(radii_of(r).radii) == [1.5] * d
 
 
+def test_two_largest_close_on_both_sides_of_the_branch_point():
+    """sigma_1 and sigma_2 from 0.5 down to 1e-12 apart: the 3x3 eigenvalue
+    solve takes its closed form for the wider gaps and deflates the closest
+    ones (det(B) / 2 below -0.99); on both sides the largest is accurate to a
+    few ulps and every value to the SVD's O(eps sigma_1)."""
+    rng = np.random.default_rng(23)
+    for gap in np.logspace(np.log10(0.5), -12, 28):
+        for s3 in (0.5 * (1.0 - gap), 1e-2, 1e-6):
+            U, V = random_orthogonal(rng, 3), random_orthogonal(rng, 3)
+            J = U @ np.diag([1.0, 1.0 - gap, s3]) @ V.T
+            ref = reference_singular_values(J)
+            e = radii_of(J)
+            assert e.radii[0] == pytest.approx(ref[0], rel=8 * EPS, abs=0), gap
+            assert np.all(np.abs(e.radii - ref) <= 16 * EPS * ref[0]), gap
+            assert e.condition == pytest.approx(ref[0] / ref[2], rel=1e-9), gap
+
+
 @pytest.mark.parametrize("d", [2, 3])
 def test_singular_and_nearly_singular(d):
     rng = np.random.default_rng(11 + d)
