@@ -3,6 +3,7 @@
 #include "ellipsoid.hpp"
 
 #include "dense.hpp"
+#include "lanes.hpp"
 
 namespace tendon {
 
@@ -49,6 +50,56 @@ void fixed_svd(const SmallSq &T, double *sv, SmallSq &V) {
     Eigen::JacobiSVD<Eigen::Matrix<double, D, D>, Eigen::NoQRPreconditioner> svd(Tf, Eigen::ComputeFullV);
     for (int i = 0; i < D; ++i) sv[i] = svd.singularValues()[i];
     V = svd.matrixV();
+}
+
+// J (count entries) scaled by 2^-ej into Js, exactly, so that its largest
+// entry is in [1, 2); returns ej (0 for J = 0).
+int scale_to_unit(const double *J, int count, double *Js) {
+    double big = 0.0;
+    for (int e = 0; e < count; ++e) big = std::max(big, std::abs(J[e]));
+    const int ej = big > 0.0 ? std::ilogb(big) : 0;
+    const BitPow2 down(-ej);
+    for (int e = 0; e < count; ++e) Js[e] = down(J[e]);
+    return ej;
+}
+
+// M = Js R^-1 (d x n, row-major) by forward substitution on R^T M^T = Js^T;
+// on either lane type of lanes.hpp.
+template <class V>
+void unit_image_small(const EllipsoidDesign &D, const V *Js, int d, int n, V *M) {
+    for (int r = 0; r < d; ++r)
+        for (int i = 0; i < n; ++i) {
+            V x = Js[r * n + i];
+            for (int j = 0; j < i; ++j) x -= D.R(j, i) * M[r * n + j];
+            M[r * n + i] = x * D.R_inv_diag[i];
+        }
+}
+
+// c^2 A^T A = J^T J (d = n, on Js = J / 2^ej) as c and the Frobenius residual
+// relative to the right side; on either lane type. False where J^T J = 0 on
+// a lane (the tip cannot move: no c).
+template <class V>
+bool square_isotropy(const EllipsoidDesign &D, const V *Js, int n, V &c, V &residual) {
+    V G[kSmallN * kSmallN], gg = splat<V>(0.0), wg = splat<V>(0.0);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+            V g = splat<V>(0.0);
+            for (int r = 0; r < n; ++r) g += Js[r * n + a] * Js[r * n + b];
+            G[a * n + b] = g;
+            gg += g * g;
+            wg += D.W(a, b) * g;
+        }
+    if (!all_lanes(gg != 0.0)) return false;
+    const V c2 = wg / D.ww;
+    V rr = splat<V>(0.0);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+            const V e = c2 * D.W(a, b) - G[a * n + b];
+            rr += e * e;
+        }
+    c = lane_sqrt(c2);
+    residual = lane_sqrt(rr) / lane_sqrt(gg);
+    return true;
 }
 
 // The fingers of the maps (d <= 3, n <= 8) on raw row-major arrays; DD,
@@ -126,25 +177,11 @@ struct Small {
         out.c = 0.0;
         out.residual = 1.0;
         if (d == n) {
-            double G[CN * CN], gg = 0.0, wg = 0.0;
-            for (int a = 0; a < n; ++a)
-                for (int b = 0; b < n; ++b) {
-                    double g = 0.0;
-                    for (int r = 0; r < d; ++r) g += Js[r * n + a] * Js[r * n + b];
-                    G[a * n + b] = g;
-                    gg += g * g;
-                    wg += D.W(a, b) * g;
-                }
-            if (gg == 0.0) return;  // the tip cannot move: no c, residual 1
-            const double c2 = wg / D.ww;
-            double rr = 0.0;
-            for (int a = 0; a < n; ++a)
-                for (int b = 0; b < n; ++b) {
-                    const double e = c2 * D.W(a, b) - G[a * n + b];
-                    rr += e * e;
-                }
-            out.c = std::sqrt(c2);
-            out.residual = std::sqrt(rr) / std::sqrt(gg);
+            double c, residual;
+            if (square_isotropy(D, Js, n, c, residual)) {
+                out.c = c;
+                out.residual = residual;
+            }
             return;
         }
         double S[CD * CD], ss = 0.0, tr = 0.0;
@@ -172,26 +209,15 @@ struct Small {
                                  const tendon_settings &st, bool want_ellipsoid, bool want_isotropy,
                                  EllipsoidResult *full) {
         const int d = DD > 0 ? DD : d_rt, n = NN > 0 ? NN : n_rt;
-        double big = 0.0;
-        for (int e = 0; e < d * n; ++e) big = std::max(big, std::abs(J[e]));
-        const int ej = big > 0.0 ? std::ilogb(big) : 0, k = ej - D.ea;
-        const BitPow2 down(-ej);
         double Js[CD * CN], M[CD * CN];
-        for (int e = 0; e < d * n; ++e) Js[e] = down(J[e]);
+        const int ej = scale_to_unit(J, d * n, Js), k = ej - D.ea;
         // c^2 A^T A = J^T J (d = n) needs no R: A may then have m < n rows.
         const bool need_M = want_ellipsoid || full || (want_isotropy && d < n);
         if (need_M && D.R.rows() != n)
             fail(TENDON_E_RANK_DEFICIENT,
                  format("structure matrix A has %d rows, fewer than n = %d: its rank is below n",
                         int(D.R.rows()) == 0 ? D.m : int(D.R.rows()), n));
-        // M = J R^-1 by forward substitution on R^T M^T = J^T.
-        if (need_M)
-            for (int r = 0; r < d; ++r)
-                for (int i = 0; i < n; ++i) {
-                    double x = Js[r * n + i];
-                    for (int j = 0; j < i; ++j) x -= D.R(j, i) * M[r * n + j];
-                    M[r * n + i] = x * D.R_inv_diag[i];
-                }
+        if (need_M) unit_image_small(D, Js, d, n, M);
         EllipsoidMeasures out;
         if (want_ellipsoid || full) ellipsoid(M, k, st, out, full, d, n);
         if (want_isotropy) {
@@ -335,6 +361,45 @@ EllipsoidMeasures dispatch(const EllipsoidDesign &D, const CMap &J, const tendon
     return Kernel<Eigen::Dynamic, Eigen::Dynamic>::run(D, J, st, want_ellipsoid, want_isotropy, full);
 }
 
+// ellipsoid_measures of two 3 x 3 Jacobians (d = n = 3) side by side on
+// the lanes of a Pair, running Small<3, 3>::run's operations: false (nothing
+// written) where either leaves the closed forms or J^T J = 0, or the
+// ellipsoid lacks its R; ellipsoid_measures_pair then takes the single calls.
+bool square3_pair(const EllipsoidDesign &D, const double *const J[2], const tendon_settings &st,
+                  bool want_ellipsoid, bool want_isotropy, EllipsoidMeasures *out) {
+#if TENDON_HAVE_PAIR
+    if (want_ellipsoid && D.R.rows() != 3) return false;
+    double Js[2][9];
+    const int ej[2] = {scale_to_unit(J[0], 9, Js[0]), scale_to_unit(J[1], 9, Js[1])};
+    Pair P[9], radii[3], absdet, c, residual;
+    for (int e = 0; e < 9; ++e) P[e] = pair_of(Js[0][e], Js[1][e]);
+    if (want_ellipsoid) {
+        Pair M[9], T[9];  // T = M^T, the square factor of M^T for d = n
+        unit_image_small(D, P, 3, 3, M);
+        for (int r = 0; r < 3; ++r)
+            for (int col = 0; col < 3; ++col) T[r * 3 + col] = M[col * 3 + r];
+        if (!small_singular_values3(T, st.rank_tol, radii, absdet)) return false;
+    }
+    if (want_isotropy && !square_isotropy(D, P, 3, c, residual)) return false;
+    for (int l = 0; l < 2; ++l) {
+        EllipsoidMeasures &o = out[l];
+        o = EllipsoidMeasures{};
+        if (want_ellipsoid) {
+            const double r[3] = {radii[0][l], radii[1][l], radii[2][l]};
+            rank_volume_condition(3, r, true, absdet[l], ej[l] - D.ea, st.rank_tol, o);
+        }
+        if (want_isotropy) {
+            o.c = BitPow2(ej[l] - D.ea)(c[l]);
+            o.residual = residual[l];
+            o.isotropic = o.residual <= st.isotropy_tol;
+        }
+    }
+    return true;
+#else
+    return false;
+#endif
+}
+
 }  // namespace
 
 // A is scaled by a power of two (exact) to unit size before its QR and A^T A:
@@ -360,6 +425,16 @@ EllipsoidDesign ellipsoid_design(const CMap &A) {
 EllipsoidMeasures ellipsoid_measures(const EllipsoidDesign &D, const CMap &J, const tendon_settings &st,
                                      bool want_ellipsoid, bool want_isotropy) {
     return dispatch(D, J, st, want_ellipsoid, want_isotropy, nullptr);
+}
+
+void ellipsoid_measures_pair(const EllipsoidDesign &D, const CMap &J0, const CMap &J1,
+                             const tendon_settings &st, bool want_ellipsoid, bool want_isotropy,
+                             EllipsoidMeasures *out) {
+    const double *J[2] = {J0.data(), J1.data()};
+    if (J0.rows() == 3 && J0.cols() == 3 && square3_pair(D, J, st, want_ellipsoid, want_isotropy, out))
+        return;
+    out[0] = ellipsoid_measures(D, J0, st, want_ellipsoid, want_isotropy);
+    out[1] = ellipsoid_measures(D, J1, st, want_ellipsoid, want_isotropy);
 }
 
 // Unit tendon-speed norm ||A qd|| <= 1 is ||R qd|| <= 1 with A = Q R, so the

@@ -35,6 +35,12 @@ struct EllipsoidMeasures {
 // and isotropy's; no heap allocation for d <= 3, n <= 8.
 EllipsoidMeasures ellipsoid_measures(const EllipsoidDesign &D, const CMap &J, const tendon_settings &st,
                                      bool want_ellipsoid, bool want_isotropy);
+// ellipsoid_measures of two configurations' Jacobians (J0, J1, both d x n)
+// into out[0], out[1], the same bits as two calls; for d = n = 3 the two run
+// side by side on the lanes of a Pair (lanes.hpp).
+void ellipsoid_measures_pair(const EllipsoidDesign &D, const CMap &J0, const CMap &J1,
+                             const tendon_settings &st, bool want_ellipsoid, bool want_isotropy,
+                             EllipsoidMeasures *out);
 
 // A must have rank n (checked by the caller).
 EllipsoidResult velocity_ellipsoid(const CMap &A, const CMap &J, const tendon_settings &st);

@@ -14,6 +14,7 @@
 #include "ellipsoid.hpp"
 #include "force.hpp"
 #include "kinematics.hpp"
+#include "lanes.hpp"
 #include "polytope.hpp"
 #include "redundant.hpp"
 
@@ -88,6 +89,51 @@ inline double closed_form(int m, int n_rt, const double *A, const double *J, con
     return va;
 }
 
+// The common case of the closed form for n = 3 on either lane type of
+// lanes.hpp: |J| within 2^-200..2^200, an adjugate determinant clear of the
+// rounding level (invert_small's test), a 1-norm condition number below
+// 1 / rank_tol (square_jacobian_singular's), every row of A J^-1 of a squared
+// norm within 2^-900..2^900 and a finite v_a. False when any lane misses one:
+// square_va then decides that configuration by its general code, which covers
+// every case. Written once for both lane types, so that the map's two
+// configurations per Pair get the bits of the single call.
+template <class V>
+inline bool square_va3_common(int m, const double *A, const V *J, const double *lo, const double *hi,
+                              double rank_tol, V &va) {
+    V jmax = lane_abs(J[0]);
+    for (int e = 1; e < 9; ++e) jmax = lane_max(jmax, lane_abs(J[e]));
+    if (!all_lanes(jmax > 0x1p-200) || !all_lanes(jmax < 0x1p200)) return false;
+    const V c00 = J[4] * J[8] - J[5] * J[7], c01 = J[5] * J[6] - J[3] * J[8], c02 = J[3] * J[7] - J[4] * J[6];
+    const V det = J[0] * c00 + J[1] * c01 + J[2] * c02;
+    const V size = lane_abs(J[0]) * (lane_abs(J[4] * J[8]) + lane_abs(J[5] * J[7])) +
+                   lane_abs(J[1]) * (lane_abs(J[5] * J[6]) + lane_abs(J[3] * J[8])) +
+                   lane_abs(J[2]) * (lane_abs(J[3] * J[7]) + lane_abs(J[4] * J[6]));
+    if (!all_lanes(lane_abs(det) > 0x1p-30 * size)) return false;
+    const V r = 1.0 / det;
+    const V inv[9] = {c00 * r, (J[2] * J[7] - J[1] * J[8]) * r, (J[1] * J[5] - J[2] * J[4]) * r,
+                      c01 * r, (J[0] * J[8] - J[2] * J[6]) * r, (J[2] * J[3] - J[0] * J[5]) * r,
+                      c02 * r, (J[1] * J[6] - J[0] * J[7]) * r, (J[0] * J[4] - J[1] * J[3]) * r};
+    V nj = lane_abs(J[0]) + lane_abs(J[3]) + lane_abs(J[6]), ni = lane_abs(inv[0]) + lane_abs(inv[3]) + lane_abs(inv[6]);
+    for (int j = 1; j < 3; ++j) {
+        nj = lane_max(nj, lane_abs(J[j]) + lane_abs(J[3 + j]) + lane_abs(J[6 + j]));
+        ni = lane_max(ni, lane_abs(inv[j]) + lane_abs(inv[3 + j]) + lane_abs(inv[6 + j]));
+    }
+    if (!all_lanes(nj * ni * rank_tol < 1.0)) return false;
+    va = splat<V>(std::numeric_limits<double>::infinity());
+    for (int i = 0; i < m; ++i) {
+        const double *a = A + 3 * i;
+        const V x = a[0] * inv[0] + a[1] * inv[3] + a[2] * inv[6];
+        const V y = a[0] * inv[1] + a[1] * inv[4] + a[2] * inv[7];
+        const V z = a[0] * inv[2] + a[1] * inv[5] + a[2] * inv[8];
+        const V rr = x * x + y * y + z * z;
+        if (!all_lanes(rr > 0x1p-900) || !all_lanes(rr < 0x1p900)) return false;
+        va = lane_min(va, std::min(hi[i], -lo[i]) / lane_sqrt(rr));
+    }
+    if (!all_lanes(lane_abs(va) < std::numeric_limits<double>::infinity())) return false;
+    va = va + 0.0;  // -0 (a zero floor s_min_i = -0 s) reads as 0, as the polytope's radius does
+    return true;
+}
+
 template <int NN>
 double square_va(int m, int n, const double *A, const double *J, const double *lo,
                  const double *hi, double rank_tol, double *work, bool *flat) {
@@ -97,6 +143,13 @@ double square_va(int m, int n, const double *A, const double *J, const double *l
     double *inv = NN > 0 ? inv_local : work, *lu = work + n * n, *row = work + 2 * n * n,
            *Js = work + 2 * n * n + n;
     const int nn = NN > 0 ? NN : n;
+    if (NN == 3) {
+        double va;
+        if (square_va3_common(m, A, J, lo, hi, rank_tol, va)) {
+            if (flat) *flat = false;
+            return va;
+        }
+    }
     // J of extreme scale (|J| outside 2^-200..2^200) is inverted as J' = J / 2^eJ,
     // a power of two, so the adjugate's products neither overflow nor underflow.
     double jmax = 0.0;
@@ -140,6 +193,23 @@ double square_dexterous_velocity(int m, int n, const double *A, const double *J,
 
 namespace {
 
+// v_a of two configurations of a 3-joint square finger (J0, J1): the common
+// case side by side on the lanes of a Pair, any other one by the single call.
+void square_va3_pair(int m, const double *A, const double *J0, const double *J1, const double *lo,
+                     const double *hi, double rank_tol, double *work, double &va0, double &va1) {
+#if TENDON_HAVE_PAIR
+    Pair J[9], va;
+    for (int e = 0; e < 9; ++e) J[e] = pair_of(J0[e], J1[e]);
+    if (square_va3_common(m, A, J, lo, hi, rank_tol, va)) {
+        va0 = va[0];
+        va1 = va[1];
+        return;
+    }
+#endif
+    va0 = square_dexterous_velocity(m, 3, A, J0, lo, hi, rank_tol, work, nullptr);
+    va1 = square_dexterous_velocity(m, 3, A, J1, lo, hi, rank_tol, work, nullptr);
+}
+
 struct MapJob {
     const tendon_kinematics *kin;
     int m, n, d;
@@ -159,16 +229,43 @@ double redundant_map_va(const MapJob &job, const CMap &Am, const CMap &Jm, doubl
                                         nullptr);
 }
 
-// Configurations [begin, end) of the job; scratch allocated once, here.
+// The ellipsoid measures e of configuration k into the job's outputs.
+void store_ellipsoid(const MapJob &job, const EllipsoidMeasures &e, long k) {
+    if (job.volume) job.volume[k] = e.volume;
+    if (job.condition) job.condition[k] = e.condition;
+    if (job.residual) job.residual[k] = e.residual;
+}
+
+// Configurations [begin, end) of the job; scratch allocated once, here. A
+// 3-joint square finger takes its configurations two at a time (on the
+// lanes of a Pair: square_va3_pair, ellipsoid_measures_pair), the same values
+// as one at a time.
 void run_range(const MapJob &job, long begin, long end) {
     const int m = job.m, n = job.n, d = job.d;
-    std::vector<double> J(d * n), work(square_va_work_size(n));
+    std::vector<double> J(d * n), J2(d * n), work(square_va_work_size(n));
     std::vector<double> rwork(job.redundant ? redundant_work_size(*job.redundant) : 0);
     const CMap Am(job.A, m, n);
-    const CMap Jm(J.data(), d, n);
+    const CMap Jm(J.data(), d, n), Jm2(J2.data(), d, n);
+    const bool paired = d == 3 && n == 3;
+    const bool ellipsoid = job.volume || job.condition || job.residual;
     for (long k = begin; k < end; ++k) {
         const double *q = job.Q + k * n;
         evaluate_kinematics(*job.kin, q, nullptr, J.data());
+        if (paired && k + 1 < end) {
+            evaluate_kinematics(*job.kin, q + n, nullptr, J2.data());
+            if (job.v_a)
+                square_va3_pair(m, job.A, J.data(), J2.data(), job.lo->data(), job.hi->data(),
+                                job.st.rank_tol, work.data(), job.v_a[k], job.v_a[k + 1]);
+            if (ellipsoid) {
+                EllipsoidMeasures e[2];
+                ellipsoid_measures_pair(*job.ellipsoid, Jm, Jm2, job.st, job.volume || job.condition,
+                                        job.residual, e);
+                store_ellipsoid(job, e[0], k);
+                store_ellipsoid(job, e[1], k + 1);
+            }
+            ++k;
+            continue;
+        }
         if (job.v_a) {
             if (d == n)
                 job.v_a[k] = square_dexterous_velocity(m, n, job.A, J.data(), job.lo->data(),
@@ -177,13 +274,10 @@ void run_range(const MapJob &job, long begin, long end) {
             else
                 job.v_a[k] = redundant_map_va(job, Am, Jm, rwork.data());
         }
-        if (job.volume || job.condition || job.residual) {
-            const EllipsoidMeasures e =
-                ellipsoid_measures(*job.ellipsoid, Jm, job.st, job.volume || job.condition, job.residual);
-            if (job.volume) job.volume[k] = e.volume;
-            if (job.condition) job.condition[k] = e.condition;
-            if (job.residual) job.residual[k] = e.residual;
-        }
+        if (ellipsoid)
+            store_ellipsoid(job, ellipsoid_measures(*job.ellipsoid, Jm, job.st, job.volume || job.condition,
+                                                    job.residual),
+                            k);
     }
 }
 

@@ -5,6 +5,7 @@
 
 #include "polytope_buffers.hpp"
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,17 @@ struct PolyBuf : tendon_test::PolytopeBuffers {
         reserve(dim, cap_v, cap_f, cap_i);
     }
 };
+
+// k configurations of n joints uniform in [-3, 3] (seeded), configuration 0
+// straight (singular for the planar chains and finger3): the maps' test grid.
+inline std::vector<double> straight_then_uniform(int n, int k, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    std::vector<double> Q(size_t(k) * n);
+    for (double &x : Q) x = u(rng);
+    for (int j = 0; j < n; ++j) Q[j] = 0.0;
+    return Q;
+}
 
 #define EXPECT_STATUS(call, want, substr)                                        \
     do {                                                                         \

@@ -18,11 +18,7 @@ struct ForceCase {
 
 void expect_force_map_equals_calls(const ForceCase &c, int threads) {
     const int n = c.kin.n_joints, k = 301;
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-3.0, 3.0);
-    std::vector<double> Q(k * n);
-    for (double &x : Q) x = u(rng);
-    for (int j = 0; j < n; ++j) Q[j] = 0.0;  // configuration 0: straight (singular for planar)
+    const std::vector<double> Q = straight_then_uniform(n, k, 11);
     std::vector<double> fa(k, -1.0);
     tendon_error err{};
     ASSERT_EQ(tendon_force_map(&c.kin, c.m, c.A.data(), c.tmin.data(), c.tmax.data(), k, Q.data(),

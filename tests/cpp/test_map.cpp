@@ -4,6 +4,7 @@
 #include "paper.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 namespace {
@@ -14,25 +15,22 @@ struct Case {
     std::vector<double> A, smax;
 };
 
-void expect_map_equals_calls(const Case &c, int threads) {
-    const int n = c.kin.n_joints, k = 257;
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(-3.0, 3.0);
-    std::vector<double> Q(k * n);
-    for (double &x : Q) x = u(rng);
-    for (int j = 0; j < n; ++j) Q[j] = 0.0;  // configuration 0: straight (singular for planar)
+// The map over Q (k x n) against the per-configuration calls, bit for bit;
+// s_min null for symmetric limits.
+void expect_map_equals_calls_at(const Case &c, int threads, const std::vector<double> &Q,
+                                const double *smin = nullptr) {
+    const int n = c.kin.n_joints, k = int(Q.size()) / n;
     std::vector<double> va(k), vol(k), cond(k), res(k);
     tendon_error err{};
-    ASSERT_EQ(tendon_dexterity_map(&c.kin, c.m, c.A.data(), nullptr, c.smax.data(), k, Q.data(),
-                                   threads, nullptr, va.data(), vol.data(), cond.data(), res.data(),
-                                   &err),
+    ASSERT_EQ(tendon_dexterity_map(&c.kin, c.m, c.A.data(), smin, c.smax.data(), k, Q.data(), threads,
+                                   nullptr, va.data(), vol.data(), cond.data(), res.data(), &err),
               TENDON_OK)
         << err.message;
     std::vector<double> J(c.d * n);
     for (int i = 0; i < k; ++i) {
         ASSERT_EQ(tendon_jacobian(&c.kin, &Q[i * n], J.data(), nullptr), TENDON_OK);
         double v = -1;
-        ASSERT_EQ(tendon_dexterous_velocity(c.m, n, c.A.data(), c.d, J.data(), nullptr, c.smax.data(),
+        ASSERT_EQ(tendon_dexterous_velocity(c.m, n, c.A.data(), c.d, J.data(), smin, c.smax.data(),
                                             nullptr, &v, nullptr, nullptr),
                   TENDON_OK);
         tendon_ellipsoid_summary s{};
@@ -42,11 +40,16 @@ void expect_map_equals_calls(const Case &c, int threads) {
         tendon_isotropy_result iso{};
         ASSERT_EQ(tendon_isotropy(c.m, n, c.A.data(), c.d, J.data(), nullptr, &iso, nullptr), TENDON_OK);
         // Exact equality, not a tolerance: the same routines compute both.
-        EXPECT_EQ(va[i], v) << "configuration " << i;
+        // memcmp also tells 0 from -0.
+        EXPECT_EQ(std::memcmp(&va[i], &v, sizeof v), 0) << "configuration " << i << ": " << va[i] << " vs " << v;
         EXPECT_EQ(vol[i], s.volume) << "configuration " << i;
         EXPECT_EQ(cond[i], s.condition) << "configuration " << i;
         EXPECT_EQ(res[i], iso.residual) << "configuration " << i;
     }
+}
+
+void expect_map_equals_calls(const Case &c, int threads) {
+    expect_map_equals_calls_at(c, threads, straight_then_uniform(c.kin.n_joints, 257, 7));
 }
 
 Case example1() {
@@ -83,6 +86,35 @@ TEST(DexterityMap, EqualsPerConfigurationCallsFinger3) {
     expect_map_equals_calls(example2(), 1);
     expect_map_equals_calls(example2(), 2);
     expect_map_equals_calls(example2(), 0);
+}
+
+// A 3-joint square finger runs two configurations per pair of lanes. Where
+// one of the two leaves the common case (exactly or nearly singular, a zero
+// row of A, a zero floor) and the other does not, both must still equal the
+// single calls, at either position of the pair and with an odd count.
+TEST(DexterityMap, PairedConfigurationsEqualCallsWhereOneLeavesTheCommonCase) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    std::vector<double> Q;
+    for (int i = 0; i < 301; ++i) {
+        const double q0 = u(rng), q1 = u(rng), q2 = u(rng);
+        const int kind = (i * 7) % 11;  // both positions of a pair see every kind
+        if (kind == 1) Q.insert(Q.end(), {q0, 0.0, 0.0});        // straight: singular
+        else if (kind == 4) Q.insert(Q.end(), {q0, 0.0, 1e-9});  // 1e-9 from it
+        else if (kind == 7) Q.insert(Q.end(), {q0, q1, -q1});    // a fingertip on the wrist axis
+        else Q.insert(Q.end(), {q0, q1, q2});
+    }
+    const Case c = example2();
+    expect_map_equals_calls_at(c, 1, Q);
+    expect_map_equals_calls_at(c, 2, Q);
+    // A zero floor (-0 and +0) on one tendon, and an extra zero row of A.
+    const double zero_floors[2][4] = {{-2, -0.0, -2, -4}, {-2, 0.0, -2, -4}};
+    for (const auto &smin : zero_floors) expect_map_equals_calls_at(c, 1, Q, smin);
+    Case z = c;
+    z.m = 5;
+    z.A.insert(z.A.end(), {0.0, 0.0, 0.0});
+    z.smax.push_back(1.0);
+    expect_map_equals_calls_at(z, 1, Q);
 }
 
 TEST(DexterityMap, EqualsPerConfigurationCallsRedundantChains) {
