@@ -129,13 +129,18 @@ RedundantDesign redundant_design(const CMap &A, const Vec &lo, const Vec &hi, in
 namespace {
 
 // Largest and smallest of u . (X, Y, Z)[v] over the nv images (SoA, dim
-// coordinates), four accumulators for instruction-level parallelism.
+// coordinates), four accumulators for instruction-level parallelism. Stops
+// early once the partial hmax and -hmin are both >= bound: the candidate's
+// min(h(u), h(-u)) is then >= bound, so it cannot lower a minimum that is
+// already at bound, while one that can is never stopped (its partial values
+// stay below its full ones). The minimum is the same, bit for bit.
 template <int DIM>
-inline void support_pair(const double *X, int nv, const double *u, double &hmax, double &hmin) {
+inline void support_pair(const double *X, int nv, const double *u, double bound, double &hmax,
+                         double &hmin) {
     const double *Y = X + nv, *Z = X + 2 * nv;
     double mx[4] = {-kInf, -kInf, -kInf, -kInf}, mn[4] = {kInf, kInf, kInf, kInf};
     int v = 0;
-    for (; v + 4 <= nv; v += 4)
+    for (; v + 4 <= nv; v += 4) {
         for (int l = 0; l < 4; ++l) {
             double t = u[0] * X[v + l];
             if (DIM > 1) t += u[1] * Y[v + l];
@@ -143,6 +148,12 @@ inline void support_pair(const double *X, int nv, const double *u, double &hmax,
             mx[l] = t > mx[l] ? t : mx[l];
             mn[l] = t < mn[l] ? t : mn[l];
         }
+        if (v & 4) {  // every 8 images
+            hmax = std::max(std::max(mx[0], mx[1]), std::max(mx[2], mx[3]));
+            hmin = std::min(std::min(mn[0], mn[1]), std::min(mn[2], mn[3]));
+            if (hmax >= bound && -hmin >= bound) return;
+        }
+    }
     for (; v < nv; ++v) {
         double t = u[0] * X[v];
         if (DIM > 1) t += u[1] * Y[v];
@@ -154,42 +165,60 @@ inline void support_pair(const double *X, int nv, const double *u, double &hmax,
     hmin = std::min(std::min(mn[0], mn[1]), std::min(mn[2], mn[3]));
 }
 
-// min(h(u), h(-u)) folded into va for one candidate direction c (not unit).
+// Candidate directions are normalised a block at a time, apart from their
+// support loops: the square root and division of one then do not wait on
+// the (early-exit) branch of the loop before it.
+constexpr int kBlock = 32;
+
+// min(h(u), h(-u)) folded into va for the count candidate directions c (not
+// unit) of a block.
 template <int DIM>
-inline void fold_candidate(const double *X, int nv, const double *c, double &va) {
-    double s = 0.0;
-    for (int l = 0; l < DIM; ++l) s += c[l] * c[l];
-    if (!(s > 0.0) || !std::isfinite(s)) return;  // J e = 0 or J e1 || J e2: no normal
-    const double inv = 1.0 / std::sqrt(s);
-    double u[3] = {0.0, 0.0, 0.0};
-    for (int l = 0; l < DIM; ++l) u[l] = c[l] * inv;
-    double hmax, hmin;
-    support_pair<DIM>(X, nv, u, hmax, hmin);
-    va = std::min(va, std::min(hmax, -hmin));
+inline void fold_block(const double *X, int nv, const double (*c)[3], int count, double &va) {
+    double inv[kBlock];
+    bool normal[kBlock];
+    for (int i = 0; i < count; ++i) {
+        double s = 0.0;
+        for (int l = 0; l < DIM; ++l) s += c[i][l] * c[i][l];
+        normal[i] = s > 0.0 && std::isfinite(s);  // else J e = 0 or J e1 || J e2: no normal
+        inv[i] = 1.0 / std::sqrt(s);
+    }
+    for (int i = 0; i < count; ++i) {
+        if (!normal[i]) continue;
+        double u[3] = {0.0, 0.0, 0.0};
+        for (int l = 0; l < DIM; ++l) u[l] = c[i][l] * inv[i];
+        double hmax, hmin;
+        support_pair<DIM>(X, nv, u, va, hmax, hmin);
+        va = std::min(va, std::min(hmax, -hmin));
+    }
 }
 
 // The minimum support value over the candidates, for J' (scaled) whose
 // vertex images are X (SoA) and edge images W (ne x d).
 template <int DIM>
 double candidate_minimum(const RedundantDesign &D, const double *X, const double *W) {
-    double va = kInf;
-    if (DIM == 1) {
-        const double one[1] = {1.0};
-        fold_candidate<1>(X, D.nv, one, va);
-    } else if (DIM == 2) {
-        for (int e = 0; e < D.ne; ++e) {
-            const double c[2] = {-W[2 * e + 1], W[2 * e]};
-            fold_candidate<2>(X, D.nv, c, va);
+    double va = kInf, c[kBlock][3] = {};
+    int count = 0;
+    auto add = [&](double x, double y, double z) {
+        c[count][0] = x;
+        c[count][1] = y;
+        c[count][2] = z;
+        if (++count == kBlock) {
+            fold_block<DIM>(X, D.nv, c, count, va);
+            count = 0;
         }
+    };
+    if (DIM == 1) {
+        add(1.0, 0.0, 0.0);
+    } else if (DIM == 2) {
+        for (int e = 0; e < D.ne; ++e) add(-W[2 * e + 1], W[2 * e], 0.0);
     } else {
         for (int a = 0; a < D.ne; ++a)
             for (int b = a + 1; b < D.ne; ++b) {
                 const double *p = W + 3 * a, *q = W + 3 * b;
-                const double c[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2],
-                                     p[0] * q[1] - p[1] * q[0]};
-                fold_candidate<3>(X, D.nv, c, va);
+                add(p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]);
             }
     }
+    fold_block<DIM>(X, D.nv, c, count, va);
     return va;
 }
 
