@@ -116,7 +116,7 @@ Vec singular_values(const Eigen::Ref<const Mat> &M) {
 
 int pow2_exponent(const Eigen::Ref<const RowMat> &M) {
     const double big = M.size() ? M.cwiseAbs().maxCoeff() : 0.0;
-    return big > 0.0 ? std::ilogb(big) : 0;
+    return big > 0.0 ? exponent_of(big) : 0;
 }
 
 Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e) {

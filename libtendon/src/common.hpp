@@ -6,6 +6,8 @@
 
 #include "tendon/tendon.h"
 
+#include "dense.hpp"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -53,14 +55,9 @@ tendon_settings settings_or_default(const tendon_settings *s);
 Vec singular_values(const Eigen::Ref<const Mat> &M);
 
 // v -> v 2^e, rounding exactly as std::ldexp(v, e): one multiplication when
-// 2^e is a normal double (ldexp is a libm call per entry), ldexp otherwise.
-struct Pow2 {
-    int e;
-    bool normal;
-    double f;
-    explicit Pow2(int e_) : e(e_), normal(e_ >= -1022 && e_ <= 1022), f(normal ? std::ldexp(1.0, e_) : 0.0) {}
-    double operator()(double v) const { return normal ? v * f : std::ldexp(v, e); }
-};
+// 2^e is a normal double (ldexp is a libm call per entry), ldexp otherwise
+// (dense.hpp's BitPow2).
+using Pow2 = BitPow2;
 
 // ilogb of M's largest |entry| (0 for an empty or zero M): dividing by 2^e
 // is exact and brings M to unit size, so products of its entries neither

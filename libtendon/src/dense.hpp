@@ -202,9 +202,18 @@ inline bool invert_small(int n, const double *J, double *inv, double *lu, bool *
     return invert_gauss_jordan(n, J, inv, lu);
 }
 
-// Multiplication by 2^e, as common.hpp's Pow2 (the same correctly rounded
-// result as ldexp), with the factor built from its bits: no libm call per
-// configuration in the maps' kernels.
+// std::ilogb(x), read from the bits for normal x (the maps' kernels call it
+// per configuration; libm's is a call that does not inline).
+inline int exponent_of(double x) {
+    unsigned long long bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const int field = int((bits >> 52) & 0x7ff);
+    return field > 0 && field < 0x7ff ? field - 1023 : std::ilogb(x);
+}
+
+// Multiplication by 2^e (the same correctly rounded result as ldexp), with
+// the factor built from its bits: no libm call per configuration in the
+// maps' kernels. common.hpp calls it Pow2.
 struct BitPow2 {
     int e;
     bool normal;
@@ -217,6 +226,17 @@ struct BitPow2 {
     }
     double operator()(double v) const { return normal ? v * f : std::ldexp(v, e); }
 };
+
+// The exponent ej of J's largest |entry| (0 for J = 0, as pow2_exponent),
+// and Js = J / 2^ej (count entries, exact: largest entry in [1, 2)).
+inline int scale_to_unit(const double *J, int count, double *Js) {
+    double big = 0.0;
+    for (int e = 0; e < count; ++e) big = std::max(big, std::abs(J[e]));
+    const int ej = big > 0.0 ? exponent_of(big) : 0;
+    const BitPow2 down(-ej);
+    for (int e = 0; e < count; ++e) Js[e] = down(J[e]);
+    return ej;
+}
 
 // Larger eigenvalue of the symmetric positive semi-definite [[a, b], [b, c]]
 // (LAPACK dlae2): a + c >= 0 and the root term are added, never subtracted,

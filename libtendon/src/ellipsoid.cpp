@@ -52,17 +52,6 @@ void fixed_svd(const SmallSq &T, double *sv, SmallSq &V) {
     V = svd.matrixV();
 }
 
-// J (count entries) scaled by 2^-ej into Js, exactly, so that its largest
-// entry is in [1, 2); returns ej (0 for J = 0).
-int scale_to_unit(const double *J, int count, double *Js) {
-    double big = 0.0;
-    for (int e = 0; e < count; ++e) big = std::max(big, std::abs(J[e]));
-    const int ej = big > 0.0 ? std::ilogb(big) : 0;
-    const BitPow2 down(-ej);
-    for (int e = 0; e < count; ++e) Js[e] = down(J[e]);
-    return ej;
-}
-
 // M = Js R^-1 (d x n, row-major) by forward substitution on R^T M^T = Js^T;
 // on either lane type of lanes.hpp.
 template <class V>

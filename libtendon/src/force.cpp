@@ -596,35 +596,52 @@ struct OriginInfo {
     bool empty = false; // a zero row with b_k < 0: J^T f never meets Z
 };
 
+// g[k] = |Js N_k^T| for every row k of Z (Js d x n, row-major); returns the
+// largest. Rows come in pairs (nu, -nu) and negation is exact, so the pair's
+// second row has the first's value, bit for bit: computed once (maps). NN > 0
+// fixes n at compile time (unrolled loops for the common fingers).
+template <int NN>
+double row_image_norms(const ZonoH &Z, const double *Js, int d, int n_rt, double *g) {
+    const int n = NN > 0 ? NN : n_rt;
+    double gmax = 0.0;
+    for (int k = 0; k < Z.rows(); k += 2) {
+        const double *nu = Z.N.data() + size_t(k) * n;
+        double sum = 0.0;
+        for (int r = 0; r < d; ++r) {
+            double x = 0.0;
+            for (int c = 0; c < n; ++c) x += Js[r * n + c] * nu[c];
+            sum += x * x;
+        }
+        g[k] = g[k + 1] = std::sqrt(sum);
+        gmax = std::max(gmax, g[k]);
+    }
+    return gmax;
+}
+
 // g: scratch of Z.rows() doubles (the caller's, so maps allocate nothing).
 OriginInfo origin_info(const ZonoH &Z, const CMap &J, const tendon_settings &st, double *g) {
     OriginInfo o;
     const double rank_tol = st.rank_tol, tol = st.vertex_tol * Z.scale;
     // |J N_k^T| on J scaled by a power of two (exact): the squares of a J of
     // 1e-200 underflowed to 0 and every row looked constraint-free (f_a inf).
-    const double jmax = J.size() ? J.cwiseAbs().maxCoeff() : 0.0;
-    const Pow2 down(jmax > 0.0 ? -std::ilogb(jmax) : 0), up(jmax > 0.0 ? std::ilogb(jmax) : 0);
-    // Rows come in pairs (nu, -nu) and negation is exact, so |J N_k^T| of the
-    // pair's second row is the first's, bit for bit: computed once (maps).
-    double gmax = 0.0;
-    for (int k = 0; k < Z.rows(); k += 2) {
-        double sum = 0.0;
-        for (int r = 0; r < J.rows(); ++r) {
-            double x = 0.0;
-            for (int c = 0; c < J.cols(); ++c) x += down(J(r, c)) * Z.N(k, c);
-            sum += x * x;
-        }
-        g[k] = g[k + 1] = std::sqrt(sum);
-        gmax = std::max(gmax, g[k]);
-    }
+    const int d = int(J.rows()), n = int(J.cols());
+    double Js[kMaxJoints * kMaxJoints];  // d <= n <= kMaxJoints
+    const Pow2 up(scale_to_unit(J.data(), d * n, Js));
+    const double gmax = n == 3   ? row_image_norms<3>(Z, Js, d, n, g)
+                        : n == 4 ? row_image_norms<4>(Z, Js, d, n, g)
+                                 : row_image_norms<0>(Z, Js, d, n, g);
     double bmin = kInf;
-    for (int k = 0; k < Z.rows(); ++k) {
+    for (int k = 0; k < Z.rows(); k += 2) {
+        const double b0 = Z.b[k], b1 = Z.b[k + 1];
         if (!(g[k] > rank_tol * gmax)) {
-            if (Z.b[k] < -tol) o.empty = true;
+            if (b0 < -tol || b1 < -tol) o.empty = true;
             continue;
         }
-        bmin = std::min(bmin, Z.b[k]);
-        o.f_a = std::min(o.f_a, Z.b[k] / up(g[k]));
+        const double b = std::min(b0, b1);
+        bmin = std::min(bmin, b);
+        // Rounded division by the pair's common g > 0 is monotone in the
+        // offset: the smaller offset's quotient is the smaller, bit for bit.
+        o.f_a = std::min(o.f_a, b / up(g[k]));
     }
     if (o.empty || bmin < -tol) {
         o.origin = TENDON_ORIGIN_EXTERIOR;
@@ -892,11 +909,9 @@ int force_design_work_size(const ForceDesign &D, int d, int n) { return d * n + 
 double dexterous_force_at(const ForceDesign &D, const CMap &J, const tendon_settings &st,
                           double *work, int *origin) {
     const int d = int(J.rows()), n = int(J.cols());
-    const int ej = pow2_exponent(J);
-    require_force_exponent(D.ea + D.et - ej);
-    const Pow2 down(-ej);
     double *Js = work;
-    for (int e = 0; e < d * n; ++e) Js[e] = down(J.data()[e]);
+    const int ej = scale_to_unit(J.data(), d * n, Js);
+    require_force_exponent(D.ea + D.et - ej);
     const OriginInfo o = origin_info(D.Z, CMap(Js, d, n), st, work + d * n);
     if (origin) *origin = o.origin;
     return force_measure_in_units(o.f_a, Pow2(D.ea + D.et - ej));

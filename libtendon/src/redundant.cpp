@@ -255,7 +255,7 @@ bool redundant_fast_va(const RedundantDesign &D, const double *J, const tendon_s
     for (int e = 0; e < d * n; ++e) jmax = std::max(jmax, std::abs(J[e]));
     if (!(jmax > 0.0) || !std::isfinite(jmax)) return false;
     // J' = J / 2^eJ with its largest entry in [1, 2): exact, and v_a scales with J.
-    const int eJ = std::ilogb(jmax);
+    const int eJ = exponent_of(jmax);
     double *Js = work, *X = work + d * n, *W = X + d * D.nv;
     const Pow2 down(-eJ);
     for (int e = 0; e < d * n; ++e) Js[e] = down(J[e]);
