@@ -7,7 +7,9 @@
 // Exactness: every per-configuration quantity is computed by the very routine
 // behind the per-configuration C call (square_dexterous_velocity below is the
 // square-J path of tendon_dexterous_velocity; velocity_ellipsoid and isotropy
-// are those of ellipsoid.cpp), so a map equals those calls bit for bit.
+// are those of ellipsoid.cpp), so a map equals those calls bit for bit. A
+// 3-joint square finger runs two configurations at a time on the lanes of a
+// Pair (lanes.hpp) through the same templates the single calls run on double.
 #include "workspace.hpp"
 
 #include "dense.hpp"
