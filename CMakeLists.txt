@@ -8,6 +8,7 @@ option(TENDON_BUILD_TESTS "Build the GoogleTest suite and the C example" OFF)
 option(TENDON_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 option(TENDON_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(TENDON_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(TENDON_SCALAR_LANES "Maps one configuration at a time, as on a target without SSE2 (make test-asan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -57,6 +58,10 @@ set_target_properties(tendon PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_
 target_compile_options(tendon PRIVATE -fno-math-errno)
 if(NOT SKBUILD)
   set_target_properties(tendon PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+
+if(TENDON_SCALAR_LANES)
+  target_compile_definitions(tendon PRIVATE TENDON_SCALAR_LANES)
 endif()
 
 if(TENDON_SANITIZE)

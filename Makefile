@@ -69,11 +69,14 @@ bench-design: setup
 	@$(PY) tests/bench/bench_design.py
 
 # --- Hardening -------------------------------------------------------------
-# The C/C++ suite under ASan + UBSan (GCC, TENDON_SANITIZE=ON, own build tree).
+# The C/C++ suite under ASan + UBSan (GCC, TENDON_SANITIZE=ON, own build tree),
+# with the maps one configuration at a time (TENDON_SCALAR_LANES, as on a
+# target without SSE2); test-valgrind runs the Release build with the pairs.
 ASAN_BUILD ?= build-asan
 test-asan: setup
 	@[ -f $(ASAN_BUILD)/build.ninja ] || cmake -S . -B $(ASAN_BUILD) -G Ninja \
-	  -DCMAKE_BUILD_TYPE=Debug -DTENDON_SANITIZE=ON -DTENDON_BUILD_TESTS=ON -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
+	  -DCMAKE_BUILD_TYPE=Debug -DTENDON_SANITIZE=ON -DTENDON_SCALAR_LANES=ON -DTENDON_BUILD_TESTS=ON \
+	  -DTENDON_BUILD_BENCHMARKS=OFF >/dev/null
 	@cmake --build $(ASAN_BUILD) -j2 --target tendon_tests >/dev/null
 	@ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

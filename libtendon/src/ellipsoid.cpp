@@ -354,9 +354,9 @@ EllipsoidMeasures dispatch(const EllipsoidDesign &D, const CMap &J, const tendon
 // the lanes of a Pair, running Small<3, 3>::run's operations: false (nothing
 // written) where either leaves the closed forms or J^T J = 0, or the
 // ellipsoid lacks its R; ellipsoid_measures_pair then takes the single calls.
+#if TENDON_HAVE_PAIR
 bool square3_pair(const EllipsoidDesign &D, const double *const J[2], const tendon_settings &st,
                   bool want_ellipsoid, bool want_isotropy, EllipsoidMeasures *out) {
-#if TENDON_HAVE_PAIR
     if (want_ellipsoid && D.R.rows() != 3) return false;
     double Js[2][9];
     const int ej[2] = {scale_to_unit(J[0], 9, Js[0]), scale_to_unit(J[1], 9, Js[1])};
@@ -384,10 +384,8 @@ bool square3_pair(const EllipsoidDesign &D, const double *const J[2], const tend
         }
     }
     return true;
-#else
-    return false;
-#endif
 }
+#endif
 
 }  // namespace
 
@@ -419,9 +417,11 @@ EllipsoidMeasures ellipsoid_measures(const EllipsoidDesign &D, const CMap &J, co
 void ellipsoid_measures_pair(const EllipsoidDesign &D, const CMap &J0, const CMap &J1,
                              const tendon_settings &st, bool want_ellipsoid, bool want_isotropy,
                              EllipsoidMeasures *out) {
+#if TENDON_HAVE_PAIR
     const double *J[2] = {J0.data(), J1.data()};
     if (J0.rows() == 3 && J0.cols() == 3 && square3_pair(D, J, st, want_ellipsoid, want_isotropy, out))
         return;
+#endif
     out[0] = ellipsoid_measures(D, J0, st, want_ellipsoid, want_isotropy);
     out[1] = ellipsoid_measures(D, J1, st, want_ellipsoid, want_isotropy);
 }

@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__SSE2__)
+// TENDON_SCALAR_LANES (a CMake option) builds without Pair, as for a target
+// without SSE2, so that the tests can run that configuration too.
+#if defined(__SSE2__) && !defined(TENDON_SCALAR_LANES)
 #include <emmintrin.h>
 #define TENDON_HAVE_PAIR 1
 #else
