@@ -44,6 +44,12 @@ void rank_volume_condition(int d, const double *radii, bool closed, double absde
 // Jacobi SVD of the square T: singular values (descending) and right
 // singular vectors; fixed-size (unrolled) for d = 2 and 3.
 using SmallSq = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;  // no heap
+// GCC 12 takes the fixed-size JacobiSVD's singular values for maybe
+// uninitialised when this is inlined; its constructor computes all of them.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <int D>
 void fixed_svd(const SmallSq &T, double *sv, SmallSq &V) {
     const Eigen::Matrix<double, D, D> Tf = T;
@@ -51,6 +57,9 @@ void fixed_svd(const SmallSq &T, double *sv, SmallSq &V) {
     for (int i = 0; i < D; ++i) sv[i] = svd.singularValues()[i];
     V = svd.matrixV();
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 // M = Js R^-1 (d x n, row-major) by forward substitution on R^T M^T = Js^T;
 // on either lane type of lanes.hpp.
@@ -360,7 +369,8 @@ bool square3_pair(const EllipsoidDesign &D, const double *const J[2], const tend
     if (want_ellipsoid && D.R.rows() != 3) return false;
     double Js[2][9];
     const int ej[2] = {scale_to_unit(J[0], 9, Js[0]), scale_to_unit(J[1], 9, Js[1])};
-    Pair P[9], radii[3], absdet, c, residual;
+    const Pair zero = splat<Pair>(0.0);
+    Pair P[9], radii[3] = {zero, zero, zero}, absdet = zero, c = zero, residual = zero;
     for (int e = 0; e < 9; ++e) P[e] = pair_of(Js[0][e], Js[1][e]);
     if (want_ellipsoid) {
         Pair M[9], T[9];  // T = M^T, the square factor of M^T for d = n
