@@ -54,11 +54,6 @@ tendon_settings settings_or_default(const tendon_settings *s);
 // polytope).
 Vec singular_values(const Eigen::Ref<const Mat> &M);
 
-// v -> v 2^e, rounding exactly as std::ldexp(v, e): one multiplication when
-// 2^e is a normal double (ldexp is a libm call per entry), ldexp otherwise
-// (dense.hpp's BitPow2).
-using Pow2 = BitPow2;
-
 // ilogb of M's largest |entry| (0 for an empty or zero M): dividing by 2^e
 // is exact and brings M to unit size, so products of its entries neither
 // overflow nor underflow.

@@ -211,14 +211,14 @@ inline int exponent_of(double x) {
     return field > 0 && field < 0x7ff ? field - 1023 : std::ilogb(x);
 }
 
-// Multiplication by 2^e (the same correctly rounded result as ldexp), with
-// the factor built from its bits: no libm call per configuration in the
-// maps' kernels. common.hpp calls it Pow2.
-struct BitPow2 {
+// v -> v 2^e, rounding exactly as std::ldexp(v, e): one multiplication when
+// 2^e is a normal double, with the factor built from its bits (ldexp is a
+// libm call per entry), ldexp otherwise.
+struct Pow2 {
     int e;
     bool normal;
     double f;
-    explicit BitPow2(int e_) : e(e_), normal(e_ >= -1022 && e_ <= 1022), f(0.0) {
+    explicit Pow2(int e_) : e(e_), normal(e_ >= -1022 && e_ <= 1022), f(0.0) {
         if (normal) {
             const unsigned long long bits = static_cast<unsigned long long>(e_ + 1023) << 52;
             std::memcpy(&f, &bits, sizeof f);
@@ -233,7 +233,7 @@ inline int scale_to_unit(const double *J, int count, double *Js) {
     double big = 0.0;
     for (int e = 0; e < count; ++e) big = std::max(big, std::abs(J[e]));
     const int ej = big > 0.0 ? exponent_of(big) : 0;
-    const BitPow2 down(-ej);
+    const Pow2 down(-ej);
     for (int e = 0; e < count; ++e) Js[e] = down(J[e]);
     return ej;
 }

@@ -37,7 +37,7 @@ void rank_volume_condition(int d, const double *radii, bool closed, double absde
     }
     double prod = 1.0;
     for (int i = 0; i < d; ++i) prod *= radii[i];
-    out.volume = BitPow2(d * k)(unit_ball_volume(d) * (closed ? absdet : prod));
+    out.volume = Pow2(d * k)(unit_ball_volume(d) * (closed ? absdet : prod));
     out.condition = radii[0] / radii[d - 1];
 }
 
@@ -152,7 +152,7 @@ struct Small {
 
     static void fill_full(const double *M, int d, int n, int k, const double *radii, const SmallSq &V,
                           const EllipsoidMeasures &out, EllipsoidResult &full) {
-        const BitPow2 up(k), up2(2 * k);
+        const Pow2 up(k), up2(2 * k);
         full.radii.resize(d);
         for (int i = 0; i < d; ++i) full.radii[i] = up(radii[i]);
         full.axes = V;
@@ -220,7 +220,7 @@ struct Small {
         if (want_ellipsoid || full) ellipsoid(M, k, st, out, full, d, n);
         if (want_isotropy) {
             isotropy(D, Js, M, d, n, out);
-            out.c = BitPow2(ej - D.ea)(out.c);
+            out.c = Pow2(ej - D.ea)(out.c);
             out.isotropic = out.residual <= st.isotropy_tol;
         }
         return out;
@@ -388,7 +388,7 @@ bool square3_pair(const EllipsoidDesign &D, const double *const J[2], const tend
             rank_volume_condition(3, r, true, absdet[l], ej[l] - D.ea, st.rank_tol, o);
         }
         if (want_isotropy) {
-            o.c = BitPow2(ej[l] - D.ea)(c[l]);
+            o.c = Pow2(ej[l] - D.ea)(c[l]);
             o.residual = residual[l];
             o.isotropic = o.residual <= st.isotropy_tol;
         }
