@@ -101,7 +101,7 @@ TEST(DexterityMap, PairedConfigurationsEqualCallsWhereOneLeavesTheCommonCase) {
         const int kind = (i * 7) % 11;  // both positions of a pair see every kind
         if (kind == 1) Q.insert(Q.end(), {q0, 0.0, 0.0});        // straight: singular
         else if (kind == 4) Q.insert(Q.end(), {q0, 0.0, 1e-9});  // 1e-9 from it
-        else if (kind == 7) Q.insert(Q.end(), {q0, q1, -q1});    // a fingertip on the wrist axis
+        else if (kind == 7) Q.insert(Q.end(), {q0, q1, -q1});    // q1 + q2 = 0: exact (signed) zeros in J
         else Q.insert(Q.end(), {q0, q1, q2});
     }
     const Case c = example2();
