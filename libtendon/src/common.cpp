@@ -133,14 +133,17 @@ int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {
     return r;
 }
 
+int structure_rank(const CMap &A, double rank_tol) {
+    // Singular values relative to the largest: a rank-revealing QR can pass a
+    // cond 2e13 A that the SVD calls rank-deficient at rank_tol 1e-13, and
+    // the polytope then finds no basis well enough conditioned for a vertex.
+    // Scaled by a power of two (exact) first: entries of 1e300 overflow the
+    // Householder norms and 1e-300 underflow them.
+    return numerical_rank(scaled_by_power_of_two(A, pow2_exponent(A)), rank_tol);
+}
+
 void require_rank(const CMap &A, double rank_tol) {
-    // The same rank as structure_report's (singular values relative to the
-    // largest): a rank-revealing QR can pass a cond 2e13 A that the SVD calls
-    // rank-deficient at rank_tol 1e-13, and the polytope then finds no basis
-    // well enough conditioned for a vertex. Scaled by a power of two (exact)
-    // first: entries of 1e300 overflow the Householder norms and 1e-300
-    // underflow them.
-    const int r = numerical_rank(scaled_by_power_of_two(A, pow2_exponent(A)), rank_tol);
+    const int r = structure_rank(A, rank_tol);
     if (r < A.cols())
         fail(TENDON_E_RANK_DEFICIENT,
              format("structure matrix A (%dx%d) has rank %d < n = %d: some joint motions leave every "

@@ -44,6 +44,9 @@ void require_finite(const double *x, int count, const char *name, int cols = 0);
 void require_task_dim(int d, int n);
 // Checks limits and returns (lo, hi) with lo = -hi when s_min is NULL.
 void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &hi);
+// The rank of a structure matrix: the one rule of structure_report and of
+// every entry point that needs rank(A) = n (require_rank).
+int structure_rank(const CMap &A, double rank_tol);
 void require_rank(const CMap &A, double rank_tol);
 
 tendon_settings settings_or_default(const tendon_settings *s);

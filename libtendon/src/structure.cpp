@@ -19,7 +19,12 @@ namespace tendon {
 TensionResult positive_tension(const CMap &A, const tendon_settings &st) {
     const int m = int(A.rows());
     TensionResult res;
-    Eigen::JacobiSVD<Mat> svd(Mat(A), Eigen::ComputeFullU);
+    // On A scaled by a power of two to unit size: the singular values of an A
+    // near the double range overflow to inf (JacobiSVD scales them back), the
+    // rank test then passes nothing and the whole space looks like the null
+    // space. JacobiSVD divides by max|A| itself, so for an A in range the
+    // scaling changes no bit of U.
+    Eigen::JacobiSVD<Mat> svd(scaled_by_power_of_two(A, pow2_exponent(A)), Eigen::ComputeFullU);
     const Vec &sv = svd.singularValues();
     int r = 0;
     if (sv.size() && sv[0] > 0.0)
@@ -107,7 +112,7 @@ StructureAnalysis analyze_structure(const CMap &A, const tendon_settings &st) {
                format("m = %d tendons cannot fully control n = %d joints: open-end routing needs at "
                       "least n+1 = %d",
                       m, n, n + 1));
-    out.rank = numerical_rank(A, st.rank_tol);
+    out.rank = structure_rank(A, st.rank_tol);
     if (out.rank < n)
         reason(TENDON_REASON_RANK_DEFICIENT,
                format("rank(A) = %d < n = %d: tensions cannot produce every joint torque", out.rank, n));

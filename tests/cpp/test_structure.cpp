@@ -101,3 +101,37 @@ TEST(Coordination, SingularChoiceIsAnError) {
 }
 
 }  // namespace
+
+// Rank and tension vector do not depend on the scale of A: Example 2's A
+// times 2^1000 and 2^-1060 (entries near the ends of the double range) keeps
+// rank 3 and the null vector (1, 1, 1, 1), as the unscaled A does.
+TEST(Structure, VerdictIsScaleFreeToTheEndsOfTheDoubleRange) {
+    for (int e : {1000, -1060}) {
+        std::vector<double> A = paper::A_k, t;
+        for (double &a : A) a = std::ldexp(a, e);
+        auto r = analyze(A, 4, 3, &t);
+        EXPECT_EQ(r.rank, 3) << "scale 2^" << e;
+        EXPECT_TRUE(r.controllable) << "scale 2^" << e;
+        for (double ti : t) EXPECT_NEAR(ti, 1.0, 1e-12) << "scale 2^" << e;
+    }
+}
+
+// Three rows with -1.37e308 in column 1 (corpus/structure/regress_tension_of_A_near_double_range):
+// the singular values of the unscaled A overflow to inf, every one then fell
+// below rank_tol times inf, and the whole space passed as A's left null space
+// with t = (1, ..., 1), whose A^T t is -inf. Column 1 dominates every other
+// entry by 1e306: rank 1, and no strictly positive t can cancel it (t3 + t7 +
+// t8 would have to be 0).
+TEST(Structure, NoTensionVectorWhenOneColumnDominatesNearTheDoubleRange) {
+    const double big = -1.3676467248311552e+308;
+    const std::vector<double> A = {-16, -16, -16, -16, -16,     10.625, -16, -15.875, -16, -16,
+                                   15, big, -32, -16, -8.125,   -0.6123724356957998, 10.5, -1.75, -16, 5.25,
+                                   -32, -16, -8.125, -15, 0,    10.625, -16, -15.875, -16, -16,
+                                   15, big, -32, -16, -8.125,   25.625, big, -47.875, -32, -24.125};
+    std::vector<double> t;
+    auto r = analyze(A, 8, 5, &t);
+    EXPECT_EQ(r.rank, 1);
+    EXPECT_FALSE(r.has_tension_vector);
+    EXPECT_FALSE(r.controllable);
+    for (double ti : t) EXPECT_EQ(ti, 0.0);
+}

@@ -42,14 +42,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 // A^T t = 0 up to the numerical rank: singular values below
                 // rank_tol * sigma_max count as 0, so the residual is bounded
                 // by rank_tol * max|A| * sum(t) (times the sizes), not entry-wise.
+                // Summed on A / 2^ilogb(max|A|) (exact): the condition is
+                // scale-free, and the plain sum of an A near the double range
+                // overflows whatever t is.
                 double amax = 0.0, tsum = 0.0;
                 for (int i = 0; i < m * n; ++i) amax = std::max(amax, std::abs(A[i]));
+                const int ea = amax > 0.0 ? std::ilogb(amax) : 0;
                 for (int i = 0; i < m; ++i) tsum += std::abs(t[i]);
-                const double bound = 1e3 * st.rank_tol * amax * tsum * m * n + 1e-300;
+                const double bound = 1e3 * st.rank_tol * std::ldexp(amax, -ea) * tsum * m * n + 1e-300;
                 for (int j = 0; j < n; ++j) {
                     double s = 0.0;
-                    for (int i = 0; i < m; ++i) s += A[static_cast<size_t>(i) * n + j] * t[i];
-                    FUZZ_CHECK(std::abs(s) <= bound, "(A^T t)[%d] = %g (bound %g)", j, s, bound);
+                    for (int i = 0; i < m; ++i) s += std::ldexp(A[static_cast<size_t>(i) * n + j], -ea) * t[i];
+                    FUZZ_CHECK(std::abs(s) <= bound, "(A^T t)[%d] = %g (bound %g, A scaled by 2^%d)", j, s,
+                               bound, -ea);
                 }
             } else {
                 for (int i = 0; i < m; ++i) FUZZ_CHECK(t[i] == 0.0, "tension[%d] = %g without vector", i, t[i]);
