@@ -88,6 +88,15 @@ else()
   # gives the imported target tendon::tendon, pkg-config gives tendon.pc.
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
+  # A directory of tendon.pc: ${prefix}/DIR for a relative DIR (the usual
+  # case), DIR itself when the caller gave an absolute one.
+  function(tendon_pc_dir out dir)
+    if(IS_ABSOLUTE "${dir}")
+      set(${out} "${dir}" PARENT_SCOPE)
+    else()
+      set(${out} "\${prefix}/${dir}" PARENT_SCOPE)
+    endif()
+  endfunction()
   set(_tendon_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/tendon)
   install(TARGETS tendon EXPORT tendonTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY libtendon/include/tendon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -99,6 +108,11 @@ else()
     COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tendonConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/tendonConfigVersion.cmake DESTINATION ${_tendon_cmake_dir})
+  # tendon.pc finds its prefix from its own place (${pcfiledir}): the install
+  # prefix is only known at `cmake --install --prefix` time.
+  tendon_pc_dir(TENDON_PC_LIBDIR ${CMAKE_INSTALL_LIBDIR})
+  tendon_pc_dir(TENDON_PC_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR})
+  file(RELATIVE_PATH TENDON_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
   configure_file(libtendon/cmake/tendon.pc.in ${CMAKE_CURRENT_BINARY_DIR}/tendon.pc @ONLY)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tendon.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()

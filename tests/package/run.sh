@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# The C library as a package: a plain build (no tests, no benchmarks) installed
-# into a fresh prefix, then a separate project built against it twice, with
-# find_package(tendon CONFIG) and with pkg-config, and both programs run.
+# The C library as a package, installed as a user would: a plain build (no
+# tests, no benchmarks) configured with the default prefix, then
+# `cmake --install --prefix DIR` into a fresh directory; a separate project
+# built against it with find_package(tendon CONFIG) and with pkg-config, and
+# both programs run. The prefix is then moved, and the pkg-config consumer
+# built again from the moved copy: the installed files must not name the
+# prefix they were installed into.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 work=$(mktemp -d)
@@ -10,12 +14,12 @@ prefix=$work/prefix
 expected="12 vertices, 8 facets, v_a = 7.698004, v_max = 16.329932"
 
 echo "package: plain build and install into a fresh prefix"
-cmake -S . -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" >/dev/null
+cmake -S . -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" -j2 >/dev/null
 if find "$work/build" -name 'tendon_tests' -o -name 'bench_*' -type f | grep -q .; then
   echo "package: a plain build compiled the tests or benchmarks" >&2; exit 1
 fi
-cmake --install "$work/build" >/dev/null
+cmake --install "$work/build" --prefix "$prefix" >/dev/null
 for f in include/tendon/tendon.h lib/cmake/tendon/tendonConfig.cmake \
          lib/cmake/tendon/tendonConfigVersion.cmake lib/pkgconfig/tendon.pc; do
   [ -f "$prefix/$f" ] || { echo "package: $f was not installed" >&2; exit 1; }
@@ -34,8 +38,19 @@ cmake -S libtendon/examples/consumer -B "$work/consumer" -G Ninja \
 cmake --build "$work/consumer" >/dev/null
 check find_package "$work/consumer/velocity_polytope"
 
-export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
-# shellcheck disable=SC2046
-cc -o "$work/pc_consumer" libtendon/examples/01_velocity_polytope.c $(pkg-config --cflags --libs tendon) \
-  -Wl,-rpath,"$(pkg-config --variable=libdir tendon)" -lm
+pc_consumer() {  # prefix, program
+  # shellcheck disable=SC2046
+  PKG_CONFIG_PATH="$1/lib/pkgconfig" cc -o "$2" libtendon/examples/01_velocity_polytope.c \
+    $(PKG_CONFIG_PATH="$1/lib/pkgconfig" pkg-config --cflags --libs tendon) \
+    -Wl,-rpath,"$(PKG_CONFIG_PATH="$1/lib/pkgconfig" pkg-config --variable=libdir tendon)" -lm
+}
+pc_consumer "$prefix" "$work/pc_consumer"
 check pkg-config "$work/pc_consumer"
+
+if grep -rl --include='*.pc' --include='*.cmake' -e "$prefix" -e /usr/local "$prefix" >/dev/null; then
+  echo "package: an installed file names an absolute prefix: $(grep -rl -e "$prefix" -e /usr/local "$prefix")" >&2
+  exit 1
+fi
+mv "$prefix" "$work/moved"
+pc_consumer "$work/moved" "$work/pc_moved"
+check "pkg-config (moved prefix)" "$work/pc_moved"
