@@ -30,6 +30,7 @@ add_library(tendon SHARED
   libtendon/src/polytope.cpp
   libtendon/src/support.cpp
   libtendon/src/hull.cpp
+  libtendon/src/triangle_hull.cpp
   libtendon/src/force.cpp
   libtendon/src/redundant.cpp
   libtendon/src/workspace.cpp

@@ -1,7 +1,7 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design bench-sweep clean \
+.PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design bench-sweep bench-kernels clean \
         test-asan test-valgrind fuzz fuzz-ci test-hardening test-package lint
 
 BUILD ?= build
@@ -52,6 +52,20 @@ bench: setup $(BUILD)/build.ninja
 	@echo "test-cpp: building the library and the C++ tests (ninja prints each step)"
 	@cmake --build $(BUILD) -j2
 	@$(PY) tests/bench/bench_polytope.py
+
+# The hand-written kernels against the libraries that could replace them:
+# SupportOracle against CLP, GLPK and HiGHS (highspy) on the same support
+# queries, point_hull's enumeration against qhull, dense.hpp's LU against
+# Eigen's. Installs coinor-libclp-dev, libglpk-dev and highspy first (only
+# this target needs them; the library, make test and CI do not).
+bench-kernels:
+	@TENDON_SETUP_BENCH=1 bash libtendon/scripts/setup.sh
+	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DTENDON_BUILD_TESTS=ON -DTENDON_BUILD_BENCHMARKS=ON >/dev/null
+	@cmake --build $(BUILD) --target bench_kernels -j2 >/dev/null
+	@mkdir -p $(BUILD)/lp-cases
+	@TENDON_LP_DUMP=$(BUILD)/lp-cases $(BUILD)/tests/bench/bench_kernels lp hull lu
+	@$(PY) tests/bench/bench_lp_highs.py $(BUILD)/lp-cases
 
 # Sweep throughput on a local Dask cluster of 1 and 2 workers.
 bench-sweep: setup

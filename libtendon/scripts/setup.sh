@@ -13,6 +13,9 @@ APT_PACKAGES=(
   chromium libjs-mathjax poppler-utils fonts-dejavu-core
   valgrind clang libclang-rt-14-dev  # libFuzzer + sanitizer runtimes: only a Recommends of clang
 )
+# make bench-kernels only (TENDON_SETUP_BENCH=1): the LP libraries its
+# comparison links; the library, its tests and CI never use them.
+if [ "${TENDON_SETUP_BENCH:-0}" = 1 ]; then APT_PACKAGES+=(coinor-libclp-dev libglpk-dev); fi
 
 missing=()
 for p in "${APT_PACKAGES[@]}"; do
@@ -50,4 +53,9 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$hash" ]; then
     exit 1
   fi
   echo "$hash" > "$stamp"
+fi
+
+if [ "${TENDON_SETUP_BENCH:-0}" = 1 ] && ! .venv/bin/python -c "import highspy" 2>/dev/null; then
+  echo "setup: installing highspy for make bench-kernels"
+  .venv/bin/pip install -q highspy==1.15.1
 fi

@@ -30,8 +30,10 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // Above these counts the enumerations give way to qhull (C(k, d) k for a
 // hull of k points) and to support queries (C(m, n) 2^n bases of P), even
-// below settings.max_combinations: measured crossovers, docs/benchmarks.md.
-constexpr double kHullCrossover = 1e6, kEnumerationCrossover = 1e5;
+// below settings.max_combinations: measured crossovers, docs/benchmarks.md
+// (the hull's by make bench-kernels: qhull is faster from about 1e3, 2-D
+// k = 13, 3-D k = 9).
+constexpr double kHullCrossover = 1e3, kEnumerationCrossover = 1e5;
 constexpr int kMaxSupportJoints = 12;
 
 // Candidate halfspaces normals.row(h) . x <= offsets[h], unit normals, all

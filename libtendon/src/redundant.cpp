@@ -25,6 +25,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Caps on the design-fixed candidate set (beyond them the exact path runs).
 constexpr double kMaxSubsets = 20000.0;
 constexpr long kMaxPairs = 200000;
+// Above this many candidate normals per configuration (C(ne, 2) for d = 3,
+// ne for d = 2, ne <= C(m, n - 1)) v_a comes from support queries instead,
+// for single calls and maps alike (so that both agree bit for bit): about
+// 0.1-0.2 ms per configuration from (8, 5, 3) to (50, 7, 3), where 1000
+// candidates cost as much with their design data, and (10, 7, 3)'s 21 945
+// cost more than the whole S_v (make bench, docs/benchmarks.md).
+constexpr double kMaxCandidates = 1000.0;
+
+// The candidate normals per configuration for kept non-zero rows.
+double candidate_count(int kept, int n, int d) {
+    const double ne = binomial(kept, n - 1);
+    return d == 3 ? ne * (ne - 1.0) / 2.0 : d == 2 ? ne : 1.0;
+}
 
 // Unit row i of A (its direction), or false for a zero row.
 bool unit_row(const CMap &A, int i, double *out) {
@@ -115,6 +128,13 @@ RedundantDesign redundant_design(const CMap &A, const Vec &lo, const Vec &hi, in
     // Too many bases to enumerate: every configuration takes v_a from
     // support queries (support_dexterous_velocity).
     D.support = support_path(A, d, st);
+    if (!D.support && candidate_count(kept, D.n, d) > kMaxCandidates) {
+        // Where support queries apply at all (support_path's conditions
+        // other than the size of the enumeration).
+        tendon_settings any = st;
+        any.max_combinations = 0.0;
+        D.support = support_path(A, d, any);
+    }
     if (D.support) return D;
     // P does not depend on J: an error here (too many bases, no well-conditioned
     // basis) is the one the polytope raises for every configuration.

@@ -1,16 +1,17 @@
 // Support queries on P = { q : lo <= A q <= hi } and S_v = J P built from
 // them (docs/methods.md, "S_v without enumerating P").
 //
-// The oracle is a dense primal simplex written here rather than an LP
-// library: n <= ~10 variables and m <= ~60 rows make one pivot a few hundred
-// flops, the answer must be a vertex solved from its basis (an interior-point
-// or tolerance-stopped solver returns a point near a face), and warm starts
-// from the previous basis are what make thousands of neighbouring queries
-// cheap.
+// Hand-written: 88x CLP's and 43x GLPK's warm-started primal simplex per
+// query at (50, 7), 90-400x at finger sizes, HiGHS (highspy) 1 ms per query
+// (make bench-kernels, docs/benchmarks.md). n <= ~10 variables and m <= ~60
+// rows make one pivot a few hundred flops, and the answer must be a vertex
+// solved from its basis (an interior-point or tolerance-stopped solver
+// returns a point near a face).
 #include "support.hpp"
 
 #include "dense.hpp"
 #include "hull.hpp"
+#include "triangle_hull.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -55,14 +56,16 @@ SupportOracle::SupportOracle(const CMap &A, const Vec &lo, const Vec &hi, double
     }
     basis_.assign(n, 0);
     side_.assign(n, 1);
-    perm_.assign(2 * n, 0);
+    perm_.assign(n, 0);
     in_basis_.assign(m_, 0);
     B_.assign(n * n, 0.0);
     LU_ = B_;
-    LUt_ = B_;
+    inv_ = B_;
     x_.assign(n, 0.0);
     lam_ = x_;
     dx_ = x_;
+    r_.assign(m_, 0.0);
+    g_ = r_;
     col_.assign(n * n + n, 0.0);  // the crash's orthonormal rows, then scratch
 }
 
@@ -70,9 +73,10 @@ namespace {
 
 // The non-basic row first hit moving from x along dx (Bland: the smallest
 // index among equal steps), its side in s and the step in t; -1 when none.
+// r holds U x; g receives U dx for every non-basic row.
 int ratio_test(const std::vector<double> &U, const std::vector<double> &lo, const std::vector<double> &hi,
-               const std::vector<char> &in_basis, int n, const double *x, const double *dx,
-               double piv_tol, double &t, int &s) {
+               const std::vector<char> &in_basis, int n, const double *r, const double *dx,
+               double piv_tol, double *g, double &t, int &s) {
     double dn = 0.0;
     for (int j = 0; j < n; ++j) dn += dx[j] * dx[j];
     const double tol = piv_tol * std::sqrt(dn);
@@ -80,15 +84,14 @@ int ratio_test(const std::vector<double> &U, const std::vector<double> &lo, cons
     t = kInf;
     for (int i = 0; i < int(lo.size()); ++i) {
         if (in_basis[i]) continue;
-        const double g = dot(&U[size_t(i) * n], dx, n);
-        if (std::abs(g) <= tol) continue;
-        const double ux = dot(&U[size_t(i) * n], x, n);
+        const double gi = g[i] = dot(&U[size_t(i) * n], dx, n);
+        if (std::abs(gi) <= tol) continue;
         // Slack clipped at 0: a row violated by rounding blocks at once.
-        const double step = g > 0.0 ? std::max(0.0, hi[i] - ux) / g : std::min(0.0, lo[i] - ux) / g;
+        const double step = gi > 0.0 ? std::max(0.0, hi[i] - r[i]) / gi : std::min(0.0, lo[i] - r[i]) / gi;
         if (step < t) {
             t = step;
             best = i;
-            s = g > 0.0 ? 1 : -1;
+            s = gi > 0.0 ? 1 : -1;
         }
     }
     return best;
@@ -103,6 +106,7 @@ void SupportOracle::first_vertex(const double *c) {
     const int n = n_;
     double *Q = col_.data();  // orthonormal basis of the tight rows, k x n
     std::fill(x_.begin(), x_.end(), 0.0);
+    std::fill(r_.begin(), r_.end(), 0.0);
     std::fill(in_basis_.begin(), in_basis_.end(), 0);
     auto project = [&](double *v, int k) {
         for (int pass = 0; pass < 2; ++pass)
@@ -131,13 +135,14 @@ void SupportOracle::first_vertex(const double *c) {
         }
         double t;
         int s = 1;
-        const int i = ratio_test(U_, lo_, hi_, in_basis_, n, x_.data(), dx_.data(), kCrashPivotTol, t, s);
+        const int i = ratio_test(U_, lo_, hi_, in_basis_, n, r_.data(), dx_.data(), kCrashPivotTol, g_.data(), t, s);
         if (i < 0)
             fail(TENDON_E_NUMERICAL,
                  format("support LP: no speed limit bounds the joint velocities along a direction found "
                         "after %d of %d tight rows (structure matrix too close to rank-deficient)",
                         k, n));
         for (int j = 0; j < n; ++j) x_[j] += t * dx_[j];
+        for (int row = 0; row < m_; ++row) r_[row] = dot(&U_[size_t(row) * n], x_.data(), n);
         basis_[k] = i;
         side_[k] = s;
         in_basis_[i] = 1;
@@ -150,32 +155,48 @@ void SupportOracle::first_vertex(const double *c) {
     have_basis_ = true;
 }
 
-// LU of the basis rows B and of B^T, and the vertex x solved from them.
-void SupportOracle::factor_basis() {
+// The LU of the basis rows B with the exact test of lu_well_conditioned
+// (pivots of U, then 1 / (|B|_1 |B^-1|_1) > rank_tol), B^-1 kept by columns
+// (inv_), the vertex x solved from the LU and the row values r = U x.
+void SupportOracle::refactor() {
     const int n = n_;
     for (int k = 0; k < n; ++k)
-        for (int j = 0; j < n; ++j) {
-            B_[k * n + j] = U_[size_t(basis_[k]) * n + j];
-            LUt_[j * n + k] = B_[k * n + j];
-        }
+        for (int j = 0; j < n; ++j) B_[k * n + j] = U_[size_t(basis_[k]) * n + j];
     LU_ = B_;
     lu_factor(LU_.data(), perm_.data(), n);
-    lu_factor(LUt_.data(), perm_.data() + n, n);
-    if (!lu_well_conditioned(B_.data(), LU_.data(), perm_.data(), n, rank_tol_, col_.data()))
+    double pmin = kInf, pmax = 0.0, inv_norm = 0.0;
+    for (int k = 0; k < n; ++k) {
+        pmin = std::min(pmin, std::abs(LU_[k * n + k]));
+        pmax = std::max(pmax, std::abs(LU_[k * n + k]));
+    }
+    const bool pivots_ok = pmin > rank_tol_ * pmax;
+    for (int k = 0; k < n && pivots_ok; ++k) {
+        double *col = &inv_[size_t(k) * n];
+        for (int j = 0; j < n; ++j) col[j] = j == k ? 1.0 : 0.0;
+        lu_solve(LU_.data(), perm_.data(), n, col);
+        double sum = 0.0;
+        for (int j = 0; j < n; ++j) sum += std::abs(col[j]);
+        inv_norm = std::max(inv_norm, sum);
+    }
+    const double cond = norm1(B_.data(), n) * inv_norm;
+    if (!pivots_ok || !(std::isfinite(cond) && 1.0 / cond > rank_tol_))
         fail(TENDON_E_NUMERICAL,
              format("support LP: a basis of %d tight rows has reciprocal condition number below "
                     "settings.rank_tol = %g (structure matrix too close to rank-deficient)",
                     n, rank_tol_));
     for (int k = 0; k < n; ++k) x_[k] = side_[k] > 0 ? hi_[basis_[k]] : lo_[basis_[k]];
     lu_solve(LU_.data(), perm_.data(), n, x_.data());
+    for (int i = 0; i < m_; ++i) r_[i] = dot(&U_[size_t(i) * n], x_.data(), n);
+    fresh_ = true;
+    stale_rows_ = false;
 }
 
 // The basis position whose row must leave (multiplier of the wrong sign,
-// smallest row index: Bland), or -1 when the vertex is optimal.
+// smallest row index: Bland), or -1 when the vertex is optimal. The
+// multipliers lam = B^-T c are column k of B^-1 dotted with c.
 int SupportOracle::leaving_row(const double *c) {
     const int n = n_;
-    std::copy(c, c + n, lam_.begin());
-    lu_solve(LUt_.data(), perm_.data() + n, n, lam_.data());  // B^T lam = c
+    for (int k = 0; k < n; ++k) lam_[k] = dot(&inv_[size_t(k) * n], c, n);
     double scale = 0.0;
     for (int k = 0; k < n; ++k) scale = std::max({scale, std::abs(lam_[k]), std::abs(c[k])});
     int out = -1;
@@ -184,42 +205,120 @@ int SupportOracle::leaving_row(const double *c) {
     return out;
 }
 
+// Row i (at side s) replaces basis row k: B^-1 by the rank-one (Sherman-Morrison) update
+// of its columns, col_k / (a_i . col_k) and col_j - (a_i . col_j) col_k'.
+// Refactors (with the exact condition test) when the updated inverse says
+// the basis is within a factor 100 of the rank_tol bound, or the update
+// broke down.
+void SupportOracle::replace_row(int k, int i, int s) {
+    const int n = n_;
+    const double *a = &U_[size_t(i) * n];
+    double *v = lam_.data();
+    for (int j = 0; j < n; ++j) v[j] = dot(a, &inv_[size_t(j) * n], n);
+    in_basis_[basis_[k]] = 0;
+    basis_[k] = i;
+    in_basis_[i] = 1;
+    side_[k] = s;
+    fresh_ = false;
+    const double piv = v[k];
+    if (!(std::abs(piv) > 0.0) || !std::isfinite(piv)) return refactor();
+    double *ck = &inv_[size_t(k) * n];
+    for (int j = 0; j < n; ++j) ck[j] /= piv;
+    double inv_norm = 0.0;
+    for (int j = 0; j < n; ++j) {
+        double *cj = &inv_[size_t(j) * n];
+        if (j != k)
+            for (int l = 0; l < n; ++l) cj[l] -= v[j] * ck[l];
+        double sum = 0.0;
+        for (int l = 0; l < n; ++l) sum += std::abs(cj[l]);
+        inv_norm = std::max(inv_norm, sum);
+    }
+    double bnorm = 0.0;
+    for (int j = 0; j < n; ++j) {
+        double sum = 0.0;
+        for (int l = 0; l < n; ++l) sum += std::abs(U_[size_t(basis_[l]) * n + j]);
+        bnorm = std::max(bnorm, sum);
+    }
+    if (!(bnorm * inv_norm * rank_tol_ < 1e-2)) refactor();
+}
+
 // Moves off row basis_[k] into P (the edge direction with the other rows
-// kept tight) to the first row hit, which replaces it. False: no row bounds
-// the edge (t is then infinite, so the leaving row's own width would).
+// kept tight, column k of B^-1) to the first row hit, which replaces it.
+// False: no row bounds the edge (t is then infinite, so the leaving row's
+// own width would).
 bool SupportOracle::enter(int k) {
     const int n = n_;
-    std::fill(dx_.begin(), dx_.end(), 0.0);
-    dx_[k] = -side_[k];
-    lu_solve(LU_.data(), perm_.data(), n, dx_.data());  // B dx = -side e_k
+    if (stale_rows_) {
+        for (int i = 0; i < m_; ++i) r_[i] = dot(&U_[size_t(i) * n], x_.data(), n);
+        stale_rows_ = false;
+    }
+    const double *ck = &inv_[size_t(k) * n];
+    for (int j = 0; j < n; ++j) dx_[j] = -side_[k] * ck[j];  // B dx = -side e_k
     double t;
     int s = 1;
-    const int i = ratio_test(U_, lo_, hi_, in_basis_, n, x_.data(), dx_.data(), kPivotTol, t, s);
+    const int i = ratio_test(U_, lo_, hi_, in_basis_, n, r_.data(), dx_.data(), kPivotTol, g_.data(), t, s);
     // The leaving row itself crosses its interval (a . dx = -+1): when that
     // comes first, the same row stays in the basis at its other limit.
     const int out = basis_[k];
-    if (hi_[out] - lo_[out] <= t) {
+    const double width = hi_[out] - lo_[out];
+    // Row out leaves at a . x = its limit - side t.
+    const double out_value = (side_[k] > 0 ? hi_[out] : lo_[out]) - side_[k] * std::min(t, width);
+    if (width <= t) {
+        t = width;
         side_[k] = -side_[k];
-        return true;
+        fresh_ = false;
+    } else if (i < 0) {
+        return false;
     }
-    if (i < 0) return false;
-    in_basis_[basis_[k]] = 0;
-    basis_[k] = i;
-    side_[k] = s;
-    in_basis_[i] = 1;
+    for (int j = 0; j < n; ++j) x_[j] += t * dx_[j];
+    for (int row = 0; row < m_; ++row)
+        if (!in_basis_[row]) r_[row] += t * g_[row];
+    if (width > t) {
+        r_[i] = s > 0 ? hi_[i] : lo_[i];
+        r_[out] = out_value;
+        replace_row(k, i, s);
+    }
     return true;
+}
+
+void SupportOracle::basis(int *rows, signed char *sides, double *inv) const {
+    for (int k = 0; k < n_; ++k) {
+        rows[k] = basis_[k];
+        sides[k] = static_cast<signed char>(side_[k]);
+    }
+    if (inv) std::copy(inv_.begin(), inv_.end(), inv);
+}
+
+void SupportOracle::set_basis(const int *rows, const signed char *sides, const double *inv, const double *q) {
+    std::fill(in_basis_.begin(), in_basis_.end(), 0);
+    for (int k = 0; k < n_; ++k) {
+        basis_[k] = rows[k];
+        side_[k] = sides[k];
+        in_basis_[rows[k]] = 1;
+    }
+    have_basis_ = true;
+    fresh_ = inv && q;
+    if (!fresh_) return;
+    // The factors of that query's last refactor: its inverse and vertex.
+    std::copy(inv, inv + size_t(n_) * n_, inv_.begin());
+    std::copy(q, q + n_, x_.begin());
+    stale_rows_ = true;
 }
 
 double SupportOracle::maximise(const double *c, double *q) {
     if (!have_basis_) first_vertex(c);
+    if (!fresh_) refactor();
     // Bland's rule terminates in exact arithmetic; the cap turns a rounding
     // cycle into an error instead of a hang.
     const int cap = 50 * (m_ + n_) + 100;
     for (int it = 0;; ++it) {
-        factor_basis();
         const int k = leaving_row(c);
-        if (k < 0) break;
-        if (it == cap || !enter(k))
+        if (k < 0) {
+            if (fresh_) break;
+            refactor();  // optimal by the updated inverse: decided on a fresh LU
+            continue;
+        }
+        if (it >= cap || !enter(k))
             fail(TENDON_E_NUMERICAL,
                  format("support LP: no optimal vertex after %d pivots (%d rows, %d joints)", it, m_, n_));
         ++pivots_;
@@ -237,17 +336,24 @@ namespace {
 // Fewest support queries any design is allowed (a small S_v needs a few
 // hundred), whatever settings.max_combinations says.
 constexpr long kMinQueries = 1000;
+// The basis inverses kept for warm starts (32 MB at most).
+constexpr size_t kMaxCached = size_t(1) << 22;
 
-// The search state: the vertices of P found (rows of Q), their images in the
-// coordinates K (r x n) of the subspace explored, the origin first.
+// The search state: the vertices of P found (rows of Q) with the optimal
+// bases that gave them, their images in the coordinates K (r x n) of the
+// subspace explored (row-major, the origin first).
 struct Search {
     SupportOracle oracle;
     const tendon_settings &st;
     long cap, queries = 0;
     int n;
-    std::vector<double> Q;  // nq x n
+    std::vector<double> Q;           // nq x n
+    std::vector<int> rows;           // nq x n basis rows
+    std::vector<signed char> sides;  // nq x n basis sides
+    std::vector<double> inverses;    // nq x n x n, while under kMaxCached doubles
     Mat K;
-    RowMat Wk;              // (nq + 1) x r images, row 0 the origin
+    std::vector<double> w;           // (nq + 1) x r images, row 0 the origin
+    double extent = 0.0;             // largest |image coordinate|
     std::vector<double> c, q;
 
     Search(const CMap &A, const Vec &lo, const Vec &hi, const tendon_settings &s, Mat K0)
@@ -258,42 +364,77 @@ struct Search {
         images();
     }
     int found() const { return int(Q.size()) / n; }
-    void images() {
-        const int nq = found(), r = int(K.rows());
-        Wk.setZero(nq + 1, r);
-        for (int v = 0; v < nq; ++v)
-            for (int a = 0; a < r; ++a) Wk(v + 1, a) = K.row(a).dot(Eigen::Map<const Vec>(&Q[size_t(v) * n], n));
+    int dim() const { return int(K.rows()); }
+    int points() const { return found() + 1; }
+    const double *point(int v) const { return &w[size_t(v) * dim()]; }
+    // The image of vertex v (0-based) of P, appended.
+    void add_image(int v) {
+        const int r = dim();
+        for (int a = 0; a < r; ++a) {
+            const double x = K.row(a).dot(Eigen::Map<const Vec>(&Q[size_t(v) * n], n));
+            w.push_back(x);
+            extent = std::max(extent, std::abs(x));
+        }
     }
-    // The points' extent (largest |coordinate|: a Euclidean norm of images
-    // near 1e160 would overflow to inf and accept nothing).
-    double scale() const { return Wk.cwiseAbs().maxCoeff(); }
-    // Queries the unit u (r coordinates); adds the maximiser when its
-    // support value exceeds b by more than rounding. True when added.
-    bool query(const double *u, double b) {
+    void images() {
+        w.assign(size_t(dim()), 0.0);
+        extent = 0.0;
+        for (int v = 0; v < found(); ++v) add_image(v);
+    }
+    HullPoints view() const { return {w, extent}; }  // r = 3
+    RowMat point_matrix() const { return Eigen::Map<const RowMat>(w.data(), points(), dim()); }
+    // The largest u . w over the points (u: r coordinates).
+    double max_along(const double *u) const {
+        const int r = dim();
+        double b = -kInf;
+        for (int v = 0; v < points(); ++v) b = std::max(b, dot(u, point(v), r));
+        return b;
+    }
+    // Queries the unit u (r coordinates); the maximiser is added when its
+    // support value exceeds the largest u . w over the points by more than
+    // rounding (1e-12 of their extent). b is a lower bound of that largest
+    // value (the offset of a facet through some of the points): a support
+    // value within rounding of b is final without comparing every point.
+    // Returns the index of the point added, kFinal, or kKnown (the support
+    // value is within rounding of an existing point beyond b).
+    static constexpr int kFinal = -1, kKnown = -2;
+    int query(const double *u, double b, int warm = -1) {
         if (++queries > cap)
             fail(TENDON_E_TOO_LARGE,
                  format("S_v by support queries needs more than %ld LPs (the cap from "
                         "settings.max_combinations = %g for %d tendons)",
                         cap, st.max_combinations, int(oracle.rows())));
-        const int r = int(K.rows());
+        const int r = dim();
         for (int j = 0; j < n; ++j) {
             double s = 0.0;
             for (int a = 0; a < r; ++a) s += u[a] * K(a, j);
             c[j] = s;
         }
+        if (warm >= 0) {
+            const size_t nn = size_t(n) * n;
+            const bool cached = inverses.size() >= (warm + 1) * nn;
+            oracle.set_basis(&rows[size_t(warm) * n], &sides[size_t(warm) * n],
+                             cached ? &inverses[warm * nn] : nullptr, cached ? &Q[size_t(warm) * n] : nullptr);
+        }
         const double h = oracle.maximise(c.data(), q.data());
-        if (!(h > b + 1e-12 * scale())) return false;
+        const double tol = 1e-12 * extent;
+        if (!(h > b + tol)) return kFinal;
+        if (!(h > max_along(u) + tol)) return kKnown;
         Q.insert(Q.end(), q.begin(), q.end());
-        images();
-        return true;
+        rows.resize(Q.size());
+        sides.resize(Q.size());
+        double *inv = nullptr;
+        if (inverses.size() + size_t(n) * n <= kMaxCached && inverses.size() == (Q.size() / n - 1) * size_t(n) * n) {
+            inverses.resize(inverses.size() + size_t(n) * n);
+            inv = &inverses[inverses.size() - size_t(n) * n];
+        }
+        oracle.basis(&rows[rows.size() - n], &sides[sides.size() - n], inv);
+        add_image(found() - 1);
+        return points() - 1;
     }
-    // Queries u with b the largest u . w over the points found.
-    bool query_direction(const double *u) {
-        const int r = int(K.rows());
-        double b = -kInf;
-        for (int v = 0; v < Wk.rows(); ++v) b = std::max(b, Wk.row(v).dot(Eigen::Map<const Vec>(u, r)));
-        return query(u, b);
-    }
+    // Queries u starting from the basis of point v (the origin has none).
+    int query_from(const double *u, double b, int v) { return query(u, b, v - 1); }
+    bool query_direction(const double *u) { return query(u, max_along(u)) >= 0; }
 };
 
 // The number of singular values of W above vertex_tol times the largest
@@ -315,7 +456,7 @@ int point_rank(const RowMat &W, double vertex_tol, Mat &V) {
 // they span the subspace or S_v is shown to be thinner than vertex_tol there,
 // in which case the subspace shrinks to the points' span.
 void span_subspace(Search &S) {
-    const int r0 = int(S.K.rows());
+    const int r0 = S.dim();
     std::vector<double> u(r0);
     for (int a = 0; a < r0; ++a)
         for (double s : {1.0, -1.0}) {
@@ -324,10 +465,10 @@ void span_subspace(Search &S) {
             S.query_direction(u.data());
         }
     for (;;) {
-        const int r = int(S.K.rows());
+        const int r = S.dim();
         if (r == 0) return;
         Mat V;
-        const int rw = point_rank(S.Wk, S.st.vertex_tol, V);
+        const int rw = point_rank(S.point_matrix(), S.st.vertex_tol, V);
         if (rw == r) return;
         bool added = false;
         for (int j = rw; j < r; ++j)
@@ -341,15 +482,80 @@ void span_subspace(Search &S) {
     }
 }
 
+// Whether the hull's triangles are the facets of the points' hull: the
+// surface is closed (by construction), and convex at every edge (each
+// neighbour's far vertex below the triangle's plane, within the queries'
+// rounding allowance), so every point lies below every triangle's plane:
+// the points it holds are its vertices, and those found inside it when the
+// hull was started.
+bool supporting(const Search &S, const TriangleHull &Hl) {
+    const double tol = 1e-12 * S.extent;
+    for (const TriangleHull::Tri &t : Hl.T) {
+        if (!t.alive) continue;
+        for (int e = 0; e < 3; ++e) {
+            const TriangleHull::Tri &g = Hl.T[t.nb[e]];
+            for (int k = 0; k < 3; ++k)
+                if (!(dot(t.u, S.point(g.v[k]), 3) <= t.b + tol)) return false;
+        }
+    }
+    return true;
+}
+
+// Queries every new triangle of the hull once (depth first: neighbouring
+// normals in a row, so that warm starts take few pivots), adding the points
+// found. True when the hull stayed sound and its triangles are the facets
+// of the points' hull, each with its support value at its offset: the hull
+// of the points is then S_v. False leaves the certificate to the qhull
+// rounds (refine_facets).
+bool grow_hull(Search &S) {
+    TriangleHull Hl(S.view());
+    std::vector<int> stack;
+    for (int t = 0; t < int(Hl.T.size()); ++t) stack.push_back(t);
+    while (!stack.empty() && !Hl.broken) {
+        const int t = stack.back();
+        stack.pop_back();
+        if (!Hl.T[t].alive || Hl.T[t].done) continue;
+        const int p = S.query_from(Hl.T[t].u, Hl.T[t].b, Hl.T[t].v[0]);
+        Hl.T[t].done = true;
+        if (p >= 0) Hl.add(S.view(), p, t, stack);
+    }
+    return !Hl.broken && supporting(S, Hl);
+}
+
+// v_a by the hull's closest triangle, refined until its support value is
+// its offset; true with *va set (the largest normal . w over the points, as
+// qhull_facets' offsets) when the hull stayed sound and supporting.
+bool grow_closest(Search &S, double *va) {
+    TriangleHull Hl(S.view());
+    std::vector<int> made;
+    while (!Hl.broken) {
+        int best = -1;
+        for (int t = 0; t < int(Hl.T.size()); ++t)
+            if (Hl.T[t].alive && (best < 0 || Hl.T[t].b < Hl.T[best].b)) best = t;
+        if (best < 0) return false;
+        if (Hl.T[best].done) {
+            if (!supporting(S, Hl)) return false;
+            *va = std::max(0.0, S.max_along(Hl.T[best].u));
+            return true;
+        }
+        const int p = S.query_from(Hl.T[best].u, Hl.T[best].b, Hl.T[best].v[0]);
+        Hl.T[best].done = true;
+        if (p < 0) continue;
+        require_finite_velocities(Eigen::Map<const RowMat>(S.point(p), 1, S.dim()));
+        Hl.add(S.view(), p, best, made);
+    }
+    return false;
+}
+
 // The facets of the points found (an interval when r = 1).
 std::vector<HullFacet> current_facets(const Search &S) {
-    if (S.K.rows() >= 2) return qhull_facets(S.Wk);
+    if (S.dim() >= 2) return qhull_facets(S.point_matrix());
     int hi = 0, lo = 0;
-    for (int v = 1; v < S.Wk.rows(); ++v) {
-        if (S.Wk(v, 0) > S.Wk(hi, 0)) hi = v;
-        if (S.Wk(v, 0) < S.Wk(lo, 0)) lo = v;
+    for (int v = 1; v < S.points(); ++v) {
+        if (S.point(v)[0] > S.point(hi)[0]) hi = v;
+        if (S.point(v)[0] < S.point(lo)[0]) lo = v;
     }
-    return {HullFacet{{1.0}, S.Wk(hi, 0), {hi}}, HullFacet{{-1.0}, -S.Wk(lo, 0), {lo}}};
+    return {HullFacet{{1.0}, S.point(hi)[0], {hi}}, HullFacet{{-1.0}, -S.point(lo)[0], {lo}}};
 }
 
 // Queries every facet not yet final until a round adds no point: then every
@@ -362,9 +568,10 @@ std::vector<HullFacet> refine_facets(Search &S) {
         bool added = false;
         for (const HullFacet &f : F) {
             if (final_facets.count(f.points)) continue;
-            if (S.query(f.normal.data(), f.offset))
+            const int got = S.query_from(f.normal.data(), f.offset, f.points.front());
+            if (got >= 0)
                 added = true;
-            else
+            else if (got == Search::kFinal)
                 final_facets.insert(f.points);
         }
         if (!added) return F;
@@ -379,21 +586,24 @@ double support_dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, c
     Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
     Search S(A, lo, hi, st, Mat(svd.matrixU().transpose() * Mat(J)));
     span_subspace(S);
-    require_finite_velocities(S.Wk);
-    if (flat) *flat = int(S.K.rows()) < d;
-    if (int(S.K.rows()) < d) return 0.0;
+    require_finite_velocities(S.point_matrix());
+    if (flat) *flat = S.dim() < d;
+    if (S.dim() < d) return 0.0;
     // The hull of the points found lies inside S_v, so its closest facet is
     // no farther than S_v's: once that facet's support value is its offset
     // it is a facet of S_v, and its offset is v_a. Only the closest facet is
     // refined, not all of them (support_hull).
+    double va = 0.0;
+    if (d == 3 && grow_closest(S, &va)) return va;
     for (;;) {
-        const std::vector<HullFacet> F = qhull_facets(S.Wk);
+        const std::vector<HullFacet> F = qhull_facets(S.point_matrix());
         if (F.empty()) fail(TENDON_E_NUMERICAL, "v_a by support queries: qhull returned no facet");
         const HullFacet *closest = &F.front();
         for (const HullFacet &f : F)
             if (f.offset < closest->offset) closest = &f;
-        if (!S.query(closest->normal.data(), closest->offset)) return std::max(0.0, closest->offset);
-        require_finite_velocities(S.Wk);
+        if (S.query_from(closest->normal.data(), closest->offset, closest->points.front()) < 0)
+            return std::max(0.0, closest->offset);
+        require_finite_velocities(S.point_matrix());
     }
 }
 
@@ -405,12 +615,16 @@ SupportHull support_hull(const CMap &A, const CMap &J, const Vec &lo, const Vec 
     Search S(A, lo, hi, st, Mat(svd.matrixU().leftCols(rank).transpose() * Mat(J)));
     span_subspace(S);
     SupportHull H;
-    H.affine_dim = int(S.K.rows());
+    H.affine_dim = S.dim();
     if (H.affine_dim > 0) {
-        const std::vector<HullFacet> F = refine_facets(S);
-        std::set<int> on;
-        for (const HullFacet &f : F) on.insert(f.points.begin(), f.points.end());
-        H.extreme.assign(on.begin(), on.end());
+        if (H.affine_dim == 3 && grow_hull(S)) {
+            H.extreme.clear();  // every vertex of S_v among the points; extreme is for flat ones
+        } else {
+            const std::vector<HullFacet> F = refine_facets(S);
+            std::set<int> on;
+            for (const HullFacet &f : F) on.insert(f.points.begin(), f.points.end());
+            H.extreme.assign(on.begin(), on.end());
+        }
     } else {
         H.extreme = {0};
     }

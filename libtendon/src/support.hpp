@@ -18,11 +18,15 @@ void require_finite_velocities(const M &W) {
 
 // max c . q over P by the primal simplex on the rows of A: a basis is n
 // linearly independent rows, each tight at one of its limits, and the
-// answer is the vertex solved from its basis (exact to rounding, never a
-// point inside a face). Warm-started from the previous query's basis; Bland's
-// rule (smallest row index enters and leaves) against cycling; all buffers
-// sized at construction, none allocated while pivoting. P must be bounded
-// (rank A = n, checked by the callers) and contain 0.
+// answer is the vertex solved from its basis by LU (exact to rounding, never
+// a point inside a face). Pivots update the explicit basis inverse by rank
+// one (n^2 flops, against n^3 for a refactorisation); each query ends on a
+// fresh LU of its optimal basis, with the exact 1-norm condition test, the
+// optimality re-checked on it. Warm-started from the previous query's basis
+// or from one given (set_basis); Bland's rule (smallest row index enters and
+// leaves) against cycling; all buffers sized at construction, none
+// allocated while pivoting. P must be bounded (rank A = n, checked by the
+// callers) and contain 0.
 class SupportOracle {
 public:
     SupportOracle(const CMap &A, const Vec &lo, const Vec &hi, double rank_tol);
@@ -30,20 +34,28 @@ public:
     double maximise(const double *c, double *q);
     long pivots() const { return pivots_; }
     int rows() const { return m_; }
+    int joints() const { return n_; }
+    // The optimal basis of the last query (n rows of A's non-zero rows, each
+    // side +1 at hi, -1 at lo) and, if inv is given, its inverse (n x n).
+    void basis(int *rows, signed char *sides, double *inv) const;
+    // Starts the next query from a basis basis() returned; with its inverse
+    // and vertex (the last query's q) no refactorisation is needed.
+    void set_basis(const int *rows, const signed char *sides, const double *inv, const double *q);
 
 private:
     int m_, n_;
     double rank_tol_;
     long pivots_ = 0;
-    bool have_basis_ = false;
+    bool have_basis_ = false, fresh_ = false, stale_rows_ = false;
     std::vector<double> U_, lo_, hi_;         // unit rows and their limits
     std::vector<int> basis_, side_, perm_;    // side +1: at hi, -1: at lo
     std::vector<char> in_basis_;
-    std::vector<double> B_, LU_, LUt_, x_, lam_, dx_, col_;
+    std::vector<double> B_, LU_, inv_, x_, r_, g_, lam_, dx_, col_;
     void first_vertex(const double *c);
-    void factor_basis();
+    void refactor();
     int leaving_row(const double *c);
     bool enter(int k);
+    void replace_row(int k, int i, int s);
 };
 
 // The points that span S_v = J P, from support queries: J times the vertices

@@ -73,10 +73,17 @@ def test_singular_and_nearly_singular_jacobians():
         assert tendon.dexterous_velocity(A, J, hi, lo) == P.inscribed_radius
 
 
-@pytest.mark.parametrize("which", ["finger4", "planar3r"])
+@pytest.mark.parametrize("which", ["finger4", "planar3r", "dh7-support"])
 def test_redundant_maps_equal_calls_and_scipy(which):
+    """dh7-support: a 7-joint DH arm with 10 tendons, past the candidate cap
+    (v_a from support queries in the map and the calls alike)."""
     rng = np.random.default_rng(11)
-    if which == "finger4":
+    if which == "dh7-support":
+        kin = ("dh", [[30.0 - 3 * i, np.pi / 2 if i % 2 == 0 else -np.pi / 2, 0, 0] for i in range(7)])
+        A = rng.uniform(-1, 1, size=(10, 7))
+        hi, lo = rng.uniform(0.5, 2.0, size=10), -rng.uniform(0.3, 2.5, size=10)
+        Q = rng.uniform(-1.2, 1.2, size=(5, 7))
+    elif which == "finger4":
         table = [[2, np.pi / 2, 0, 0], [40, 0, 0, 0], [25, 0, 0, 0], [18, 0, 0, 0]]
         kin = ("dh", table)
         A = np.array([[6, 0, 0, 0], [-4, 7, 0, 0], [-4, -5, 5, 0], [-4, -5, -4, 4], [-4, -5, -4, -4]], float)
@@ -134,3 +141,30 @@ def test_long_sliver_hull_has_a_consistent_face_lattice():
     ref_va = float(np.min(-ref.equations[:, -1]))
     assert P.inscribed_radius == pytest.approx(ref_va, rel=1e-9)
     assert tendon.dexterous_velocity(A, J, hi, lo) == pytest.approx(ref_va, rel=1e-9)
+
+
+@pytest.mark.parametrize("m, n", [(8, 5), (9, 7), (10, 7)])
+def test_v_a_by_support_queries_where_candidates_are_many_matches_scipy(m, n):
+    """Designs whose candidate normals per configuration (C(ne, 2) pairs of
+    edge directions, ne = C(m, n-1)) exceed what support queries cost take v_a
+    from support queries: pycapacity's random moment arms at (10, 7, 3),
+    4 seeds, and smaller ones. Against scipy alone (P's vertices by half-space
+    intersection, the hull of J V), and the ball of radius v_a touching S_v
+    (HiGHS support values along scipy's facet normals)."""
+    for seed in range(4):
+        rng = np.random.default_rng(1000 * m + 10 * n + seed)
+        J = rng.uniform(-1, 1, size=(3, n))
+        A = -rng.uniform(-1, 1, size=(n, m)).T
+        hi, lo = np.ones(m), -np.ones(m)
+        ref, vmax = _scipy_va(A, J, lo, hi)
+        va = tendon.dexterous_velocity(A, J, hi, lo)
+        assert va == pytest.approx(ref, rel=1e-12, abs=1e-14 * vmax), seed
+        assert va == pytest.approx(tendon.velocity_polytope(A, J, hi, lo).v_a, rel=1e-12, abs=1e-14 * vmax)
+        hs = np.vstack([np.hstack([A, -hi[:, None]]), np.hstack([-A, lo[:, None]])])
+        V = HalfspaceIntersection(hs, np.zeros(n)).intersections
+        H = ConvexHull(V @ J.T)
+        u = H.equations[np.argmin(-H.equations[:, -1]), :-1]
+        lp = linprog(-(u @ J), A_ub=np.vstack([A, -A]), b_ub=np.r_[hi, -lo], bounds=[(None, None)] * n,
+                     method="highs")
+        assert -lp.fun == pytest.approx(va, rel=1e-9), seed
+

@@ -130,7 +130,7 @@ def _limits(s_max: ArrayLike, s_min: ArrayLike | None, m: int) -> tuple[np.ndarr
 #: from worst-case counts (C(m, n) 2^n vertices is 1e13 for m = 50, n = 7): a
 #: larger answer comes back as TENDON_E_BUFFER_TOO_SMALL with its exact counts,
 #: and the second call gets exactly that much.
-_FIRST_VERTICES, _FIRST_FACETS = 256, 256
+_FIRST_VERTICES, _FIRST_FACETS = 4096, 4096
 
 
 def _solve(fn: str, dim: int, guess_v: int, guess_f: int, args: tuple, tail: tuple = ()) -> _Buffers:
