@@ -1,5 +1,5 @@
-// Fingertip kinematics: tip position and velocity Jacobian of the three
-// finger models (planar chain of Example 1, the 3-DOF finger of Example 2,
+// Fingertip kinematics: tip position, joint positions and velocity Jacobian
+// of the three finger models (planar chain of Example 1, the 3-DOF finger of Example 2,
 // and a Denavit-Hartenberg revolute chain for anything else).
 #include "kinematics.hpp"
 
@@ -39,13 +39,21 @@ int task_dim(const tendon_kinematics &kin) { return kin.model == TENDON_MODEL_PL
 
 namespace {
 
-void planar(const tendon_kinematics &kin, const double *q, double *p, double *J) {
+// Each model writes what is asked of it: the tip p (d), the Jacobian J
+// (d x n, row-major) and the joint axes' origins `joints` (n x d, row-major);
+// any of them may be NULL. The tip comes from the same arithmetic whatever
+// else is asked, so tendon_joint_positions' last row is tendon_tip_position.
+void planar(const tendon_kinematics &kin, const double *q, double *p, double *J, double *joints) {
     const int n = kin.n_joints;
     const double *l = kin.params;
     // Absolute link angles phi_k = q_0 + ... + q_k; the tip is the sum of links.
     double phi = 0.0, px = 0.0, py = 0.0;
     double cs[64][2];
     for (int k = 0; k < n; ++k) {
+        if (joints) {  // joint k sits where links 0..k-1 end
+            joints[2 * k] = px;
+            joints[2 * k + 1] = py;
+        }
         phi += q[k];
         cs[k][0] = l[k] * std::cos(phi);
         cs[k][1] = l[k] * std::sin(phi);
@@ -69,7 +77,7 @@ void planar(const tendon_kinematics &kin, const double *q, double *p, double *J)
 }
 
 // Eq. (21) of the paper with the digest's fix of row 2, column 1.
-void finger3(const tendon_kinematics &kin, const double *q, double *p, double *J) {
+void finger3(const tendon_kinematics &kin, const double *q, double *p, double *J, double *joints) {
     const double l1 = kin.params[0], l2 = kin.params[1], l3 = kin.params[2];
     const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
     const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
@@ -80,6 +88,14 @@ void finger3(const tendon_kinematics &kin, const double *q, double *p, double *J
         p[0] = r * c1;
         p[1] = r * s1;
         p[2] = h;
+    }
+    if (joints) {
+        // Abduction at the base, the first flexion l1 out along the abducted
+        // link, the second where link 2 ends.
+        const double r3 = l1 + l2 * c2;
+        const double rows[3][3] = {{0.0, 0.0, 0.0}, {l1 * c1, l1 * s1, 0.0}, {r3 * c1, r3 * s1, l2 * s2}};
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k) joints[3 * i + k] = rows[i][k];
     }
     if (J) {
         // Entry by entry: a copy from a local array reads 16 bytes over two
@@ -98,7 +114,7 @@ void finger3(const tendon_kinematics &kin, const double *q, double *p, double *J
 
 // Standard (distal) DH: T_i = Rz(q_i + theta0_i) Tz(d_i) Tx(a_i) Rx(alpha_i);
 // joint i turns about z_{i-1}; the fingertip is the origin of frame n.
-void dh(const tendon_kinematics &kin, const double *q, double *p, double *J) {
+void dh(const tendon_kinematics &kin, const double *q, double *p, double *J, double *joints) {
     const int n = kin.n_joints;
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
     Eigen::Vector3d o = Eigen::Vector3d::Zero();
@@ -118,6 +134,9 @@ void dh(const tendon_kinematics &kin, const double *q, double *p, double *J) {
     }
     if (p)
         for (int k = 0; k < 3; ++k) p[k] = o[k];
+    if (joints)  // joint i turns about z_{i-1} through frame i-1's origin
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < 3; ++k) joints[3 * i + k] = org[i][k];
     if (J)
         for (int i = 0; i < n; ++i) {
             const Eigen::Vector3d col = z[i].cross(o - org[i]);
@@ -127,11 +146,12 @@ void dh(const tendon_kinematics &kin, const double *q, double *p, double *J) {
 
 }  // namespace
 
-void evaluate_kinematics(const tendon_kinematics &kin, const double *q, double *p, double *J) {
+void evaluate_kinematics(const tendon_kinematics &kin, const double *q, double *p, double *J,
+                         double *joints) {
     switch (kin.model) {
-        case TENDON_MODEL_PLANAR: planar(kin, q, p, J); break;
-        case TENDON_MODEL_FINGER3: finger3(kin, q, p, J); break;
-        default: dh(kin, q, p, J); break;
+        case TENDON_MODEL_PLANAR: planar(kin, q, p, J, joints); break;
+        case TENDON_MODEL_FINGER3: finger3(kin, q, p, J, joints); break;
+        default: dh(kin, q, p, J, joints); break;
     }
 }
 
@@ -168,6 +188,18 @@ TENDON_API int tendon_tip_position(const tendon_kinematics *kin, const double *q
         require_ptr(p, "p");
         require_finite(q, kin->n_joints, "q");
         evaluate_kinematics(*kin, q, p, nullptr);
+    });
+}
+
+TENDON_API int tendon_joint_positions(const tendon_kinematics *kin, const double *q,
+                                      double *points, tendon_error *err) {
+    return guard(err, [&] {
+        check_kinematics(kin);
+        require_ptr(q, "q");
+        require_ptr(points, "points");
+        require_finite(q, kin->n_joints, "q");
+        const int n = kin->n_joints;
+        evaluate_kinematics(*kin, q, points + n * task_dim(*kin), nullptr, points);
     });
 }
 

@@ -1,6 +1,8 @@
-// Fuzz target: kinematics (task dimension, Jacobian, tip position) of the
-// planar, finger3 and DH models, plus invalid models.
+// Fuzz target: kinematics (task dimension, Jacobian, tip position, joint
+// positions) of the planar, finger3 and DH models, plus invalid models.
 #include "fuzz_common.hpp"
+
+#include <cstring>
 
 using namespace fuzz;
 
@@ -30,16 +32,32 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const int rc2 = tendon_tip_position(&kin, q.data(), p.data(), &err);
     check_status(rc2, err, "tendon_tip_position");
     FUZZ_CHECK(rc == rc2, "jacobian %d vs tip %d", rc, rc2);
+    // The joint positions: the same checks as the tip, a NULL output refused,
+    // and their last row the tip's bits.
+    std::vector<double> pts(static_cast<size_t>(d) * (n + 1) + 1, -7.0);
+    const int rc3 = tendon_joint_positions(&kin, q.data(), pts.data(), &err);
+    check_status(rc3, err, "tendon_joint_positions");
+    FUZZ_CHECK(rc3 == rc2, "joint positions %d vs tip %d", rc3, rc2);
+    const int rc4 = tendon_joint_positions(&kin, q.data(), nullptr, &err);
+    check_status(rc4, err, "tendon_joint_positions");
+    FUZZ_CHECK(rc4 == TENDON_E_NULL_ARGUMENT, "NULL points (valid model): %d", rc4);
     if (rc != TENDON_OK) return 0;
+    FUZZ_CHECK(std::memcmp(pts.data() + static_cast<size_t>(d) * n, p.data(), sizeof(double) * d) == 0,
+               "model %d: the last joint-position row is not the tip", kin.model);
+    FUZZ_CHECK(pts[static_cast<size_t>(d) * (n + 1)] == -7.0, "joint positions wrote past (n+1) x d");
+    for (int k = 0; k < d; ++k)
+        FUZZ_CHECK(pts[k] == 0.0, "model %d: joint 1 is not at the origin", kin.model);
     const int np = kin.model == TENDON_MODEL_PLANAR ? n : kin.model == TENDON_MODEL_FINGER3 ? 3 : 4 * n;
     // Finite lengths and angles give finite outputs (each term is a length
     // times sines and cosines; at most 64 of them add up).
     if (all_finite(params.data(), static_cast<size_t>(np)) && all_finite(q.data(), static_cast<size_t>(n))) {
         check_finite(J.data(), static_cast<size_t>(d) * n, "J");
         check_finite(p.data(), static_cast<size_t>(d), "p");
+        check_finite(pts.data(), static_cast<size_t>(d) * (n + 1), "joint positions");
     }
     check_no_nan(J.data(), static_cast<size_t>(d) * n, "J");
     check_no_nan(p.data(), static_cast<size_t>(d), "p");
+    check_no_nan(pts.data(), static_cast<size_t>(d) * (n + 1), "joint positions");
 
     // The Jacobian is the derivative of the tip position: central differences,
     // for moderate inputs only (|values| <= 64, where they are accurate).

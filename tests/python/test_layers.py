@@ -4,12 +4,17 @@ reporting and sweeps <- the command line (cli.py and the *command* modules).
 A library module that reached up into the command line would drag argparse
 and every subcommand (Dask, papermill, ...) into programs that only want the
 numbers, and the cycles it makes are what forces imports inside functions.
+Inside reporting, the drawing every report uses knows no report's content:
+only the paper report's modules use the paper's examples. And importing any
+module leaves matplotlib's backend alone, so a notebook's ``plt.show()``
+still shows.
 """
 
 from __future__ import annotations
 
 import ast
 import fnmatch
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -18,10 +23,11 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[2] / "libtendon" / "python" / "tendon"
 
-#: Modules `import tendon` must not load: the layers above the core and the
-#: heavy optional dependencies they use.
+#: Modules `import tendon` must not load: the layers above the core, the
+#: optional MuJoCo importer and the heavy optional dependencies they use.
 NOT_ON_IMPORT = ("tendon.sweeps*", "tendon.reporting*", "tendon.cli*", "tendon.*command*",
-                 "dask*", "distributed*", "matplotlib*", "papermill*", "pandas*", "pyarrow*")
+                 "tendon.mujoco*", "dask*", "distributed*", "matplotlib*", "papermill*", "pandas*",
+                 "pyarrow*", "mujoco*")
 
 
 def _is_command_line(module: str) -> bool:
@@ -72,6 +78,37 @@ def _imported(module: str, path: Path) -> list[tuple[int, str]]:
               and isinstance(node.args[0].value, str)):
             found.append((node.lineno, node.args[0].value))
     return found
+
+
+#: The paper report's own modules (the paper's examples, its figures and results).
+PAPER = "tendon.reporting.paper_*"
+#: Other modules that use the paper's content, and why.
+PAPER_USERS = {"tendon.reporting.golden": "the nightly suite's golden values include the paper's examples"}
+#: The drawing every report uses: of the reporting modules it imports only these.
+DRAWING = ("tendon.reporting.figures", "tendon.reporting.drawing")
+
+
+def _is_module(name: str, modules: set[str]) -> str | None:
+    """The module of ``modules`` that ``name`` (a module, or a name inside one) is."""
+    while name and name not in modules:
+        name = name.rpartition(".")[0]
+    return name or None
+
+
+def _paper_imports(module: str, path: Path) -> list[str]:
+    return [f"{path.name}:{line}: {name}" for line, name in _imported(module, path)
+            if fnmatch.fnmatchcase(name, PAPER)]
+
+
+def _report_imports_of_drawing(module: str, path: Path) -> list[str]:
+    """Reporting modules other than the general drawing that ``module`` imports."""
+    reporting = {name for name, _ in _modules() if name.startswith("tendon.reporting.")}
+    out = []
+    for line, name in _imported(module, path):
+        target = _is_module(name, reporting)
+        if target is not None and target not in DRAWING:
+            out.append(f"{path.name}:{line}: {name}")
+    return out
 
 
 def test_import_tendon_loads_only_the_core():
@@ -138,3 +175,70 @@ def test_review_best_calls_the_review_renderer(tmp_path, monkeypatch, capsys):
                  "--no-pdf"]) == 0
     assert calls == [(("review", out / "review"), {"design": str(out / "best.yaml"), "pdf": False})]
     assert f"best design: {out / 'best.yaml'}" in capsys.readouterr().out
+
+
+_GENERAL = [(m, p) for m, p in _library_modules()
+            if not fnmatch.fnmatchcase(m, PAPER) and m not in PAPER_USERS]
+
+
+@pytest.mark.parametrize("module,path", _GENERAL, ids=[m for m, _ in _GENERAL])
+def test_only_the_paper_report_uses_the_paper_content(module, path):
+    used = _paper_imports(module, path)
+    assert used == [], f"{module} imports the paper report's content: {used}"
+
+
+@pytest.mark.parametrize("module", DRAWING)
+def test_general_drawing_imports_no_report(module):
+    path = dict(_modules())[module]
+    assert _report_imports_of_drawing(module, path) == []
+
+
+def test_the_layer_checks_catch_drawing_that_imports_the_paper(tmp_path):
+    """The two checks above, given a figures.py that imports the paper's
+    examples (at the top or inside a function), fail it."""
+    fake = tmp_path / "figures.py"
+    fake.write_text("import numpy\nfrom .tables import num\n\n"
+                    "def f():\n    from .paper_examples import unit_circle_tendon_speeds\n")
+    assert _paper_imports("tendon.reporting.figures", fake) == [
+        "figures.py:5: tendon.reporting.paper_examples",
+        "figures.py:5: tendon.reporting.paper_examples.unit_circle_tendon_speeds"]
+    assert _report_imports_of_drawing("tendon.reporting.figures", fake) == [
+        "figures.py:2: tendon.reporting.tables", "figures.py:2: tendon.reporting.tables.num",
+        "figures.py:5: tendon.reporting.paper_examples",
+        "figures.py:5: tendon.reporting.paper_examples.unit_circle_tendon_speeds"]
+
+
+_EVERY_MODULE = [m for m, _ in _modules()]
+
+
+@pytest.mark.parametrize("backend", ["template", "module://matplotlib_inline.backend_inline"])
+def test_importing_the_package_keeps_the_matplotlib_backend(backend):
+    """A backend chosen before (by the caller, or by ipykernel through
+    MPLBACKEND, which is how a notebook gets its inline one) is still the
+    backend after every module of the package, and pyplot, are imported."""
+    code = ("import importlib, matplotlib\n"
+            "import matplotlib.pyplot\n"
+            f"for m in {_EVERY_MODULE!r}:\n"
+            "    importlib.import_module(m)\n"
+            "print(matplotlib.get_backend())\n")
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    env["MPLBACKEND"] = backend
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split()[-1] == backend
+
+
+def test_importing_the_reporting_modules_chooses_no_backend():
+    """With no backend chosen yet, importing the reporting modules leaves the
+    choice open (matplotlib resolves it on first drawing, as without them)."""
+    reporting = [m for m in _EVERY_MODULE if m.startswith("tendon.reporting")]
+    code = ("import importlib, matplotlib\n"
+            f"for m in {reporting!r}:\n"
+            "    importlib.import_module(m)\n"
+            "print(matplotlib.rcParams._get_backend_or_none())\n")
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split()[-1] == "None"

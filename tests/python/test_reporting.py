@@ -301,17 +301,6 @@ def test_optimum_against_map_and_map_evaluations():
 
 # ------------------------------------------------------- drawings of a design
 
-@pytest.mark.parametrize("name", ["paper_example1_k1", "paper_example2", "finger4", "uncontrollable"])
-def test_joint_points_end_at_the_library_tip(name):
-    from tendon.reporting import design, drawing
-
-    d = design(name)
-    pts = drawing.joint_points(d.kinematics, d.q)
-    assert pts.shape == (d.A.shape[1] + 1, 2 if d.kinematics[0] == "planar" else 3)
-    np.testing.assert_allclose(pts[0], 0.0, atol=1e-12)
-    np.testing.assert_allclose(pts[-1], tendon.tip_position(d.kinematics, d.q), atol=1e-9)
-
-
 def test_joint_labels_merge_coincident_joints():
     from tendon.reporting import drawing
 

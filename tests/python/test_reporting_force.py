@@ -9,17 +9,14 @@ from __future__ import annotations
 import re
 from math import sqrt
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-
-import tendon  # noqa: E402
-from tendon.reporting import design  # noqa: E402
-from tendon.reporting import figures as F  # noqa: E402
-from tendon.reporting import forces as FC  # noqa: E402
+import tendon
+from tendon.reporting import design
+from tendon.reporting import figures as F
+from tendon.reporting import forces as FC
 
 
 def cells(html: str) -> list[list[str]]:

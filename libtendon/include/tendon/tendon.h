@@ -175,6 +175,16 @@ TENDON_API int tendon_jacobian(const tendon_kinematics *kin, const double *q,
 TENDON_API int tendon_tip_position(const tendon_kinematics *kin, const double *q,
                                    double *p, tendon_error *err);
 
+/** Positions of the joints and the fingertip at q [rad], in the base frame:
+ * points ((n+1) x d, row-major), row i (0-based) the origin of joint i+1's
+ * axis, row n the fingertip, equal bit for bit to tendon_tip_position's p.
+ * Planar: joint 1 at the origin, joint k+1 where link k ends. finger3: the
+ * abduction joint at the origin, the flexions at l1 and l1 + link 2 out.
+ * DH: joint i turns about z_{i-1} through frame i-1's origin o_{i-1}.
+ * Checks and messages as tendon_tip_position. */
+TENDON_API int tendon_joint_positions(const tendon_kinematics *kin, const double *q,
+                                      double *points, tendon_error *err);
+
 /* ------------------------------------------------------------------------ */
 /* Velocity manipulability ellipsoid and isotropy (paper section 3)         */
 /* ------------------------------------------------------------------------ */

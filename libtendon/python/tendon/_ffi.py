@@ -280,6 +280,7 @@ SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "tendon_task_dim": (C.c_int, [C.POINTER(Kinematics), C.POINTER(C.c_int), _ERR]),
     "tendon_jacobian": (C.c_int, [C.POINTER(Kinematics), _dbl_p, _dbl_p, _ERR]),
     "tendon_tip_position": (C.c_int, [C.POINTER(Kinematics), _dbl_p, _dbl_p, _ERR]),
+    "tendon_joint_positions": (C.c_int, [C.POINTER(Kinematics), _dbl_p, _dbl_p, _ERR]),
     "tendon_velocity_ellipsoid": (
         C.c_int, [C.c_int, C.c_int, _dbl_p, C.c_int, _dbl_p, _SET, _dbl_p, _dbl_p, _dbl_p,
                   C.POINTER(EllipsoidSummary), _ERR]),
@@ -354,6 +355,10 @@ def _load() -> C.CDLL:
 
 
 lib = _load()
+
+#: The loaded library's version (``tendon_version()``): what ``tendon.__version__``
+#: says and what results and fingerprints record.
+VERSION: str = lib.tendon_version().decode()
 
 
 def status_string(code: int) -> str:

@@ -1,4 +1,5 @@
-r"""Fingertip kinematics: tip position and velocity Jacobian :math:`v = J\dot\theta`.
+r"""Fingertip kinematics: tip position, joint positions and velocity Jacobian
+:math:`v = J\dot\theta`.
 
 Three models: a planar chain of any number of revolute joints (Example 1), the
 paper's 3-DOF finger (eq. 21, abduction + two flexions, Example 2), and a
@@ -19,7 +20,7 @@ from numpy.typing import ArrayLike
 from . import _ffi
 from .errors import TendonError, warn
 
-#: ("planar", lengths) | ("finger3", lengths) | ("dh", table)
+#: ("planar", lengths) | ("finger3", lengths) | ("dh", table) | ("mujoco", MujocoFinger)
 KinematicsSpec = Tuple[str, Union[Sequence[float], Sequence[Sequence[float]], np.ndarray]]
 
 _MODELS = {"planar": _ffi.MODEL_PLANAR, "finger3": _ffi.MODEL_FINGER3, "dh": _ffi.MODEL_DH}
@@ -51,6 +52,10 @@ class Model:
             kind, params = spec
         except (TypeError, ValueError):
             raise TendonError(f"kinematics must be a (model, parameters) pair, got {spec!r}") from None
+        if kind == "mujoco":
+            raise TendonError("a MuJoCo finger's A and J change with the posture: this call takes "
+                              f"the constant-A models {sorted(_MODELS)}; evaluate a MuJoCo finger "
+                              "posture by posture with kinematics[1].evaluate(q)")
         if kind not in _MODELS:
             raise TendonError(f"kinematics model {kind!r} is not one of {sorted(_MODELS)}")
         self.kind = kind
@@ -72,7 +77,6 @@ class Model:
         _warn_degrees(qa)
         return qa
 
-
     def jacobian(self, q: ArrayLike) -> np.ndarray:
         J = np.zeros((self.d, self.n))
         _ffi.call("tendon_jacobian", C.byref(self.c), self._q(q), J)
@@ -82,6 +86,11 @@ class Model:
         p = np.zeros(self.d)
         _ffi.call("tendon_tip_position", C.byref(self.c), self._q(q), p)
         return p
+
+    def joints(self, q: ArrayLike) -> np.ndarray:
+        points = np.zeros((self.n + 1, self.d))
+        _ffi.call("tendon_joint_positions", C.byref(self.c), self._q(q), points)
+        return points
 
 
 def planar_jacobian(lengths: ArrayLike, q: ArrayLike) -> np.ndarray:
@@ -224,7 +233,8 @@ def tip_position(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     kinematics : KinematicsSpec
         ``("planar", lengths)``, ``("finger3", (l1, l2, l3))`` or
         ``("dh", rows of (a, alpha, d, theta0))``, as in :func:`planar_jacobian`,
-        :func:`finger3_jacobian`, :func:`dh_jacobian` [L, rad].
+        :func:`finger3_jacobian`, :func:`dh_jacobian` [L, rad]; or a
+        :func:`tendon.from_mujoco` design's ``("mujoco", MujocoFinger)`` (its site).
     q : array_like, shape (n,)
         Joint angles [rad].
 
@@ -252,7 +262,51 @@ def tip_position(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     >>> tendon.tip_position(("planar", [1, 1]), [0, np.pi / 2]).round(12) + 0.0
     array([1., 1.])
     """
-    return Model(kinematics).tip(q)
+    posture_model = _posture_model(kinematics)
+    return posture_model.tip(q) if posture_model is not None else Model(kinematics).tip(q)
+
+
+def joint_positions(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
+    r"""Positions of the joints and the fingertip at :math:`\theta`, in the base
+    frame: the points a drawing of the finger joins.
+
+    Row i is the origin of joint i's axis (0-based), row n the fingertip.
+    Planar: joint 0 at the origin, joint k where link k-1 ends. finger3: the
+    abduction joint at the origin, the flexions :math:`l_1` out along the
+    abducted link and where link 2 ends. DH: joint i turns about
+    :math:`z_{i-1}` through :math:`o_{i-1}`, so row i is :math:`o_{i-1}`.
+
+    Parameters
+    ----------
+    kinematics : KinematicsSpec
+        A model and its parameters, as for :func:`tip_position` [L, rad].
+    q : array_like, shape (n,)
+        Joint angles [rad].
+
+    Returns
+    -------
+    ndarray, shape (n + 1, d)
+        The points [L]; the last row equals :func:`tip_position` bit for bit.
+
+    Raises
+    ------
+    TendonError
+        What :func:`tip_position` rejects, with the same message and code.
+
+    Warns
+    -----
+    TendonWarning
+        As :func:`tip_position`.
+
+    Examples
+    --------
+    >>> import numpy as np, tendon
+    >>> tendon.joint_positions(("planar", [2, 1]), [0, np.pi / 2]).round(12) + 0.0
+    array([[0., 0.],
+           [2., 0.],
+           [2., 1.]])
+    """
+    return Model(kinematics).joints(q)
 
 
 def jacobian(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
@@ -263,7 +317,9 @@ def jacobian(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     ----------
     kinematics : KinematicsSpec
         ``("planar", lengths)``, ``("finger3", (l1, l2, l3))`` or
-        ``("dh", rows of (a, alpha, d, theta0))`` [L, rad].
+        ``("dh", rows of (a, alpha, d, theta0))`` [L, rad]; or a
+        :func:`tendon.from_mujoco` design's ``("mujoco", MujocoFinger)``
+        (its site's world-frame Jacobian, d = 3).
     q : array_like, shape (n,)
         Joint angles [rad].
 
@@ -293,4 +349,13 @@ def jacobian(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     >>> J.shape, np.array_equal(J, tendon.planar_jacobian(L, q))
     ((2, 3), True)
     """
-    return Model(kinematics).jacobian(q)
+    posture_model = _posture_model(kinematics)
+    return posture_model.jacobian(q) if posture_model is not None else Model(kinematics).jacobian(q)
+
+
+def _posture_model(kinematics: KinematicsSpec) -> object | None:
+    """The evaluator of a ``("mujoco", MujocoFinger)`` spec (its own jacobian(q)
+    and tip(q)), else None."""
+    if isinstance(kinematics, tuple) and len(kinematics) == 2 and kinematics[0] == "mujoco":
+        return kinematics[1]
+    return None

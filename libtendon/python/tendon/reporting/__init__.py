@@ -2,8 +2,13 @@
 PDF by ``tendon report``. The notebooks hold the prose; the figures, tables
 and the rendering pipeline live here so no notebook copies them.
 
-- :mod:`.figures`: matplotlib figures embedded as inline SVG with captions,
-  and the v_a map over configurations;
+- :mod:`.figures`: matplotlib figures embedded as inline SVG with captions
+  (polytopes in 2-D and 3-D, ellipsoids, styles) and the v_a map over
+  configurations, for every report; it never chooses matplotlib's backend
+  (the renderer gives the kernel a non-interactive one);
+- :mod:`.drawing`: the finger at a configuration and its tendon routing;
+- :mod:`.paper_examples`, :mod:`.paper_figures`, :mod:`.paper_results`: the
+  paper report's own content (the general modules above do not import them);
 - :mod:`.tables`: HTML tables and number formatting (paper labels, 1-based);
 - :mod:`.golden`: the nightly suite and its comparison with golden values;
 - :mod:`.render`: papermill -> nbconvert HTML -> chromium PDF, atomically;

@@ -170,7 +170,7 @@ def _sv_panel(ax: plt.Axes, items: Sequence[tuple[int, Summary, Polytope]], dim:
     from matplotlib.lines import Line2D
     from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
-    from .figures import equal_3d, facet_polygons
+    from .figures import equal_3d, facet_edges, facet_polygons
 
     handles = []
     for k, s, P in items:
@@ -181,8 +181,8 @@ def _sv_panel(ax: plt.Axes, items: Sequence[tuple[int, Summary, Polytope]], dim:
         elif P.flat:
             ax.scatter(*P.vertices.T, color=color, s=9)
         else:
-            edges = [np.vstack([f[i], f[(i + 1) % len(f)]]) for f in facet_polygons(P) for i in range(len(f))]
-            ax.add_collection3d(Line3DCollection(edges, colors=color, linewidths=1.0, linestyles=ls))
+            ax.add_collection3d(Line3DCollection(facet_edges(facet_polygons(P)), colors=color,
+                                                 linewidths=1.0, linestyles=ls))
         handles.append(Line2D([], [], color=color, ls=ls,
                               label=f"{s.name}: $v_a$ = {s.v_a:.4g} {s.speed_unit}"))
     if dim == 3:
@@ -251,7 +251,7 @@ def sv_figure(designs: Sequence[Any], summaries: Sequence[Summary],
     two panels a row), one legend below; the figure says when the task spaces
     differ. Returns (figure, whether they all share one task space). Designs
     without S_v (rank A < n) are named in it."""
-    from .figures import axes3d, velocity_labels
+    from .figures import axes3d, label_velocity_plane, velocity_labels
 
     polys = velocity_polytopes(designs, summaries) if polytopes is None else polytopes
     groups: dict[tuple, list] = {}
@@ -273,8 +273,7 @@ def sv_figure(designs: Sequence[Any], summaries: Sequence[Summary],
         else:
             ax = fig.add_subplot(rows, cols, g + 1)
             ax.set_title(title)
-            ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
-            ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+            label_velocity_plane(ax, unit)
         handles += _sv_panel(ax, items, dim)
     handles.sort(key=lambda h: [s.name for s in summaries].index(h.get_label().split(": $v_a$")[0]))
     if spare:  # an empty cell of the grid holds the legend

@@ -2,9 +2,8 @@
 for a planar finger, 3-D for finger3 and DH kinematics) and the tendon
 routing schematic read from the structure matrix A.
 
-The joint positions are the forward kinematics of the design's model, link by
-link (the C library gives only the tip; :func:`joint_points` ends at the same
-tip, which the tests check against ``tendon.tip_position``).
+The finger's joints and tip are the library's own forward kinematics
+(:func:`tendon.joint_positions`), so the drawn tip is ``tendon.tip_position``.
 """
 
 from __future__ import annotations
@@ -14,39 +13,8 @@ from typing import Sequence
 import matplotlib.ticker
 import numpy as np
 
+from ..kinematics import joint_positions
 from .figures import COLORS, STYLES, equal_3d, plt
-
-
-def _dh_points(table: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Frame origins of standard DH: T_i = Rz(q_i + theta0_i) Tz(d_i) Tx(a_i) Rx(alpha_i)."""
-    T = np.eye(4)
-    pts = [T[:3, 3].copy()]
-    for (a, alpha, d, theta0), qi in zip(table, q):
-        th = qi + theta0
-        ct, st, ca, sa = np.cos(th), np.sin(th), np.cos(alpha), np.sin(alpha)
-        T = T @ np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st],
-                          [0.0, sa, ca, d], [0.0, 0.0, 0.0, 1.0]])
-        pts.append(T[:3, 3].copy())
-    return np.array(pts)
-
-
-def joint_points(kinematics: tuple, q: Sequence[float]) -> np.ndarray:
-    """Base, joints and tip of the finger at ``q`` (rad), one row each
-    (2 columns for a planar finger, else 3); the last row is the tip."""
-    kind, params = kinematics
-    q = np.asarray(q, dtype=float)
-    p = np.asarray(params, dtype=float)
-    if kind == "planar":
-        phi = np.cumsum(q)
-        steps = p[:, None] * np.column_stack([np.cos(phi), np.sin(phi)])
-        return np.vstack([np.zeros(2), np.cumsum(steps, axis=0)])
-    if kind == "finger3":
-        l1, l2, l3 = p
-        c1, s1 = np.cos(q[0]), np.sin(q[0])
-        radial = [0.0, l1, l1 + l2 * np.cos(q[1]), l1 + l2 * np.cos(q[1]) + l3 * np.cos(q[1] + q[2])]
-        height = [0.0, 0.0, l2 * np.sin(q[1]), l2 * np.sin(q[1]) + l3 * np.sin(q[1] + q[2])]
-        return np.array([[r * c1, r * s1, h] for r, h in zip(radial, height)])
-    return _dh_points(p.reshape(-1, 4), q)
 
 
 def joint_labels(pts: np.ndarray, close: float = 0.05) -> list[tuple[np.ndarray, str]]:
@@ -92,7 +60,7 @@ def finger_figure(design: object, q: Sequence[float] | None = None) -> plt.Figur
     links, joints q1.., tip; planar in 2-D, finger3 and DH in 3-D."""
     kin = design.kinematics
     unit = design.length_unit
-    pts = joint_points(kin, design.q if q is None else q)
+    pts = joint_positions(kin, design.q if q is None else q)
     if pts.shape[1] == 2:
         fig, ax = plt.subplots(figsize=(3.6, 2.8))
         _finger_2d(ax, pts)
@@ -165,4 +133,4 @@ def routing_figure(A: np.ndarray, names: Sequence[str] | None = None) -> plt.Fig
     return fig
 
 
-__all__ = ["joint_points", "joint_labels", "finger_figure", "routing_paths", "routing_figure"]
+__all__ = ["joint_labels", "finger_figure", "routing_paths", "routing_figure"]

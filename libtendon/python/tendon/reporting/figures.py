@@ -15,16 +15,13 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import HTML
+from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from IPython.display import HTML  # noqa: E402
-from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
-
-from ..ellipsoid import Ellipsoid  # noqa: E402
-from ..polytope import Polytope  # noqa: E402
-from .paper_examples import unit_circle_tendon_speeds  # noqa: E402
+from ..ellipsoid import Ellipsoid
+from ..polytope import Polytope
 
 COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"]
 STYLES = ["-", "--", "-.", ":"]
@@ -67,6 +64,12 @@ def show_row(items: Sequence[tuple[plt.Figure, str, str | None]]) -> HTML:
 
 # ---------------------------------------------------------------- 2-D pieces
 
+def label_velocity_plane(ax: plt.Axes, unit: str) -> None:
+    """The axes of a planar plot of fingertip velocities: v_x and v_y [unit]."""
+    ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
+    ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+
+
 def ellipse_points(E: Ellipsoid, k: int = 361) -> np.ndarray:
     """Boundary of a 2-D ellipse, k x 2."""
     t = np.linspace(0, 2 * np.pi, k)
@@ -93,43 +96,10 @@ def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Fig
     # Equal scales by widening the data limits, not by shrinking the axes: a
     # shrunk box would leave a gap between the ellipse and the legend.
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
-    ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+    label_velocity_plane(ax, unit)
     # Below the axes in figure space: a flat ellipse makes the axes short, and a legend
     # placed in axes fractions would then sit on the x label.
     fig.legend(loc="outside lower center", ncol=1, frameon=False)
-    return fig
-
-
-def tendon_speed_figure(cases: Sequence[tuple[str, np.ndarray, np.ndarray]], unit: str,
-                        k: int = 721) -> plt.Figure:
-    """Paper figure 3: tendon velocities s = A J^-1 v while the fingertip
-    velocity v runs once round the unit circle, one panel per structure, the
-    largest tendon speed marked."""
-    fig, axes = plt.subplots(1, len(cases), figsize=(3.4 * len(cases), 3.0), sharey=True,
-                             squeeze=False)
-    speeds = [unit_circle_tendon_speeds(A, J, k) for _, A, J in cases]
-    peak = max(np.abs(S).max() for _, S in speeds)
-    for ax, (title, _, _), (phi, S) in zip(axes[0], cases, speeds):
-        for i, s in enumerate(S):
-            ax.plot(phi, s, color=COLORS[i], ls=STYLES[i % 4], lw=1.4, label=f"$\\dot s_{i + 1}$")
-        smax = np.abs(S).max()
-        i, j = np.unravel_index(np.argmax(np.abs(S)), S.shape)
-        ax.axhline(smax, color="0.3", lw=0.8, ls=(0, (4, 2)))
-        ax.axhline(-smax, color="0.3", lw=0.8, ls=(0, (4, 2)))
-        ax.plot(phi[j], S[i, j], "o", color="k", ms=5, zorder=5)
-        ax.annotate(f"max $|\\dot s|$ = {smax:.4f}", (phi[j], S[i, j]),
-                    xytext=(0.5, 0.97), textcoords="axes fraction", ha="center", va="top",
-                    fontsize=8, arrowprops=dict(arrowstyle="->", lw=0.6, color="0.2"))
-        ax.set_title(title)
-        ax.set_xlabel("direction of $v$, $\\varphi$ [deg]")
-        ax.set_xticks(np.arange(0, 361, 90))
-        ax.set_xlim(0, 360)
-        ax.set_ylim(-1.3 * peak, 1.3 * peak)
-    axes[0][0].set_ylabel(f"tendon velocity $\\dot s_i$ [{unit}]")
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
-    handles, labs = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labs, loc="lower center", ncol=len(labs), frameon=False)
     return fig
 
 
@@ -147,6 +117,27 @@ def facet_polygons(P: Polytope) -> list[np.ndarray]:
         ang = np.arctan2((pts - c) @ w, (pts - c) @ u)
         polys.append(pts[np.argsort(ang)])
     return polys
+
+
+def facet_edges(polys: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """The edges (2 x 3 each) of facets given as cyclic vertex lists
+    (:func:`facet_polygons`), each edge once per facet it bounds."""
+    return [np.vstack([p[i], p[(i + 1) % len(p)]]) for p in polys for i in range(len(p))]
+
+
+def facet_array(polys: Sequence[np.ndarray]) -> np.ndarray:
+    """The facets as one masked (k, most vertices, 3) array for a
+    Poly3DCollection, each facet padded by repeating its last vertex, the
+    padding masked. Given the ragged list, matplotlib 3.11 pads it with
+    np.empty and reads the padding when add_collection3d scales the axes
+    (matplotlib issue 32272): the limits came out at random, at worst
+    infinite, which fails the figure."""
+    if not polys:
+        return np.ma.masked_all((0, 0, 3))
+    width = max(len(p) for p in polys)
+    data = np.array([np.vstack([p, np.repeat(p[-1:], width - len(p), axis=0)]) for p in polys])
+    padding = np.arange(width)[None, :] >= np.array([len(p) for p in polys])[:, None]
+    return np.ma.MaskedArray(data, mask=np.repeat(padding[:, :, None], 3, axis=2))
 
 
 def readable_labels(points: np.ndarray, min_gap: float, marks: np.ndarray | None = None,
@@ -169,6 +160,16 @@ def readable_labels(points: np.ndarray, min_gap: float, marks: np.ndarray | None
     return sorted(kept)
 
 
+def label_positions(V: np.ndarray, offset: float) -> tuple[np.ndarray, float]:
+    """(where each vertex's label goes, the polytope's span): ``offset`` x the
+    span (its largest extent) outward from the vertices' centroid, so the
+    labels sit outside the polytope, clear of its edges."""
+    span = np.ptp(V, axis=0).max() or 1.0
+    d = V - V.mean(axis=0)
+    d = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
+    return V + offset * span * d, span
+
+
 def polygon_2d(ax: plt.Axes, P: Polytope, color: str, label: str | None = None,
                vertex_labels: Sequence[str] | None = None, fill: bool = True,
                ls: str = "-") -> list[int]:
@@ -185,10 +186,7 @@ def polygon_2d(ax: plt.Axes, P: Polytope, color: str, label: str | None = None,
     ax.plot(V[:, 0], V[:, 1], "o", color=color, ms=4)
     kept: list[int] = []
     if vertex_labels:
-        span = np.ptp(V, axis=0).max() or 1.0
-        d = V - c
-        d = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
-        at = V + 0.07 * span * d
+        at, span = label_positions(V, 0.07)
         # 7 pt labels of 2-3 characters in a panel about 3 in wide: 8 % of the span apart.
         kept = readable_labels(at / span, 0.08)
         for i in kept:
@@ -228,20 +226,16 @@ def polytope_3d(ax: plt.Axes, P: Polytope, color: str, alpha: float = 0.22,
     """Facets shaded, edges drawn, vertices marked and, where they stay
     readable in this view, labelled. Returns the indices labelled."""
     polys = facet_polygons(P)
-    ax.add_collection3d(Poly3DCollection(polys, facecolor=color, alpha=alpha, edgecolor="none"))
-    edges = [np.vstack([p[i], p[(i + 1) % len(p)]]) for p in polys for i in range(len(p))]
-    ax.add_collection3d(Line3DCollection(edges, colors=color, linewidths=0.9))
+    ax.add_collection3d(Poly3DCollection(facet_array(polys), facecolor=color, alpha=alpha,
+                                         edgecolor="none"))
+    ax.add_collection3d(Line3DCollection(facet_edges(polys), colors=color, linewidths=0.9))
     V = P.vertices
     ax.scatter(V[:, 0], V[:, 1], V[:, 2], color="k", s=9, marker=marker, depthshade=False)
     # Room inside the axes box for the labels, which would otherwise sit on the tick labels.
     equal_3d(ax, V, pad=0.25 if vertex_labels else 0.08)
     kept: list[int] = []
     if vertex_labels:
-        c = V.mean(axis=0)
-        span = np.ptp(V, axis=0).max() or 1.0
-        d = V - c
-        d = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
-        at = V + 0.09 * span * d
+        at, _ = label_positions(V, 0.09)
         seen, dots = projected(ax, at), projected(ax, V)
         # Only the silhouette's vertices: inside it labels land on edges and
         # other vertices. 7 pt labels of 2-3 characters need about 14 pt.
@@ -298,50 +292,6 @@ def sphere_3d(ax: plt.Axes, radius: float, color: str = "#D55E00", alpha: float 
     ax.plot_surface(X[0], X[1], X[2], color=color, alpha=alpha, linewidth=0, shade=True)
     ax.plot_wireframe(X[0], X[1], X[2], color=color, linewidth=0.25, alpha=0.6,
                       rstride=3, cstride=3)
-
-
-def box_edges(lo: np.ndarray, hi: np.ndarray) -> list[np.ndarray]:
-    corners = np.array(list(itertools.product(*zip(lo, hi))))
-    out = []
-    for a, b in itertools.combinations(range(8), 2):
-        if np.count_nonzero(corners[a] != corners[b]) == 1:
-            out.append(corners[[a, b]])
-    return out
-
-
-def plane_in_box(normal: np.ndarray, offset: float, lo: np.ndarray, hi: np.ndarray) -> np.ndarray | None:
-    """The polygon where the plane normal . x = offset cuts the box [lo, hi]."""
-    pts = []
-    for e in box_edges(lo, hi):
-        a, b = e
-        fa, fb = normal @ a - offset, normal @ b - offset
-        if fa * fb < 0 or (fa == 0):
-            t = fa / (fa - fb) if fa != fb else 0.0
-            pts.append(a + t * (b - a))
-    if len(pts) < 3:
-        return None
-    P = np.unique(np.round(np.array(pts), 12), axis=0)
-    c = P.mean(axis=0)
-    u = P[0] - c
-    u /= np.linalg.norm(u)
-    w = np.cross(normal / np.linalg.norm(normal), u)
-    return P[np.argsort(np.arctan2((P - c) @ w, (P - c) @ u))]
-
-
-def box_and_planes_3d(ax: plt.Axes, lo: np.ndarray, hi: np.ndarray,
-                      planes: Sequence[tuple[np.ndarray, float]], grow: float = 1.2) -> None:
-    """Figure 4's construction: the speed-limit box (dashed) and the cutting
-    planes of the coordination relation (translucent sheets, drawn ``grow``
-    times beyond the box so they stand out from the facets they make)."""
-    ax.add_collection3d(Line3DCollection(box_edges(lo, hi), colors="0.35", linewidths=0.8,
-                                         linestyles="dashed"))
-    c = (lo + hi) / 2
-    big_lo, big_hi = c + grow * (lo - c), c + grow * (hi - c)
-    for i, (nrm, off) in enumerate(planes):
-        poly = plane_in_box(np.asarray(nrm, float), off, big_lo, big_hi)
-        if poly is not None:
-            ax.add_collection3d(Poly3DCollection([poly], facecolor=COLORS[4], alpha=0.25,
-                                                 edgecolor=COLORS[1], linewidths=1.0))
 
 
 # ---------------------------------------------------------------- v_a map
@@ -533,22 +483,6 @@ def ellipsoid_in_polytope_figure(E: Ellipsoid, Sv: Polytope, unit: str,
     return fig
 
 
-def tendon_polytope_figure(Ss: Polytope, B: object, s_max: Sequence[float], unit: str,
-                           vertex_labels: Sequence[str]) -> plt.Figure:
-    """Paper figure 4: S_s in the coordinates of the independent tendons, the
-    box of their speed limits and the two planes where the dependent
-    tendon's relation (row 0 of the coordination matrix ``B``) meets its limit."""
-    fig = plt.figure(figsize=(5.0, 4.5))
-    ax = axes3d(fig, 111, [f"tendon velocity $\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
-                "$S_s$: box $|\\dot s_i| \\leq s_{i0}$ cut by $|\\dot s_4| \\leq s_{40}$", view=(16, -32))
-    hi = np.asarray(s_max)[list(Ss.independent)]
-    limit = s_max[B.dependent[0]]
-    box_and_planes_3d(ax, -hi, hi, [(B[0], limit), (B[0], -limit)])
-    polytope_3d(ax, Ss, COLORS[0], alpha=0.10, vertex_labels=vertex_labels)
-    equal_3d(ax, 1.2 * np.vstack([-hi, hi]))
-    return fig
-
-
 def velocity_polytopes_figure_3d(Ss: Polytope | None, Sv: Polytope, unit: str,
                                  ss_labels: Sequence[str] | None, sv_labels: Sequence[str],
                                  figsize: tuple[float, float], va_format: str = ".4f",
@@ -579,8 +513,7 @@ def velocity_polygons_figure(Ss: Polytope, Sv: Polytope, unit: str) -> plt.Figur
     a1.set_title("tendon velocities $S_s$")
     polygon_2d(a2, Sv, COLORS[2], vertex_labels=[f"p{i + 1}" for i in range(len(Sv.vertices))])
     circle_2d(a2, Sv.v_a, None, color=COLORS[1])
-    a2.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
-    a2.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+    label_velocity_plane(a2, unit)
     a2.set_title(f"fingertip velocities $S_v$, circle $v_a$ = {Sv.v_a:.4f}")
     fig.tight_layout()
     return fig
@@ -603,8 +536,7 @@ def velocity_polytopes_figure_planar(Ss: Polytope | None, Sv: Polytope, unit: st
     a2 = fig.add_subplot(gs[1] if three else 111)
     polygon_2d(a2, Sv, COLORS[2], vertex_labels=sv_labels)
     circle_2d(a2, Sv.v_a, None, color=COLORS[1])
-    a2.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
-    a2.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
+    label_velocity_plane(a2, unit)
     # v_a in the title, as in the 3-D figure: a legend below a flat polygon's short
     # axes would sit on the x label.
     a2.set_title(f"fingertip velocities $S_v$, circle $v_a$ = {Sv.v_a:.4g}")
@@ -628,12 +560,11 @@ def optimum_against_map(opt: object, M: VaMap) -> OptimumAgainstMap:
     return OptimumAgainstMap(gain, 100 * gain / M.best_va, verdict)
 
 
-__all__ = ["setup", "show", "show_row", "ellipse_figure", "tendon_speed_figure", "facet_polygons",
-           "polygon_2d", "circle_2d", "axes3d", "polytope_3d", "equal_3d", "sphere_3d",
-           "box_edges", "plane_in_box", "box_and_planes_3d", "VaMap", "va_map", "va_map_figure",
-           "joint_ranges", "GridBest", "grid_search", "velocity_labels", "ellipsoid_3d",
-           "ellipsoid_figure_3d", "ellipsoid_in_polytope_figure", "tendon_polytope_figure",
+__all__ = ["setup", "show", "show_row", "label_velocity_plane", "ellipse_points", "ellipse_figure",
+           "facet_polygons", "facet_edges", "facet_array",
+           "label_positions", "polygon_2d", "circle_2d", "axes3d", "polytope_3d", "equal_3d",
+           "sphere_3d", "VaMap", "va_map", "va_map_figure", "joint_ranges", "GridBest", "grid_search",
+           "velocity_labels", "ellipsoid_3d", "ellipsoid_figure_3d", "ellipsoid_in_polytope_figure",
            "velocity_polytopes_figure_3d", "velocity_polygons_figure",
-           "velocity_polytopes_figure_planar", "readable_labels", "projected", "silhouette", "OptimumAgainstMap",
-           "optimum_against_map",
-           "COLORS", "STYLES"]
+           "velocity_polytopes_figure_planar", "readable_labels", "projected", "silhouette",
+           "OptimumAgainstMap", "optimum_against_map", "COLORS", "STYLES"]

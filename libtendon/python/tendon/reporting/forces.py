@@ -15,8 +15,8 @@ from ..force import ForcePolytope, force_polytope
 from ..kinematics import Model
 from ..polytope import Polytope, velocity_polytope
 from . import tables as T
-from .figures import (COLORS, VaMap, axes3d, circle_2d, equal_3d, polygon_2d, polytope_3d,
-                      sphere_3d, velocity_labels)
+from .figures import (COLORS, VaMap, axes3d, circle_2d, equal_3d, label_velocity_plane, polygon_2d,
+                      polytope_3d, sphere_3d, velocity_labels)
 
 
 @dataclass(frozen=True)
@@ -112,8 +112,7 @@ def force_figure(side: ForceSide) -> plt.Figure:
         a1.set_title("tip forces $F$" + ("" if side.drawable else f" ({state})"))
         polygon_2d(a2, Sv, COLORS[2])
         circle_2d(a2, Sv.v_a, f"$v_a$ = {Sv.v_a:.4g} {side.speed_unit}", color=COLORS[1])
-        a2.set_xlabel(f"fingertip velocity $v_x$ [{side.speed_unit}]")
-        a2.set_ylabel(f"fingertip velocity $v_y$ [{side.speed_unit}]")
+        label_velocity_plane(a2, side.speed_unit)
         a2.set_title("fingertip velocities $S_v$")
         a2.legend(loc="lower center", bbox_to_anchor=(0.5, -0.34), frameon=False)
         fig.tight_layout()

@@ -223,7 +223,7 @@ def design_tools_golden(old: dict[str, Any]) -> dict[str, Any]:
 def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, Any]:
     """Recompute the golden values of ``suite`` and write them to ``path``,
     keeping the tolerances of an existing file."""
-    from .. import __version__
+    from .._ffi import VERSION
 
     old = json.loads(path.read_text()) if path.exists() else {}
     data = {
@@ -231,7 +231,7 @@ def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, An
                  "`tendon report nightly --update-golden` and review the diff. A check passes when "
                  "max|computed - golden| / max(1, max|golden|) <= tol; each design_tools entry "
                  "(optimiser results, seed 0) states its own tolerances.",
-        "libtendon": __version__,
+        "libtendon": VERSION,
         "tolerances": {**DEFAULT_TOLERANCES, **old.get("tolerances", {})},
         "designs": {name: quantities(name) for name in suite},
         "design_tools": design_tools_golden(old.get("design_tools", {})),

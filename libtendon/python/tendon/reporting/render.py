@@ -14,6 +14,7 @@ never replaces a good report. A failed run keeps its executed notebook in
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -22,7 +23,7 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 import yaml
 
@@ -225,6 +226,33 @@ def _source_notebook(name: str, src: Path, dest: Path, root: Path, known: dict[s
     jupytext.write(stable_ids(nb), dest)
 
 
+#: The rendering kernel's matplotlib backend: non-interactive, since the
+#: figures go into the report as SVG. An interactive one would open windows,
+#: and ipykernel's default (inline) would add every figure still open at the
+#: end of a cell to the output. The plotting modules never choose a backend
+#: themselves, so in a notebook a user's ``plt.show()`` keeps working.
+KERNEL_BACKEND = "Agg"
+
+
+@contextlib.contextmanager
+def kernel_environment() -> Iterator[None]:
+    """The environment the rendering kernel inherits, restored afterwards:
+    ``MPLBACKEND`` = :data:`KERNEL_BACKEND`, and ``PYTHONHASHSEED`` 0 unless
+    the caller set one, so the kernel iterates sets of strings in one order
+    on every run."""
+    saved = {k: os.environ.get(k) for k in ("MPLBACKEND", "PYTHONHASHSEED")}
+    os.environ["MPLBACKEND"] = KERNEL_BACKEND
+    os.environ.setdefault("PYTHONHASHSEED", "0")
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
 def _execute(name: str, source_nb: Path, executed: Path, out_dir: Path, params: dict[str, Any],
              root: Path, progress_bar: bool) -> None:
     """Run the notebook with papermill. A failing cell keeps the executed
@@ -232,14 +260,12 @@ def _execute(name: str, source_nb: Path, executed: Path, out_dir: Path, params: 
     import papermill as pm
     from papermill.exceptions import PapermillExecutionError
 
-    # The kernel iterates sets of strings in one order on every run.
-    seeded = "PYTHONHASHSEED" not in os.environ
-    os.environ.setdefault("PYTHONHASHSEED", "0")
     try:
-        pm.execute_notebook(str(source_nb), str(executed), parameters=params,
-                            cwd=str(root), kernel_name="python3", language="python",
-                            progress_bar=progress_bar, log_output=False,
-                            extra_arguments=["--IPKernelApp.log_level=ERROR"])
+        with kernel_environment():
+            pm.execute_notebook(str(source_nb), str(executed), parameters=params,
+                                cwd=str(root), kernel_name="python3", language="python",
+                                progress_bar=progress_bar, log_output=False,
+                                extra_arguments=["--IPKernelApp.log_level=ERROR"])
     except PapermillExecutionError as exc:
         failed = out_dir / "failed"
         failed.mkdir(exist_ok=True)
@@ -249,9 +275,6 @@ def _execute(name: str, source_nb: Path, executed: Path, out_dir: Path, params: 
         raise ReportError(f"{name} report failed: {_cell_error(exc, kept)}; the executed "
                           f"notebook is in {kept}; the previous report (if any) is "
                           f"unchanged") from None
-    finally:
-        if seeded:
-            del os.environ["PYTHONHASHSEED"]
 
 
 def _commit(staged: dict[str, Path], out_dir: Path, result: Rendered,
@@ -353,5 +376,5 @@ def render(name: str, out_dir: Path, parameters: dict[str, Any] | None = None, *
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-__all__ = ["ROOT_ENV", "ReportError", "find_repo_root", "parse_assignment", "load_params",
-           "notebook_parameters", "render", "Rendered", "html_export", "print_pdf"]
+__all__ = ["ROOT_ENV", "KERNEL_BACKEND", "ReportError", "kernel_environment", "find_repo_root",
+           "parse_assignment", "load_params", "notebook_parameters", "render", "Rendered", "html_export", "print_pdf"]

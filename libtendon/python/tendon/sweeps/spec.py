@@ -19,9 +19,10 @@ from typing import Any
 
 import numpy as np
 
-from .. import __version__
-from ..design_file import Design, _Reader, builtin_designs, load_design, parse_design, read_document
+from .._ffi import VERSION
+from ..design_file import Design, builtin_designs, load_design, parse_design
 from ..errors import Status, TendonError
+from ..validation import Reader, read_document, short
 
 TOP_KEYS = {"name", "description", "base", "parameters", "combine", "grid", "compute", "rank",
             "block_size"}
@@ -232,11 +233,11 @@ class SweepSpec:
         return d
 
 
-def _target(r: _Reader, e: dict, key: str) -> tuple[str, str, tuple[str | None, ...]]:
+def _target(r: Reader, e: dict, key: str) -> tuple[str, str, tuple[str | None, ...]]:
     """(target without spaces, its kind, the bracket contents) of a parameter entry."""
     target = e["target"]
     if not isinstance(target, str):
-        raise r.fail(f"{key}.target", f"expected text such as 'radius[0][1]', got {target!r}")
+        raise r.fail(f"{key}.target", f"expected text such as 'radius[0][1]', got {short(target)}")
     kind = next((k for k, rx in _TARGETS.items() if rx.match(target.replace(" ", ""))), None)
     if kind is None:
         raise r.fail(f"{key}.target", f"{target!r} is not a parameter (use {TARGET_HELP})")
@@ -244,7 +245,7 @@ def _target(r: _Reader, e: dict, key: str) -> tuple[str, str, tuple[str | None, 
     return target, kind, _TARGETS[kind].match(target).groups()
 
 
-def _index(r: _Reader, key: str, target: str, s: str, size: int, what: str) -> list[int]:
+def _index(r: Reader, key: str, target: str, s: str, size: int, what: str) -> list[int]:
     """The indices one bracket of ``target`` names: ``*`` is all of 0..size-1.
     ``what`` says what the bracket counts, with ``{}`` for the size."""
     if s == "*":
@@ -255,7 +256,7 @@ def _index(r: _Reader, key: str, target: str, s: str, size: int, what: str) -> l
     return [i]
 
 
-def _cells(r: _Reader, key: str, target: str, kind: str, g: tuple[str | None, ...],
+def _cells(r: Reader, key: str, target: str, kind: str, g: tuple[str | None, ...],
            base: Design) -> tuple[list[tuple[int, ...]], list[float], bool]:
     """(cells, signs, whole row) of a target in the base design. The cells are
     indices into the array the kind writes to (A, the kinematics parameters,
@@ -298,18 +299,15 @@ def _cells(r: _Reader, key: str, target: str, kind: str, g: tuple[str | None, ..
     return cells, [1.0] * len(cells), False
 
 
-def _range(r: _Reader, x: Any, key: str) -> np.ndarray:
+def _range(r: Reader, x: Any, key: str) -> np.ndarray:
     """The values of ``range``: {from, to, num} (ends included) or {from, to,
     step}; a step that lands on ``to`` up to rounding includes it."""
     rg = r.mapping(x, f"{key}.range", {"from", "to"}, {"num", "step"})
     a = r.number(rg["from"], f"{key}.range.from")
     b = r.number(rg["to"], f"{key}.range.to")
-    if ("num" in rg) == ("step" in rg):
-        raise r.fail(f"{key}.range", "give exactly one of 'num' (points, ends included) or 'step'")
-    if "num" in rg:
-        num = rg["num"]
-        if not isinstance(num, int) or isinstance(num, bool) or num < 1:
-            raise r.fail(f"{key}.range.num", f"expected a positive integer, got {num!r}")
+    spacing = r.exactly_one(rg, f"{key}.range", {"num": "points, ends included", "step": "their spacing"})
+    if spacing == "num":
+        num = r.integer(rg["num"], f"{key}.range.num")
         return np.linspace(a, b, num) if num > 1 else np.array([a])
     step = r.number(rg["step"], f"{key}.range.step")
     if step <= 0 or b < a:
@@ -319,18 +317,17 @@ def _range(r: _Reader, x: Any, key: str) -> np.ndarray:
     return a + step * np.arange(count)
 
 
-def _values(r: _Reader, e: dict, key: str, row: bool, n: int) -> np.ndarray:
+def _values(r: Reader, e: dict, key: str, row: bool, n: int) -> np.ndarray:
     """A parameter's candidate values, shape (v,), or (v, n) for a whole row of A."""
-    if ("values" in e) == ("range" in e):
-        raise r.fail(key, "give either 'values' (a list) or 'range' ({from, to, num} or {from, to, step})")
-    if "values" in e:
+    given = r.exactly_one(e, key, {"values": "a list", "range": "{from, to, num} or {from, to, step}"})
+    if given == "values":
         return r.matrix(e["values"], f"{key}.values", n) if row else r.vector(e["values"], f"{key}.values")
     if row:
         raise r.fail(f"{key}.range", "a whole row takes a list of rows in 'values'")
     return _range(r, e["range"], key)
 
 
-def _parameter(r: _Reader, entry: Any, key: str, base: Design) -> Parameter:
+def _parameter(r: Reader, entry: Any, key: str, base: Design) -> Parameter:
     """One entry of ``parameters``: where its target is in the base design, then its values."""
     e = r.mapping(entry, key, {"target"}, {"values", "range"})
     target, kind, g = _target(r, e, key)
@@ -345,7 +342,7 @@ def _parameter(r: _Reader, entry: Any, key: str, base: Design) -> Parameter:
     return Parameter(target=target, kind=kind, values=values, cells=tuple(cells), signs=tuple(signs))
 
 
-def _check_tensions(r: _Reader, key: str, kind: str, values: np.ndarray, unit: str) -> None:
+def _check_tensions(r: Reader, key: str, kind: str, values: np.ndarray, unit: str) -> None:
     """Tension values that no design could use (status LIMITS, as in design
     files): t_min < 0 or t_max <= 0. Whether t_min < t_max depends on the
     combination, so that is checked per design and fails that design alone."""
@@ -357,7 +354,7 @@ def _check_tensions(r: _Reader, key: str, kind: str, values: np.ndarray, unit: s
                      Status.LIMITS)
 
 
-def _grid(r: _Reader, g: Any, base: Design) -> Grid:
+def _grid(r: Reader, g: Any, base: Design) -> Grid:
     n = base.A.shape[1]
     g = r.mapping(g if g is not None else {}, "grid", {"steps"}, {"unit", "lower", "upper"})
     if ("lower" in g) != ("upper" in g):
@@ -372,15 +369,8 @@ def _grid(r: _Reader, g: Any, base: Design) -> Grid:
         if base.q_min is None:
             raise r.fail("grid.lower", "is missing and the base design has no joint_limits to use")
         lower, upper = base.q_min.copy(), base.q_max.copy()
-    bad = np.nonzero(lower > upper)[0]
-    if bad.size:
-        raise r.fail(f"grid.lower[{int(bad[0])}]", f"must not exceed grid.upper[{int(bad[0])}]")
-    steps = g["steps"]
-    if isinstance(steps, int) and not isinstance(steps, bool):
-        steps = [steps] * n
-    if not (isinstance(steps, list) and len(steps) == n
-            and all(isinstance(s, int) and not isinstance(s, bool) and s >= 1 for s in steps)):
-        raise r.fail("grid.steps", f"expected a positive integer or a list of {n} of them, got {g['steps']!r}")
+    r.bounds(lower, upper, "grid", strict=False)
+    steps = r.integers(g["steps"], "grid.steps", n)
     size = int(np.prod(steps))
     if size > 10**10:
         raise r.fail("grid.steps", f"{size:.3g} configurations per design is more than 1e10")
@@ -388,18 +378,19 @@ def _grid(r: _Reader, g: Any, base: Design) -> Grid:
 
 
 def _digest(spec_data: dict) -> str:
-    blob = json.dumps({"spec": spec_data, "tendon": __version__}, sort_keys=True, default=float)
+    blob = json.dumps({"spec": spec_data, "tendon": VERSION}, sort_keys=True, default=float)
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
-def _base(r: _Reader, x: Any, source: str, base_dir: Path | None) -> Design:
+def _base(r: Reader, x: Any, source: str, base_dir: Path | None) -> Design:
     """The base design: a mapping in the sweep file, a design file (a relative
     path is looked up beside the sweep file first, then from the cwd) or the
     name of a shipped design."""
     if isinstance(x, dict):
         return parse_design(x, f"{source}: base")
     if not isinstance(x, str):
-        raise r.fail("base", f"expected a design file path, a shipped design name or a mapping, got {x!r}")
+        raise r.fail("base", f"expected a design file path, a shipped design name or a mapping, "
+                             f"got {short(x)}")
     p = Path(x)
     if not p.is_absolute() and base_dir is not None and (base_dir / p).exists():
         p = base_dir / p
@@ -412,12 +403,12 @@ def _base(r: _Reader, x: Any, source: str, base_dir: Path | None) -> Design:
     return load_design(p)
 
 
-def _parameters(r: _Reader, plist: Any, base: Design) -> tuple[Parameter, ...]:
+def _parameters(r: Reader, plist: Any, base: Design) -> tuple[Parameter, ...]:
     """The ``parameters`` list. No two may write the same cell (radius[i][j]
     and structure_matrix[i][j] are the same entry of A): the later would
     silently win."""
     if not isinstance(plist, list):
-        raise r.fail("parameters", f"expected a list of {{target, values|range}}, got {plist!r}")
+        raise r.fail("parameters", f"expected a list of {{target, values|range}}, got {short(plist)}")
     params = tuple(_parameter(r, e, f"parameters[{i}]", base) for i, e in enumerate(plist))
     seen: dict[str, int] = {}
     for i, p in enumerate(params):
@@ -430,70 +421,56 @@ def _parameters(r: _Reader, plist: Any, base: Design) -> tuple[Parameter, ...]:
     return params
 
 
-def _combine(r: _Reader, combine: Any, params: tuple[Parameter, ...]) -> str:
+def _combine(r: Reader, combine: Any, params: tuple[Parameter, ...]) -> str:
     """``product`` (every combination) or ``zip`` (the i-th value of each
     parameter together, so they need equally many)."""
-    if combine not in ("product", "zip"):
-        raise r.fail("combine", f"must be 'product' or 'zip', got {combine!r}")
+    r.choice(combine, "combine", ("product", "zip"))
     if combine == "zip" and len({len(p.values) for p in params}) > 1:
         raise r.fail("combine", "zip needs every parameter to have the same number of values, got "
                                 + ", ".join(str(len(p.values)) for p in params))
     return combine
 
 
-def _compute(r: _Reader, x: Any, base: Design) -> tuple[float | None, np.ndarray, bool, int]:
+def _compute(r: Reader, x: Any, base: Design) -> tuple[float | None, np.ndarray, bool, int]:
     """(threshold, working configuration [rad], best_configuration, seed) of
     the ``compute`` section."""
     c = r.mapping(x, "compute", set(), {"threshold", "working_configuration", "best_configuration", "seed"})
     threshold = r.number(c["threshold"], "compute.threshold") if "threshold" in c else None
     wc = c.get("working_configuration", "design")
-    if wc == "design":
-        q_work = base.q.copy()
-    else:
-        w = r.mapping(wc, "compute.working_configuration", {"unit", "q"}, set())
-        q_work = r.vector(w["q"], "compute.working_configuration.q", base.A.shape[1]) * r.unit(
-            w["unit"], "compute.working_configuration.unit")
-    best = c.get("best_configuration", False)
-    if not isinstance(best, bool):
-        raise r.fail("compute.best_configuration", f"expected true or false, got {best!r}")
-    seed = c.get("seed", 0)
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        raise r.fail("compute.seed", f"expected a non-negative integer, got {seed!r}")
+    q_work = (base.q.copy() if wc == "design"
+              else r.angles(wc, "compute.working_configuration", base.A.shape[1]))
+    best = r.flag(c.get("best_configuration", False), "compute.best_configuration")
+    seed = r.integer(c.get("seed", 0), "compute.seed", minimum=0)
     return threshold, q_work, best, seed
 
 
-def _rank(r: _Reader, x: Any, numeric: set[str]) -> tuple[str, str, int]:
+def _rank(r: Reader, x: Any, numeric: set[str]) -> tuple[str, str, int]:
     """(by, order, top) of the ``rank`` section; ``by`` is one of the numeric
     result columns, and the isotropy residual ranks smallest first."""
     rk = r.mapping(x, "rank", set(), {"by", "order", "top"})
     rank_by = rk.get("by", "va_min")
     if not isinstance(rank_by, str) or rank_by not in numeric:  # a list is unhashable
-        raise r.fail("rank.by", f"{rank_by!r} is not a result column (choose from "
+        raise r.fail("rank.by", f"{short(rank_by)} is not a result column (choose from "
                                 f"{', '.join(sorted(numeric))})")
-    order = rk.get("order", "ascending" if rank_by == "isotropy_residual" else "descending")
-    if not isinstance(order, str) or order not in RANK_ORDERS:
-        raise r.fail("rank.order", f"must be 'descending' or 'ascending', got {order!r}")
-    top = rk.get("top", 10)
-    if not isinstance(top, int) or isinstance(top, bool) or top < 1:
-        raise r.fail("rank.top", f"expected a positive integer, got {top!r}")
+    order = r.choice(rk.get("order", "ascending" if rank_by == "isotropy_residual" else "descending"),
+                     "rank.order", RANK_ORDERS)
+    top = r.integer(rk.get("top", 10), "rank.top")
     return rank_by, order, top
 
 
-def _block_size(r: _Reader, bs: Any, grid: Grid, n_designs: int) -> int:
+def _block_size(r: Reader, bs: Any, grid: Grid, n_designs: int) -> int:
     """Designs per block. ``auto``: about 2e6 configurations per task (a
     second or so), at most 256 designs, and at least 8 tasks when possible so
     that every worker gets some."""
     if bs == "auto":
         bs = max(1, min(256, (2 * 10**6) // max(grid.size, 1)))
         return min(bs, max(1, -(-n_designs // 8)))
-    if not isinstance(bs, int) or isinstance(bs, bool) or bs < 1:
-        raise r.fail("block_size", f"expected a positive integer or 'auto', got {bs!r}")
-    return bs
+    return r.integer(bs, "block_size", alternative=" or 'auto'")
 
 
 def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None) -> SweepSpec:
     """Validate a sweep given as a dict (as loaded from YAML/JSON)."""
-    r = _Reader(source)
+    r = Reader(source)
     if data is None:
         raise TendonError(f"{source}: the sweep file is empty")
     d = r.mapping(data, "", {"base", "parameters"}, TOP_KEYS - {"base", "parameters"})
@@ -506,9 +483,7 @@ def parse_sweep(data: Any, source: str = "<sweep>", base_dir: Path | None = None
         - {"error", "block", "design"}
     rank_by, order, top = _rank(r, d.get("rank", {}), numeric)
     bs = _block_size(r, d.get("block_size", "auto"), grid, _n_designs(params, combine))
-    name = d.get("name", Path(source).stem)
-    if not isinstance(name, str):
-        raise r.fail("name", f"expected text, got {name!r}")
+    name = r.text(d.get("name", Path(source).stem), "name", empty=True)
     # The fingerprint covers what determines the numbers and the blocking, not
     # the ranking (which can change between a run and its resume).
     fingerprint = {
