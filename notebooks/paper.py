@@ -43,6 +43,7 @@ from tendon.reporting import design
 from tendon.reporting import drawing as D
 from tendon.reporting import figures as F
 from tendon.reporting import paper_examples as PE
+from tendon.reporting import paper_figures as PF
 from tendon.reporting import paper_results as PR
 from tendon.reporting import tables as T
 
@@ -132,7 +133,7 @@ F.show(F.ellipse_figure([("A_k1", ell_k1), ("A_k2", ell_k2)], unit1),
 
 # %%
 amp1, amp2 = k1.amplitudes(circle_points), k2.amplitudes(circle_points)
-F.show(F.tendon_speed_figure([("structure A_k1 (isotropic)", d_k1.A, J1),
+F.show(PF.tendon_speed_figure([("structure A_k1 (isotropic)", d_k1.A, J1),
                               ("structure A_k2", d_k2.A, k2.J)], unit1, circle_points),
        "Regenerates paper figure 3: the tendon velocities ṡ = A J⁻¹ v of Example 1 while the "
        f"fingertip velocity v (1 {unit1}) turns once round the unit circle. With A_k1 the three "
@@ -168,7 +169,7 @@ parallel planes that cut corners off the box $|\\dot s_i| \\le {d2.s_max[0]:g}$:
 {len(Ss.vertices)} vertices and {len(Ss.offsets)} facets.""")
 
 # %%
-F.show(F.tendon_polytope_figure(Ss, B, d2.s_max, unit2, V.ss_labels),
+F.show(PF.tendon_polytope_figure(Ss, B, d2.s_max, unit2, V.ss_labels),
        "Regenerates paper figure 4: the tendon-velocity polytope S_s of Example 2 in the "
        "coordinates (ṡ1, ṡ2, ṡ3). Dashed: the box of the speed limits |ṡi| ≤ 2; orange: the two "
        f"cutting planes ṡ1 + ṡ2 + ṡ3 = ±{d2.s_max[3]:g} of the coordination relation; blue: S_s, its "

@@ -1,14 +1,18 @@
 """Shared fixtures: the paper's numbers from reports/reference/paper_examples.json,
 the one in-repository source of the paper's data for the C++ tests, pytest and
-the reports."""
+the reports. The tests draw with matplotlib's non-interactive Agg backend (the
+package never chooses one), also on a machine with a display."""
 
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+os.environ.setdefault("MPLBACKEND", "Agg")
 
 REPO = Path(__file__).resolve().parents[2]
 REFERENCE = REPO / "reports" / "reference" / "paper_examples.json"

@@ -20,7 +20,7 @@ PUBLIC = [n for n in tendon.__all__ if n[0].islower() and not n.startswith("__")
 #: The core functions, whose docstrings must carry a doctest example.
 WITH_EXAMPLES = {
     "structure_report", "coordination", "planar_jacobian", "finger3_jacobian", "dh_jacobian",
-    "jacobian", "tip_position", "velocity_ellipsoid", "isotropy", "tendon_polytope",
+    "jacobian", "tip_position", "joint_positions", "velocity_ellipsoid", "isotropy", "tendon_polytope",
     "velocity_polytope", "dexterous_velocity", "dexterity_map", "best_configuration",
     "load_design", "builtin_designs", "analyze",
 }
@@ -130,6 +130,8 @@ def test_core_function_has_an_example(name):
 
 @pytest.mark.parametrize("name", PUBLIC)
 def test_docstring_examples_pass(name):
+    if name == "from_mujoco":
+        pytest.importorskip("mujoco", reason="from_mujoco's example needs the optional mujoco package")
     runner = doctest.DocTestRunner(optionflags=FLAGS)
     for test in doctests(name):
         result = runner.run(test, out=lambda s: pytest.fail(s))

@@ -10,6 +10,7 @@ s_max} by scipy's half-space intersection, mapped by J, and their convex hull
 from __future__ import annotations
 
 import re
+import warnings
 
 import numpy as np
 import pytest
@@ -159,6 +160,51 @@ def test_3d_vertex_labels_do_not_overlap_and_sit_on_the_outline(name):
     outline = set(ConvexHull(F.projected(ax, Sv.vertices)).vertices)
     assert set(kept) <= outline
     F.plt.close(fig)
+
+
+class _UninitialisedNumpy:
+    """numpy as mplot3d's art3d module sees it, except that np.empty fills
+    its arrays with the largest double, as uninitialised memory may."""
+
+    def __getattr__(self, name):
+        return getattr(np, name)
+
+    @staticmethod
+    def empty(shape, *args, **kwargs):
+        return np.full(shape, np.finfo(float).max)
+
+
+def test_3d_polytope_does_not_read_uninitialised_padding(monkeypatch):
+    """finger4's S_v has facets of 4 and 5 vertices. Given them as a ragged
+    list, matplotlib pads them with np.empty and scales the axes with the
+    padding too (matplotlib issue 32272): here that is the largest double, so
+    the limits would overflow; polytope_3d passes them padded and masked."""
+    from mpl_toolkits.mplot3d import art3d
+
+    d = load_design("finger4")
+    Sv = tendon.velocity_polytope(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
+    assert len({len(f) for f in Sv.facet_vertices}) > 1
+    monkeypatch.setattr(art3d, "np", _UninitialisedNumpy())
+    fig = F.plt.figure(figsize=(5.0, 4.6))
+    ax = F.axes3d(fig, 111, F.velocity_labels("mm/s"), "S_v")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # an overflow in the projection fails too
+        F.polytope_3d(ax, Sv, F.COLORS[2])
+        fig.canvas.draw()
+    for k, (lo, hi) in enumerate((ax.get_xlim(), ax.get_ylim(), ax.get_zlim())):
+        assert np.isfinite([lo, hi]).all()
+        assert lo <= Sv.vertices[:, k].min() and Sv.vertices[:, k].max() <= hi
+    F.plt.close(fig)
+
+
+def test_facet_array_pads_each_facet_with_its_last_vertex():
+    square, triangle = np.arange(12.0).reshape(4, 3), -np.arange(9.0).reshape(3, 3)
+    a = F.facet_array([square, triangle])
+    assert a.shape == (2, 4, 3) and np.isfinite(a.data).all()
+    assert a.mask[:, :, 0].tolist() == [[False] * 4, [False, False, False, True]]
+    np.testing.assert_array_equal(a.data[1, 3], triangle[-1])
+    np.testing.assert_array_equal(a[0], square)
+    np.testing.assert_array_equal(a[1, :3], triangle)
 
 
 def test_planar_3r_figure_labels_do_not_overlap(planar_review):

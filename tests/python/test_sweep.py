@@ -403,6 +403,45 @@ def test_bad_sweep_file_names_the_key(change, key):
     assert msg.startswith("s.yaml: ") and key in msg and "\n" not in msg
 
 
+GRID = {"unit": "deg", "lower": [0, 0], "upper": [90, 90]}
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"grid": {**GRID, "steps": [3, 0]}}, "key 'grid.steps[1]': expected a positive integer, got 0"),
+    ({"grid": {**GRID, "steps": [3, 3, 3]}},
+     "key 'grid.steps': expected a positive integer or a list of 2 of them, got 3 entries"),
+    ({"grid": {**GRID, "steps": "3"}},
+     "key 'grid.steps': expected a positive integer or a list of 2 of them, got '3'"),
+    ({"grid": {"unit": "deg", "lower": [0, 90], "upper": [90, 0], "steps": 3}},
+     "key 'grid.lower[1]': must not exceed grid.upper[1]"),
+    ({"block_size": -1}, "key 'block_size': expected a positive integer or 'auto', got -1"),
+    ({"block_size": True}, "key 'block_size': expected a positive integer or 'auto', got True"),
+    ({"parameters": [{"target": "s_max[0]", "range": {"from": 1, "to": 2}}]},
+     "key 'parameters[0].range': give exactly one of 'num' (points, ends included) or 'step' "
+     "(their spacing)"),
+    ({"parameters": [{"target": "s_max[0]", "range": {"from": 1, "to": 2, "num": 0}}]},
+     "key 'parameters[0].range.num': expected a positive integer, got 0"),
+    ({"parameters": [{"target": "s_max[0]"}]},
+     "key 'parameters[0]': give exactly one of 'values' (a list) or 'range' ({from, to, num} or "
+     "{from, to, step})"),
+    ({"combine": "all"}, "key 'combine': must be 'product' or 'zip', got 'all'"),
+    ({"compute": {"seed": -1}}, "key 'compute.seed': expected a non-negative integer, got -1"),
+    ({"compute": {"best_configuration": "yes"}},
+     "key 'compute.best_configuration': expected true or false, got 'yes'"),
+    ({"compute": {"working_configuration": {"unit": "grad", "q": [1, 2]}}},
+     "key 'compute.working_configuration.unit': angle unit must be 'deg' or 'rad', got 'grad'"),
+    ({"rank": {"order": "up"}}, "key 'rank.order': must be 'descending' or 'ascending', got 'up'"),
+    ({"rank": {"top": 0}}, "key 'rank.top': expected a positive integer, got 0"),
+    ({"name": ["x"]}, "key 'name': expected text, got ['x']"),
+])
+def test_sweep_files_are_read_by_the_design_files_rules(change, message):
+    """The checks sweep files share with design files (tendon.validation), with their messages."""
+    with pytest.raises(tendon.TendonError) as e:
+        parse_sweep({**SMALL, **change}, "s.yaml")
+    assert str(e.value) == f"s.yaml: {message}"
+    assert e.value.code == tendon.errors.Status.INVALID_ARGUMENT
+
+
 def test_parameters_make_the_design(tmp_path):
     spec = parse_sweep({"base": "paper_example1_k1", "grid": {"steps": 2}, "parameters": [
         {"target": "s_min[1]", "values": [-0.5]},

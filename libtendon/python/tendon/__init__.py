@@ -7,7 +7,8 @@ tendon- and fingertip-velocity polytopes with the dexterous manipulating
 velocity v_a. Every function raises :class:`TendonError` on bad input.
 
 ``import tendon`` loads this core only; :func:`tendon.sweep` loads the sweeps
-(and with them Dask, pyarrow, ...) on first use.
+(and with them Dask, pyarrow, ...) on first use, :func:`tendon.from_mujoco`
+the MuJoCo importer (and, when called, the optional ``mujoco`` package).
 """
 
 from . import _ffi
@@ -28,6 +29,7 @@ from .kinematics import (
     dh_jacobian,
     finger3_jacobian,
     jacobian,
+    joint_positions,
     planar_jacobian,
     tip_position,
 )
@@ -42,7 +44,7 @@ from .maps import DexterityMap, dexterity_map
 from .polytope import Polytope, dexterous_velocity, tendon_polytope, velocity_polytope
 from .structure import CoordinationMatrix, StructureReport, coordination, structure_report
 
-__version__: str = _ffi.lib.tendon_version().decode()
+__version__: str = _ffi.VERSION
 
 
 def build_info() -> dict[str, str]:
@@ -73,12 +75,13 @@ __all__ = [
     "TendonError", "TendonWarning",
     "StructureReport", "structure_report", "CoordinationMatrix", "coordination",
     "Model", "planar_jacobian", "finger3_jacobian", "dh_jacobian", "jacobian", "tip_position",
+    "joint_positions",
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
     "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",
     "ForcePolytope", "force_polytope", "dexterous_force", "ForceEllipsoid", "force_ellipsoid",
     "DexterityMap", "dexterity_map",
     "Design", "load_design", "builtin_designs", "analyze",
-    "sweep",
+    "sweep", "from_mujoco", "mujoco_models",
     "IsotropicRadii", "isotropic_radii", "BestConfiguration", "best_configuration",
     "BestRadii", "best_radii",
     "build_info", "__version__",
@@ -86,14 +89,20 @@ __all__ = [
 
 
 def __getattr__(name: str) -> object:
-    """``tendon.sweep`` on first use: the sweeps sit a layer above this core
-    (they import it), so importing them here would load them, and what they
-    need, into every program that only wants the analysis."""
+    """``tendon.sweep`` and ``tendon.from_mujoco`` on first use: the sweeps sit
+    a layer above this core (they import it), so importing them here would
+    load them, and what they need, into every program that only wants the
+    analysis; the MuJoCo importer is optional and imports ``mujoco``."""
     if name == "sweep":
         from .sweeps import sweep
 
         globals()["sweep"] = sweep
         return sweep
+    if name in ("from_mujoco", "mujoco_models"):
+        from . import mujoco_design
+
+        globals()[name] = getattr(mujoco_design, name)
+        return globals()[name]
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 

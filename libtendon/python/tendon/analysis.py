@@ -12,12 +12,10 @@ from .design_file import Design
 from .ellipsoid import isotropy, velocity_ellipsoid
 from .errors import TendonError
 from .force import ForcePolytope, force_polytope
-from .kinematics import Model
+from .kinematics import tip_position
 from .polytope import Polytope, tendon_polytope, velocity_polytope
 from .structure import coordination, structure_report
-
-
-_ANGLE_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
+from .validation import ANGLE_UNITS
 
 
 def _labels(prefix: str, indices: Any) -> str:
@@ -72,16 +70,19 @@ def _velocity_and_force(design: Design, J: np.ndarray) -> dict[str, Any]:
     B = coordination(design.A, design.independent)
     ell = velocity_ellipsoid(design.A, J)
     iso = isotropy(design.A, J)
-    Ss = tendon_polytope(design.A, design.s_max, design.s_min, design.independent)
-    Sv = velocity_polytope(design.A, J, design.s_max, design.s_min)
     out["coordination"] = {"independent": list(B.independent), "dependent": list(B.dependent),
                            "B": np.asarray(B).tolist()}
     out["ellipsoid"] = {"radii": ell.radii.tolist(), "axes": ell.axes.tolist(),
                         "volume": ell.volume, "condition": _num(ell.condition), "rank": ell.rank}
     out["isotropy"] = {"isotropic": iso.isotropic, "c": iso.c, "residual": iso.residual,
                        "tol": iso.tol}
-    out["tendon_polytope"] = dict(polytope_dict(Ss), independent=list(Ss.independent))
-    out["velocity_polytope"] = polytope_dict(Sv)
+    if design.s_max is None:  # a MuJoCo model without a speed limit for every tendon
+        out["polytopes_skipped"] = "no tendon speed limits s_max: no S_s, S_v or v_a"
+    else:
+        Ss = tendon_polytope(design.A, design.s_max, design.s_min, design.independent)
+        Sv = velocity_polytope(design.A, J, design.s_max, design.s_min)
+        out["tendon_polytope"] = dict(polytope_dict(Ss), independent=list(Ss.independent))
+        out["velocity_polytope"] = polytope_dict(Sv)
     if design.has_tension_limits:
         F = force_polytope(design.A, J, design.t_max, design.t_min)
         out["force"] = force_dict(F, design.tension_unit, design.t_max, design.t_min)
@@ -107,7 +108,8 @@ def analyze(design: Design) -> dict[str, Any]:
         ``configuration`` (unit and q as in the file), ``tip``, ``jacobian``,
         ``structure``; and either ``skipped`` (rank A < n) or ``coordination``,
         ``ellipsoid``, ``isotropy``, ``tendon_polytope``, ``velocity_polytope``
-        (vertices, facets, ``v_a``, ``v_max``, ...); when the design has
+        (vertices, facets, ``v_a``, ``v_max``, ...; ``polytopes_skipped`` in
+        their place when the design has no speed limits); when the design has
         tension limits also ``force``: ``f_a``, ``f_max``, ``capacity_margin``,
         ``origin`` ('interior'|'boundary'|'exterior'), ``n_vertices``,
         ``n_facets``, ``bounded``, ``empty``, ``unit`` (the tension unit), and
@@ -132,8 +134,7 @@ def analyze(design: Design) -> dict[str, Any]:
     >>> r["structure"]["controllable"], round(r["velocity_polytope"]["v_a"], 4)
     (True, 7.698)
     """
-    model = Model(design.kinematics)
-    J = model.jacobian(design.q)
+    J = design.J
     rep = structure_report(design.A)
     out: dict[str, Any] = {
         "name": design.name,
@@ -143,8 +144,8 @@ def analyze(design: Design) -> dict[str, Any]:
         "n": int(design.A.shape[1]),
         "q": design.q.tolist(),
         "configuration": {"unit": design.angle_unit,
-                          "q": (design.q / _ANGLE_UNITS[design.angle_unit]).tolist()},
-        "tip": model.tip(design.q).tolist(),
+                          "q": (design.q / ANGLE_UNITS[design.angle_unit]).tolist()},
+        "tip": tip_position(design.kinematics, design.q).tolist(),
         "jacobian": J.tolist(),
         "structure": {
             "rank": rep.rank,
@@ -199,6 +200,18 @@ def format_text(r: dict[str, Any]) -> str:
               f"condition {cond}",
               f"  isotropic (eq. 10): {'YES' if iso['isotropic'] else 'no'}; c = {iso['c']:.6f}, "
               f"relative residual {iso['residual']:.2e} (tol {iso['tol']:.0e})"]
+    lines += _velocity_lines(r, speed)
+    if "force" in r:
+        lines += _force_lines(r["force"])
+    return "\n".join(lines)
+
+
+def _velocity_lines(r: dict[str, Any], speed: str) -> list[str]:
+    """The polytope section of format_text: S_s and S_v with their vertices,
+    v_a and v_max, or why there are none."""
+    if "velocity_polytope" not in r:
+        return ["", f"  {r['polytopes_skipped']}"]
+    lines: list[str] = []
     # Vertex labels as in the review report: t1.. for S_s, p1.. for S_v.
     for title, key, label in (("Tendon-velocity polytope S_s (figure 4), coordinates "
                                f"({_labels('s', r['tendon_polytope']['independent'])})",
@@ -212,9 +225,7 @@ def format_text(r: dict[str, Any]) -> str:
     v = r["velocity_polytope"]
     lines += ["", f"Dexterous manipulating velocity v_a (eq. 17) = {v['v_a']:.6f} {speed}",
               f"Largest fingertip speed v_max            = {v['v_max']:.6f} {speed}"]
-    if "force" in r:
-        lines += _force_lines(r["force"])
-    return "\n".join(lines)
+    return lines
 
 
 def _quantity(x: float | str, unit: str) -> str:

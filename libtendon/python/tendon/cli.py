@@ -60,11 +60,11 @@ def _register_core(sub: argparse._SubParsersAction) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from . import __version__
+    from ._ffi import VERSION
 
     parser = argparse.ArgumentParser(prog="tendon", description="Velocity dexterity of "
                                      "tendon-driven fingers (libtendon).")
-    parser.add_argument("--version", action="version", version=f"tendon {__version__}")
+    parser.add_argument("--version", action="version", version=f"tendon {VERSION}")
     sub = parser.add_subparsers(dest="command", required=True)
     _register_core(sub)
     for name in COMMAND_MODULES:

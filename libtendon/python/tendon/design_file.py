@@ -4,80 +4,23 @@ units, structure matrix, tendon speed limits.
 Numbers may be written as expressions such as ``10/sqrt(2)`` or ``3*sqrt(6)/4``
 (arithmetic, ``sqrt``, ``sin``, ``cos``, ``tan``, ``pi``), so the paper's exact
 values can be typed as printed. Every problem raises TendonError with one line
-naming the file, the key and what is wrong.
+naming the file, the key and what is wrong. The values are read by
+:mod:`tendon.validation`, whose rules the sweep files share; this module knows
+the sections of a design file.
 """
 
 from __future__ import annotations
 
-import ast
-import difflib
-import json
-import math
-import operator
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from .errors import Status, TendonError, warn
-from .kinematics import KinematicsSpec
-
-_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
-_FUNCS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan}
-_CONSTS = {"pi": math.pi}
-_OPS = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
-        ast.Div: operator.truediv, ast.Pow: operator.pow}
-
-#: Longest expression accepted: the parser recurses, so a very long one (say
-#: 100 000 characters of "----1") would exhaust the memory instead of failing
-#: in one line.
-MAX_EXPRESSION = 200
-
-
-def _short(x: Any, limit: int = 60) -> str:
-    """repr of x, cut to `limit` characters so an error stays one short line."""
-    text = repr(x)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """SafeLoader that rejects a key given twice in one mapping (PyYAML
-    silently keeps the last one, hiding typos such as two `limits:`)."""
-
-
-def _construct_unique(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
-    seen = set()
-    for key_node, _ in node.value:
-        key = loader.construct_object(key_node, deep=deep)
-        try:
-            duplicate = key in seen
-        except TypeError:  # unhashable key: let the default constructor report it
-            break
-        if duplicate:
-            raise yaml.constructor.ConstructorError(
-                None, None, f"duplicate key {_short(key)}", key_node.start_mark)
-        seen.add(key)
-    return loader.construct_mapping(node, deep=deep)
-
-
-class _DuplicateJSONKey(ValueError):
-    pass
-
-
-def _unique_json_object(pairs: list) -> dict:
-    """json object_pairs_hook: a key given twice is an error, as in YAML."""
-    out: dict = {}
-    for k, v in pairs:
-        if k in out:
-            raise _DuplicateJSONKey(f"duplicate key {_short(k)}")
-        out[k] = v
-    return out
-
-
-_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique)
+from .kinematics import KinematicsSpec, jacobian
+from .validation import ANGLE_UNITS, Reader, read_document, short
 
 TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
             "limits", "independent", "joint_limits", "tension_limits"}
@@ -85,13 +28,14 @@ TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "stru
 
 @dataclass(frozen=True)
 class Design:
-    """A parsed design file. Angles are stored in radians."""
+    """A parsed design file, or a MuJoCo model's finger (:func:`tendon.from_mujoco`).
+    Angles are stored in radians."""
 
     name: str
-    kinematics: KinematicsSpec  #: ("planar"|"finger3"|"dh", params), DH angles in rad
+    kinematics: KinematicsSpec  #: ("planar"|"finger3"|"dh"|"mujoco", params), DH angles in rad
     q: np.ndarray  #: working configuration [rad]
     A: np.ndarray  #: m x n structure matrix
-    s_max: np.ndarray
+    s_max: np.ndarray | None  #: None only from a MuJoCo model without every speed limit
     s_min: np.ndarray | None
     independent: tuple[int, ...] | None
     q_min: np.ndarray | None  #: joint limits [rad], if given
@@ -103,6 +47,14 @@ class Design:
     t_max: np.ndarray | None = None  #: largest tendon tensions [tension_unit], if given
     t_min: np.ndarray | None = None  #: smallest tendon tensions (None: 0)
     tension_unit: str | None = None  #: e.g. "N"; None when the design has no tension limits
+    tendons: tuple[str, ...] | None = None  #: tendon names (from_mujoco); None for design files
+    missing: tuple[str, ...] = ()  #: what the source model did not give (from_mujoco), one line each
+
+    @property
+    def J(self) -> np.ndarray:
+        """The fingertip Jacobian (d x n) at the design's configuration q, from
+        :func:`tendon.jacobian` on its kinematics."""
+        return jacobian(self.kinematics, self.q)
 
     @property
     def has_tension_limits(self) -> bool:
@@ -127,115 +79,7 @@ class Design:
                 f"tip in {d}-D, from {self.source})")
 
 
-class _Reader:
-    def __init__(self, source: str) -> None:
-        self.source = source
-
-    def fail(self, key: str, problem: str, code: int = Status.INVALID_ARGUMENT) -> TendonError:
-        return TendonError(f"{self.source}: key '{key}': {problem}", code)
-
-    def number(self, x: Any, key: str) -> float:
-        if isinstance(x, bool):
-            raise self.fail(key, f"expected a number, got {x!r}")
-        if isinstance(x, (int, float)):
-            try:
-                v = float(x)
-            except OverflowError:  # an integer beyond the double range
-                raise self.fail(key, f"{_short(x)} is too large for a floating-point number") from None
-        elif isinstance(x, str):
-            v = self.expression(x, key)
-        else:
-            raise self.fail(key, f"expected a number, got {_short(x)}")
-        if not math.isfinite(v):
-            raise self.fail(key, f"{_short(x)} is not a finite number")
-        return v
-
-    def expression(self, text: str, key: str) -> float:
-        if len(text) > MAX_EXPRESSION:
-            raise self.fail(key, f"expression of {len(text)} characters is longer than "
-                                 f"{MAX_EXPRESSION}: {_short(text)}")
-        try:
-            tree = ast.parse(text, mode="eval")
-        except (SyntaxError, ValueError, MemoryError, RecursionError):
-            raise self.fail(key, f"{_short(text)} is not a number or arithmetic expression") from None
-
-        def ev(node: ast.AST) -> float:
-            if isinstance(node, ast.Expression):
-                return ev(node.body)
-            if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) \
-                    and not isinstance(node.value, bool):
-                return float(node.value)
-            if isinstance(node, ast.BinOp) and type(node.op) in _OPS:
-                return _OPS[type(node.op)](ev(node.left), ev(node.right))
-            if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
-                v = ev(node.operand)
-                return -v if isinstance(node.op, ast.USub) else v
-            if isinstance(node, ast.Name) and node.id in _CONSTS:
-                return _CONSTS[node.id]
-            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-                    and node.func.id in _FUNCS and len(node.args) == 1 and not node.keywords):
-                return _FUNCS[node.func.id](ev(node.args[0]))
-            raise self.fail(key, f"{_short(text)} uses something other than numbers, + - * / **, "
-                                 f"sqrt, sin, cos, tan and pi")
-
-        try:
-            v = ev(tree)
-        except TendonError:  # a ValueError too: must not be wrapped a second time
-            raise
-        except (ZeroDivisionError, ValueError, OverflowError, RecursionError, MemoryError) as exc:
-            raise self.fail(key, f"{_short(text)} cannot be evaluated: {exc}") from None
-        if isinstance(v, complex):  # (-1) ** 0.5
-            raise self.fail(key, f"{_short(text)} is not a real number")
-        return v
-
-    def vector(self, x: Any, key: str, length: int | None = None) -> np.ndarray:
-        if not isinstance(x, list) or not x:
-            raise self.fail(key, f"expected a non-empty list of numbers, got {_short(x)}")
-        if length is not None and len(x) != length:
-            raise self.fail(key, f"expected {length} numbers, got {len(x)}")
-        return np.array([self.number(v, f"{key}[{i}]") for i, v in enumerate(x)])
-
-    def matrix(self, x: Any, key: str, cols: int | None = None) -> np.ndarray:
-        if not isinstance(x, list) or not x:
-            raise self.fail(key, f"expected a non-empty list of rows, got {_short(x)}")
-        rows = [self.vector(r, f"{key}[{i}]") for i, r in enumerate(x)]
-        width = cols if cols is not None else len(rows[0])
-        for i, r in enumerate(rows):
-            if len(r) != width:
-                raise self.fail(f"{key}[{i}]", f"row has {len(r)} entries but {width} are expected")
-        return np.array(rows)
-
-    def mapping(self, x: Any, key: str, required: set[str], optional: set[str]) -> dict:
-        """A mapping with these keys. Unknown keys are reported first, with the
-        allowed key they most resemble: a misspelt required key would otherwise
-        be reported as missing, without a word about the typo."""
-        if not isinstance(x, dict):
-            raise self.fail(key, f"expected a mapping, got {_short(x)}")
-        allowed = required | optional
-        for k in x:
-            if k not in allowed:
-                name = f"{key}.{k}" if key else str(k)
-                close = difflib.get_close_matches(str(k), sorted(allowed), n=1, cutoff=0.6)
-                hint = f"did you mean '{close[0]}'? " if close else ""
-                raise self.fail(_short(name, 40).strip("'"),
-                                f"unknown key ({hint}allowed: {', '.join(sorted(allowed))})")
-        for k in sorted(required):
-            if k not in x:
-                raise self.fail(f"{key}.{k}" if key else k, "is missing")
-        return x
-
-    def unit(self, x: Any, key: str) -> float:
-        if not isinstance(x, str) or x not in _UNITS:  # a list is unhashable: check the type first
-            raise self.fail(key, f"angle unit must be 'deg' or 'rad', got {_short(x)}")
-        return _UNITS[x]
-
-    def text(self, x: Any, key: str) -> str:
-        if not isinstance(x, str) or not x.strip():
-            raise self.fail(key, f"expected non-empty text, got {_short(x)}")
-        return x
-
-
-def _kinematics(r: _Reader, x: Any) -> tuple[KinematicsSpec, int]:
+def _kinematics(r: Reader, x: Any) -> tuple[KinematicsSpec, int]:
     """The ``kinematics`` section and the joint count n it fixes, which every
     later section is checked against."""
     kin = r.mapping(x, "kinematics", {"model"}, {"lengths", "table", "angle_unit"})
@@ -255,10 +99,10 @@ def _kinematics(r: _Reader, x: Any) -> tuple[KinematicsSpec, int]:
         table[:, 1] *= scale
         table[:, 3] *= scale
         return ("dh", table), table.shape[0]
-    raise r.fail("kinematics.model", f"must be 'planar', 'finger3' or 'dh', got {_short(model)}")
+    raise r.fail("kinematics.model", f"must be 'planar', 'finger3' or 'dh', got {short(model)}")
 
 
-def _limits(r: _Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray | None]:
+def _limits(r: Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray | None]:
     """(s_max, s_min) of the ``limits`` section. The library's rule (every
     interval contains 0 and has positive width) is checked here so the
     message names the file and the key."""
@@ -274,31 +118,30 @@ def _limits(r: _Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray | None]:
     return s_max, s_min
 
 
-def _independent(r: _Reader, ind: Any, n: int, m: int) -> tuple[int, ...]:
+def _independent(r: Reader, ind: Any, n: int, m: int) -> tuple[int, ...]:
     """The ``independent`` tendons: n distinct indices into the m tendons."""
-    if not (isinstance(ind, list) and all(isinstance(i, int) and not isinstance(i, bool) for i in ind)):
-        raise r.fail("independent", f"expected a list of {n} tendon indices, got {_short(ind)}")
+    if not isinstance(ind, list):
+        raise r.fail("independent", f"expected a list of {n} tendon indices, got {short(ind)}")
     if len(ind) != n:
         raise r.fail("independent", f"expected {n} tendon indices (one per joint), got {len(ind)}")
     for a, i in enumerate(ind):
-        if not 0 <= i < m:
-            raise r.fail(f"independent[{a}]", f"{_short(i)} is not a tendon index in 0..{m - 1}")
+        r.index(i, f"independent[{a}]", m, "tendon")
         if i in ind[:a]:
             raise r.fail(f"independent[{a}]", f"{i} repeats a tendon already chosen")
     return tuple(ind)
 
 
-def _tensions(r: _Reader, x: Any, key: str, m: int) -> np.ndarray:
+def _tensions(r: Reader, x: Any, key: str, m: int) -> np.ndarray:
     """m tensions: a list of m numbers, or one number for every tendon."""
     if isinstance(x, list):
         return r.vector(x, key, m)
     if isinstance(x, bool) or not isinstance(x, (int, float, str)):
         raise r.fail(key, f"expected a number (for every tendon) or a list of {m} numbers, "
-                          f"got {_short(x)}")
+                          f"got {short(x)}")
     return np.full(m, r.number(x, key))
 
 
-def _tension_limits(r: _Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray | None, str]:
+def _tension_limits(r: Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray | None, str]:
     """(t_max, t_min, unit) of the ``tension_limits`` section, checked as the C
     API checks them (0 <= t_min < t_max, status LIMITS) so the message names
     the file and the key."""
@@ -321,20 +164,17 @@ def _tension_limits(r: _Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray 
     return t_max, t_min, unit
 
 
-def _joint_limits(r: _Reader, x: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
+def _joint_limits(r: Reader, x: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
     """(q_min, q_max) [rad] of the ``joint_limits`` section, each lower below its upper."""
     jl = r.mapping(x, "joint_limits", {"unit", "lower", "upper"}, set())
     s = r.unit(jl["unit"], "joint_limits.unit")
     q_min = r.vector(jl["lower"], "joint_limits.lower", n) * s
     q_max = r.vector(jl["upper"], "joint_limits.upper", n) * s
-    bad = np.nonzero(q_min >= q_max)[0]
-    if bad.size:
-        i = int(bad[0])
-        raise r.fail(f"joint_limits.lower[{i}]", f"must be below joint_limits.upper[{i}]")
+    r.bounds(q_min, q_max, "joint_limits", strict=True)
     return q_min, q_max
 
 
-def _structure_matrix(r: _Reader, x: Any, spec: KinematicsSpec, n: int) -> np.ndarray:
+def _structure_matrix(r: Reader, x: Any, spec: KinematicsSpec, n: int) -> np.ndarray:
     """The m x n structure matrix. When its column count disagrees with the
     joints of the kinematics, both are named: either may be the wrong one."""
     A = r.matrix(x, "structure_matrix")
@@ -352,21 +192,20 @@ def _warn_outside_joint_limits(source: str, q: np.ndarray, q_min: np.ndarray, q_
     but is rarely meant: say so, in the file's angle unit."""
     out = np.flatnonzero((q < q_min) | (q > q_max))
     if out.size:
-        i, scale = int(out[0]), 1.0 / _UNITS[unit]
+        i, scale = int(out[0]), 1.0 / ANGLE_UNITS[unit]
         warn(f"{source}: configuration.q[{i}] = {q[i] * scale:g} {unit} is outside "
              f"joint_limits [{q_min[i] * scale:g}, {q_max[i] * scale:g}] {unit}")
 
 
 def parse_design(data: Any, source: str = "<design>") -> Design:
     """Validate a design given as a dict (as loaded from YAML/JSON)."""
-    r = _Reader(source)
+    r = Reader(source)
     d = r.mapping(data, "", {"kinematics", "configuration", "structure_matrix", "limits"},
                   TOP_KEYS - {"kinematics", "configuration", "structure_matrix", "limits"})
     spec, n = _kinematics(r, d["kinematics"])
     A = _structure_matrix(r, d["structure_matrix"], spec, n)
     m = A.shape[0]
-    conf = r.mapping(d["configuration"], "configuration", {"unit", "q"}, set())
-    q = r.vector(conf["q"], "configuration.q", n) * r.unit(conf["unit"], "configuration.unit")
+    q = r.angles(d["configuration"], "configuration", n)
     s_max, s_min = _limits(r, d["limits"], m)
     independent = _independent(r, d["independent"], n, m) if "independent" in d else None
     q_min, q_max = _joint_limits(r, d["joint_limits"], n) if "joint_limits" in d else (None, None)
@@ -376,49 +215,13 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
     t_max, t_min, t_unit = (_tension_limits(r, d["tension_limits"], m) if "tension_limits" in d
                             else (None, None, None))
     units = r.mapping(d.get("units", {}), "units", set(), {"length", "time"})
-    name = d.get("name", Path(source).stem)
-    if not isinstance(name, str):
-        raise r.fail("name", f"expected text, got {_short(name)}")
+    name = r.text(d.get("name", Path(source).stem), "name", empty=True)
     length_unit = r.text(units["length"], "units.length") if "length" in units else "length units"
     time_unit = r.text(units["time"], "units.time") if "time" in units else "s"
     return Design(name=name, kinematics=spec, q=q, A=A, s_max=s_max, s_min=s_min,
                   independent=independent, q_min=q_min, q_max=q_max,
                   length_unit=length_unit, time_unit=time_unit,
                   source=source, raw=d, t_max=t_max, t_min=t_min, tension_unit=t_unit)
-
-
-def read_document(path: str | Path, what: str = "design file") -> Any:
-    """The content of a YAML (.yaml/.yml) or JSON (.json) file; TendonError
-    (naming the file, and the line where the syntax breaks) if unreadable or empty."""
-    p = Path(path)
-    source = str(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise TendonError(f"{source}: cannot read {what}: {exc.strerror}") from None
-    except UnicodeDecodeError as exc:
-        raise TendonError(f"{source}: not a text file (invalid UTF-8 at byte {exc.start})") from None
-    try:
-        data = (json.loads(text, object_pairs_hook=_unique_json_object) if p.suffix.lower() == ".json"
-                else yaml.load(text, Loader=_UniqueKeyLoader))
-    except RecursionError:
-        raise TendonError(f"{source}: nested too deeply to read") from None
-    except _DuplicateJSONKey as exc:
-        raise TendonError(f"{source}: not valid JSON: {exc}") from None
-    except (json.JSONDecodeError, yaml.YAMLError) as exc:
-        where = ""
-        mark = getattr(exc, "problem_mark", None)
-        if mark is not None:
-            where = f" at line {mark.line + 1}, column {mark.column + 1}"
-        elif isinstance(exc, json.JSONDecodeError):
-            where = f" at line {exc.lineno}, column {exc.colno}"
-        problem = getattr(exc, "problem", None) or getattr(exc, "msg", None)
-        detail = f": {problem}" if problem else ""
-        raise TendonError(f"{source}: not valid {'JSON' if p.suffix.lower() == '.json' else 'YAML'}"
-                          f"{where}{detail}") from None
-    if data is None:
-        raise TendonError(f"{source}: the {what} is empty")
-    return data
 
 
 def load_design(path_or_name: str | Path) -> Design:
@@ -439,9 +242,9 @@ def load_design(path_or_name: str | Path) -> Design:
     Returns
     -------
     Design
-        ``.A`` (m x n), ``.kinematics`` (a :data:`KinematicsSpec`, DH angles in
-        rad), ``.q`` [rad], ``.s_max``, ``.s_min`` (None: ``-s_max``),
-        ``.independent`` (0-based tendon indices or None), ``.q_min``/``.q_max``
+        ``.A`` (m x n), ``.J`` (d x n, the Jacobian at ``.q``), ``.kinematics``
+        (a :data:`KinematicsSpec`, DH angles in rad), ``.q`` [rad], ``.s_max``,
+        ``.s_min`` (None: ``-s_max``), ``.independent`` (0-based tendon indices or None), ``.q_min``/``.q_max``
         (joint limits [rad] or None), ``.t_max``/``.t_min``/``.tension_unit``
         (tension limits, or None; ``t_min`` None means 0), ``.length_unit``,
         ``.time_unit``, ``.name``, ``.source`` (the path read).
