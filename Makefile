@@ -49,7 +49,7 @@ lint: setup
 	  && echo "lint: no function in libtendon/src or libtendon/python is over 80 lines"
 
 bench: setup $(BUILD)/build.ninja
-	@echo "test-cpp: building the library and the C++ tests (ninja prints each step)"
+	@echo "bench: building the library and the benchmarks (ninja prints each step)"
 	@cmake --build $(BUILD) -j2
 	@$(PY) tests/bench/bench_polytope.py
 

@@ -93,7 +93,9 @@ TEST(RedundantVa, MatchesPolytopeOnRandomDesigns) {
             // 1e-12 relative; an origin on a facet leaves rounding (~1e-16 of
             // the polytope's size) on either side of 0.
             EXPECT_NEAR(va, r, 1e-12 * r + 1e-14 * vmax) << "design " << t << " kind " << kind;
-            if (kind == 1) EXPECT_EQ(va, 0.0);
+            if (kind == 1) {
+                EXPECT_EQ(va, 0.0);
+            }
             if (va == 0.0) ++exact_zero;
             ++compared;
         }
@@ -137,7 +139,8 @@ TEST(RedundantVa, Planar3R) {
         EXPECT_EQ(va[i], fast_va(D, 2, J, flat)) << i;
         double r = 0, vmax = 0;
         bool pflat = false;
-        if (polytope_radius(D, 2, J, r, pflat, vmax))
+        if (polytope_radius(D, 2, J, r, pflat, vmax)) {
             EXPECT_NEAR(va[i], r, 1e-12 * r + 1e-14 * vmax) << i;
+        }
     }
 }

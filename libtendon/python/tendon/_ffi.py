@@ -449,8 +449,8 @@ def indices(x: Sequence[int] | None, name: str, length: int) -> np.ndarray | Non
         raise TendonError(f"{name} must be a list of tendon indices: {exc}") from None
     if raw.dtype.kind not in "iu" or raw.ndim != 1 or raw.shape[0] != length:
         raise TendonError(f"{name} must be {length} integer tendon indices, got {list(np.ravel(raw))}")
-    # Range-check before narrowing to C int: 99999999999 used to wrap to
-    # 1215752191 and the library then reported that value instead.
+    # Range-check before narrowing to C int: 99999999999 would wrap to
+    # 1215752191 and the library would then report that value instead.
     bad = [int(i) for i in raw if not -2**31 <= int(i) < 2**31]
     if bad:
         raise TendonError(f"{name}[{list(raw).index(bad[0])}] = {bad[0]} is not a tendon index")

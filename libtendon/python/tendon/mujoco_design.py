@@ -300,12 +300,15 @@ def from_mujoco(model: ModelLike, site: str, joints: Sequence[str],
 
     Examples
     --------
-    >>> import numpy as np, tendon
+    >>> import numpy as np, tendon, warnings
     >>> path = tendon.mujoco_models()["paper_example2_spatial"]
-    >>> d = tendon.from_mujoco(path, "tip", ["j1", "j2", "j3"], qpos=np.radians([90, 45, 135]),
-    ...                        s_max=[2, 2, 2, 4], units={"length": "mm"})
+    >>> with warnings.catch_warnings(record=True) as caught:  # the model gives no t_max
+    ...     d = tendon.from_mujoco(path, "tip", ["j1", "j2", "j3"], qpos=np.radians([90, 45, 135]),
+    ...                            s_max=[2, 2, 2, 4], units={"length": "mm"})
     >>> d.tendons, d.A.round(4).tolist()[0]
     (('s1', 's2', 's3', 's4'), [1.8371, 0.0, 0.0])
+    >>> [m.split(":")[0] for m in d.missing], len(caught)
+    (['t_max'], 1)
     >>> round(tendon.analyze(d)["velocity_polytope"]["v_a"], 4)
     7.698
     """
