@@ -210,7 +210,7 @@ TENDON_API const char *tendon_status_string(int code) {
         case TENDON_E_NULL_ARGUMENT: return "null argument";
         case TENDON_E_DIMENSION: return "dimension error";
         case TENDON_E_NOT_FINITE: return "non-finite input";
-        case TENDON_E_LIMITS: return "invalid speed limits";
+        case TENDON_E_LIMITS: return "invalid limits";
         case TENDON_E_RANK_DEFICIENT: return "rank-deficient structure matrix";
         case TENDON_E_SINGULAR_SUBSET: return "singular independent tendon set";
         case TENDON_E_INVALID_ARGUMENT: return "invalid argument";

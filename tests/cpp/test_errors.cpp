@@ -10,7 +10,7 @@ namespace {
 
 TEST(Errors, StatusStringIsTotal) {
     EXPECT_STREQ(tendon_status_string(TENDON_OK), "ok");
-    EXPECT_STREQ(tendon_status_string(TENDON_E_LIMITS), "invalid speed limits");
+    EXPECT_STREQ(tendon_status_string(TENDON_E_LIMITS), "invalid limits");
     EXPECT_STREQ(tendon_status_string(12345), "unknown status");
     EXPECT_STREQ(tendon_status_string(std::numeric_limits<int>::min()), "unknown status");
 }

@@ -25,7 +25,12 @@ def raises(match, fn, *args, **kw):
 def test_is_value_error_with_code():
     e = raises(r"s_min\[1\] = 3 must be < s_max\[1\] = 2", tendon.velocity_polytope, A2, J2, S2,
                [-1, 3, -1, -1])
-    assert e.code == -104 and e.status == "invalid speed limits"
+    assert e.code == -104 and e.status == "invalid limits"
+
+
+def test_tension_limit_errors_name_limits_not_speeds():
+    e = raises(r"t_min\[0\] = 2 must be < t_max\[0\] = 1", tendon.force_polytope, A2, J2, [1] * 4, [2] * 4)
+    assert e.code == -104 and e.status == "invalid limits"
 
 
 @pytest.mark.parametrize("fn", [

@@ -51,7 +51,7 @@ typedef enum tendon_status {
     TENDON_E_NULL_ARGUMENT = -101,    /**< a required pointer is NULL */
     TENDON_E_DIMENSION = -102,        /**< a size is out of range or shapes disagree */
     TENDON_E_NOT_FINITE = -103,       /**< an input holds NaN or +-inf */
-    TENDON_E_LIMITS = -104,           /**< speed limits inconsistent (s_min >= s_max, 0 outside) */
+    TENDON_E_LIMITS = -104,           /**< speed or tension limits inconsistent (s_min >= s_max, 0 outside; t_min >= t_max, t_min < 0) */
     TENDON_E_RANK_DEFICIENT = -105,   /**< A has rank < n */
     TENDON_E_SINGULAR_SUBSET = -106,  /**< the chosen independent tendons are singular */
     TENDON_E_INVALID_ARGUMENT = -107, /**< any other bad argument (index, tolerance, model) */

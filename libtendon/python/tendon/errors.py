@@ -30,7 +30,7 @@ class Status(enum.IntEnum):
 #: the same name as the C status they stand for.
 STATUS_NAMES: dict[int, str] = {
     Status.OK: "ok", Status.NULL_ARGUMENT: "null argument", Status.DIMENSION: "dimension error",
-    Status.NOT_FINITE: "non-finite input", Status.LIMITS: "invalid speed limits",
+    Status.NOT_FINITE: "non-finite input", Status.LIMITS: "invalid limits",
     Status.RANK_DEFICIENT: "rank-deficient structure matrix",
     Status.SINGULAR_SUBSET: "singular independent tendon set",
     Status.INVALID_ARGUMENT: "invalid argument", Status.BUFFER_TOO_SMALL: "buffer too small",
