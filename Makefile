@@ -33,8 +33,10 @@ test-cpp: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) -j2
 	@cd $(BUILD) && ctest --output-on-failure
 
+# Test files run side by side, one worker per core (pytest-xdist); a file's
+# tests stay together on one worker, so module fixtures are built once.
 test-python: setup
-	@$(PY) -m pytest -q
+	@$(PY) -m pytest -q -n auto --dist loadfile
 
 test: test-cpp test-python
 

@@ -73,6 +73,9 @@ void check_bounds(int count, const double *lo, const double *hi, const char *lo_
     require_finite(lo, count, lo_name);
     require_finite(hi, count, hi_name);
     for (int p = 0; p < count; ++p) {
+        if (!(lo[p] > 0))
+            fail(TENDON_E_INVALID_ARGUMENT,
+                 format("%s[%d] = %g must be positive: it bounds a pulley radius", lo_name, p, lo[p]));
         if (!(lo[p] >= TENDON_RADIUS_MIN))
             fail(TENDON_E_INVALID_ARGUMENT,
                  format("%s[%d] = %g must be >= 1e-100 (only ratios matter: choose a smaller length unit)",

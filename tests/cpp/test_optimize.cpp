@@ -272,7 +272,11 @@ TEST(IsotropicRadii, RadiusBoundsFollowTheSharedRule) {
         return tendon_isotropic_radii(&p, nullptr, A, r, nullptr, t, &res, err);
     };
     lo[2] = 0;
-    EXPECT_STATUS(call(err), TENDON_E_INVALID_ARGUMENT, "r_min[2] = 0 must be >= 1e-100");
+    EXPECT_STATUS(call(err), TENDON_E_INVALID_ARGUMENT, "r_min[2] = 0 must be positive: it bounds a pulley radius");
+    lo[2] = -1;
+    EXPECT_STATUS(call(err), TENDON_E_INVALID_ARGUMENT, "r_min[2] = -1 must be positive");
+    lo[2] = 1e-101;
+    EXPECT_STATUS(call(err), TENDON_E_INVALID_ARGUMENT, "r_min[2] = 1e-101 must be >= 1e-100 (only ratios matter");
     lo[2] = 1;
     hi[4] = 1e101;
     EXPECT_STATUS(call(err), TENDON_E_INVALID_ARGUMENT, "r_max[4] = 1e+101 must be <= 1e100");
@@ -631,7 +635,7 @@ TEST(BestRadii, BadInputs) {
     // The shared radius-bound rule, then NLopt's box of positive width.
     lo[2] = 0;
     EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
-                  "r_min[2] = 0 must be >= 1e-100");
+                  "r_min[2] = 0 must be positive");
     lo[2] = 4;
     EXPECT_STATUS(tendon_best_radii(&p, nullptr, radii, nullptr, &r, err), TENDON_E_INVALID_ARGUMENT,
                   "r_min[2] = 4 must be <= r_max[2] = 3");

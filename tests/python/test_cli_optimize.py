@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 import tendon
 
@@ -50,3 +51,17 @@ def test_errors_are_one_line():
     assert r.returncode == 2 and r.stderr.startswith("tendon: error:")
     r = run("isotropic", "finger4", "--starts", "0")
     assert r.returncode == 2 and "options.n_starts = 0 must be in 1..10000" in r.stderr
+
+
+@pytest.mark.parametrize("grid, reason", [("-2", "-2 must be >= 0"), ("1", "1 point per joint is not a grid"),
+                                          ("x", "'x' is not a whole number")])
+def test_best_radii_grid_is_checked_before_work_starts(grid, reason):
+    r = run("best-radii", "paper_example2", "--grid", grid)
+    assert r.returncode == 2 and "argument --grid" in r.stderr and reason in r.stderr
+    assert "NLopt" not in r.stderr  # refused before the optimiser ran
+
+
+def test_negative_radius_bound_is_named_without_unit_advice():
+    r = run("best-radii", "paper_example2", "--r-min", "-1")
+    assert r.returncode == 2 and "r_min[0] = -1 must be positive: it bounds a pulley radius" in r.stderr
+    assert "length unit" not in r.stderr

@@ -57,6 +57,28 @@ def _load(arg: str, radii_free: bool):
     return d
 
 
+def _whole(least: int, meaning: str):
+    """An argparse type: a whole number >= least (argparse prints the reason
+    and the usage, and exits 2, before any work starts)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+        if value < least:
+            raise argparse.ArgumentTypeError(f"{value} must be >= {least} ({meaning})")
+        return value
+    return parse
+
+
+def _grid_points(text: str) -> int:
+    value = _whole(0, "points per joint; 0 for the working configuration only")(text)
+    if value == 1:
+        raise argparse.ArgumentTypeError("1 point per joint is not a grid: give 0 (the working "
+                                         "configuration only) or >= 2")
+    return value
+
+
 def _bounds(args: argparse.Namespace, d) -> tuple[float, float]:
     nz = np.abs(d.A[d.A != 0])
     lo = args.r_min if args.r_min is not None else 0.5 * nz.min()
@@ -207,7 +229,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     common(q, radii=True)
     q.add_argument("--aggregate", choices=["min", "mean"], default="min",
                    help="worst-case (default) or mean v_a over the configurations")
-    q.add_argument("--grid", type=int, default=0,
+    q.add_argument("--grid", type=_grid_points, default=0,
                    help="also N points per joint over the joint limits (default 0: the working "
                         "configuration only)")
     q.add_argument("--isotropic", action="store_true",
