@@ -170,6 +170,23 @@ def test_missing_file_and_directory(tmp_path, capsys):
     assert "cannot read design file: Is a directory" in capsys.readouterr().err
     assert cli.main(["analyze", "no_such_shipped_design"]) == 2
     assert "no such design file, and no shipped design of that name" in capsys.readouterr().err
+    assert cli.main(["analyze", "finger5"]) == 2
+    assert "(did you mean 'finger4'? shipped: finger4, " in capsys.readouterr().err
+
+
+def test_warnings_print_as_the_commands_own_lines(tmp_path):
+    """A TendonWarning reaches a CLI user as `tendon: warning: ...`, not as
+    Python's FILE:LINE form pointing into the installed package."""
+    d = variant(("joint_limits",), {"unit": "deg", "lower": [0, 140], "upper": [90, 180]})
+    path = tmp_path / "d.json"
+    path.write_text(json.dumps(d))
+    r = subprocess.run([sys.executable, "-m", "tendon.cli", "analyze", str(path)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    lines = r.stderr.splitlines()
+    assert lines and all(line.startswith("tendon: warning: ") for line in lines), r.stderr
+    assert "configuration.q[1] = 135 deg is outside joint_limits [140, 180] deg" in r.stderr
+    assert "TendonWarning" not in r.stderr and ".py:" not in r.stderr
 
 
 def test_library_errors_name_the_file(tmp_path, capsys):

@@ -15,6 +15,7 @@ import argparse
 import importlib
 import json
 import sys
+import warnings
 from typing import Sequence
 
 from .design_file import builtin_designs, load_design, resolve_design
@@ -72,11 +73,19 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings as one line of the command's own (`tendon: warning: ...`),
+    not Python's `FILE:LINE: Category:` form pointing into the package."""
+    print(f"tendon: warning: {message}", file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.func(args) or 0)
+        with warnings.catch_warnings():
+            warnings.showwarning = _show_warning
+            return int(args.func(args) or 0)
     except TendonError as exc:
         print(f"tendon: error: {exc}", file=sys.stderr)
         return 2

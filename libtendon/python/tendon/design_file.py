@@ -20,7 +20,7 @@ import numpy as np
 
 from .errors import Status, TendonError, warn
 from .kinematics import KinematicsSpec, jacobian
-from .validation import ANGLE_UNITS, Reader, read_document, short
+from .validation import ANGLE_UNITS, Reader, did_you_mean, read_document, short
 
 TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
             "limits", "independent", "joint_limits", "tension_limits"}
@@ -304,4 +304,4 @@ def resolve_design(arg: str) -> Path:
     if arg in shipped:
         return shipped[arg]
     raise TendonError(f"{arg}: no such design file, and no shipped design of that name "
-                      f"(shipped: {', '.join(sorted(shipped))})")
+                      f"({did_you_mean(arg, shipped)}shipped: {', '.join(sorted(shipped))})")

@@ -41,7 +41,7 @@ def _warn_degrees(q: np.ndarray) -> None:
     if big.size:
         i = int(big[0])
         warn(f"q[{i}] = {q[i]:g} rad is more than 2*pi: the Python API takes radians "
-             f"(np.radians(...) converts degrees)")
+             f"(np.radians(...) converts degrees; in a design file, give the angles' unit: deg)")
 
 
 class Model:

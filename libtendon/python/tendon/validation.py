@@ -18,7 +18,7 @@ import json
 import math
 import operator
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 import yaml
@@ -139,6 +139,13 @@ def _integer_kind(minimum: int) -> str:
     return {1: "a positive integer", 0: "a non-negative integer"}.get(minimum, f"an integer >= {minimum}")
 
 
+def did_you_mean(word: str, choices: Iterable[str]) -> str:
+    """``"did you mean 'X'? "`` for the choice ``word`` most resembles (a
+    likely typo), or "" when none is close."""
+    close = difflib.get_close_matches(word, sorted(choices), n=1, cutoff=0.6)
+    return f"did you mean '{close[0]}'? " if close else ""
+
+
 class Reader:
     """Reads the values of one document (``source``, the file's name in the
     messages). Each method takes the value and its key (``limits.s_max``,
@@ -240,8 +247,7 @@ class Reader:
         for k in x:
             if k not in allowed:
                 name = f"{key}.{k}" if key else str(k)
-                close = difflib.get_close_matches(str(k), sorted(allowed), n=1, cutoff=0.6)
-                hint = f"did you mean '{close[0]}'? " if close else ""
+                hint = did_you_mean(str(k), allowed)
                 raise self.fail(short(name, 40).strip("'"),
                                 f"unknown key ({hint}allowed: {', '.join(sorted(allowed))})")
         for k in sorted(required):
