@@ -96,6 +96,26 @@ Support support_of(const CMap &A, int i) {
     return s;
 }
 
+// The commonest reason no positive tension vector exists, named for the
+// designer: a joint that every tendon crossing it turns the same way (its
+// column of A is single-signed), so (A^T t)_j = 0 has no solution with t > 0.
+std::string one_way_joint(const CMap &A) {
+    for (int j = 0; j < A.cols(); ++j) {
+        int pos = 0, neg = 0;
+        std::string tendons;
+        for (int i = 0; i < A.rows(); ++i) {
+            if (A(i, j) == 0.0) continue;
+            (A(i, j) > 0 ? pos : neg) += 1;
+            tendons += (tendons.empty() ? "s" : ", s") + std::to_string(i + 1);
+        }
+        if (pos + neg > 0 && (pos == 0 || neg == 0))
+            return format("; every tendon crossing joint q%d (column A[:, %d]: %s) turns it the same way "
+                          "(all %s): route one of them over the other side of that joint's pulley",
+                          j + 1, j, tendons.c_str(), pos ? "positive" : "negative");
+    }
+    return "";
+}
+
 }  // namespace
 
 StructureAnalysis analyze_structure(const CMap &A, const tendon_settings &st) {
@@ -121,7 +141,7 @@ StructureAnalysis analyze_structure(const CMap &A, const tendon_settings &st) {
     if (!out.tension.exists)
         reason(TENDON_REASON_NO_POSITIVE_TENSION,
                "no strictly positive tension vector t with A^T t = 0: internal tension cannot keep "
-               "every tendon taut");
+               "every tendon taut" + one_way_joint(A));
 
     out.contiguous = true;
     std::vector<int> prefix_lengths;

@@ -66,7 +66,22 @@ TEST(Structure, NoPositiveTensionIsReported) {
     EXPECT_FALSE(r.controllable);
     EXPECT_TRUE(r.reasons & TENDON_REASON_NO_POSITIVE_TENSION);
     EXPECT_NE(std::string(r.reason_text).find("positive tension"), std::string::npos);
+    EXPECT_NE(std::string(r.reason_text)
+                  .find("every tendon crossing joint q1 (column A[:, 0]: s1, s2, s3) turns it the same "
+                        "way (all positive)"),
+              std::string::npos)
+        << r.reason_text;
     for (double ti : t) EXPECT_EQ(ti, 0.0);
+}
+
+TEST(Structure, NoPositiveTensionWithoutAOneWayJointNamesNoJoint) {
+    // Columns (1, -1, 1) and (-1, 1, 1) both change sign, yet adding the two
+    // rows of A^T t = 0 gives 2 t_3 = 0: no t > 0, and no single joint to blame.
+    const std::vector<double> A = {1, -1, -1, 1, 1, 1};
+    std::vector<double> t;
+    auto r = analyze(A, 3, 2, &t);
+    EXPECT_TRUE(r.reasons & TENDON_REASON_NO_POSITIVE_TENSION);
+    EXPECT_EQ(std::string(r.reason_text).find("turns it the same way"), std::string::npos) << r.reason_text;
 }
 
 TEST(Structure, NonContiguousAndTooFew) {

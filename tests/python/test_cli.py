@@ -46,6 +46,18 @@ def test_analyze_uncontrollable_says_why(capsys):
     assert main(["analyze", "uncontrollable"]) == 0
     text = capsys.readouterr().out
     assert "controllable: NO" in text and "no strictly positive tension vector" in text
+    assert "every tendon crossing joint q1 (column A[:, 0]: s1, s2, s3) turns it the same way" in text
+    v_a_line = text.index("Dexterous manipulating velocity v_a")
+    assert "(not controllable, see Structure matrix" in text[v_a_line:]
+
+
+def test_analyze_names_the_isotropy_rule_it_applies(capsys):
+    assert main(["analyze", "paper_example2"]) == 0  # d = n = 3
+    assert "isotropic (eq. 10): YES" in capsys.readouterr().out
+    assert main(["analyze", "finger4"]) == 0  # d = 3 < n = 4
+    text = capsys.readouterr().out
+    assert "isotropic (J (A^T A)^-1 J^T = c^2 I, eq. 10 for d < n): no" in text
+    assert "(eq. 10)" not in text and "not controllable" not in text
 
 
 def test_analyze_finger4_json():

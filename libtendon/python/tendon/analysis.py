@@ -142,6 +142,7 @@ def analyze(design: Design) -> dict[str, Any]:
         "units": {"length": design.length_unit, "time": design.time_unit, "angle": "rad"},
         "m": int(design.A.shape[0]),
         "n": int(design.A.shape[1]),
+        "d": int(J.shape[0]),
         "q": design.q.tolist(),
         "configuration": {"unit": design.angle_unit,
                           "q": (design.q / ANGLE_UNITS[design.angle_unit]).tolist()},
@@ -198,7 +199,7 @@ def format_text(r: dict[str, Any]) -> str:
     lines += ["", "Velocity manipulability ellipsoid (eq. 8), per unit tendon-speed norm",
               f"  semi-axes {_fmt_vec(e['radii'])} {speed}, volume {e['volume']:.4f}, "
               f"condition {cond}",
-              f"  isotropic (eq. 10): {'YES' if iso['isotropic'] else 'no'}; c = {iso['c']:.6f}, "
+              f"  isotropic ({_isotropy_rule(r)}): {'YES' if iso['isotropic'] else 'no'}; c = {iso['c']:.6f}, "
               f"relative residual {iso['residual']:.2e} (tol {iso['tol']:.0e})"]
     lines += _velocity_lines(r, speed)
     if "force" in r:
@@ -225,7 +226,17 @@ def _velocity_lines(r: dict[str, Any], speed: str) -> list[str]:
     v = r["velocity_polytope"]
     lines += ["", f"Dexterous manipulating velocity v_a (eq. 17) = {v['v_a']:.6f} {speed}",
               f"Largest fingertip speed v_max            = {v['v_max']:.6f} {speed}"]
+    if not r["structure"]["controllable"]:
+        lines.append("  (not controllable, see Structure matrix: these speeds follow from the "
+                     "speed limits alone; tensions cannot keep every tendon taut, so the finger "
+                     "cannot be driven at all of them)")
     return lines
+
+
+def _isotropy_rule(r: dict[str, Any]) -> str:
+    """The paper's eq. 10 is for a square J; for d < n the test is its
+    generalisation J (A^T A)^-1 J^T = c^2 I."""
+    return "eq. 10" if r["d"] == r["n"] else "J (A^T A)^-1 J^T = c^2 I, eq. 10 for d < n"
 
 
 def _quantity(x: float | str, unit: str) -> str:
