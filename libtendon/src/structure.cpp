@@ -101,13 +101,16 @@ Support support_of(const CMap &A, int i) {
 // column of A is single-signed), so (A^T t)_j = 0 has no solution with t > 0.
 std::string one_way_joint(const CMap &A) {
     for (int j = 0; j < A.cols(); ++j) {
+        // At most six names: reason_text holds every reason in 512 characters.
         int pos = 0, neg = 0;
         std::string tendons;
         for (int i = 0; i < A.rows(); ++i) {
             if (A(i, j) == 0.0) continue;
+            const int named = pos + neg;
             (A(i, j) > 0 ? pos : neg) += 1;
-            tendons += (tendons.empty() ? "s" : ", s") + std::to_string(i + 1);
+            if (named < 6) tendons += (named ? ", s" : "s") + std::to_string(i + 1);
         }
+        if (pos + neg > 6) tendons += format(" and %d more", pos + neg - 6);
         if (pos + neg > 0 && (pos == 0 || neg == 0))
             return format("; every tendon crossing joint q%d (column A[:, %d]: %s) turns it the same way "
                           "(all %s): route one of them over the other side of that joint's pulley",

@@ -74,6 +74,17 @@ TEST(Structure, NoPositiveTensionIsReported) {
     for (double ti : t) EXPECT_EQ(ti, 0.0);
 }
 
+TEST(Structure, OneWayJointNamesSixTendonsAndCountsTheRest) {
+    // 10 tendons, all turning joint q1 the same way; the second column varies.
+    std::vector<double> A;
+    for (int i = 0; i < 10; ++i) A.insert(A.end(), {1.0 + i, i % 2 ? 1.0 : -1.0});
+    std::vector<double> t;
+    auto r = analyze(A, 10, 2, &t);
+    EXPECT_NE(std::string(r.reason_text).find("(column A[:, 0]: s1, s2, s3, s4, s5, s6 and 4 more)"),
+              std::string::npos)
+        << r.reason_text;
+}
+
 TEST(Structure, NoPositiveTensionWithoutAOneWayJointNamesNoJoint) {
     // Columns (1, -1, 1) and (-1, 1, 1) both change sign, yet adding the two
     // rows of A^T t = 0 gives 2 t_3 = 0: no t > 0, and no single joint to blame.
