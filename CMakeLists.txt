@@ -34,6 +34,7 @@ add_library(tendon SHARED
   libtendon/src/force.cpp
   libtendon/src/redundant.cpp
   libtendon/src/workspace.cpp
+  libtendon/src/posture_map.cpp
   libtendon/src/routing.cpp
   libtendon/src/isotropic.cpp
   libtendon/src/optimize.cpp

@@ -10,6 +10,7 @@ add_executable(tendon_tests
   cpp/test_errors.cpp
   cpp/test_hardening.cpp
   cpp/test_map.cpp
+  cpp/test_posture_map.cpp
   cpp/test_redundant.cpp
   cpp/test_support.cpp
   cpp/test_optimize.cpp

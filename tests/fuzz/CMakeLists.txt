@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only): one per entry-point family of the C API.
 # Configure a separate tree:  CC=clang CXX=clang++ cmake -S . -B build-fuzz -DTENDON_BUILD_FUZZERS=ON
 # A new family is one file plus one line here.
-set(TENDON_FUZZ_TARGETS structure kinematics ellipsoid polytope force map design)
+set(TENDON_FUZZ_TARGETS structure kinematics ellipsoid polytope force map design posture_map)
 foreach(t IN LISTS TENDON_FUZZ_TARGETS)
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   target_compile_features(fuzz_${t} PRIVATE cxx_std_17)

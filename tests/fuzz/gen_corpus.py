@@ -195,6 +195,36 @@ def dexterity_map(model, params, n, A, s_max, Q, outputs=15):
     return e.b
 
 
+def posture_map(stacks, s_max, t_max, outputs=31):
+    """fuzz_posture_map: n, d, m, k, then per configuration A_i and J_i (fresh
+    matrices), symmetric speed limits, tension limits [0, t_max], defaults."""
+    A0, J0 = stacks[0]
+    e = Enc()
+    e.range(1, len(A0[0]))
+    e.range(1, len(J0))
+    e.range(1, len(A0))
+    e.byte(0)  # m as decoded
+    e.range(0, len(stacks))
+    for c, (A, J) in enumerate(stacks):
+        for M in (A, J):
+            if c:
+                e.byte(0)  # a fresh matrix, not a copy
+            e.matrix(M)
+    for hi, th in zip(s_max, t_max):
+        e.byte(1)
+        e.value(hi)
+        e.byte(1)
+        e.value(-hi)
+        e.byte(1)
+        e.value(0.0)
+        e.byte(1)
+        e.value(th)
+    e.byte(0)  # s_min NULL, s_max, t_min NULL, t_max given
+    e.byte(1)  # settings: defaults
+    e.byte(outputs)
+    return e.b
+
+
 def routing(e, A):
     for row in A:
         for x in row:
@@ -294,7 +324,7 @@ def design_best_radii(model, params, n, A, s_max, Q, isotropic_at=-1):
 
 def main():
     out = {"structure": {}, "ellipsoid": {}, "polytope": {}, "force": {}, "kinematics": {}, "map": {},
-           "design": {}}
+           "design": {}, "posture_map": {}}
     for name, (A, J, lo, hi) in EXAMPLES.items():
         out["structure"][name] = structure(A)
         out["ellipsoid"][name] = ellipsoid(A, J)
@@ -343,6 +373,15 @@ def main():
     # Regression: planar chain of one joint (d = 2 > n = 1) read past the
     # ellipsoid's singular values in the map (heap-buffer-overflow).
     out["map"]["regress_task_dim_above_n"] = dexterity_map(1, [1.0], 1, [[1.0], [-1.0]], [1, 1], [[0.5]])
+
+    # Posture maps: Example 2 with the paper's A and twice it (d = n, and the
+    # d = 2 slice), and a 7-tendon, 4-joint finger (d = 3 < n).
+    A2x = [[2 * a for a in row] for row in A_ex2]
+    out["posture_map"]["ex2"] = posture_map([(A_ex2, J_ex2), (A2x, J_ex2)], [2, 2, 2, 4], [10] * 4)
+    out["posture_map"]["ex2_task2"] = posture_map([(A_ex2, J_ex2[:2]), (A2x, J_ex2[:2])], [2, 2, 2, 4],
+                                                  [10] * 4)
+    J_polar = [[1, 0, 2, 1], [0, 1, -1, 2], [2, 1, 0, -1]]
+    out["posture_map"]["finger7x4"] = posture_map([(A_polar, J_polar)], [1] * 7, [3] * 7)
 
     # Design tools: the paper's routings with tiny iteration / evaluation caps.
     out["design"]["iso_ex1_fixed_J"] = design_isotropic(A_k1, J=J_ex1)

@@ -21,7 +21,7 @@ PUBLIC = [n for n in tendon.__all__ if n[0].islower() and not n.startswith("__")
 WITH_EXAMPLES = {
     "structure_report", "coordination", "planar_jacobian", "finger3_jacobian", "dh_jacobian",
     "jacobian", "tip_position", "joint_positions", "velocity_ellipsoid", "isotropy", "tendon_polytope",
-    "velocity_polytope", "dexterous_velocity", "dexterity_map", "best_configuration",
+    "velocity_polytope", "dexterous_velocity", "dexterity_map", "posture_map", "best_configuration",
     "load_design", "builtin_designs", "analyze",
 }
 

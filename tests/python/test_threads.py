@@ -89,6 +89,10 @@ CALLS = {
     "force_map": lambda: tendon.dexterity_map(
         ("finger3", L2), A2, SMAX2, np.radians([[90, 45, 135], [80, 40, 120], [100, 60, 100]]),
         threads=2, measures=("f_a",), t_max=[10] * 4, t_min=[1] * 4),
+    "posture_map": lambda: tendon.posture_map(
+        np.stack([A2, 2 * A2, A2]), np.stack([tendon.jacobian(("finger3", L2), q) for q in
+                                              np.radians([[90, 45, 135], [80, 40, 120], [100, 60, 100]])]),
+        SMAX2, threads=2, t_max=[10] * 4, t_min=[1] * 4),
     "error_rank": lambda: _error(tendon.velocity_polytope, [[1, 0], [2, 0], [3, 0]], np.eye(2), [1, 1, 1]),
     "error_limits": lambda: _error(tendon.velocity_polytope, A1, J1, [1, -1, 1]),
     "error_nan": lambda: _error(tendon.isotropy, A1, [[1, float("nan")], [0, 1]]),
@@ -126,7 +130,7 @@ def test_every_public_function_is_exercised():
         "tendon_isotropic_problem_default", "tendon_isotropic_options_default",
         "tendon_isotropic_radii", "tendon_optimize_options_default", "tendon_best_configuration",
         "tendon_best_radii_problem_default", "tendon_best_radii",
-        "tendon_dexterity_map", "tendon_force_map",
+        "tendon_dexterity_map", "tendon_force_map", "tendon_posture_map",
         "tendon_force_polytope", "tendon_dexterous_force", "tendon_force_ellipsoid",
     }
     missing = set(_ffi.SIGNATURES) - exercised

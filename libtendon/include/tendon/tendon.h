@@ -347,6 +347,33 @@ TENDON_API int tendon_force_map(const tendon_kinematics *kin, int m, const doubl
                                 int threads, const tendon_settings *settings, double *f_a,
                                 tendon_error *err);
 
+/**
+ * Posture map: the measures of tendon_dexterity_map and tendon_force_map over
+ * k configurations whose structure matrix changes with the posture too (a
+ * MuJoCo finger's spatial tendons, A_i = -dL/dq at q_i). The caller evaluates
+ * the model at each configuration; for configuration i (0-based):
+ *   v_a[i]                  = tendon_dexterous_velocity(A_i, J_i, s_min, s_max)  [L/s]
+ *   volume[i], condition[i] = tendon_velocity_ellipsoid(A_i, J_i) summary
+ *   isotropy_residual[i]    = tendon_isotropy(A_i, J_i).residual
+ *   f_a[i]                  = tendon_dexterous_force(A_i, J_i, t_min, t_max)     [N]
+ * bit for bit (the same routines, nothing shared between configurations).
+ * A: k x m x n (A_i at A + i*m*n, row-major), J: k x d x n (J_i at J + i*d*n),
+ * 1 <= d <= n; each A_i must have rank n. s_min (NULL = -s_max) and s_max: m
+ * speed limits, read only when v_a is requested; t_min (NULL = all 0) and
+ * t_max: m tension limits, read only when f_a is requested. Each output (k
+ * doubles) may be NULL to skip that measure. threads as in
+ * tendon_dexterity_map; 1 and t threads give the same outputs, statuses and
+ * messages. A non-finite entry, a rank-deficient A_i or any failure of a
+ * per-configuration call stops the map with that call's status and a message
+ * starting "configuration i: " for the lowest such i; outputs are then
+ * unspecified.
+ */
+TENDON_API int tendon_posture_map(int m, int n, int d, int k, const double *A, const double *J,
+                                  const double *s_min, const double *s_max, const double *t_min,
+                                  const double *t_max, int threads, const tendon_settings *settings,
+                                  double *v_a, double *volume, double *condition,
+                                  double *isotropy_residual, double *f_a, tendon_error *err);
+
 /* ------------------------------------------------------------------------ */
 /* Routing: shared by the isotropic synthesis and the best radii            */
 /* ------------------------------------------------------------------------ */

@@ -42,6 +42,7 @@ from .force import (
 )
 from .maps import DexterityMap, dexterity_map
 from .polytope import Polytope, dexterous_velocity, tendon_polytope, velocity_polytope
+from .posture_map import posture_map
 from .structure import CoordinationMatrix, StructureReport, coordination, structure_report
 
 __version__: str = _ffi.VERSION
@@ -79,7 +80,7 @@ __all__ = [
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
     "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",
     "ForcePolytope", "force_polytope", "dexterous_force", "ForceEllipsoid", "force_ellipsoid",
-    "DexterityMap", "dexterity_map",
+    "DexterityMap", "dexterity_map", "posture_map",
     "Design", "load_design", "builtin_designs", "analyze",
     "sweep", "from_mujoco", "mujoco_models",
     "IsotropicRadii", "isotropic_radii", "BestConfiguration", "best_configuration",

@@ -323,6 +323,10 @@ SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
     "tendon_force_map": (
         C.c_int, [C.POINTER(Kinematics), C.c_int, _dbl_p, _opt_dbl, _dbl_p, C.c_int, _opt_dbl,
                   C.c_int, _SET, _opt_dbl, _ERR]),
+    "tendon_posture_map": (
+        C.c_int, [C.c_int, C.c_int, C.c_int, C.c_int, _opt_dbl, _opt_dbl, _opt_dbl, _opt_dbl,
+                  _opt_dbl, _opt_dbl, C.c_int, _SET, _opt_dbl, _opt_dbl, _opt_dbl, _opt_dbl,
+                  _opt_dbl, _ERR]),
 }
 
 
