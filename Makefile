@@ -1,7 +1,7 @@
 # The project's commands. Each target first runs the idempotent set-up
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
-.PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design bench-sweep bench-kernels clean \
+.PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design bench-sweep bench-kernels bench-mujoco clean \
         test-asan test-valgrind fuzz fuzz-ci test-hardening test-package lint
 
 BUILD ?= build
@@ -77,6 +77,11 @@ BENCH_MAX_K ?= 10000000
 bench-map: $(BUILD)/build.ninja
 	@cmake --build $(BUILD) --target bench_map -j2 >/dev/null
 	@$(BUILD)/tests/bench/bench_map $(BENCH_MAX_K)
+
+# A posture map of the MuJoCo index finger (7 tendons, 4 joints, 10^4 postures):
+# MuJoCo alone, evaluate_many + tendon_posture_map, the constant-A map.
+bench-mujoco: setup
+	@$(PY) tests/bench/bench_mujoco.py
 
 # Solve times of the Ipopt / NLopt design tools on the paper's examples.
 bench-design: setup

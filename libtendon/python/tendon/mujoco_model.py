@@ -361,21 +361,26 @@ class MujocoFinger:
                 self._into(Qa[i], A[i], J[i])
             return A, J
         src, dst = self._ten_J.src, self._ten_J.dst
-        values = np.empty((k, len(src)))
         model, data, qpos, adr = self.model, self.data, self.data.qpos, self.qpos_adr
         kinematics, com, tendon = self._steps
-        jac_site, jacp, site, dofs = self._jac_site, self._jacp, self.site_id, self.dof_adr
+        jac_site, jacp, site = self._jac_site, self._jacp, self.site_id
+        # Whole rows are copied in the loop (a plain copy costs less than a
+        # gather), the finger's entries picked from them once, after it. The
+        # view of ten_J stays valid: mjData's buffers do not move.
+        ten_J = data.ten_J
+        raw, jac = np.empty((k,) + ten_J.shape), np.empty((k,) + jacp.shape)
         qpos[:] = self.qpos_rest
         for i in range(k):
             qpos[adr] = Qa[i]
             kinematics(model, data)
             com(model, data)
             tendon(model, data)
-            np.take(data.ten_J, src, out=values[i])
+            raw[i] = ten_J
             jac_site(model, data, jacp, None, site)
-            np.take(jacp, dofs, axis=1, out=J[i])
+            jac[i] = jacp
+        J[:] = jac[:, :, self.dof_adr]
         A = np.zeros((k, self.m * self.n))
-        A[:, dst] = -values
+        A[:, dst] = -raw[:, src]
         A[np.abs(A) <= np.tile(self.zero_tol, self.m)] = 0.0
         return A.reshape(k, self.m, self.n), J
 
