@@ -28,8 +28,7 @@ from tendon.reporting import tables as T
 
 F.setup()
 d = load(design)
-model = tendon.Model(d.kinematics)
-J = model.jacobian(d.q)
+J = d.J
 rep = tendon.structure_report(d.A)
 m, n = d.A.shape
 dim = J.shape[0]

@@ -60,7 +60,7 @@ CASES = {
     "missing_lengths": ("d.yaml", variant(("kinematics", "lengths"), DELETE),
                         ["key 'kinematics.lengths': is missing (model planar needs link lengths)"]),
     "unknown_model": ("d.yaml", variant(("kinematics", "model"), "scara"),
-                      ["key 'kinematics.model': must be 'planar', 'finger3' or 'dh', got 'scara'"]),
+                      ["key 'kinematics.model': must be 'planar', 'finger3', 'dh' or 'mujoco', got 'scara'"]),
     # --- units
     "missing_angle_unit": ("d.yaml", variant(("configuration", "unit"), DELETE),
                            ["key 'configuration.unit': is missing"]),

@@ -1,6 +1,7 @@
 """Design.J, the Jacobian at the design's configuration, for every kinematics
-model: the shipped design files (planar, finger3, dh) against closed forms
-and the paper's printed J; a design file names no tendons and misses nothing."""
+model: the shipped design files (planar, finger3, dh, mujoco) against closed
+forms and the paper's printed J; a design file names no tendons (a MuJoCo one
+names the model's) and misses nothing."""
 
 from __future__ import annotations
 
@@ -19,10 +20,13 @@ def planar(lengths, q) -> np.ndarray:
 
 @pytest.mark.parametrize("name", sorted(tendon.builtin_designs()))
 def test_every_shipped_design_has_its_jacobian(name):
+    if "mujoco" in name:
+        pytest.importorskip("mujoco", reason="a MuJoCo design needs the optional mujoco package "
+                                              "(pip install '.[mujoco]')")
     d = tendon.load_design(name)
     assert np.array_equal(d.J, tendon.jacobian(d.kinematics, d.q))
     assert d.J.shape == (2 if d.kinematics[0] == "planar" else 3, d.A.shape[1])
-    assert d.tendons is None and d.missing == ()
+    assert (d.tendons is None) == (d.kinematics[0] != "mujoco") and d.missing == ()
     if d.kinematics[0] == "planar":
         assert np.allclose(d.J, planar(np.asarray(d.kinematics[1]), d.q), rtol=0, atol=1e-12)
 

@@ -146,4 +146,4 @@ def test_the_constant_A_calls_refuse_a_mujoco_design_clearly(model):
         warnings.simplefilter("ignore", tendon.TendonWarning)
         d = tendon.from_mujoco(model, "fingertip", INDEX_JOINTS, qpos=np.radians([30, 10, 45, 30]))
     with pytest.raises(tendon.TendonError, match="a MuJoCo finger's A and J change with the posture"):
-        tendon.dexterity_map(d.kinematics, d.A, d.s_max, np.radians([[30, 10, 45, 30]]))
+        tendon.best_radii(d.kinematics, np.sign(d.A), 0.001, 0.01, d.s_max, [d.q])

@@ -99,7 +99,8 @@ def _kinematics(r: Reader, x: Any) -> tuple[KinematicsSpec, int]:
         table[:, 1] *= scale
         table[:, 3] *= scale
         return ("dh", table), table.shape[0]
-    raise r.fail("kinematics.model", f"must be 'planar', 'finger3' or 'dh', got {short(model)}")
+    raise r.fail("kinematics.model", f"must be 'planar', 'finger3', 'dh' or 'mujoco', got "
+                                     f"{short(model)}")
 
 
 def _limits(r: Reader, x: Any, m: int) -> tuple[np.ndarray, np.ndarray | None]:
@@ -199,6 +200,11 @@ def _warn_outside_joint_limits(source: str, q: np.ndarray, q_min: np.ndarray, q_
 
 def parse_design(data: Any, source: str = "<design>") -> Design:
     """Validate a design given as a dict (as loaded from YAML/JSON)."""
+    kin = data.get("kinematics") if isinstance(data, dict) else None
+    if isinstance(kin, dict) and kin.get("model") == "mujoco":
+        from .mujoco_file import parse_mujoco_design  # A(q), J(q) from a MuJoCo model
+
+        return parse_mujoco_design(data, source)
     r = Reader(source)
     d = r.mapping(data, "", {"kinematics", "configuration", "structure_matrix", "limits"},
                   TOP_KEYS - {"kinematics", "configuration", "structure_matrix", "limits"})
@@ -288,8 +294,9 @@ def builtin_designs() -> dict[str, Path]:
     Examples
     --------
     >>> import tendon
-    >>> sorted(tendon.builtin_designs())
-    ['finger4', 'paper_example1_k1', 'paper_example1_k2', 'paper_example2', 'uncontrollable']
+    >>> sorted(tendon.builtin_designs())  # doctest: +NORMALIZE_WHITESPACE
+    ['finger4', 'paper_example1_k1', 'paper_example1_k2', 'paper_example2',
+     'paper_example2_mujoco_fixed', 'paper_example2_mujoco_spatial', 'uncontrollable']
     """
     root = resources.files("tendon") / "designs"
     return {Path(str(p)).stem: Path(str(p)) for p in root.iterdir() if str(p).endswith(".yaml")}

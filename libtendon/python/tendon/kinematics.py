@@ -306,7 +306,8 @@ def joint_positions(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
            [2., 0.],
            [2., 1.]])
     """
-    return Model(kinematics).joints(q)
+    posture_model = _posture_model(kinematics)
+    return posture_model.joint_positions(q) if posture_model is not None else Model(kinematics).joints(q)
 
 
 def jacobian(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:

@@ -20,7 +20,9 @@ Each value equals the corresponding per-configuration function
 from __future__ import annotations
 
 import ctypes as C
+import functools
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -137,6 +139,22 @@ def _force_map(model: Model, A: np.ndarray, t_max: ArrayLike, t_min: ArrayLike |
     return out
 
 
+def _posture_dispatch(fn: Callable[..., DexterityMap]) -> Callable[..., DexterityMap]:
+    """A MuJoCo design's ``("mujoco", finger)`` kinematics goes to the posture
+    map (A(q) and J(q) from the finger at each posture), every other to fn."""
+    @functools.wraps(fn)
+    def call(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: ArrayLike, Q: ArrayLike,
+             s_min: ArrayLike | None = None, threads: int = 1, measures: tuple[str, ...] | None = None,
+             t_max: ArrayLike | None = None, t_min: ArrayLike | None = None) -> DexterityMap:
+        if isinstance(kinematics, tuple) and len(kinematics) == 2 and kinematics[0] == "mujoco":
+            from .posture_map import finger_map
+
+            return finger_map(kinematics[1], Q, s_max, s_min, threads, measures, t_max, t_min)
+        return fn(kinematics, A, s_max, Q, s_min, threads, measures, t_max, t_min)
+    return call
+
+
+@_posture_dispatch
 def dexterity_map(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: ArrayLike,
                   Q: ArrayLike, s_min: ArrayLike | None = None, threads: int = 1,
                   measures: tuple[str, ...] | None = None, t_max: ArrayLike | None = None,
@@ -152,8 +170,8 @@ def dexterity_map(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: Array
     Parameters
     ----------
     kinematics : KinematicsSpec or Model
-        ``("planar", lengths)``, ``("finger3", lengths)`` or ``("dh", table)``
-        (see :func:`jacobian`), or a :class:`Model`; task dimension d <= n.
+        ``("planar", lengths)``, ``("finger3", lengths)``, ``("dh", table)`` or a :class:`Model`
+        (d <= n); ``("mujoco", finger)``: A(q), J(q) per posture (:func:`posture_map`), A unread.
     A : array_like, shape (m, n)
         Structure matrix [L], rank n.
     s_max, s_min : array_like, shape (m,)

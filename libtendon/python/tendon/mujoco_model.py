@@ -393,6 +393,12 @@ class MujocoFinger:
         self._forward(self.posture(q))
         return np.array(self.data.site_xpos[self.site_id])
 
+    def joint_positions(self, q: PostureLike | None = None) -> np.ndarray:
+        """World positions of the finger's joints (their anchors, ``xanchor``)
+        and, in the last row, of the site at posture q: (n + 1) x 3."""
+        self._forward(self.posture(q))
+        return np.vstack([self.data.xanchor[self.joint_ids], self.data.site_xpos[self.site_id]])
+
     def lengths(self, q: PostureLike | None = None) -> np.ndarray:
         """The lengths L of the finger's m tendons at posture q (model units)."""
         self._forward(self.posture(q))

@@ -275,7 +275,8 @@ def best_configuration(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: 
     Parameters
     ----------
     kinematics : KinematicsSpec or Model
-        The finger's model (see :func:`jacobian`), task dimension d <= n.
+        The finger's model (see :func:`jacobian`), d <= n; ``("mujoco", finger)``: A(q), J(q)
+        per posture, a seeded sample as one :func:`posture_map`, then a compass search.
     A : array_like, shape (m, n)
         Structure matrix [L], rank n.
     s_max, s_min : array_like, shape (m,)
@@ -316,6 +317,11 @@ def best_configuration(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: 
     >>> best.algorithm, bool(best.v_a >= 230.489)
     ('GN_DIRECT_L + LN_SBPLX', True)
     """
+    if isinstance(kinematics, tuple) and len(kinematics) == 2 and kinematics[0] == "mujoco":
+        from .posture_optimize import finger_best_configuration  # A(q) changes with q
+
+        return finger_best_configuration(kinematics[1], s_max, q_min, q_max, s_min, seed,
+                                         global_evaluations, local_evaluations)
     model = _model(kinematics)
     a = _ffi.matrix(A, "A", cols=model.n)
     m = a.shape[0]

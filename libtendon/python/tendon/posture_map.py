@@ -137,3 +137,20 @@ def posture_map(A: ArrayLike, J: ArrayLike, s_max: ArrayLike | None = None,
     f_a = out["f_a"].reshape(grid) if "f_a" in chosen else None
     return DexterityMap(Q=Qa, f_a=f_a, **shaped)
 
+
+def finger_map(finger, Q: ArrayLike, s_max: ArrayLike | None, s_min: ArrayLike | None = None,
+               threads: int = 1, measures: tuple[str, ...] | None = None,
+               t_max: ArrayLike | None = None, t_min: ArrayLike | None = None) -> DexterityMap:
+    """:func:`posture_map` at postures Q (..., n) of a finger that evaluates its
+    own (A, J) (``MujocoFinger.evaluate_many``): what :func:`tendon.dexterity_map`
+    runs for a ``("mujoco", finger)`` kinematics."""
+    Qa = np.ascontiguousarray(np.asarray(Q, dtype=np.float64))
+    if Qa.ndim == 1 and finger.n == 1:
+        Qa = Qa.reshape(-1, 1)
+    if Qa.ndim < 1 or Qa.shape[-1] != finger.n:
+        raise TendonError(f"Q has shape {Qa.shape} but its last axis must hold the {finger.n} "
+                          f"joint values of one posture ({', '.join(finger.joints)})")
+    grid = Qa.shape[:-1]
+    A, J = finger.evaluate_many(Qa.reshape(-1, finger.n))
+    return posture_map(A.reshape(grid + A.shape[1:]), J.reshape(grid + J.shape[1:]), s_max,
+                       s_min, threads, measures, t_max, t_min, Q=Qa)

@@ -12,7 +12,6 @@ import numpy as np
 from IPython.display import HTML
 
 from ..force import ForcePolytope, force_polytope
-from ..kinematics import Model
 from ..polytope import Polytope, velocity_polytope
 from . import tables as T
 from .figures import (COLORS, VaMap, axes3d, circle_2d, equal_3d, label_velocity_plane, polygon_2d,
@@ -64,7 +63,7 @@ def force_side(design: object, t_max: np.ndarray | None = None, t_min: np.ndarra
         t_max, t_min, unit = design.t_max, design.t_min, unit or design.tension_unit
     t_max = np.asarray(t_max, dtype=float)
     t_min = np.zeros_like(t_max) if t_min is None else np.asarray(t_min, dtype=float)
-    J = Model(design.kinematics).jacobian(design.q)
+    J = design.J
     F = force_polytope(design.A, J, t_max, t_min)
     Sv = velocity_polytope(design.A, J, design.s_max, design.s_min)
     return ForceSide(F, Sv, unit or "N", design.speed_unit, t_min, t_max)
