@@ -98,6 +98,61 @@ T.table(["condition (section 2)", "result", "holds"],
         caption="Table 2. Conditions for full control of the finger by its tendons.", css="wrap conditions")
 
 # %%
+# A MuJoCo design's A changes with the posture: the conditions above hold at the
+# working configuration; these checks cover the joint ranges.
+mujoco_design = d.kinematics[0] == "mujoco"
+if mujoco_design:
+    from tendon.moment_arms import moment_arm_checks
+    from tendon.reporting import moment_arm_figures as MA
+
+    checks = moment_arm_checks(d)
+    arm_names = list(d.tendons or tendons)
+    joint_names = list(d.kinematics[1].joints)
+    out = T.md(f"""### Moment arms over the joint ranges
+
+A(q) = −∂L/∂q comes from the MuJoCo model `{T.design_name(d.raw["kinematics"]["file"] or d.source)}` and
+changes with the posture. Over {checks['grid']['postures']} postures within the joint ranges the
+conditions of section 2 (rank A = n, a strictly positive tension vector) hold at
+{checks['valid']}; a moment arm that changes sign belongs to a tendon whose path crosses that
+joint's axis, and a tendon that crosses no joint at a posture is slack there.""")
+else:
+    out = None
+out
+
+# %%
+if mujoco_design:
+    out = T.table(["check over the posture grid", "result"], MA.checks_rows(checks, d.length_unit),
+                  caption="Table 2b. Moment-arm checks of the MuJoCo model over its joint ranges.",
+                  css="wrap conditions")
+else:
+    out = None
+out
+
+# %%
+if mujoco_design:
+    out = F.show(MA.moment_arm_figure(d, arm_names, joint_names),
+                 f"Moment arm A_ij [{d.length_unit}] of each tendon against each joint angle [deg], "
+                 "that joint swept over its range and the others at the working configuration "
+                 "(dashed line); A_ij > 0: pulling the tendon turns the joint positively "
+                 "(A = −∂L/∂q, the structure matrix of the paper's eq. 1 at each posture).",
+                 "Figure 2b")
+else:
+    out = None
+out
+
+# %%
+if mujoco_design and d.s_max is not None:
+    fig, (ja, jb) = MA.posture_maps_figure(d, joint_names)
+    out = F.show(fig, f"v_a [{d.speed_unit}] (the paper's eq. 17)"
+                 + (f" and f_a [{d.tension_unit}]" if d.t_max is not None else "")
+                 + f" over joints {joint_names[ja]} and {joint_names[jb]} [deg], the others at the "
+                 "working configuration (+), with A(q) and J(q) of the model at every grid point "
+                 "(posture map).", "Figure 2c")
+else:
+    out = None
+out
+
+# %%
 if full_rank:
     B = tendon.coordination(d.A, d.independent)
     ind_names = ["\\dot s_{%d}" % (i + 1) for i in B.independent]

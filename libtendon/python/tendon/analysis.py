@@ -106,7 +106,8 @@ def analyze(design: Design) -> dict[str, Any]:
     dict
         Keys ``name``, ``source``, ``units``, ``m``, ``n``, ``q`` [rad],
         ``configuration`` (unit and q as in the file), ``tip``, ``jacobian``,
-        ``structure``; and either ``skipped`` (rank A < n) or ``coordination``,
+        ``structure``; for a MuJoCo design ``moment_arms`` (the checks over a
+        posture grid, :func:`tendon.moment_arms.moment_arm_checks`); and either ``skipped`` (rank A < n) or ``coordination``,
         ``ellipsoid``, ``isotropy``, ``tendon_polytope``, ``velocity_polytope``
         (vertices, facets, ``v_a``, ``v_max``, ...; ``polytopes_skipped`` in
         their place when the design has no speed limits); when the design has
@@ -157,6 +158,10 @@ def analyze(design: Design) -> dict[str, Any]:
             "reasons": list(rep.reasons),
         },
     }
+    if design.kinematics[0] == "mujoco":  # A changes with q: the checks over the posture grid
+        from .moment_arms import moment_arm_checks
+
+        out["moment_arms"] = moment_arm_checks(design)
     if rep.rank < design.A.shape[1]:
         out["skipped"] = "rank(A) < n: no coordination relation, ellipsoid or polytopes exist"
         return out
@@ -185,6 +190,11 @@ def format_text(r: dict[str, Any]) -> str:
                      f"{s['tension_margin']:.4f})")
     lines.append(f"  controllable: {'YES' if s['controllable'] else 'NO'}")
     lines += [f"    - {why}" for why in s["reasons"]]
+    if "moment_arms" in r:
+        from .moment_arms import format_checks
+
+        lines += [""] + format_checks(r["moment_arms"], u["length"], speed,
+                                      r.get("force", {}).get("unit"))
     if "skipped" in r:
         lines += ["", f"  {r['skipped']}"]
         return "\n".join(lines)
