@@ -4,6 +4,7 @@
     tendon report {paper,review,nightly} ...   (see tendon report --help)
     tendon sweep SWEEP_FILE --out DIR [--workers N | --scheduler ADDRESS] [--resume]
     tendon design isotropic|best-config|best-radii DESIGN [options] [--json]
+    tendon import mujoco MODEL.xml --site S --joints a,b,c [--qpos ...] --out design.yaml
 
 DESIGN is a YAML/JSON design file, or the name of a design shipped with the
 package (see `tendon designs`). Errors print one line and exit with status 2.
@@ -22,7 +23,7 @@ from .errors import TendonError
 
 #: Modules that add subcommands: each defines register(subparsers).
 COMMAND_MODULES: tuple[str, ...] = ("tendon.reporting.command", "tendon.optimize_command",
-                                  "tendon.sweeps.command")
+                                  "tendon.sweeps.command", "tendon.import_command")
 
 
 def _analyze(args: argparse.Namespace) -> int:
