@@ -60,7 +60,9 @@ def posture_maps_figure(design: Design, joints: list[str], points: int = 41) -> 
         panels.append(("f_a", M.f_a, f"$f_a$ [{design.tension_unit}]"))
     fig, axes = plt.subplots(1, len(panels), figsize=(3.6 * len(panels), 3.0), squeeze=False)
     for ax, (name, values, label) in zip(axes[0], panels):
-        im = ax.pcolormesh(np.degrees(gb), np.degrees(ga), values, shading="auto", cmap="viridis")
+        # rasterized: one image, without the hairline seams of 41 x 41 vector cells in the PDF
+        im = ax.pcolormesh(np.degrees(gb), np.degrees(ga), values, shading="auto", cmap="viridis",
+                           rasterized=True)
         ax.plot(np.degrees(design.q[b]), np.degrees(design.q[a]), "w+", ms=9)
         ax.grid(False)
         ax.set_xlabel(f"{joints[b]} angle [deg]")
