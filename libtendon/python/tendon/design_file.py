@@ -18,8 +18,9 @@ from typing import Any
 
 import numpy as np
 
+from . import display
 from .errors import Status, TendonError, warn
-from .kinematics import KinematicsSpec, jacobian
+from .kinematics import KinematicsSpec, jacobian, joint_positions
 from .validation import ANGLE_UNITS, Reader, read_document, short
 
 TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
@@ -77,6 +78,14 @@ class Design:
         d = 2 if self.kinematics[0] == "planar" else 3
         return (f"Design({self.name!r}: {self.kinematics[0]} finger, n={n} joints, m={m} tendons, "
                 f"tip in {d}-D, from {self.source})")
+
+    def _repr_html_(self) -> str:
+        """A notebook's display: the design's numbers and the finger at q."""
+        try:
+            points = joint_positions(self.kinematics, self.q)
+        except TendonError:  # a MuJoCo model's finger has no chain to draw
+            points = None
+        return display.design_html(self, points)
 
 
 def _kinematics(r: Reader, x: Any) -> tuple[KinematicsSpec, int]:

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 from .errors import TendonError
 
 
@@ -34,6 +34,9 @@ class Ellipsoid:
         return (f"Ellipsoid(d={len(self.radii)}, rank {self.rank}, radii=[{radii}], "
                 f"volume={self.volume:.6g}, condition={self.condition:.6g})")
 
+    def _repr_html_(self) -> str:
+        return display.ellipsoid_html(self, "Velocity ellipsoid (eq. 8), per unit tendon-speed norm",
+                                      "per unit tendon speed")
 
 def velocity_ellipsoid(A: ArrayLike, J: ArrayLike) -> Ellipsoid:
     r"""Velocity manipulability ellipsoid (eq. 8): the fingertip velocities of tendon-speed
@@ -93,6 +96,9 @@ class Isotropy:
     def __repr__(self) -> str:
         verdict = "isotropic" if self.isotropic else "not isotropic"
         return f"Isotropy({verdict}: c={self.c:.6g}, residual={self.residual:.3g}, tol={self.tol:g})"
+
+    def _repr_html_(self) -> str:
+        return display.isotropy_html(self)
 
 
 def isotropy(A: ArrayLike, J: ArrayLike, tol: float = 1e-9) -> Isotropy:

@@ -17,7 +17,7 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 from .polytope import split_incidences
 
 _ORIGIN = {1: "interior", 0: "boundary", -1: "exterior"}
@@ -80,6 +80,9 @@ class ForcePolytope:
                 f"origin {self.origin}, f_a={self.inscribed_radius:.6g}, "
                 f"f_max={self.max_force:.6g}, margin={self.capacity_margin:.6g})")
 
+    def _repr_html_(self) -> str:
+        """A notebook's display: f_a, f_max, origin, margin, counts and F drawn."""
+        return display.force_polytope_html(self)
 
 class _Buffers:
     """One float and one int block for a C call, carved into the arrays."""
@@ -228,6 +231,10 @@ class ForceEllipsoid:
         radii = ", ".join(f"{r:.6g}" for r in self.radii)
         return (f"ForceEllipsoid(d={len(self.radii)}, rank {self.rank}, radii=[{radii}], "
                 f"volume={self.volume:.6g}, condition={self.condition:.6g})")
+
+    def _repr_html_(self) -> str:
+        return display.ellipsoid_html(self, "ForceEllipsoid (per unit weighted tension norm)",
+                                      display.FORCE_UNIT)
 
 
 def force_ellipsoid(A: ArrayLike, J: ArrayLike, weights: ArrayLike | None = None) -> ForceEllipsoid:

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 from .errors import TendonError
 from .kinematics import KinematicsSpec, Model
 
@@ -49,6 +49,10 @@ class DexterityMap:
         best = f", max v_a={np.nanmax(self.v_a):.6g}" if "v_a" in computed and self.v_a.size else ""
         return (f"DexterityMap({self.v_a.size} configurations of shape {self.v_a.shape}, "
                 f"measures {', '.join(computed)}{best})")
+
+    def _repr_html_(self) -> str:
+        """A notebook's display: each measure's range and peak, v_a as a heat map."""
+        return display.map_html(self, _MEASURES)
 
     def argmax(self, measure: str = "v_a") -> tuple[np.ndarray, float]:
         """The configuration where a measure of the map is largest, and its value there.

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 from .errors import Status, TendonError
 from .kinematics import KinematicsSpec, Model
 
@@ -120,6 +120,21 @@ class IsotropicRadii:
     solver_status_name: str  #: its name, from libtendon (e.g. "Solve_Succeeded")
     iterations: int  #: Ipopt iterations over all starts
     message: str
+
+    def __repr__(self) -> str:
+        return (f"IsotropicRadii(feasible={self.feasible}, c={self.c:.6g}, "
+                f"residual={self.residual:.3g}, radii=[{', '.join(f'{r:.6g}' for r in self.radii)}])")
+
+    def _repr_html_(self) -> str:
+        return display.result_html("IsotropicRadii (Ipopt)", [
+            ("radii", self.radii, "[L]"), ("c (eq. 10)", self.c, "speed per unit tendon-speed norm"),
+            ("isotropy residual", self.residual, None), ("tension vector t", self.tension_vector, None),
+            ("tension margin min t / mean t", self.tension_margin, None),
+            ("link lengths", self.lengths, "[L]"), ("structure matrix A", self.A, "[L]"),
+            ("objective", self.objective, None),
+            ("starts (best, seed)", f"{self.n_starts} ({self.best_start}, seed {self.seed})", None),
+            ("Ipopt", f"{self.solver_status_name}, {self.iterations} iterations", None),
+            ("message", self.message, None)], feasible=self.feasible)
 
 
 def _jacobian_source(J: ArrayLike | None, kinematics: KinematicsSpec | Model | None,
@@ -259,6 +274,20 @@ class BestConfiguration:
     seed: int
     message: str
 
+    def __repr__(self) -> str:
+        q = ", ".join(f"{x:.6g}" for x in self.q)
+        return (f"BestConfiguration(v_a={self.v_a:.6g}, q=[{q}] rad, {self.algorithm}, "
+                f"{self.evaluations} evaluations)")
+
+    def _repr_html_(self) -> str:
+        return display.result_html("BestConfiguration (NLopt)", [
+            ("v_a (eq. 17) at q", self.v_a, "[L/s], units of the speed limits"),
+            ("q", display.vec(np.degrees(self.q), 6) + " deg = " + display.vec(self.q, 6), "rad"),
+            ("algorithm", self.algorithm, None),
+            ("evaluations (global)", f"{self.evaluations} ({self.global_evaluations})", None),
+            ("NLopt status global, local", f"{self.global_status}, {self.local_status}", None),
+            ("seed", str(self.seed), None), ("message", self.message, None)])
+
 
 def best_configuration(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: ArrayLike,
                        q_min: ArrayLike, q_max: ArrayLike, s_min: ArrayLike | None = None,
@@ -360,6 +389,18 @@ class BestRadii:
                  if self.excluded_configurations else "")
         return (f"BestRadii(v_a={self.v_a:.6g}, feasible={self.feasible}, "
                 f"{self.evaluations} evaluations{extra})")
+
+    def _repr_html_(self) -> str:
+        return display.result_html("BestRadii (NLopt)", [
+            ("v_a, worst case or mean (eq. 17)", self.v_a, "[L/s], units of the speed limits"),
+            ("radii", self.radii, "[L]"), ("structure matrix A", self.A, "[L]"),
+            ("tension margin min t / mean t", self.tension_margin, None),
+            ("isotropy residual", self.isotropy_residual, None),
+            ("evaluations", str(self.evaluations), None), ("algorithm", self.algorithm, None),
+            ("seed", str(self.seed), None),
+            ("singular configurations excluded", str(self.excluded_configurations), None),
+            ("failed evaluations", str(self.failed_evaluations), None),
+            ("message", self.message, None)], feasible=self.feasible)
 
 
 def _progress_callback(progress):

@@ -21,7 +21,7 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 
 
 def split_incidences(facet_start: np.ndarray, incidences: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -78,6 +78,10 @@ class Polytope:
         shape = f"flat, affine dim {self.affine_dim}" if self.flat else f"{len(self.offsets)} facets"
         return (f"Polytope(dim {self.dim}: {len(self.vertices)} vertices, {shape}, "
                 f"v_a={self.inscribed_radius:.6g}, v_max={self.max_speed:.6g})")
+
+    def _repr_html_(self) -> str:
+        """A notebook's display: v_a, v_max, the counts, and the polytope drawn."""
+        return display.polytope_html(self)
 
     def contains(self, x: ArrayLike, tol: float = 1e-9) -> bool:
         """Whether point x satisfies every facet inequality (full-dimensional only)."""

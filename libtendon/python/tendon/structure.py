@@ -14,7 +14,7 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 
 
 @dataclass(frozen=True)
@@ -35,6 +35,9 @@ class StructureReport:
             return (f"StructureReport(controllable: rank {self.rank}, "
                     f"tension margin {self.tension_margin:.4g})")
         return f"StructureReport(not controllable: {'; '.join(self.reasons)})"
+
+    def _repr_html_(self) -> str:
+        return display.structure_html(self)
 
 
 def structure_report(A: ArrayLike) -> StructureReport:
