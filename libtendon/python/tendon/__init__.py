@@ -8,7 +8,9 @@ velocity v_a. Every function raises :class:`TendonError` on bad input.
 
 ``import tendon`` loads this core only; :func:`tendon.sweep` loads the sweeps
 (and with them Dask, pyarrow, ...) on first use, :func:`tendon.from_mujoco`
-the MuJoCo importer (and, when called, the optional ``mujoco`` package).
+the MuJoCo importer (and, when called, the optional ``mujoco`` package),
+:func:`tendon.plot_finger` and :func:`tendon.plot_routing` (and the results'
+``.plot`` methods) the drawing module :mod:`tendon.plotting` and matplotlib.
 """
 
 from . import _ffi
@@ -84,6 +86,7 @@ __all__ = [
     "sweep", "from_mujoco", "mujoco_models",
     "IsotropicRadii", "isotropic_radii", "BestConfiguration", "best_configuration",
     "BestRadii", "best_radii",
+    "plot_finger", "plot_routing",
     "build_info", "__version__",
 ]
 
@@ -102,6 +105,11 @@ def __getattr__(name: str) -> object:
         from . import mujoco_design
 
         globals()[name] = getattr(mujoco_design, name)
+        return globals()[name]
+    if name in ("plot_finger", "plot_routing"):
+        from . import plotting
+
+        globals()[name] = getattr(plotting, name)
         return globals()[name]
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 

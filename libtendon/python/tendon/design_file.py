@@ -285,6 +285,19 @@ def load_design(path_or_name: str | Path) -> Design:
     return parse_design(read_document(path, "design file"), str(path))
 
 
+def as_design(design: Any, what: str = "design") -> Design:
+    """What a user has, as a Design: a Design itself, a shipped design's name
+    or a design file's path (str or pathlib.Path), loaded by
+    :func:`load_design`. Anything else raises TendonError saying what is
+    accepted; an unknown name or missing file names the shipped designs."""
+    if isinstance(design, Design):
+        return design
+    if isinstance(design, (str, Path)):
+        return load_design(design)
+    raise TendonError(f"{what}: expected a Design, a shipped design's name or a design file's path, "
+                      f"got {short(design)} (shipped designs: {', '.join(sorted(builtin_designs()))})")
+
+
 def builtin_designs() -> dict[str, Path]:
     """The designs shipped with the package, the files ``tendon/designs/*.yaml``,
     by name; each name can be given to :func:`load_design`.

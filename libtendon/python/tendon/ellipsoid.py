@@ -38,6 +38,15 @@ class Ellipsoid:
         return display.ellipsoid_html(self, "Velocity ellipsoid (eq. 8), per unit tendon-speed norm",
                                       "per unit tendon speed")
 
+    def plot(self, ax=None, **kwargs):
+        """Draw the ellipse (2-D, with its principal axes) or the ellipsoid
+        (3-D) on ``ax`` or a new figure; returns the matplotlib axes.
+        Keyword arguments: those of :func:`tendon.plotting.plot_ellipsoid`."""
+        from .plotting import plot_ellipsoid
+
+        return plot_ellipsoid(self, ax, **kwargs)
+
+
 def velocity_ellipsoid(A: ArrayLike, J: ArrayLike) -> Ellipsoid:
     r"""Velocity manipulability ellipsoid (eq. 8): the fingertip velocities of tendon-speed
     norm at most 1, :math:`\{J\dot\theta : \|A\dot\theta\| \le 1\} =

@@ -84,6 +84,14 @@ class ForcePolytope:
         """A notebook's display: f_a, f_max, origin, margin, counts and F drawn."""
         return display.force_polytope_html(self)
 
+    def plot(self, ax=None, **kwargs):
+        """Draw F with the ball of radius f_a and vertex labels f1..; returns
+        the matplotlib axes (see :func:`tendon.plotting.plot_polytope`)."""
+        from .plotting import plot_polytope
+
+        return plot_polytope(self, ax, **kwargs)
+
+
 class _Buffers:
     """One float and one int block for a C call, carved into the arrays."""
 

@@ -54,6 +54,14 @@ class DexterityMap:
         """A notebook's display: each measure's range and peak, v_a as a heat map."""
         return display.map_html(self, _MEASURES)
 
+    def plot(self, measure: str = "v_a", ax=None, **kwargs):
+        """Draw a measure over the configurations: a heat map over the two
+        joints a 2-D grid of Q varies, else the values against the row of Q;
+        returns the matplotlib axes (see :func:`tendon.plotting.plot_dexterity_map`)."""
+        from .plotting import plot_dexterity_map
+
+        return plot_dexterity_map(self, measure, ax, **kwargs)
+
     def argmax(self, measure: str = "v_a") -> tuple[np.ndarray, float]:
         """The configuration where a measure of the map is largest, and its value there.
 

@@ -83,6 +83,16 @@ class Polytope:
         """A notebook's display: v_a, v_max, the counts, and the polytope drawn."""
         return display.polytope_html(self)
 
+    def plot(self, ax=None, **kwargs):
+        """Draw the polytope as the reports do (2-D: polygon and the circle of
+        v_a; 3-D: facets, vertex labels t1.. (S_s) or p1.. (S_v) and the
+        ball of v_a) on ``ax`` or a new figure; returns the matplotlib axes.
+        Keyword arguments: those of :func:`tendon.plotting.plot_polytope`
+        (``color``, ``vertex_labels``, ``ball``, ``unit``, ``alpha``)."""
+        from .plotting import plot_polytope
+
+        return plot_polytope(self, ax, **kwargs)
+
     def contains(self, x: ArrayLike, tol: float = 1e-9) -> bool:
         """Whether point x satisfies every facet inequality (full-dimensional only)."""
         p = np.asarray(x, dtype=float)

@@ -1,6 +1,9 @@
 """Figures for the reports (matplotlib).
 
-Figures are embedded as inline SVG inside an HTML ``<figure>`` with its
+The pieces they are drawn with (polytopes, balls, ellipsoids, map panels)
+are :mod:`tendon.plotting`'s, the functions a notebook user calls too
+(``P.plot()``, ``E.plot()``, ...); this module lays them out into the
+reports' figures. Figures are embedded as inline SVG inside an HTML ``<figure>`` with its
 caption, so the HTML stays self-contained, the PDF gets vector graphics, and
 caption and figure never part across a page break. Colours are the Okabe-Ito
 set (colour-blind safe) and every curve also differs by line style, so the
@@ -18,13 +21,14 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import HTML
-from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
 from ..ellipsoid import Ellipsoid
+from ..plotting import (COLORS, STYLES, axes3d, circle_2d, ellipse_points, ellipsoid_3d, equal_3d,
+                        facet_array, facet_edges, facet_polygons, label_positions,
+                        label_velocity_plane, map_panel, plot_ellipsoid, plot_polytope, polygon_2d,
+                        polytope_3d, projected, readable_labels, silhouette, sphere_3d,
+                        velocity_labels)
 from ..polytope import Polytope
-
-COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"]
-STYLES = ["-", "--", "-.", ":"]
 
 
 def setup() -> None:
@@ -62,20 +66,6 @@ def show_row(items: Sequence[tuple[plt.Figure, str, str | None]]) -> HTML:
     return HTML('<div class="figure-row">' + "".join(parts) + "</div>")
 
 
-# ---------------------------------------------------------------- 2-D pieces
-
-def label_velocity_plane(ax: plt.Axes, unit: str) -> None:
-    """The axes of a planar plot of fingertip velocities: v_x and v_y [unit]."""
-    ax.set_xlabel(f"fingertip velocity $v_x$ [{unit}]")
-    ax.set_ylabel(f"fingertip velocity $v_y$ [{unit}]")
-
-
-def ellipse_points(E: Ellipsoid, k: int = 361) -> np.ndarray:
-    """Boundary of a 2-D ellipse, k x 2."""
-    t = np.linspace(0, 2 * np.pi, k)
-    return (E.axes @ np.diag(E.radii) @ np.vstack([np.cos(t), np.sin(t)])).T
-
-
 def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Figure:
     """Velocity ellipses (eq. 8) of several structures on one set of axes."""
     # The height follows the ellipses' aspect: on equal axes a flat ellipse
@@ -86,212 +76,15 @@ def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Fig
     # a third of the page empty.
     fig, ax = plt.subplots(figsize=(3.7, min(3.3, 0.7 + 2.2 * aspect + 0.2 * len(items))),
                            layout="constrained")
+    # Equal scales by widening the data limits (plot_ellipsoid), not by shrinking
+    # the axes: a shrunk box would leave a gap between the ellipse and the legend.
     for i, (name, E) in enumerate(items):
-        P = ellipse_points(E)
-        ax.plot(P[:, 0], P[:, 1], color=COLORS[i], ls=STYLES[i % 4], lw=1.6,
-                label=f"{name}: semi-axes {E.radii[0]:.3f}, {E.radii[-1]:.3f}")
-        for r, a in zip(E.radii, E.axes.T) if E.condition > 1 + 1e-6 else ():
-            ax.plot([-r * a[0], r * a[0]], [-r * a[1], r * a[1]], color=COLORS[i], lw=0.7,
-                    ls=STYLES[i % 4], alpha=0.7)
-    # Equal scales by widening the data limits, not by shrinking the axes: a
-    # shrunk box would leave a gap between the ellipse and the legend.
-    ax.set_aspect("equal", adjustable="datalim")
-    label_velocity_plane(ax, unit)
+        plot_ellipsoid(E, ax, color=COLORS[i], ls=STYLES[i % 4], unit=unit,
+                       label=f"{name}: semi-axes {E.radii[0]:.3f}, {E.radii[-1]:.3f}")
     # Below the axes in figure space: a flat ellipse makes the axes short, and a legend
     # placed in axes fractions would then sit on the x label.
     fig.legend(loc="outside lower center", ncol=1, frameon=False)
     return fig
-
-
-def facet_polygons(P: Polytope) -> list[np.ndarray]:
-    """Each facet's vertices in cyclic order (3-D polytopes)."""
-    polys = []
-    for f, idx in enumerate(P.facet_vertices):
-        pts = P.vertices[idx]
-        c = pts.mean(axis=0)
-        nrm = P.normals[f]
-        u = pts[0] - c
-        u = u - nrm * (nrm @ u)
-        u /= np.linalg.norm(u)
-        w = np.cross(nrm, u)
-        ang = np.arctan2((pts - c) @ w, (pts - c) @ u)
-        polys.append(pts[np.argsort(ang)])
-    return polys
-
-
-def facet_edges(polys: Sequence[np.ndarray]) -> list[np.ndarray]:
-    """The edges (2 x 3 each) of facets given as cyclic vertex lists
-    (:func:`facet_polygons`), each edge once per facet it bounds."""
-    return [np.vstack([p[i], p[(i + 1) % len(p)]]) for p in polys for i in range(len(p))]
-
-
-def facet_array(polys: Sequence[np.ndarray]) -> np.ndarray:
-    """The facets as one masked (k, most vertices, 3) array for a
-    Poly3DCollection, each facet padded by repeating its last vertex, the
-    padding masked. Given the ragged list, matplotlib 3.11 pads it with
-    np.empty and reads the padding when add_collection3d scales the axes
-    (matplotlib issue 32272): the limits came out at random, at worst
-    infinite, which fails the figure."""
-    if not polys:
-        return np.ma.masked_all((0, 0, 3))
-    width = max(len(p) for p in polys)
-    data = np.array([np.vstack([p, np.repeat(p[-1:], width - len(p), axis=0)]) for p in polys])
-    padding = np.arange(width)[None, :] >= np.array([len(p) for p in polys])[:, None]
-    return np.ma.MaskedArray(data, mask=np.repeat(padding[:, :, None], 3, axis=2))
-
-
-def readable_labels(points: np.ndarray, min_gap: float, marks: np.ndarray | None = None,
-                    order: Sequence[int] | None = None) -> list[int]:
-    """Indices of the label positions ``points`` (k x 2, in one plane) that
-    can be printed without overlapping: greedily, in ``order`` (default as
-    given), a label is kept when it is at least ``min_gap`` from every label
-    already kept and at least ``min_gap / 2`` from every mark (k x 2, e.g. the
-    vertices' dots) but its own. Returned in increasing order. The tables
-    list every vertex, so a crowded figure labels only some."""
-    pts = np.asarray(points, dtype=float).reshape(len(points), -1)
-    kept: list[int] = []
-    for i in (range(len(pts)) if order is None else order):
-        if any(np.linalg.norm(pts[i] - pts[k]) < min_gap for k in kept):
-            continue
-        if marks is not None and any(np.linalg.norm(pts[i] - m) < min_gap / 2
-                                     for j, m in enumerate(marks) if j != i):
-            continue
-        kept.append(int(i))
-    return sorted(kept)
-
-
-def label_positions(V: np.ndarray, offset: float) -> tuple[np.ndarray, float]:
-    """(where each vertex's label goes, the polytope's span): ``offset`` x the
-    span (its largest extent) outward from the vertices' centroid, so the
-    labels sit outside the polytope, clear of its edges."""
-    span = np.ptp(V, axis=0).max() or 1.0
-    d = V - V.mean(axis=0)
-    d = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
-    return V + offset * span * d, span
-
-
-def polygon_2d(ax: plt.Axes, P: Polytope, color: str, label: str | None = None,
-               vertex_labels: Sequence[str] | None = None, fill: bool = True,
-               ls: str = "-") -> list[int]:
-    """A 2-D polytope: polygon (filled unless ``fill`` is False), vertices
-    marked and, where they stay readable, labelled. Returns the indices of
-    the vertices labelled."""
-    V = P.vertices
-    c = V.mean(axis=0)
-    order = np.argsort(np.arctan2(V[:, 1] - c[1], V[:, 0] - c[0]))
-    ring = V[np.r_[order, order[0]]]
-    if fill:
-        ax.fill(ring[:, 0], ring[:, 1], color=color, alpha=0.18, label=label)
-    ax.plot(ring[:, 0], ring[:, 1], color=color, lw=1.3, ls=ls, label=None if fill else label)
-    ax.plot(V[:, 0], V[:, 1], "o", color=color, ms=4)
-    kept: list[int] = []
-    if vertex_labels:
-        at, span = label_positions(V, 0.07)
-        # 7 pt labels of 2-3 characters in a panel about 3 in wide: 8 % of the span apart.
-        kept = readable_labels(at / span, 0.08)
-        for i in kept:
-            ax.annotate(vertex_labels[i], at[i], ha="center", va="center", fontsize=7)
-    ax.margins(0.14)
-    ax.set_aspect("equal")
-    return kept
-
-
-def circle_2d(ax: plt.Axes, r: float, label: str, color: str = "k", ls: str = "--") -> None:
-    t = np.linspace(0, 2 * np.pi, 361)
-    ax.plot(r * np.cos(t), r * np.sin(t), color=color, ls=ls, lw=1.0, label=label)
-
-
-# ---------------------------------------------------------------- 3-D pieces
-
-def axes3d(fig: plt.Figure, pos: int | tuple, labels: Sequence[str], title: str,
-           view: tuple[float, float] = (22, -58)) -> plt.Axes:
-    ax = fig.add_subplot(*pos, projection="3d") if isinstance(pos, tuple) else \
-        fig.add_subplot(pos, projection="3d")
-    ax.set_xlabel(labels[0], labelpad=2)
-    ax.set_ylabel(labels[1], labelpad=2)
-    ax.set_zlabel(labels[2], labelpad=2)
-    ax.set_title(title, pad=0)
-    ax.view_init(*view)
-    ax.tick_params(pad=0)
-    # The x axis ends where the y axis starts, at the front corner: the last x
-    # and the first y tick label would print over each other.
-    ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4, prune="upper"))
-    ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4, prune="lower"))
-    ax.zaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
-    return ax
-
-
-def polytope_3d(ax: plt.Axes, P: Polytope, color: str, alpha: float = 0.22,
-                vertex_labels: Sequence[str] | None = None, marker: str = "o") -> list[int]:
-    """Facets shaded, edges drawn, vertices marked and, where they stay
-    readable in this view, labelled. Returns the indices labelled."""
-    polys = facet_polygons(P)
-    ax.add_collection3d(Poly3DCollection(facet_array(polys), facecolor=color, alpha=alpha,
-                                         edgecolor="none"))
-    ax.add_collection3d(Line3DCollection(facet_edges(polys), colors=color, linewidths=0.9))
-    V = P.vertices
-    ax.scatter(V[:, 0], V[:, 1], V[:, 2], color="k", s=9, marker=marker, depthshade=False)
-    # Room inside the axes box for the labels, which would otherwise sit on the tick labels.
-    equal_3d(ax, V, pad=0.25 if vertex_labels else 0.08)
-    kept: list[int] = []
-    if vertex_labels:
-        at, _ = label_positions(V, 0.09)
-        seen, dots = projected(ax, at), projected(ax, V)
-        # Only the silhouette's vertices: inside it labels land on edges and
-        # other vertices. 7 pt labels of 2-3 characters need about 14 pt.
-        kept = readable_labels(seen, 14.0, marks=dots, order=silhouette(dots))
-        for i in kept:
-            ax.text(*at[i], vertex_labels[i], fontsize=7, ha="center", va="center")
-    return kept
-
-
-def projected(ax: plt.Axes, pts: np.ndarray) -> np.ndarray:
-    """Points of a 3-D axes where they print on the page, k x 2 [pt]."""
-    from mpl_toolkits.mplot3d import proj3d
-
-    ax.apply_aspect()
-    x, y, _ = proj3d.proj_transform(pts[:, 0], pts[:, 1], pts[:, 2], ax.get_proj())
-    return ax.transData.transform(np.column_stack([x, y])) * 72.0 / ax.get_figure().dpi
-
-
-def silhouette(pts: np.ndarray) -> list[int]:
-    """Indices of the corners of the convex hull of 2-D points (monotone chain)."""
-    order = sorted(range(len(pts)), key=lambda i: (pts[i][0], pts[i][1]))
-
-    def turn(o: int, a: int, b: int) -> float:
-        (ax_, ay), (bx, by) = pts[a] - pts[o], pts[b] - pts[o]
-        return float(ax_ * by - ay * bx)
-
-    def half(idx: Sequence[int]) -> list[int]:
-        out: list[int] = []
-        for i in idx:
-            while len(out) >= 2 and turn(out[-2], out[-1], i) <= 0:
-                out.pop()
-            out.append(i)
-        return out[:-1]
-
-    return half(order) + half(order[::-1])
-
-
-def equal_3d(ax: plt.Axes, pts: np.ndarray, pad: float = 0.08) -> None:
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    c, r = (lo + hi) / 2, (hi - lo).max() / 2 * (1 + pad)
-    ax.set_xlim(c[0] - r, c[0] + r)
-    ax.set_ylim(c[1] - r, c[1] + r)
-    ax.set_zlim(c[2] - r, c[2] + r)
-    ax.set_box_aspect((1, 1, 1))
-
-
-def sphere_3d(ax: plt.Axes, radius: float, color: str = "#D55E00", alpha: float = 0.35,
-              shape: np.ndarray | None = None) -> None:
-    """A ball of the given radius, or the ellipsoid x = shape @ unit sphere."""
-    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
-    X = np.stack([np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v)])
-    M = radius * np.eye(3) if shape is None else shape
-    X = np.einsum("ij,jkl->ikl", M, X)
-    ax.plot_surface(X[0], X[1], X[2], color=color, alpha=alpha, linewidth=0, shade=True)
-    ax.plot_wireframe(X[0], X[1], X[2], color=color, linewidth=0.25, alpha=0.6,
-                      rstride=3, cstride=3)
 
 
 # ---------------------------------------------------------------- v_a map
@@ -412,11 +205,7 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
         vmax = max(vmax, float(optimum.v_a))
     im, projected = None, False
     for ax, (i, j), (gi, gj), Z in zip(axes[0], M.pairs, M.grids, M.values):
-        # Rasterised: vector cells leave white seams between them in PDF viewers.
-        im = ax.pcolormesh(np.degrees(gi), np.degrees(gj), Z.T, shading="nearest",
-                           cmap="viridis", vmin=0, vmax=vmax, rasterized=True)
-        ax.contour(np.degrees(gi), np.degrees(gj), Z.T, levels=6, colors="w", linewidths=0.4,
-                   alpha=0.7)
+        im = map_panel(ax, gi, gj, Z, i, j, vmax)
         a, b = np.unravel_index(np.argmax(Z), Z.shape)
         ax.plot(np.degrees(gi[a]), np.degrees(gj[b]), "*", ms=11, mfc="#E69F00", mec="k",
                 mew=0.8, zorder=7, clip_on=False, label="best in slice (value above the panel)")
@@ -431,9 +220,6 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
         # line below the figure: three legend lines under each panel would make the
         # figure too tall to fit below its section's text.
         ax.set_title(f"best in slice: {Z[a, b]:.3f}", fontsize=8)
-        ax.set_xlabel(f"joint angle $q_{i + 1}$ [deg]")
-        ax.set_ylabel(f"joint angle $q_{j + 1}$ [deg]")
-        ax.grid(False)
     handles, labels = axes[0][0].get_legend_handles_labels()
     if optimum is not None:
         from matplotlib.lines import Line2D
@@ -449,16 +235,6 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
 
 # ---------------------------------------------------------------- report figures
 
-def velocity_labels(unit: str) -> list[str]:
-    """Axis labels of fingertip velocity space."""
-    return [f"$v_x$ [{unit}]", f"$v_y$ [{unit}]", f"$v_z$ [{unit}]"]
-
-
-def ellipsoid_3d(ax: plt.Axes, E: Ellipsoid, alpha: float) -> None:
-    """A 3-D velocity ellipsoid: the unit sphere mapped by its axes and radii."""
-    sphere_3d(ax, 0, color=COLORS[0], alpha=alpha, shape=E.axes @ np.diag(E.radii))
-
-
 def ellipsoid_figure_3d(E: Ellipsoid, unit: str) -> plt.Figure:
     """The velocity ellipsoid (eq. 8) alone, on equal axes."""
     # 2.1 in high and no title (the caption names it): it follows section 3's text,
@@ -466,7 +242,7 @@ def ellipsoid_figure_3d(E: Ellipsoid, unit: str) -> plt.Figure:
     # before it empty.
     fig = plt.figure(figsize=(2.8, 2.1))
     ax = axes3d(fig, 111, velocity_labels(unit), "")
-    ellipsoid_3d(ax, E, 0.5)
+    plot_ellipsoid(E, ax, alpha=0.5)
     r = E.radii.max()
     equal_3d(ax, np.vstack([-r * np.ones(3), r * np.ones(3)]))
     return fig
@@ -477,7 +253,7 @@ def ellipsoid_in_polytope_figure(E: Ellipsoid, Sv: Polytope, unit: str,
     """The velocity ellipsoid inside S_v, with S_v's inscribed ball."""
     fig = plt.figure(figsize=(5.6, 5.0))
     ax = axes3d(fig, 111, velocity_labels(unit), "velocity ellipsoid inside $S_v$")
-    ellipsoid_3d(ax, E, 0.55)
+    plot_ellipsoid(E, ax, alpha=0.55)
     sphere_3d(ax, Sv.v_a, alpha=0.12)
     polytope_3d(ax, Sv, COLORS[2], alpha=0.08, vertex_labels=vertex_labels)
     return fig
@@ -493,11 +269,10 @@ def velocity_polytopes_figure_3d(Ss: Polytope | None, Sv: Polytope, unit: str,
     if Ss is not None:
         a1 = axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
                     "tendon velocities $S_s$")
-        polytope_3d(a1, Ss, COLORS[0], vertex_labels=ss_labels)
+        plot_polytope(Ss, a1, vertex_labels=ss_labels, ball=False)
     a2 = axes3d(fig, 122 if Ss is not None else 111, velocity_labels(unit),
                 f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:{va_format}}")
-    sphere_3d(a2, Sv.v_a)
-    polytope_3d(a2, Sv, COLORS[2], alpha=0.12, vertex_labels=sv_labels)
+    plot_polytope(Sv, a2, vertex_labels=sv_labels)
     if adjust:
         fig.subplots_adjust(**adjust)
     return fig
@@ -507,12 +282,11 @@ def velocity_polygons_figure(Ss: Polytope, Sv: Polytope, unit: str) -> plt.Figur
     """A planar design's S_s (left, vertices t1..) and S_v (right, p1..) with
     the circle of radius v_a."""
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(7.2, 3.6))
-    polygon_2d(a1, Ss, COLORS[0], vertex_labels=[f"t{i + 1}" for i in range(len(Ss.vertices))])
+    plot_polytope(Ss, a1, ball=False)
     a1.set_xlabel(f"tendon velocity $\\dot s_{Ss.independent[0] + 1}$ [{unit}]")
     a1.set_ylabel(f"tendon velocity $\\dot s_{Ss.independent[1] + 1}$ [{unit}]")
     a1.set_title("tendon velocities $S_s$")
-    polygon_2d(a2, Sv, COLORS[2], vertex_labels=[f"p{i + 1}" for i in range(len(Sv.vertices))])
-    circle_2d(a2, Sv.v_a, None, color=COLORS[1])
+    plot_polytope(Sv, a2)
     label_velocity_plane(a2, unit)
     a2.set_title(f"fingertip velocities $S_v$, circle $v_a$ = {Sv.v_a:.4f}")
     fig.tight_layout()
@@ -532,10 +306,9 @@ def velocity_polytopes_figure_planar(Ss: Polytope | None, Sv: Polytope, unit: st
     if three:
         a1 = axes3d(fig, (gs[0],), [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
                     "tendon velocities $S_s$")
-        polytope_3d(a1, Ss, COLORS[0], vertex_labels=ss_labels)
+        plot_polytope(Ss, a1, vertex_labels=ss_labels, ball=False)
     a2 = fig.add_subplot(gs[1] if three else 111)
-    polygon_2d(a2, Sv, COLORS[2], vertex_labels=sv_labels)
-    circle_2d(a2, Sv.v_a, None, color=COLORS[1])
+    plot_polytope(Sv, a2, vertex_labels=sv_labels)
     label_velocity_plane(a2, unit)
     # v_a in the title, as in the 3-D figure: a legend below a flat polygon's short
     # axes would sit on the x label.
