@@ -8,7 +8,9 @@ from typing import Any
 
 import numpy as np
 
-from .design_file import Design
+from pathlib import Path
+
+from .design_file import Design, as_design
 from .ellipsoid import isotropy, velocity_ellipsoid
 from .errors import TendonError
 from .force import ForcePolytope, force_polytope
@@ -89,7 +91,7 @@ def _velocity_and_force(design: Design, J: np.ndarray) -> dict[str, Any]:
     return out
 
 
-def analyze(design: Design) -> dict[str, Any]:
+def analyze(design: Design | str | Path) -> dict[str, Any]:
     r"""Every quantity of the paper's sections 2-4 for one design at its configuration q:
     :math:`p(q)`, :math:`J(q)`, the structure verdict, B (eq. 5), the ellipsoid (eq. 8),
     isotropy (eq. 10), :math:`S_s`, :math:`S_v = JP` and :math:`v_a` (eq. 17), as one
@@ -98,8 +100,9 @@ def analyze(design: Design) -> dict[str, Any]:
 
     Parameters
     ----------
-    design : Design
-        A validated design, e.g. from :func:`load_design`.
+    design : Design, str or pathlib.Path
+        A validated design (e.g. from :func:`load_design`), a shipped design's
+        name (``"finger4"``) or a design file's path.
 
     Returns
     -------
@@ -119,7 +122,9 @@ def analyze(design: Design) -> dict[str, Any]:
     Raises
     ------
     TendonError
-        A computation the design's numbers do not allow, e.g. its
+        Not a design, an unknown name or a missing file (the message lists the
+        shipped designs); a bad design file (as :func:`load_design`); a
+        computation the design's numbers do not allow, e.g. its
         ``independent`` tendons are singular, or a polytope is too large.
 
     Warns
@@ -134,6 +139,7 @@ def analyze(design: Design) -> dict[str, Any]:
     >>> r["structure"]["controllable"], round(r["velocity_polytope"]["v_a"], 4)
     (True, 7.698)
     """
+    design = as_design(design, "analyze")
     J = design.J
     rep = structure_report(design.A)
     out: dict[str, Any] = {

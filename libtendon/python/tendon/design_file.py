@@ -293,6 +293,9 @@ def as_design(design: Any, what: str = "design") -> Design:
     if isinstance(design, Design):
         return design
     if isinstance(design, (str, Path)):
+        if not Path(design).exists() and str(design) not in builtin_designs():
+            raise TendonError(f"{what}: {str(design)!r}: no such design file, and no shipped design "
+                              f"of that name (shipped: {', '.join(sorted(builtin_designs()))})")
         return load_design(design)
     raise TendonError(f"{what}: expected a Design, a shipped design's name or a design file's path, "
                       f"got {short(design)} (shipped designs: {', '.join(sorted(builtin_designs()))})")

@@ -31,11 +31,14 @@ from __future__ import annotations
 
 import ctypes as C
 from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _ffi, display
+from .design_file import Design, as_design
 from .errors import Status, TendonError
 from .kinematics import KinematicsSpec, Model
 
@@ -43,6 +46,35 @@ _OBJECTIVES = {"nominal": 0, "min-max": 1}
 _GLOBAL = {"DIRECT_L": 0, "CRS2": 1, "ISRES": 2}
 _LOCAL = {"SBPLX": 0, "NELDERMEAD": 1, "BOBYQA": 2, "none": 3}
 _AGGREGATE = {"min": 0, "mean": 1}
+
+
+#: What each optimiser's argument is, read from a design given in its place.
+_FROM_DESIGN: dict[str, Callable[[Design], Any]] = {
+    "A": lambda d: d.A, "s_max": lambda d: d.s_max, "s_min": lambda d: d.s_min,
+    "q_min": lambda d: d.q_min, "q_max": lambda d: d.q_max,
+    "pattern": lambda d: np.sign(d.A).astype(np.int32), "Q": lambda d: d.q[None, :],
+}
+
+
+def _from_design(source: Any, what: str, given: dict[str, Any],
+                 required: int) -> tuple[Any, list[Any], Design | None]:
+    """(kinematics, the arguments' values in the order given, design): when
+    ``source`` is a Design, a shipped design's name or a design file, its
+    kinematics and each argument left None read from it (:data:`_FROM_DESIGN`);
+    otherwise ``source`` as given. Any of the first ``required`` arguments
+    still None is an error naming it."""
+    d = as_design(source, what) if isinstance(source, (Design, str, Path)) else None
+    if d is not None:
+        given = {k: (_FROM_DESIGN[k](d) if v is None and k in _FROM_DESIGN else v)
+                 for k, v in given.items()}
+    missing = [k for k in list(given)[:required] if given[k] is None]
+    if missing:
+        names = " and ".join(f"{k}=" for k in missing)
+        why = (f"design {d.name!r} has no {', '.join(missing)}" if d is not None
+               else f"{', '.join(missing)} not given")
+        raise TendonError(f"{what}: {why}; pass {names} (or a Design that has "
+                          f"{'them' if len(missing) > 1 else 'it'})")
+    return (source if d is None else d.kinematics), list(given.values()), d
 
 
 def _choice(value: str, table: dict, name: str) -> int:
@@ -158,7 +190,8 @@ def _jacobian_source(J: ArrayLike | None, kinematics: KinematicsSpec | Model | N
     return None, jm, None
 
 
-def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r_max: ArrayLike,
+def isotropic_radii(J: ArrayLike | Design | str | Path | None, pattern: ArrayLike | None = None,
+                    r_min: ArrayLike | None = None, r_max: ArrayLike | None = None,
                     *, share: ArrayLike | str | None = None, r_nominal: ArrayLike | None = None,
                     objective: str = "nominal", tension_margin: float = 0.05, n_starts: int = 8,
                     seed: int = 0, max_iter: int = 500, residual_tol: float = 1e-8,
@@ -173,6 +206,9 @@ def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r
     ----------
     J, pattern : array_like, shapes (d, n) and (m, n)
         J [L/rad], d <= n (None: from ``kinematics``, ``q``); pattern: signs of A, m > n.
+        J may be a Design, a shipped design's name or a design file: then its
+        kinematics and q (or, for a MuJoCo finger, its J) and, unless given, the
+        signs of its A as the pattern.
     r_min, r_max, r_nominal, share : float or array_like, one per radius [L]; share (m, n)
         Bounds; radii ``"nominal"`` stays near (midpoints); share: None, ``"joint"`` or indices.
     objective, tension_margin, residual_tol, n_starts, seed, max_iter : str, float, int
@@ -190,6 +226,7 @@ def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r
     TendonError
         Bad routing, bounds, options or shapes; J with d > n; Ipopt failed (OPTIMIZER).
     """
+    J, pattern, kinematics, q, r_min, r_max = _isotropic_source(J, pattern, kinematics, q, r_min, r_max)
     pat, sh, n_radii = _routing(pattern, share)
     m, n = pat.shape
     rmin = _per_radius(r_min, n_radii, "r_min")
@@ -228,6 +265,23 @@ def isotropic_radii(J: ArrayLike | None, pattern: ArrayLike, r_min: ArrayLike, r
         seed=res.seed, n_starts=res.n_starts, best_start=res.best_start,
         solver_status=res.solver_status, solver_status_name=res.solver_status_name.decode(),
         iterations=res.iterations, message=res.message.decode(errors="replace"))
+
+
+def _isotropic_source(J: Any, pattern: Any, kinematics: Any, q: Any, r_min: Any,
+                      r_max: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
+    """(J, pattern, kinematics, q, r_min, r_max) of :func:`isotropic_radii`,
+    read from a design given as J."""
+    if not isinstance(J, (Design, str, Path)):
+        return J, pattern, kinematics, q, r_min, r_max
+    _, (pattern, r_min, r_max), d = _from_design(J, "isotropic_radii", dict(
+        pattern=pattern, r_min=r_min, r_max=r_max), 3)
+    if kinematics is None and d.kinematics[0] in ("planar", "finger3", "dh"):
+        kinematics, q, J = d.kinematics, d.q if q is None else q, None
+    elif kinematics is None:
+        J = d.J
+    else:
+        J = None
+    return J, pattern, kinematics, q, r_min, r_max
 
 
 def _isotropic_options(objective: str, tension_margin: float, n_starts: int, seed: int,
@@ -289,8 +343,10 @@ class BestConfiguration:
             ("seed", str(self.seed), None), ("message", self.message, None)])
 
 
-def best_configuration(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: ArrayLike,
-                       q_min: ArrayLike, q_max: ArrayLike, s_min: ArrayLike | None = None,
+def best_configuration(kinematics: KinematicsSpec | Model | Design | str | Path,
+                       A: ArrayLike | None = None, s_max: ArrayLike | None = None,
+                       q_min: ArrayLike | None = None, q_max: ArrayLike | None = None,
+                       s_min: ArrayLike | None = None,
                        seed: int = 0, *, global_algorithm: str = "DIRECT_L",
                        local_algorithm: str = "SBPLX", global_evaluations: int | None = None,
                        local_evaluations: int | None = None) -> BestConfiguration:
@@ -303,14 +359,16 @@ def best_configuration(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: 
 
     Parameters
     ----------
-    kinematics : KinematicsSpec or Model
-        The finger's model (see :func:`jacobian`), task dimension d <= n.
+    kinematics : KinematicsSpec, Model, Design, str or pathlib.Path
+        The finger's model (see :func:`jacobian`), task dimension d <= n; or a
+        design (a Design, a shipped design's name, a design file), whose A,
+        limits and joint limits are used for the arguments not given.
     A : array_like, shape (m, n)
         Structure matrix [L], rank n.
     s_max, s_min : array_like, shape (m,)
         Tendon speed limits [L/s]; ``s_min`` defaults to ``-s_max``.
     q_min, q_max : array_like, shape (n,)
-        The box [rad], ``q_min < q_max`` in every joint.
+        The box [rad], ``q_min < q_max`` in every joint (a design's joint_limits).
     seed : int, default 0
         In 0..2**32-1; seeds the stochastic global searches (CRS2, ISRES).
     global_algorithm : {"DIRECT_L", "CRS2", "ISRES"}, default "DIRECT_L"
@@ -345,6 +403,8 @@ def best_configuration(kinematics: KinematicsSpec | Model, A: ArrayLike, s_max: 
     >>> best.algorithm, bool(best.v_a >= 230.489)
     ('GN_DIRECT_L + LN_SBPLX', True)
     """
+    kinematics, (A, s_max, q_min, q_max, s_min), _ = _from_design(kinematics, "best_configuration", dict(
+        A=A, s_max=s_max, q_min=q_min, q_max=q_max, s_min=s_min), 4)
     model = _model(kinematics)
     a = _ffi.matrix(A, "A", cols=model.n)
     m = a.shape[0]
@@ -424,8 +484,10 @@ def _best_radii_problem(model: Model, routing: _ffi.Routing, arrays: tuple) -> _
     return prob
 
 
-def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: ArrayLike,
-               r_max: ArrayLike, s_max: ArrayLike, Q: ArrayLike, s_min: ArrayLike | None = None,
+def best_radii(kinematics: KinematicsSpec | Model | Design | str | Path,
+               pattern: ArrayLike | None = None, r_min: ArrayLike | None = None,
+               r_max: ArrayLike | None = None, s_max: ArrayLike | None = None,
+               Q: ArrayLike | None = None, s_min: ArrayLike | None = None,
                *, share: ArrayLike | str | None = None, aggregate: str = "min",
                tension_margin: float = 0.05, isotropic_at: int | None = None, seed: int = 0,
                global_algorithm: str = "DIRECT_L", local_algorithm: str = "SBPLX",
@@ -440,8 +502,10 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
 
     Parameters
     ----------
-    kinematics : KinematicsSpec or Model
-        The finger's model, n joints, d <= n.
+    kinematics : KinematicsSpec, Model, Design, str or pathlib.Path
+        The finger's model, n joints, d <= n; or a design (a Design, a shipped
+        design's name, a design file): then, unless given, the pattern is the
+        signs of its A, the limits its own and Q its working configuration.
     pattern, share : array_like of int, shape (m, n); share also None or ``"joint"``
         The routing's signs +1/-1/0 and radius sharing, as in :func:`isotropic_radii`.
     r_min, r_max : float or array_like, one per radius
@@ -473,6 +537,8 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
         Pattern columns != n joints, bad bounds, limits, Q or names;
         ``isotropic_at`` not a row of Q; every configuration singular; an NLopt failure.
     """
+    kinematics, (pattern, r_min, r_max, s_max, Q, s_min), _ = _from_design(kinematics, "best_radii", dict(
+        pattern=pattern, r_min=r_min, r_max=r_max, s_max=s_max, Q=Q, s_min=s_min), 5)
     model = _model(kinematics)
     pat, sh, n_radii = _routing(pattern, share)
     m, n = pat.shape
@@ -496,10 +562,14 @@ def best_radii(kinematics: KinematicsSpec | Model, pattern: ArrayLike, r_min: Ar
     A = np.zeros((m, n))
     r = _ffi.Optimum()
     _ffi.call("tendon_best_radii", C.byref(prob), C.byref(opts), radii, A, C.byref(r))
+    return _best_radii_result(radii, A, r, isotropic_at is not None)
+
+
+def _best_radii_result(radii: np.ndarray, A: np.ndarray, r: _ffi.Optimum,
+                       isotropic: bool) -> BestRadii:
     return BestRadii(
         radii=radii, A=A, v_a=r.v_a, feasible=bool(r.feasible), tension_margin=r.tension_margin,
-        isotropy_residual=None if isotropic_at is None else r.isotropy_residual,
-        evaluations=r.evaluations,
+        isotropy_residual=r.isotropy_residual if isotropic else None, evaluations=r.evaluations,
         algorithm=f"{r.global_algorithm.decode()} + {r.local_algorithm.decode()}", seed=r.seed,
         message=r.message.decode(errors="replace"),
         excluded_configurations=r.excluded_configurations, failed_evaluations=r.failed_evaluations)
