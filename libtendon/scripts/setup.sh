@@ -43,7 +43,7 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$hash" ]; then
   # pip's own lines, one per package fetched or built, are the progress; the
   # whole output stays in .venv/pip-install.log for when it fails.
   set +e
-  .venv/bin/pip install --progress-bar off ".[reports,test,sweep,mujoco]" 2>&1 | tee .venv/pip-install.log \
+  .venv/bin/pip install --progress-bar off ".[reports,test,sweep,mujoco,views]" 2>&1 | tee .venv/pip-install.log \
     | { grep -E --line-buffered '^ *(Collecting|Building wheel for|Successfully installed)' || true; } | sed -u 's/^ */setup:   /'
   rc=${PIPESTATUS[0]}
   set -e

@@ -85,7 +85,7 @@ PAPER = "tendon.reporting.paper_*"
 #: Other modules that use the paper's content, and why.
 PAPER_USERS = {"tendon.reporting.golden": "the nightly suite's golden values include the paper's examples"}
 #: The drawing every report uses: of the reporting modules it imports only these.
-DRAWING = ("tendon.reporting.figures", "tendon.reporting.drawing")
+DRAWING = ("tendon.reporting.figures", "tendon.reporting.drawing", "tendon.reporting.views")
 
 
 def _is_module(name: str, modules: set[str]) -> str | None:

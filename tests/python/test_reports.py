@@ -126,6 +126,21 @@ def test_paper_html_is_self_contained(paper):
         assert f"Figure R{k}." in html
 
 
+def test_paper_html_has_a_view_for_each_3d_figure(paper):
+    from tendon.reporting import views
+
+    if not views.available():
+        pytest.skip("plotly (the views extra) is not installed: static figures only")
+    path = paper[0] / "paper.html"
+    html = path.read_text()
+    figures = re.findall(r'<div class="tendon-3d"[^>]* id="tendon-3d-\d+-(figure-r\d+)-\d+-view"', html)
+    # R3 the finger, R6 S_s, R7 S_s and S_v, R8 the ellipsoid in S_v, R11 F and S_v.
+    assert figures == ["figure-r3", "figure-r6", "figure-r7", "figure-r7", "figure-r8",
+                       "figure-r11", "figure-r11"]
+    assert html.count('<script type="text/javascript" id="tendon-plotly">') == 1
+    assert path.stat().st_size < 8 * 2**20
+
+
 def test_paper_figures_fit_the_page_width(paper):
     assert figures_wider_than_the_page((paper[0] / "paper.html").read_text()) == []
 

@@ -11,6 +11,7 @@ import numpy as np
 from ..analysis import analyze
 from ..kinematics import jacobian
 from ..polytope import Polytope, velocity_polytope
+from . import views
 from .figures import COLORS, STYLES, VaMap, circle_2d, polygon_2d, plt, va_map
 
 
@@ -190,6 +191,15 @@ def _sv_panel(ax: plt.Axes, items: Sequence[tuple[int, Summary, Polytope]], dim:
     return handles
 
 
+def _sv_view(title: str, unit: str, items: Sequence[tuple[int, Summary, Polytope]]) -> views.View:
+    """The interactive view of a 3-D panel of :func:`sv_figure`: each
+    design's S_v (facets, vertices) in its colour; flat ones are left out."""
+    parts = [views.Part("polytope", P, f"{s.name} S_v (v_a = {s.v_a:.4g})", COLORS[k % len(COLORS)],
+                        [f"p{i + 1}" for i in range(len(P.vertices))], unit)
+             for k, s, P in items if not P.flat]
+    return views.View(f"S_v: {title}", views.velocity_axes(unit), tuple(parts))
+
+
 def _sv_notes(groups: dict, summaries: Sequence[Summary], polys: Sequence[Polytope | None]) -> str:
     """What the S_v figure must say: task spaces that differ, designs without S_v."""
     notes = []
@@ -275,6 +285,8 @@ def sv_figure(designs: Sequence[Any], summaries: Sequence[Summary],
             ax.set_title(title)
             label_velocity_plane(ax, unit)
         handles += _sv_panel(ax, items, dim)
+        if dim == 3:
+            views.attach(fig, _sv_view(title, unit, items))
     handles.sort(key=lambda h: [s.name for s in summaries].index(h.get_label().split(": $v_a$")[0]))
     if spare:  # an empty cell of the grid holds the legend
         ax = fig.add_subplot(rows, cols, rows * cols)

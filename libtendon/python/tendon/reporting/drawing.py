@@ -13,13 +13,23 @@ from typing import Sequence
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..plotting import joint_labels, plot_finger, plot_routing, routing_paths
+from ..design_file import as_design
+from ..kinematics import joint_positions
+from ..plotting import COLORS, joint_labels, plot_finger, plot_routing, routing_paths
+from . import views
 
 
 def finger_figure(design: object, q: Sequence[float] | None = None) -> plt.Figure:
     """The finger of ``design`` at ``q`` (default: its working configuration)
     in a figure of its own (:func:`tendon.plot_finger`)."""
-    return plot_finger(design, q).get_figure()
+    ax = plot_finger(design, q)
+    if ax.name == "3d":
+        d = as_design(design)
+        pts = joint_positions(d.kinematics, d.q if q is None else q)
+        views.attach(ax.get_figure(), views.View(f"the {d.kinematics[0]} finger", tuple(
+            f"{c} [{d.length_unit}]" for c in "xyz"), (
+            views.Part("finger", pts, "links, joints and tip", COLORS[0], unit=d.length_unit),)))
+    return ax.get_figure()
 
 
 def routing_figure(A: np.ndarray, names: Sequence[str] | None = None) -> plt.Figure:

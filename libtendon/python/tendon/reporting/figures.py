@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import io
 import itertools
+import re
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
@@ -29,6 +30,7 @@ from ..plotting import (COLORS, STYLES, axes3d, circle_2d, ellipse_points, ellip
                         polytope_3d, projected, readable_labels, silhouette, sphere_3d,
                         velocity_labels)
 from ..polytope import Polytope
+from . import views
 
 
 def setup() -> None:
@@ -44,26 +46,41 @@ def setup() -> None:
 _figure_counter = itertools.count(1)
 
 
-def show(fig: plt.Figure, caption: str, label: str | None = None) -> HTML:
-    """The figure as inline SVG in a ``<figure>`` with its caption; closes it.
-    ``label`` (e.g. "Figure R3") starts the caption in bold."""
+def _figure(fig: plt.Figure, caption: str, label: str | None) -> tuple[str, str]:
+    """(the figure as inline SVG in a ``<figure>`` with its caption, the
+    interactive views it carries (:mod:`.views`)); closes it. The views' ids
+    come from the figure's number in the report and its label, so they are
+    the same on every render."""
     n = next(_figure_counter)
     with plt.rc_context({"svg.hashsalt": f"fig{n}"}):  # unique ids across inline SVGs
         buf = io.StringIO()
         fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
+    slug = re.sub(r"[^a-z0-9]+", "-", (label or "").lower()).strip("-")
+    interactive = views.render_attached(fig, f"tendon-3d-{n}" + (f"-{slug}" if slug else ""))
     plt.close(fig)
     svg = buf.getvalue()
     svg = svg[svg.index("<svg"):]
     head = f"<b>{label}.</b> " if label else ""
-    return HTML(f'<figure class="tendon-figure">{svg}<figcaption>{head}{caption}</figcaption></figure>')
+    return (f'<figure class="tendon-figure">{svg}<figcaption>{head}{caption}</figcaption></figure>',
+            interactive)
+
+
+def show(fig: plt.Figure, caption: str, label: str | None = None) -> HTML:
+    """The figure as inline SVG in a ``<figure>`` with its caption; closes it.
+    ``label`` (e.g. "Figure R3") starts the caption in bold. A 3-D figure's
+    interactive views (when plotly is installed) follow it."""
+    figure, interactive = _figure(fig, caption, label)
+    return HTML(figure + interactive)
 
 
 def show_row(items: Sequence[tuple[plt.Figure, str, str | None]]) -> HTML:
     """Several (figure, caption, label) side by side, each with its caption
     (:func:`show`), kept together on one printed page: two small figures
     that would otherwise take a page each."""
-    parts = [show(fig, caption, label).data for fig, caption, label in items]
-    return HTML('<div class="figure-row">' + "".join(parts) + "</div>")
+    parts = [_figure(fig, caption, label) for fig, caption, label in items]
+    # The views go below the row: beside each other they would be too narrow to turn.
+    return HTML('<div class="figure-row">' + "".join(f for f, _ in parts) + "</div>"
+                + "".join(v for _, v in parts))
 
 
 def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Figure:
@@ -245,6 +262,8 @@ def ellipsoid_figure_3d(E: Ellipsoid, unit: str) -> plt.Figure:
     plot_ellipsoid(E, ax, alpha=0.5)
     r = E.radii.max()
     equal_3d(ax, np.vstack([-r * np.ones(3), r * np.ones(3)]))
+    views.attach(fig, views.View("velocity ellipsoid (eq. 8)", views.velocity_axes(unit), (
+        views.Part("ellipsoid", E, "velocity ellipsoid", COLORS[0], unit=unit),)))
     return fig
 
 
@@ -256,6 +275,10 @@ def ellipsoid_in_polytope_figure(E: Ellipsoid, Sv: Polytope, unit: str,
     plot_ellipsoid(E, ax, alpha=0.55)
     sphere_3d(ax, Sv.v_a, alpha=0.12)
     polytope_3d(ax, Sv, COLORS[2], alpha=0.08, vertex_labels=vertex_labels)
+    view = views.polytope_view(Sv, "velocity ellipsoid inside S_v", views.velocity_axes(unit), "p",
+                               unit, COLORS[2], "v_a", vertex_labels)
+    views.attach(fig, views.View(view.title, view.axes, (
+        views.Part("ellipsoid", E, "velocity ellipsoid", COLORS[0], unit=unit), *view.parts)))
     return fig
 
 
@@ -270,12 +293,21 @@ def velocity_polytopes_figure_3d(Ss: Polytope | None, Sv: Polytope, unit: str,
         a1 = axes3d(fig, 121, [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
                     "tendon velocities $S_s$")
         plot_polytope(Ss, a1, vertex_labels=ss_labels, ball=False)
+        views.attach(fig, _tendon_view(Ss, unit, ss_labels))
     a2 = axes3d(fig, 122 if Ss is not None else 111, velocity_labels(unit),
                 f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:{va_format}}")
     plot_polytope(Sv, a2, vertex_labels=sv_labels)
+    views.attach(fig, views.polytope_view(Sv, "fingertip velocities S_v", views.velocity_axes(unit),
+                                          "p", unit, COLORS[2], "v_a", sv_labels))
     if adjust:
         fig.subplots_adjust(**adjust)
     return fig
+
+
+def _tendon_view(Ss: Polytope, unit: str, labels: Sequence[str] | None) -> views.View:
+    """The interactive view of a 3-D S_s: its vertices t1.. (or ``labels``)."""
+    return views.polytope_view(Ss, "tendon velocities S_s", views.tendon_axes(Ss.independent, unit),
+                               "t", unit, COLORS[0], None, labels)
 
 
 def velocity_polygons_figure(Ss: Polytope, Sv: Polytope, unit: str) -> plt.Figure:
@@ -307,6 +339,7 @@ def velocity_polytopes_figure_planar(Ss: Polytope | None, Sv: Polytope, unit: st
         a1 = axes3d(fig, (gs[0],), [f"$\\dot s_{i + 1}$ [{unit}]" for i in Ss.independent],
                     "tendon velocities $S_s$")
         plot_polytope(Ss, a1, vertex_labels=ss_labels, ball=False)
+        views.attach(fig, _tendon_view(Ss, unit, ss_labels))
     a2 = fig.add_subplot(gs[1] if three else 111)
     plot_polytope(Sv, a2, vertex_labels=sv_labels)
     label_velocity_plane(a2, unit)

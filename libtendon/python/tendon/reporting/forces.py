@@ -15,6 +15,7 @@ from ..force import ForcePolytope, force_polytope
 from ..kinematics import Model
 from ..polytope import Polytope, velocity_polytope
 from . import tables as T
+from . import views
 from .figures import (COLORS, VaMap, axes3d, circle_2d, equal_3d, label_velocity_plane, polygon_2d,
                       polytope_3d, sphere_3d, velocity_labels)
 
@@ -132,6 +133,12 @@ def force_figure(side: ForceSide) -> plt.Figure:
                 f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:.4g}")
     sphere_3d(a2, Sv.v_a)
     polytope_3d(a2, Sv, COLORS[2], alpha=0.12)
+    if side.drawable:
+        views.attach(fig, views.polytope_view(F, "tip forces F", views.force_axes(side.unit), "f",
+                                              side.unit, COLORS[3], "f_a"))
+    views.attach(fig, views.polytope_view(Sv, "fingertip velocities S_v",
+                                          views.velocity_axes(side.speed_unit), "p",
+                                          side.speed_unit, COLORS[2], "v_a"))
     return fig
 
 

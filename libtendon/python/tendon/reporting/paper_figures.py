@@ -15,6 +15,7 @@ import numpy as np
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
 from ..polytope import Polytope
+from . import views
 from .figures import COLORS, STYLES, axes3d, equal_3d, plt, polytope_3d
 from .paper_examples import unit_circle_tendon_speeds
 
@@ -108,6 +109,9 @@ def tendon_polytope_figure(Ss: Polytope, B: object, s_max: Sequence[float], unit
     box_and_planes_3d(ax, -hi, hi, [(B[0], limit), (B[0], -limit)])
     polytope_3d(ax, Ss, COLORS[0], alpha=0.10, vertex_labels=vertex_labels)
     equal_3d(ax, 1.2 * np.vstack([-hi, hi]))
+    views.attach(fig, views.polytope_view(Ss, "tendon velocities S_s (figure 4)",
+                                          views.tendon_axes(Ss.independent, unit), "t", unit,
+                                          COLORS[0], None, vertex_labels))
     return fig
 
 __all__ = ["tendon_speed_figure", "tendon_polytope_figure", "box_edges", "plane_in_box",

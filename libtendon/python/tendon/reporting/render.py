@@ -3,8 +3,9 @@
 Pipeline: ``notebooks/NAME.py`` (jupytext percent format) -> papermill executes
 it with parameters (notebook defaults < ``reports/params/NAME.yaml`` <
 ``--params FILE`` < ``-p key=value``) -> nbconvert HTML without code (template
-``reports/templates/tendon.html.j2``, maths by the local Debian MathJax) ->
-headless chromium prints the HTML to PDF.
+``reports/templates/tendon.html.j2``, maths by the local Debian MathJax; plotly's
+offline bundle once when the report holds interactive 3-D views) -> headless
+chromium prints the HTML to PDF (the print stylesheet hides the views).
 
 Everything is written into a temporary folder inside the output folder and
 moved into place only when every step succeeded, so a failed or killed run
@@ -169,7 +170,9 @@ def html_export(executed: Path, root: Path) -> str:
     exporter.template_file = "tendon.html.j2"
     exporter.mathjax_url = MATHJAX_URL
     body, _ = exporter.from_notebook_node(stable_ids(nbformat.read(executed, as_version=4)))
-    return body
+    from .views import inline_bundle
+
+    return inline_bundle(body)
 
 
 def print_pdf(html_path: Path, pdf_path: Path, budget_ms: int = 15000) -> None:
