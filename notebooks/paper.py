@@ -34,12 +34,11 @@ tight_bounds: list = [0.5, 0.6]  # radius bounds too tight for isotropy (section
 
 # %%
 import json
-from pathlib import Path
 
 import numpy as np
 
 import tendon
-from tendon.reporting import design
+from tendon.reporting import design, repo_path
 from tendon.reporting import drawing as D
 from tendon.reporting import figures as F
 from tendon.reporting import paper_examples as PE
@@ -48,7 +47,7 @@ from tendon.reporting import paper_results as PR
 from tendon.reporting import tables as T
 
 F.setup()
-printed = json.loads(Path(printed_values).read_text())
+printed = json.loads(repo_path(printed_values).read_text())
 P1, P2 = printed["example1"], printed["example2"]
 
 d_k1, d_k2, d2 = design(example1_k1), design(example1_k2), design(example2)

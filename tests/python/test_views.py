@@ -177,3 +177,18 @@ def test_chromium_draws_every_view_without_errors(tmp_path):
     drawn, errors = rendered_views(tmp_path / "out" / "review-finger4.html", tmp_path)
     assert drawn == ["svg+gl"] * n
     assert errors == []
+
+
+@needs_plotly
+def test_compare_has_a_view_per_3d_panel_and_finger(tmp_path):
+    out = tmp_path / "out"
+    subprocess.run([sys.executable, "-m", "tendon.cli", "report", "compare", "paper_example2",
+                    "finger4", "--out", str(out), "--no-pdf", "-p", "map_points=5"], cwd=ROOT,
+                   env=dict(os.environ, TENDON_REPO=str(ROOT)), check=True, capture_output=True,
+                   timeout=300)
+    html = (out / "compare.html").read_text()
+    titles = re.findall(r'<div class="tendon-3d" data-title="([^"]+)"', html)
+    # Figure 2's two 3-D task spaces (finger3, dh) and each design's spatial finger.
+    assert titles == ["S_v: finger3 fingers, tip in 3-D", "S_v: dh fingers, tip in 3-D",
+                      "the finger3 finger", "the dh finger"]
+    assert html.count('id="tendon-plotly"') == 1

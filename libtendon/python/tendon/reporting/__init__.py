@@ -22,9 +22,27 @@ from pathlib import Path
 from ..design_file import Design, load_design, resolve_design
 
 
+def repo_path(path: str | Path) -> Path:
+    """A path a report's parameter names: as given when it exists or is
+    absolute, else relative to the repository root, so a notebook opened in
+    JupyterLab (whose working folder is ``notebooks/``) reads the same files
+    as ``tendon report`` (run from the root)."""
+    p = Path(path)
+    if p.is_absolute() or p.exists():
+        return p
+    from .render import ReportError, find_repo_root
+
+    try:
+        return find_repo_root() / p
+    except ReportError:
+        return p
+
+
 def design(name_or_path: str | Path) -> Design:
-    """Load a design file, or a design shipped with the package by name."""
-    return load_design(resolve_design(str(name_or_path)))
+    """Load a design file (a path relative to the working folder or to the
+    repository root), or a design shipped with the package by name."""
+    p = repo_path(name_or_path)
+    return load_design(resolve_design(str(p if p.exists() else name_or_path)))
 
 
-__all__ = ["design"]
+__all__ = ["design", "repo_path"]

@@ -205,7 +205,9 @@ def nightly(golden_path: str | Path, suite: tuple[str, ...] | list[str],
             design_tools: bool = True) -> Nightly:
     """Compare the suite (and, with ``design_tools``, the design tools' results)
     with the golden file at ``golden_path``."""
-    gold = json.loads(Path(golden_path).read_text())
+    from . import repo_path
+
+    gold = json.loads(repo_path(golden_path).read_text())
     return Nightly(gold, tuple(suite), compare(gold, suite),
                    compare_design_tools(gold) if design_tools else [])
 
