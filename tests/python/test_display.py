@@ -217,7 +217,8 @@ def test_a_notebook_shows_the_tables(tmp_path):
                             resources={"metadata": {"path": str(tmp_path)}}).execute()
     html = [o["data"]["text/html"] for c in nb.cells for o in c.outputs if "text/html" in o.get("data", {})]
     titles = [re.search(r"<caption[^>]*>(.*?)</caption>", h).group(1) for h in html]
-    assert titles == ["Design Paper example 2, spatial 3-DOF finger", "Polytope: velocity polytope S_v", "ForcePolytope F",
+    assert titles == ["Design Paper example 2, spatial 3-DOF finger",
+                      "Polytope: velocity polytope S_v", "ForcePolytope F",
                       "Velocity ellipsoid (eq. 8), per unit tendon-speed norm", "Isotropy",
                       "StructureReport"]
     cells, svgs = parse(html[1])

@@ -80,6 +80,10 @@ def test_a_figure_carries_its_views_into_the_report_html():
     assert len(ids) == 2 and all(re.fullmatch(r"tendon-3d-\d+-figure-r7-[12]-view", i) for i in ids)
     titles = re.findall(r'data-title="([^"]+)"', html)
     assert titles == ["tendon velocities S_s", "fingertip velocities S_v"]
+    # S_v's closest facets (at v_a) are highlighted; S_s has no ball, so none of its are.
+    ss, sv = (_plot_data(part) for part in html.split('<div class="tendon-3d"')[1:])
+    assert not any(t["name"].startswith("closest") for t in ss)
+    assert [t["name"] for t in sv if t["name"].startswith("closest")] == ["closest facets (6, h = 7.698)"]
 
 
 @needs_plotly

@@ -193,9 +193,12 @@ def _sv_panel(ax: plt.Axes, items: Sequence[tuple[int, Summary, Polytope]], dim:
 
 def _sv_view(title: str, unit: str, items: Sequence[tuple[int, Summary, Polytope]]) -> views.View:
     """The interactive view of a 3-D panel of :func:`sv_figure`: each
-    design's S_v (facets, vertices) in its colour; flat ones are left out."""
+    design's S_v (facets, vertices) in its colour, the closest facets in
+    orange when the panel has one design (several designs' would be one
+    orange); flat ones are left out."""
     parts = [views.Part("polytope", P, f"{s.name} S_v (v_a = {s.v_a:.4g})", COLORS[k % len(COLORS)],
-                        [f"p{i + 1}" for i in range(len(P.vertices))], unit)
+                        [f"p{i + 1}" for i in range(len(P.vertices))], unit,
+                        highlight=len(items) == 1)
              for k, s, P in items if not P.flat]
     return views.View(f"S_v: {title}", views.velocity_axes(unit), tuple(parts))
 

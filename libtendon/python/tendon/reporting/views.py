@@ -53,6 +53,8 @@ class Part:
     color: str = "#009E73"
     labels: Sequence[str] | None = None
     unit: str = ""
+    #: a polytope's closest facets in orange (where their distance is v_a or f_a)
+    highlight: bool = True
 
 
 @dataclass(frozen=True)
@@ -73,7 +75,7 @@ def polytope_view(P: Any, title: str, axes: Sequence[str], prefix: str, unit: st
     """A view of a 3-D polytope with its inscribed ball (when ``ball_name``
     and a positive radius) and vertices named ``prefix``1.. (or ``labels``)."""
     names = list(labels) if labels is not None else [f"{prefix}{i + 1}" for i in range(len(P.vertices))]
-    parts = [Part("polytope", P, title, color, names, unit)]
+    parts = [Part("polytope", P, title, color, names, unit, highlight=bool(ball_name))]
     r = float(P.inscribed_radius)
     if ball_name and r > 0:
         parts.append(Part("ball", r, f"ball {ball_name} = {r:.4g} {unit}", ORANGE, unit=unit))
@@ -113,7 +115,8 @@ def _polytope_traces(part: Part) -> list[dict]:
     V = np.asarray(P.vertices, dtype=float)
     rings = facet_rings(V, np.asarray(P.normals), P.facet_vertices)
     h = np.asarray(P.offsets, dtype=float)
-    closest = set(np.flatnonzero(h <= h.min() + 1e-9 * max(1.0, abs(h.min()))).tolist()) if len(h) else set()
+    closest = (set(np.flatnonzero(h <= h.min() + 1e-9 * max(1.0, abs(h.min()))).tolist())
+               if len(h) and part.highlight else set())
     traces = []
     for near in (False, True):
         xyz, tri, tips = [], [], []
@@ -130,9 +133,10 @@ def _polytope_traces(part: Part) -> list[dict]:
         X, T = np.array(xyz), np.array(tri)
         traces.append(dict(type="mesh3d", x=_nums(X[:, 0]), y=_nums(X[:, 1]), z=_nums(X[:, 2]),
                            i=T[:, 0].tolist(), j=T[:, 1].tolist(), k=T[:, 2].tolist(),
-                           color=CLOSEST if near else part.color, opacity=0.6 if near else 0.18,
+                           color=CLOSEST if near else part.color, opacity=0.4 if near else 0.18,
                            flatshading=True, hovertext=tips, hoverinfo="text", showlegend=True,
-                           name=f"closest facet (h = {h.min():.4g})" if near else f"{part.name}: facets"))
+                           name=(f"closest facet{'s' if len(closest) > 1 else ''} ({len(closest)}, "
+                                 f"h = {h.min():.4g})") if near else f"{part.name}: facets"))
     ex, ey, ez = [], [], []
     for ring in rings:
         loop = np.vstack([ring, ring[:1]])
@@ -201,7 +205,8 @@ def traces(view: View) -> list[dict]:
 
 def _layout(view: View) -> dict:
     _, _, toward = screen_axes(START_VIEW)
-    eye = dict(zip("xyz", (1.9 * toward).round(4).tolist()))
+    # 2.4 scene units away: nearer, a long polytope's ends leave the frame.
+    eye = dict(zip("xyz", (2.4 * toward).round(4).tolist()))
     axis = [dict(title=dict(text=t), showspikes=False) for t in view.axes]
     return dict(title=dict(text=view.title, font=dict(size=13)), height=460,
                 margin=dict(l=0, r=0, t=36, b=0), paper_bgcolor="#ffffff",
