@@ -46,7 +46,7 @@ def test_a_view_shows_the_polytope_its_closest_facets_and_ball():
     labels = [f"p{i + 1}" for i in range(len(Sv.vertices))]
     view = views.polytope_view(Sv, "S_v", views.velocity_axes("mm/s"), "p", "mm/s", "#009E73", "v_a")
     html = views.render(view, "view-test")
-    assert html.startswith('<div class="tendon-3d" id="view-test-view"')
+    assert html.startswith('<!--tendon-3d--><div class="tendon-3d" id="view-test-view"')
     data = _plot_data(html)
     points = next(t for t in data if t["name"].endswith("vertices"))
     assert points["text"] == labels
@@ -97,6 +97,8 @@ def test_the_bundle_is_inlined_once_and_only_with_views():
     assert html.count('<script type="text/javascript" id="tendon-plotly">') == 1
     assert html.index("tendon-plotly") < html.index("</head>")
     assert not re.search(r"""<(script|link)[^>]+(src|href)=["']https?:""", html)
+    # The page the PDF is printed from: no views, no bundle, the rest as it was.
+    assert views.without_views(html) == page.format("")
 
 
 def test_without_plotly_a_figure_has_no_views(monkeypatch):
@@ -178,6 +180,10 @@ def test_chromium_draws_every_view_without_errors(tmp_path):
     html = _review(tmp_path / "out", env)
     n = html.count('<div class="tendon-3d"')
     assert n == 5  # Figures 1 (the finger), 3 (ellipsoid), 4 (S_v) and 6 (F and S_v: two)
+    # nbconvert keeps the markers the PDF's page is cut along.
+    printed = views.without_views(html)
+    assert html.count(views.START) == n and "tendon-3d\"" not in printed and "tendon-plotly" not in printed
+    assert printed.count('<figure class="tendon-figure"><svg') == html.count('<figure class="tendon-figure"><svg')
     drawn, errors = rendered_views(tmp_path / "out" / "review-finger4.html", tmp_path)
     assert drawn == ["svg+gl"] * n
     assert errors == []

@@ -176,7 +176,24 @@ def html_export(executed: Path, root: Path) -> str:
 
 
 def print_pdf(html_path: Path, pdf_path: Path, budget_ms: int = 15000) -> None:
-    """Headless chromium prints the HTML (maths typeset by MathJax first)."""
+    """Headless chromium prints the HTML (maths typeset by MathJax first),
+    without its interactive views (:func:`.views.without_views`): the PDF
+    has the static figures."""
+    from .views import without_views
+
+    page = html_path.read_text(encoding="utf-8")
+    printed = without_views(page)
+    if printed != page:  # print a copy beside it, so relative links still resolve
+        html_path = html_path.with_name(f"{html_path.stem}.print.html")
+        html_path.write_text(printed, encoding="utf-8")
+    try:
+        _chromium_print(html_path, pdf_path, budget_ms)
+    finally:
+        if html_path.name.endswith(".print.html"):
+            html_path.unlink(missing_ok=True)
+
+
+def _chromium_print(html_path: Path, pdf_path: Path, budget_ms: int) -> None:
     profile = html_path.parent / ".chromium-profile"
     cmd = [find_chromium(), "--headless", "--disable-gpu", "--no-pdf-header-footer",
            "--disable-background-networking", "--disable-component-update", "--disable-sync",

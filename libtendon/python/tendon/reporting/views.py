@@ -18,6 +18,7 @@ the static figures only. The core never imports this module.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Any, Sequence
 
@@ -30,6 +31,10 @@ ORANGE, CLOSEST = "#D55E00", "#E69F00"
 #: Where the camera starts: the static figures' view (elevation, azimuth [deg]).
 START_VIEW = (22.0, -58.0)
 NOTE = "Interactive view: drag to turn, scroll to zoom, hover a vertex or a facet."
+#: Comments around each view and the bundle's script tag, so that the page the
+#: PDF is printed from can leave them out (:func:`without_views`).
+START, END = "<!--tendon-3d-->", "<!--/tendon-3d-->"
+BUNDLE_TAG = '<script type="text/javascript" id="tendon-plotly">'
 
 
 def available() -> bool:
@@ -224,8 +229,8 @@ def render(view: View, div_id: str) -> str:
     fig = go.Figure(data=traces(view), layout=_layout(view))
     body = pio.to_html(fig, include_plotlyjs=False, full_html=False, div_id=div_id,
                        config={"displaylogo": False, "responsive": True}, validate=True)
-    return (f'<div class="tendon-3d" id="{esc(div_id)}-view" data-title="{esc(view.title)}">'
-            f'<p class="tendon-3d-note">{esc(NOTE)}</p>{body}</div>')
+    return (f'{START}<div class="tendon-3d" id="{esc(div_id)}-view" data-title="{esc(view.title)}">'
+            f'<p class="tendon-3d-note">{esc(NOTE)}</p>{body}</div>{END}')
 
 
 def render_attached(fig: Any, base_id: str) -> str:
@@ -244,11 +249,24 @@ def inline_bundle(html: str) -> str:
         return html
     from plotly.offline import get_plotlyjs
 
-    script = f'<script type="text/javascript" id="tendon-plotly">{get_plotlyjs()}</script>'
+    script = f"{BUNDLE_TAG}{get_plotlyjs()}</script>"
     at = html.index("</head>")
     return html[:at] + script + html[at:]
 
 
+def without_views(html: str) -> str:
+    """The report's HTML without its views and plotly's bundle: the page the
+    PDF is printed from, which shows the static figures only (the print
+    stylesheet would hide the views, but Chromium would still run plotly's
+    WebGL for each one, which made printing the paper report 3.5 times slower)."""
+    html = re.sub(f"{re.escape(START)}.*?{re.escape(END)}", "", html, flags=re.S)
+    at = html.find(BUNDLE_TAG)
+    if at < 0:
+        return html
+    end = html.index("</script>", at) + len("</script>")
+    return html[:at] + html[end:]
+
+
 __all__ = ["available", "Part", "View", "attach", "polytope_view", "velocity_axes", "tendon_axes",
            "force_axes", "traces", "render",
-           "render_attached", "inline_bundle", "NOTE"]
+           "render_attached", "inline_bundle", "without_views", "NOTE"]
