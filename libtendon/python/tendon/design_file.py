@@ -18,8 +18,9 @@ from typing import Any
 
 import numpy as np
 
+from . import display
 from .errors import Status, TendonError, warn
-from .kinematics import KinematicsSpec, jacobian
+from .kinematics import KinematicsSpec, jacobian, joint_positions
 from .validation import ANGLE_UNITS, Reader, did_you_mean, read_document, short
 
 TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
@@ -77,6 +78,14 @@ class Design:
         d = 2 if self.kinematics[0] == "planar" else 3
         return (f"Design({self.name!r}: {self.kinematics[0]} finger, n={n} joints, m={m} tendons, "
                 f"tip in {d}-D, from {self.source})")
+
+    def _repr_html_(self) -> str:
+        """A notebook's display: the design's numbers and the finger at q."""
+        try:
+            points = joint_positions(self.kinematics, self.q)
+        except TendonError:  # a MuJoCo model's finger has no chain to draw
+            points = None
+        return display.design_html(self, points)
 
 
 def _kinematics(r: Reader, x: Any) -> tuple[KinematicsSpec, int]:
@@ -280,6 +289,22 @@ def load_design(path_or_name: str | Path) -> Design:
     """
     path = resolve_design(str(path_or_name))
     return parse_design(read_document(path, "design file"), str(path))
+
+
+def as_design(design: Any, what: str = "design") -> Design:
+    """What a user has, as a Design: a Design itself, a shipped design's name
+    or a design file's path (str or pathlib.Path), loaded by
+    :func:`load_design`. Anything else raises TendonError saying what is
+    accepted; an unknown name or missing file names the shipped designs."""
+    if isinstance(design, Design):
+        return design
+    if isinstance(design, (str, Path)):
+        if not Path(design).exists() and str(design) not in builtin_designs():
+            raise TendonError(f"{what}: {str(design)!r}: no such design file, and no shipped design "
+                              f"of that name (shipped: {', '.join(sorted(builtin_designs()))})")
+        return load_design(design)
+    raise TendonError(f"{what}: expected a Design, a shipped design's name or a design file's path, "
+                      f"got {short(design)} (shipped designs: {', '.join(sorted(builtin_designs()))})")
 
 
 def builtin_designs() -> dict[str, Path]:

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 from .errors import TendonError
 
 
@@ -33,6 +33,18 @@ class Ellipsoid:
         radii = ", ".join(f"{r:.6g}" for r in self.radii)
         return (f"Ellipsoid(d={len(self.radii)}, rank {self.rank}, radii=[{radii}], "
                 f"volume={self.volume:.6g}, condition={self.condition:.6g})")
+
+    def _repr_html_(self) -> str:
+        return display.ellipsoid_html(self, "Velocity ellipsoid (eq. 8), per unit tendon-speed norm",
+                                      "per unit tendon speed")
+
+    def plot(self, ax=None, **kwargs):
+        """Draw the ellipse (2-D, with its principal axes) or the ellipsoid
+        (3-D) on ``ax`` or a new figure; returns the matplotlib axes.
+        Keyword arguments: those of :func:`tendon.plotting.plot_ellipsoid`."""
+        from .plotting import plot_ellipsoid
+
+        return plot_ellipsoid(self, ax, **kwargs)
 
 
 def velocity_ellipsoid(A: ArrayLike, J: ArrayLike) -> Ellipsoid:
@@ -93,6 +105,9 @@ class Isotropy:
     def __repr__(self) -> str:
         verdict = "isotropic" if self.isotropic else "not isotropic"
         return f"Isotropy({verdict}: c={self.c:.6g}, residual={self.residual:.3g}, tol={self.tol:g})"
+
+    def _repr_html_(self) -> str:
+        return display.isotropy_html(self)
 
 
 def isotropy(A: ArrayLike, J: ArrayLike, tol: float = 1e-9) -> Isotropy:

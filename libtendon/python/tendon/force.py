@@ -17,7 +17,7 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 from .polytope import split_incidences
 
 _ORIGIN = {1: "interior", 0: "boundary", -1: "exterior"}
@@ -79,6 +79,17 @@ class ForcePolytope:
         return (f"ForcePolytope(dim {self.dim}: {len(self.vertices)} vertices, {shape}, "
                 f"origin {self.origin}, f_a={self.inscribed_radius:.6g}, "
                 f"f_max={self.max_force:.6g}, margin={self.capacity_margin:.6g})")
+
+    def _repr_html_(self) -> str:
+        """A notebook's display: f_a, f_max, origin, margin, counts and F drawn."""
+        return display.force_polytope_html(self)
+
+    def plot(self, ax=None, **kwargs):
+        """Draw F with the ball of radius f_a and vertex labels f1..; returns
+        the matplotlib axes (see :func:`tendon.plotting.plot_polytope`)."""
+        from .plotting import plot_polytope
+
+        return plot_polytope(self, ax, **kwargs)
 
 
 class _Buffers:
@@ -228,6 +239,10 @@ class ForceEllipsoid:
         radii = ", ".join(f"{r:.6g}" for r in self.radii)
         return (f"ForceEllipsoid(d={len(self.radii)}, rank {self.rank}, radii=[{radii}], "
                 f"volume={self.volume:.6g}, condition={self.condition:.6g})")
+
+    def _repr_html_(self) -> str:
+        return display.ellipsoid_html(self, "ForceEllipsoid (per unit weighted tension norm)",
+                                      display.FORCE_UNIT)
 
 
 def force_ellipsoid(A: ArrayLike, J: ArrayLike, weights: ArrayLike | None = None) -> ForceEllipsoid:

@@ -27,7 +27,7 @@ from typing import Callable
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _ffi
+from . import _ffi, display
 from .errors import TendonError
 from .kinematics import KinematicsSpec, Model
 
@@ -51,6 +51,18 @@ class DexterityMap:
         best = f", max v_a={np.nanmax(self.v_a):.6g}" if "v_a" in computed and self.v_a.size else ""
         return (f"DexterityMap({self.v_a.size} configurations of shape {self.v_a.shape}, "
                 f"measures {', '.join(computed)}{best})")
+
+    def _repr_html_(self) -> str:
+        """A notebook's display: each measure's range and peak, v_a as a heat map."""
+        return display.map_html(self, _MEASURES)
+
+    def plot(self, measure: str = "v_a", ax=None, **kwargs):
+        """Draw a measure over the configurations: a heat map over the two
+        joints a 2-D grid of Q varies, else the values against the row of Q;
+        returns the matplotlib axes (see :func:`tendon.plotting.plot_dexterity_map`)."""
+        from .plotting import plot_dexterity_map
+
+        return plot_dexterity_map(self, measure, ax, **kwargs)
 
     def argmax(self, measure: str = "v_a") -> tuple[np.ndarray, float]:
         """The configuration where a measure of the map is largest, and its value there.

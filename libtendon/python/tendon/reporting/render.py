@@ -3,8 +3,9 @@
 Pipeline: ``notebooks/NAME.py`` (jupytext percent format) -> papermill executes
 it with parameters (notebook defaults < ``reports/params/NAME.yaml`` <
 ``--params FILE`` < ``-p key=value``) -> nbconvert HTML without code (template
-``reports/templates/tendon.html.j2``, maths by the local Debian MathJax) ->
-headless chromium prints the HTML to PDF.
+``reports/templates/tendon.html.j2``, maths by the local Debian MathJax; plotly's
+offline bundle once when the report holds interactive 3-D views) -> headless
+chromium prints the HTML to PDF (the print stylesheet hides the views).
 
 Everything is written into a temporary folder inside the output folder and
 moved into place only when every step succeeded, so a failed or killed run
@@ -169,11 +170,30 @@ def html_export(executed: Path, root: Path) -> str:
     exporter.template_file = "tendon.html.j2"
     exporter.mathjax_url = MATHJAX_URL
     body, _ = exporter.from_notebook_node(stable_ids(nbformat.read(executed, as_version=4)))
-    return body
+    from .views import inline_bundle
+
+    return inline_bundle(body)
 
 
 def print_pdf(html_path: Path, pdf_path: Path, budget_ms: int = 15000) -> None:
-    """Headless chromium prints the HTML (maths typeset by MathJax first)."""
+    """Headless chromium prints the HTML (maths typeset by MathJax first),
+    without its interactive views (:func:`.views.without_views`): the PDF
+    has the static figures."""
+    from .views import without_views
+
+    page = html_path.read_text(encoding="utf-8")
+    printed = without_views(page)
+    if printed != page:  # print a copy beside it, so relative links still resolve
+        html_path = html_path.with_name(f"{html_path.stem}.print.html")
+        html_path.write_text(printed, encoding="utf-8")
+    try:
+        _chromium_print(html_path, pdf_path, budget_ms)
+    finally:
+        if html_path.name.endswith(".print.html"):
+            html_path.unlink(missing_ok=True)
+
+
+def _chromium_print(html_path: Path, pdf_path: Path, budget_ms: int) -> None:
     profile = html_path.parent / ".chromium-profile"
     cmd = [find_chromium(), "--headless", "--disable-gpu", "--no-pdf-header-footer",
            "--disable-background-networking", "--disable-component-update", "--disable-sync",
