@@ -13,7 +13,8 @@ import pytest
 
 import tendon
 
-SHIPPED = "finger4, paper_example1_k1, paper_example1_k2, paper_example2, uncontrollable"
+#: The shipped designs, read from the package's designs folder (not from the code under test).
+SHIPPED = ", ".join(sorted(f.stem for f in (Path(tendon.__file__).parent / "designs").glob("*.yaml")))
 
 
 def test_analyze_takes_a_name_a_path_or_a_design():

@@ -91,6 +91,33 @@ def _velocity_and_force(design: Design, J: np.ndarray) -> dict[str, Any]:
     return out
 
 
+def _header(design: Design, J: np.ndarray, rep: Any) -> dict[str, Any]:
+    """analyze's keys every design has: the design, its configuration and the
+    structure verdict."""
+    return {
+        "name": design.name,
+        "source": design.source,
+        "units": {"length": design.length_unit, "time": design.time_unit, "angle": "rad"},
+        "m": int(design.A.shape[0]),
+        "n": int(design.A.shape[1]),
+        "d": int(J.shape[0]),
+        "q": design.q.tolist(),
+        "configuration": {"unit": design.angle_unit,
+                          "q": (design.q / ANGLE_UNITS[design.angle_unit]).tolist()},
+        "tip": tip_position(design.kinematics, design.q).tolist(),
+        "jacobian": J.tolist(),
+        "structure": {
+            "rank": rep.rank,
+            "controllable": rep.controllable,
+            "pseudo_triangular": rep.pseudo_triangular,
+            "contiguous": rep.contiguous,
+            "tension_vector": None if rep.tension_vector is None else rep.tension_vector.tolist(),
+            "tension_margin": rep.tension_margin,
+            "reasons": list(rep.reasons),
+        },
+    }
+
+
 def analyze(design: Design | str | Path) -> dict[str, Any]:
     r"""Every quantity of the paper's sections 2-4 for one design at its configuration q:
     :math:`p(q)`, :math:`J(q)`, the structure verdict, B (eq. 5), the ellipsoid (eq. 8),
@@ -110,10 +137,11 @@ def analyze(design: Design | str | Path) -> dict[str, Any]:
         Keys ``name``, ``source``, ``units``, ``m``, ``n``, ``q`` [rad],
         ``configuration`` (unit and q as in the file), ``tip``, ``jacobian``,
         ``structure``; for a MuJoCo design ``moment_arms`` (the checks over a
-        posture grid, :func:`tendon.moment_arms.moment_arm_checks`); and either ``skipped`` (rank A < n) or ``coordination``,
-        ``ellipsoid``, ``isotropy``, ``tendon_polytope``, ``velocity_polytope``
-        (vertices, facets, ``v_a``, ``v_max``, ...; ``polytopes_skipped`` in
-        their place when the design has no speed limits); when the design has
+        posture grid, :func:`tendon.moment_arms.moment_arm_checks`); and either
+        ``skipped`` (rank A < n) or ``coordination``, ``ellipsoid``,
+        ``isotropy``, ``tendon_polytope``, ``velocity_polytope`` (vertices,
+        facets, ``v_a``, ``v_max``, ...; ``polytopes_skipped`` in their place
+        when the design has no speed limits); when the design has
         tension limits also ``force``: ``f_a``, ``f_max``, ``capacity_margin``,
         ``origin`` ('interior'|'boundary'|'exterior'), ``n_vertices``,
         ``n_facets``, ``bounded``, ``empty``, ``unit`` (the tension unit), and
@@ -143,28 +171,7 @@ def analyze(design: Design | str | Path) -> dict[str, Any]:
     design = as_design(design, "analyze")
     J = design.J
     rep = structure_report(design.A)
-    out: dict[str, Any] = {
-        "name": design.name,
-        "source": design.source,
-        "units": {"length": design.length_unit, "time": design.time_unit, "angle": "rad"},
-        "m": int(design.A.shape[0]),
-        "n": int(design.A.shape[1]),
-        "d": int(J.shape[0]),
-        "q": design.q.tolist(),
-        "configuration": {"unit": design.angle_unit,
-                          "q": (design.q / ANGLE_UNITS[design.angle_unit]).tolist()},
-        "tip": tip_position(design.kinematics, design.q).tolist(),
-        "jacobian": J.tolist(),
-        "structure": {
-            "rank": rep.rank,
-            "controllable": rep.controllable,
-            "pseudo_triangular": rep.pseudo_triangular,
-            "contiguous": rep.contiguous,
-            "tension_vector": None if rep.tension_vector is None else rep.tension_vector.tolist(),
-            "tension_margin": rep.tension_margin,
-            "reasons": list(rep.reasons),
-        },
-    }
+    out = _header(design, J, rep)
     if design.kinematics[0] == "mujoco":  # A changes with q: the checks over the posture grid
         from .moment_arms import moment_arm_checks
 

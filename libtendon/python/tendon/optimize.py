@@ -62,19 +62,22 @@ def _from_design(source: Any, what: str, given: dict[str, Any],
     ``source`` is a Design, a shipped design's name or a design file, its
     kinematics and each argument left None read from it (:data:`_FROM_DESIGN`);
     otherwise ``source`` as given. Any of the first ``required`` arguments
-    still None is an error naming it."""
+    still None is an error naming it (but A, which a MuJoCo finger brings as
+    A(q) of each posture)."""
     d = as_design(source, what) if isinstance(source, (Design, str, Path)) else None
     if d is not None:
         given = {k: (_FROM_DESIGN[k](d) if v is None and k in _FROM_DESIGN else v)
                  for k, v in given.items()}
-    missing = [k for k in list(given)[:required] if given[k] is None]
+    kinematics = source if d is None else d.kinematics
+    own_A = isinstance(kinematics, tuple) and len(kinematics) == 2 and kinematics[0] == "mujoco"
+    missing = [k for k in list(given)[:required] if given[k] is None and not (own_A and k == "A")]
     if missing:
         names = " and ".join(f"{k}=" for k in missing)
         why = (f"design {d.name!r} has no {', '.join(missing)}" if d is not None
                else f"{', '.join(missing)} not given")
         raise TendonError(f"{what}: {why}; pass {names} (or a Design that has "
                           f"{'them' if len(missing) > 1 else 'it'})")
-    return (source if d is None else d.kinematics), list(given.values()), d
+    return kinematics, list(given.values()), d
 
 
 def _choice(value: str, table: dict, name: str) -> int:
@@ -412,15 +415,20 @@ def best_configuration(kinematics: KinematicsSpec | Model | Design | str | Path,
 
         return finger_best_configuration(kinematics[1], s_max, q_min, q_max, s_min, seed,
                                          global_evaluations, local_evaluations)
-    model = _model(kinematics)
+    opts = _optimize_options(seed, global_algorithm, local_algorithm, global_evaluations,
+                             local_evaluations)
+    return _best_configuration(_model(kinematics), A, s_max, q_min, q_max, s_min, opts)
+
+
+def _best_configuration(model: Model, A: ArrayLike, s_max: ArrayLike, q_min: ArrayLike,
+                        q_max: ArrayLike, s_min: ArrayLike | None, opts: Any) -> BestConfiguration:
+    """tendon_best_configuration on a constant A (the arguments checked in C)."""
     a = _ffi.matrix(A, "A", cols=model.n)
     m = a.shape[0]
     hi = _ffi.vector(s_max, "s_max", m)
     lo = None if s_min is None else _ffi.vector(s_min, "s_min", m)
     ql = _ffi.vector(q_min, "q_min", model.n)
     qh = _ffi.vector(q_max, "q_max", model.n)
-    opts = _optimize_options(seed, global_algorithm, local_algorithm, global_evaluations,
-                             local_evaluations)
     q = np.zeros(model.n)
     r = _ffi.Optimum()
     _ffi.call("tendon_best_configuration", C.byref(model.c), m, a, _ffi.address(lo), hi, ql, qh,
