@@ -13,8 +13,7 @@
 
 # %% tags=["parameters"]
 golden: str = "reports/golden/nightly.json"  # committed golden values (and tolerances)
-suite: list = ["paper_example1_k1", "paper_example1_k2", "paper_example2", "finger4",
-               "uncontrollable"]  # shipped design names checked every night
+suite: list = []  # designs checked (shipped names or design files); empty: tendon.reporting.golden.SUITE
 design_tools: bool = True  # also check the design tools' results (golden file's design_tools)
 history: str = ""  # JSON-lines history of earlier runs (tendon report nightly --history FILE)
 
@@ -28,6 +27,7 @@ from tendon.reporting import history as H
 from tendon.reporting import tables as T
 
 F.setup()
+suite = suite or list(G.SUITE)
 result = G.nightly(golden, suite, design_tools)
 runs = H.read(history) if history else []
 gold, checks, failed = result.golden, result.checks, result.failed
@@ -47,6 +47,11 @@ A quantity passes when max |computed − golden| / max(1, max |golden|) ≤ tol:
 above 1, absolute below. Vertex sets compare by count and by the Hausdorff distance between the
 sets (the order of the vertices does not matter); verdicts and counts must be equal. Refresh the
 golden values on purpose with `tendon report nightly --update-golden` and review the diff.
+
+A MuJoCo design, whose moment arms change with the posture, is also checked at
+{G.POSTURES_PER_JOINT}<sup>n</sup> postures over its joint ranges (the ends and the middle of each
+range): its structure matrix A(q) (`moment_arms`), v_a and f_a there (`posture_v_a`,
+`posture_f_a`), so a moment arm that moves anywhere in the ranges fails the night.
 
 The design tools (NLopt best configuration, Ipopt isotropic radii) are optimisers: their entries
 carry their own tolerances in the golden file, looser than the analysis' 1e-9 (an optimum's

@@ -1,3 +1,4 @@
 # Parameters of the nightly regression report (notebooks/nightly.py).
+# suite: the designs checked (shipped names or design files); without it, the
+# suite of tendon.reporting.golden.SUITE.
 golden: reports/golden/nightly.json
-suite: [paper_example1_k1, paper_example1_k2, paper_example2, finger4, uncontrollable]

@@ -28,12 +28,44 @@ GOLDEN = ROOT / "reports" / "golden" / "nightly.json"
 
 def test_nightly_quantities_have_the_golden_files_keys():
     gold = json.loads(GOLDEN.read_text())["designs"]
+    per_posture = ["postures", "moment_arms", "posture_v_a", "posture_f_a"]
     for name in G.SUITE:
         q = G.quantities(name)
-        full = [k for k in G.DEFAULT_TOLERANCES]
+        full = [k for k in G.DEFAULT_TOLERANCES if k not in per_posture]
+        if design(name).kinematics[0] == "mujoco":
+            full += per_posture
         structure_only = ["controllable", "rank", "tension_vector"]
         assert list(q) == (full if len(q) > 3 else structure_only), name
         assert set(q) <= set(gold[name])
+
+
+def test_nightly_values_per_posture_of_the_mujoco_example2_are_the_papers(ref):
+    """The MuJoCo Example 2 holds A(q), v_a and f_a at 3^3 postures over its
+    joint ranges: A(q) is the paper's printed A at each (its pulleys are coaxial
+    with the joints), and v_a, f_a are those of the constant-A design (the C
+    finger3 kinematics, no MuJoCo) at the same postures."""
+    q = G.quantities("paper_example2_mujoco_spatial")
+    Q, A = np.array(q["postures"]), np.array(q["moment_arms"])
+    const = design("paper_example2")
+    assert Q.shape == (27, 3) and A.shape == (27, 4, 3)
+    np.testing.assert_allclose(np.degrees(Q.min(axis=0)), [45, 10, 30], atol=1e-9)
+    np.testing.assert_allclose(np.degrees(Q.max(axis=0)), [135, 80, 150], atol=1e-9)
+    np.testing.assert_allclose(A, np.broadcast_to(const.A, A.shape), rtol=1e-9, atol=1e-9 * np.abs(const.A).max())
+    for k, qk in enumerate(Q):
+        J = tendon.kinematics.jacobian(const.kinematics, qk)
+        v_a = tendon.velocity_polytope(const.A, J, const.s_max).v_a
+        f_a = tendon.force_polytope(const.A, J, t_max=const.t_max, t_min=const.t_min).f_a
+        assert q["posture_v_a"][k] == pytest.approx(v_a, rel=1e-9, abs=1e-12)
+        assert q["posture_f_a"][k] == pytest.approx(f_a, rel=1e-9, abs=1e-12)
+
+
+def test_nightly_fails_when_a_moment_arm_moves_at_one_posture():
+    gold = json.loads(GOLDEN.read_text())
+    name = "paper_example2_mujoco_spatial"
+    gold["designs"][name]["moment_arms"][26][3][2] += 1e-6  # one entry, at the last posture
+    failed = [c for c in G.compare(gold, [name]) if not c.passed]
+    assert [(c.design, c.quantity) for c in failed] == [(name, "moment_arms")]
+    assert failed[0].golden == "27 x 4 x 3 values" and failed[0].difference > 1e-9
 
 
 def test_nightly_quantities_of_example2_are_the_papers(ref):

@@ -29,13 +29,20 @@ MAX_GRID = 4096
 LISTED = 10
 
 
-def posture_grid(design: Design) -> tuple[np.ndarray, int]:
-    """(postures k x n, values per joint or 0 for random) within the design's
-    joint limits (the working configuration +- 60 degrees without them)."""
+def posture_bounds(design: Design) -> tuple[np.ndarray, np.ndarray]:
+    """(lower, upper) joint values [rad] the posture checks cover: the design's
+    joint limits, or the working configuration +- 60 degrees without them."""
     q = design.q
     lo = design.q_min if design.q_min is not None else q - math.radians(60)
     hi = design.q_max if design.q_max is not None else q + math.radians(60)
-    n = len(q)
+    return lo, hi
+
+
+def posture_grid(design: Design) -> tuple[np.ndarray, int]:
+    """(postures k x n, values per joint or 0 for random) within
+    :func:`posture_bounds`."""
+    lo, hi = posture_bounds(design)
+    n = len(lo)
     per = next((p for p in (5, 3) if p ** n <= MAX_GRID), 0)
     if per:
         return np.array(list(itertools.product(*[np.linspace(a, b, per) for a, b in zip(lo, hi)]))), per
@@ -95,9 +102,10 @@ def moment_arm_checks(design: Design) -> dict[str, Any]:
     Q, per = posture_grid(design)
     A, J = finger.evaluate_many(Q)
     tendons, joints = _names(design)
+    lo, hi = posture_bounds(design)
     out: dict[str, Any] = {"grid": {"postures": len(Q), "per_joint": per,
-                                    "q_min_deg": np.degrees(Q.min(axis=0)).tolist(),
-                                    "q_max_deg": np.degrees(Q.max(axis=0)).tolist()}}
+                                    "q_min_deg": np.degrees(lo).tolist(),
+                                    "q_max_deg": np.degrees(hi).tolist()}}
     validity = _validity(A, Q)
     mask = validity.pop("mask")
     out.update(validity)
@@ -124,8 +132,7 @@ def moment_arm_sweeps(design: Design, points: int = 61) -> tuple[np.ndarray, np.
     """(angles n x points [rad], A_ij along each sweep: n x points x m) with
     joint j swept over its range and the others at the working configuration."""
     finger = design.kinematics[1]
-    Q, _ = posture_grid(design)
-    lo, hi = Q.min(axis=0), Q.max(axis=0)
+    lo, hi = posture_bounds(design)
     angles = np.array([np.linspace(a, b, points) for a, b in zip(lo, hi)])
     arms = np.empty((len(lo), points, design.A.shape[0]))
     for j in range(len(lo)):

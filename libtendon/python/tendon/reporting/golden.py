@@ -13,6 +13,13 @@ the paper's examples (:func:`tendon.reporting.paper_results.golden_entries`: NLo
 best configuration, Ipopt's isotropic radius set and a case it must report
 infeasible), each entry with its own ``tolerances`` that fit an optimiser;
 seeds, algorithms and verdicts compare exactly.
+
+A design whose structure matrix changes with the posture (a MuJoCo design) also
+holds its values per posture (:func:`posture_quantities`): A(q), v_a and f_a at
+each posture of a grid of ``POSTURES_PER_JOINT`` values per joint over the
+joint ranges, so a moment arm that moves anywhere in the ranges (a changed
+model, a changed MuJoCo) fails the night, not only one at the working
+configuration.
 """
 
 from __future__ import annotations
@@ -26,13 +33,18 @@ import numpy as np
 
 #: Designs of the nightly suite (shipped design names).
 SUITE: tuple[str, ...] = ("paper_example1_k1", "paper_example1_k2", "paper_example2", "finger4",
-                          "uncontrollable")
+                          "uncontrollable", "paper_example2_mujoco_spatial")
+
+#: Values per joint of the posture grid of a MuJoCo design's golden values
+#: (3^n postures: the ends and the middle of each joint's range).
+POSTURES_PER_JOINT = 3
 
 #: Tolerances written into a new golden file (per quantity).
 DEFAULT_TOLERANCES: dict[str, float] = {
     "controllable": 0, "rank": 0, "tension_vector": 1e-9, "coordination": 1e-9,
     "ellipsoid_radii": 1e-9, "c": 1e-9, "isotropic": 0, "v_a": 1e-9, "v_max": 1e-9,
     "Ss_vertices": 1e-9, "Sv_vertices": 1e-9, "Sv_facets": 0,
+    "postures": 1e-12, "moment_arms": 1e-9, "posture_v_a": 1e-9, "posture_f_a": 1e-9,
 }
 
 
@@ -43,7 +55,34 @@ def quantities(name: str) -> dict[str, Any]:
     from ..analysis import analyze
     from . import design
 
-    return quantities_of(analyze(design(name)))
+    d = design(name)
+    q = quantities_of(analyze(d))
+    if d.kinematics[0] == "mujoco":
+        q.update(posture_quantities(d))
+    return q
+
+
+def posture_quantities(d: Any) -> dict[str, Any]:
+    """A MuJoCo design's values per posture (JSON-ready): ``postures`` (k x n
+    [rad], the grid), ``moment_arms`` (A(q) at each, k x m x n), and
+    ``posture_v_a``, ``posture_f_a`` (0 where the finger is singular or
+    uncontrollable) where the design has speed or tension limits."""
+    import itertools
+
+    from ..moment_arms import posture_bounds
+    from ..posture_map import posture_map
+
+    lo, hi = posture_bounds(d)
+    Q = np.array(list(itertools.product(*[np.linspace(a, b, POSTURES_PER_JOINT)
+                                          for a, b in zip(lo, hi)])))
+    A, J = d.kinematics[1].evaluate_many(Q)
+    out: dict[str, Any] = {"postures": Q.tolist(), "moment_arms": A.tolist()}
+    if d.s_max is not None:
+        out["posture_v_a"] = posture_map(A, J, d.s_max, d.s_min, measures=("v_a",)).v_a.tolist()
+    if d.t_max is not None:
+        out["posture_f_a"] = posture_map(A, J, t_max=d.t_max, t_min=d.t_min,
+                                         measures=("f_a",)).f_a.tolist()
+    return out
 
 
 def quantities_of(result: dict[str, Any]) -> dict[str, Any]:
@@ -87,6 +126,8 @@ def _short(x: Any) -> str:
     if isinstance(x, (int, float)):
         return f"{x:.6g}" if isinstance(x, float) else str(x)
     a = np.asarray(x, dtype=float)
+    if a.ndim > 2 or (a.ndim == 1 and a.size > 8):
+        return f"{' x '.join(map(str, a.shape))} values"
     if a.ndim == 2 and a.shape[0] > 2:
         return f"{a.shape[0]} vertices" if a.shape[1] <= 3 or a.shape[0] > 4 else f"{a.shape} matrix"
     return "(" + ", ".join(f"{v:.4g}" for v in a.ravel()) + ")"
@@ -243,5 +284,6 @@ def write_golden(path: Path, suite: tuple[str, ...] | list[str]) -> dict[str, An
     return data
 
 
-__all__ = ["SUITE", "DEFAULT_TOLERANCES", "quantities", "quantities_of", "Check", "difference", "compare",
+__all__ = ["SUITE", "POSTURES_PER_JOINT", "DEFAULT_TOLERANCES", "quantities", "quantities_of",
+           "posture_quantities", "Check", "difference", "compare",
            "compare_design_tools", "Nightly", "nightly", "design_tools_golden", "write_golden"]
