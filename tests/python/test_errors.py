@@ -106,8 +106,11 @@ def test_singular_independent_set():
 
 
 def test_non_numeric_inputs():
-    raises(r"A must be a matrix of numbers", tendon.structure_report, [["a", 1], [2, 3], [4, 5]])
-    raises(r"s_max must be a vector of numbers", tendon.velocity_polytope, A2, J2, ["x"] * 4)
+    raises(r"A has text entries: A\[0\]\[0\] = 'a'; pass a matrix of real numbers",
+           tendon.structure_report, [["a", 1], [2, 3], [4, 5]])
+    raises(r"s_max has text entries: s_max\[0\] = 'x'; pass a vector of real numbers",
+           tendon.velocity_polytope, A2, J2, ["x"] * 4)
+    raises(r"A must be a matrix of numbers", tendon.structure_report, [[1, 2], [3]])
     raises(r"kinematics model 'cartesian' is not one of", tendon.jacobian, ("cartesian", [1]), [0])
     raises(r"kinematics must be a \(model, parameters\) pair", tendon.jacobian, "planar", [0])
     raises(r"isotropy tolerance tol = -1", tendon.isotropy, A2, J2, tol=-1)

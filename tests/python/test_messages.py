@@ -102,12 +102,21 @@ def test_degrees_passed_as_radians_warn_at_the_callers_line():
     assert record[0].filename == __file__
 
 
-def test_non_positive_link_lengths_warn():
-    with pytest.warns(tendon.TendonWarning, match=r"planar link length lengths\[1\] = -2 is not "
-                      r"positive"):
-        tendon.planar_jacobian([1, -2], [0, 0])
-    with pytest.warns(tendon.TendonWarning, match=r"lengths\[0\] = 0 is not positive"):
-        tendon.Model(("finger3", [0, 1, 1]))
+def test_non_positive_link_lengths_are_errors():
+    e = raised(tendon.planar_jacobian, [1, -2], [0, 0])
+    assert str(e).startswith("planar link length lengths[1] = -2 must be > 0: a real link has a "
+                             "positive length")
+    assert e.code == Status.INVALID_ARGUMENT
+    assert "lengths[0] = 0 must be > 0" in str(raised(tendon.Model, ("finger3", [0, 1, 1])))
+    assert "lengths[2] = -1 must be > 0" in str(raised(tendon.best_configuration, A=A_PLANAR,
+                                                       kinematics=("planar", [40, 30, -1]),
+                                                       s_max=[1] * 4, q_min=[0] * 3, q_max=[1] * 3))
+
+
+def test_non_positive_link_length_in_a_design_file_names_the_key(tmp_path):
+    text = EX2.replace("lengths: [10/sqrt(2), 10, 10/sqrt(2)]", "lengths: [10/sqrt(2), -10, 10]")
+    e = raised(tendon.load_design, _design(tmp_path, text))
+    assert "key 'kinematics.lengths[1]': -10 must be > 0: a real link has a positive length" in str(e)
 
 
 def test_ordinary_input_does_not_warn():
@@ -242,3 +251,34 @@ def test_isotropic_radii_refuses_a_jacobian_with_more_rows_than_joints():
 def test_a_dh_table_of_the_wrong_width_names_its_columns():
     e = raised(tendon.dh_jacobian, [[1, 0, 0]], [0])
     assert "DH table is 1x3 but must have 4 columns (a, alpha, d, theta0 per joint)" in str(e)
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda a: a + np.where(np.arange(12).reshape(4, 3) == 5, 1j, 0),
+     "A has complex entries: A[1][2] = 1j; pass the real part (np.real)"),
+    (lambda a: a.astype(complex), "A has complex entries: A[0][0] = (6+0j)"),
+    (lambda a: a > 0, "A has boolean entries: A[0][0] = True; pass a matrix of real numbers"),
+    (lambda a: a.astype(str), "A has text entries: A[0][0] = '6.0'"),
+    (lambda a: np.array([[6, 0, 0], [-5, "4", 0], [-5, -4, 3], [-5, -4, -3]], dtype=object),
+     "A has entries that are not real numbers: A[1][1] = '4'"),
+])
+def test_arrays_of_anything_but_real_numbers_are_refused_not_cast(make, message):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # numpy's ComplexWarning would be the only sign today
+        e = raised(tendon.velocity_polytope, make(A_PLANAR.copy()), J_PLANAR, [1] * 4)
+    assert str(e).startswith(message), str(e)
+    assert e.code == Status.INVALID_ARGUMENT
+
+
+def test_complex_jacobian_and_limits_are_refused_and_exact_objects_are_numbers():
+    e = raised(tendon.velocity_polytope, A_PLANAR, J_PLANAR.astype(complex), [1] * 4)
+    assert str(e).startswith("J has complex entries: J[0][0] = ")
+    e = raised(tendon.velocity_polytope, A_PLANAR, J_PLANAR, [1, 1, 1 + 1e-3j, 1])
+    assert str(e).startswith("s_max has complex entries: s_max[2] = (1+0.001j)")
+    from fractions import Fraction
+
+    exact = np.array([[Fraction(int(v)) for v in row] for row in A_PLANAR], dtype=object)
+    assert tendon.velocity_polytope(exact, J_PLANAR, [1] * 4).v_a == \
+        tendon.velocity_polytope(A_PLANAR, J_PLANAR, [1] * 4).v_a

@@ -8,6 +8,7 @@ arrays made by `matrix()` / `vector()`.
 from __future__ import annotations
 
 import ctypes as C
+import numbers
 import os
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -395,12 +396,49 @@ def call_sized(name: str, make: Callable[[int, int, int], Any], first: tuple[int
     return buf
 
 
+_NOT_REAL = {"c": "complex", "b": "boolean", "U": "text", "S": "text", "V": "structured",
+             "M": "date", "m": "time-interval"}
+
+
+def _entry(name: str, raw: np.ndarray, where: np.ndarray) -> str:
+    """'A[1][2] = (1+2j)': the first entry where `where` holds (else the first)."""
+    hits = np.argwhere(where) if where.any() else np.argwhere(np.ones(raw.shape, bool))
+    index = tuple(int(i) for i in hits[0]) if hits.size else ()
+    value = raw[index]
+    value = value.item() if isinstance(value, np.generic) else value
+    return f"{name}{''.join(f'[{i}]' for i in index)} = {value!r}"
+
+
+def real_array(x: Any, name: str, what: str) -> np.ndarray:
+    """x as a C-contiguous float64 array, or TendonError naming `name`. Complex,
+    boolean and text arrays are refused rather than cast: numpy drops an
+    imaginary part with at most a ComplexWarning and reads True as 1.0 and
+    '2' as 2.0, none of which is a structure matrix, Jacobian or limit."""
+    try:
+        raw = np.asarray(x)
+    except (TypeError, ValueError) as exc:
+        raise TendonError(f"{name} must be a {what} of numbers: {exc}") from None
+    kind = raw.dtype.kind
+    if kind == "O":
+        bad = np.vectorize(lambda v: isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real),
+                           otypes=[bool])(raw) if raw.size else np.zeros(raw.shape, bool)
+        if bad.any():
+            raise TendonError(f"{name} has entries that are not real numbers: {_entry(name, raw, bad)}; "
+                              f"pass a {what} of real numbers")
+    elif kind in _NOT_REAL:
+        where = raw.imag != 0 if kind == "c" else np.zeros(raw.shape, bool)
+        fix = ("; pass the real part (np.real) if the imaginary parts are rounding" if kind == "c"
+               else f"; pass a {what} of real numbers")
+        raise TendonError(f"{name} has {_NOT_REAL[kind]} entries: {_entry(name, raw, where)}{fix}")
+    try:
+        return np.ascontiguousarray(raw, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise TendonError(f"{name} must be a {what} of numbers: {exc}") from None
+
+
 def matrix(x: Any, name: str, cols: int | None = None, columns: str = "one per joint") -> np.ndarray:
     """A C-contiguous float64 2-D array, or TendonError naming `name`."""
-    try:
-        a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
-    except (TypeError, ValueError) as exc:
-        raise TendonError(f"{name} must be a matrix of numbers: {exc}") from None
+    a = real_array(x, name, "matrix")
     if a.ndim != 2:
         raise TendonError(f"{name} must be a 2-D matrix, got an array of shape {a.shape}", Status.DIMENSION)
     if a.size == 0:
@@ -431,10 +469,7 @@ def structure_and_jacobian(A: Any, J: Any) -> tuple[np.ndarray, np.ndarray]:
 
 def vector(x: Any, name: str, length: int | None = None) -> np.ndarray:
     """A C-contiguous float64 1-D array, or TendonError naming `name`."""
-    try:
-        a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
-    except (TypeError, ValueError) as exc:
-        raise TendonError(f"{name} must be a vector of numbers: {exc}") from None
+    a = real_array(x, name, "vector")
     if a.ndim == 0:
         a = a.reshape(1)
     if a.ndim != 1:

@@ -131,7 +131,8 @@ def analyze(design: Design | str | Path) -> dict[str, Any]:
     Warns
     -----
     TendonWarning
-        A non-positive link length, or an angle above :math:`2\pi` rad.
+        An angle above :math:`2\pi` rad (a non-positive link length raises
+        TendonError).
 
     Examples
     --------

@@ -20,7 +20,7 @@ import numpy as np
 
 from . import display
 from .errors import Status, TendonError, warn
-from .kinematics import KinematicsSpec, jacobian, joint_positions
+from .kinematics import KinematicsSpec, first_non_positive, jacobian, joint_positions
 from .validation import ANGLE_UNITS, Reader, did_you_mean, read_document, short
 
 TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
@@ -97,6 +97,10 @@ def _kinematics(r: Reader, x: Any) -> tuple[KinematicsSpec, int]:
         if "lengths" not in kin:
             raise r.fail("kinematics.lengths", f"is missing (model {model} needs link lengths)")
         lengths = r.vector(kin["lengths"], "kinematics.lengths", 3 if model == "finger3" else None)
+        i = first_non_positive(lengths)
+        if i is not None:
+            raise r.fail(f"kinematics.lengths[{i}]", f"{lengths[i]:g} must be > 0: a real link has a "
+                                                     f"positive length")
         return (model, lengths), len(lengths)
     if model == "dh":
         if "table" not in kin:

@@ -59,8 +59,8 @@ class TendonError(ValueError):
 
 
 class TendonWarning(UserWarning):
-    """Issued for input that is allowed but probably not what was meant: a
-    non-positive link length, joint angles above 2*pi passed where radians are
+    """Issued for input that is allowed but probably not what was meant:
+    joint angles above 2*pi passed where radians are
     expected (degrees by mistake), a configuration outside the design's joint
     limits. Turn them into errors with ``warnings.simplefilter("error",
     tendon.TendonWarning)``."""

@@ -26,13 +26,19 @@ KinematicsSpec = Tuple[str, Union[Sequence[float], Sequence[Sequence[float]], np
 _MODELS = {"planar": _ffi.MODEL_PLANAR, "finger3": _ffi.MODEL_FINGER3, "dh": _ffi.MODEL_DH}
 
 
-def _warn_non_positive(lengths: np.ndarray, kind: str) -> None:
-    """A zero or negative link length is a valid number but never a real finger."""
+def first_non_positive(lengths: np.ndarray) -> int | None:
+    """The index of the first zero or negative link length, or None. A link
+    of length <= 0 is a valid number but never a real finger: its Jacobian
+    and every measure built on it would describe no mechanism."""
     bad = np.flatnonzero(~(lengths > 0))
-    if bad.size:
-        i = int(bad[0])
-        warn(f"{kind} link length lengths[{i}] = {lengths[i]:g} is not positive: a real link "
-             f"has a length > 0 (check the design's kinematics)")
+    return int(bad[0]) if bad.size else None
+
+
+def _check_positive(lengths: np.ndarray, kind: str) -> None:
+    i = first_non_positive(lengths)
+    if i is not None:
+        raise TendonError(f"{kind} link length lengths[{i}] = {lengths[i]:g} must be > 0: a real "
+                          f"link has a positive length (check the design's kinematics)")
 
 
 def _warn_degrees(q: np.ndarray) -> None:
@@ -65,7 +71,7 @@ class Model:
         else:
             self.params = _ffi.vector(params, "link lengths")
             n = self.params.shape[0]
-            _warn_non_positive(self.params, kind)
+            _check_positive(self.params, kind)
         self.n = n
         self.c = _ffi.Kinematics(_MODELS[kind], n, self.params.ctypes.data)
         d = C.c_int()
@@ -123,8 +129,8 @@ def planar_jacobian(lengths: ArrayLike, q: ArrayLike) -> np.ndarray:
     Warns
     -----
     TendonWarning
-        A link length <= 0, or an angle of magnitude above :math:`2\pi`
-        (degrees passed for radians).
+        An angle of magnitude above :math:`2\pi` (degrees passed for
+        radians). A link length <= 0 raises TendonError.
 
     Examples
     --------
@@ -167,8 +173,8 @@ def finger3_jacobian(lengths: ArrayLike, q: ArrayLike) -> np.ndarray:
     Warns
     -----
     TendonWarning
-        A link length <= 0, or an angle of magnitude above :math:`2\pi`
-        (degrees passed for radians).
+        An angle of magnitude above :math:`2\pi` (degrees passed for
+        radians). A link length <= 0 raises TendonError.
 
     Examples
     --------
@@ -253,8 +259,8 @@ def tip_position(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     Warns
     -----
     TendonWarning
-        A planar or finger3 link length <= 0, or an angle of magnitude above
-        :math:`2\pi` (degrees passed for radians).
+        An angle of magnitude above :math:`2\pi` (degrees passed for
+        radians). A planar or finger3 link length <= 0 raises TendonError.
 
     Examples
     --------
@@ -339,8 +345,8 @@ def jacobian(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     Warns
     -----
     TendonWarning
-        A planar or finger3 link length <= 0, or an angle of magnitude above
-        :math:`2\pi` (degrees passed for radians).
+        An angle of magnitude above :math:`2\pi` (degrees passed for
+        radians). A planar or finger3 link length <= 0 raises TendonError.
 
     Examples
     --------

@@ -114,10 +114,7 @@ _MEASURES = (*_VELOCITY_MEASURES, "f_a")
 
 def _configurations(Q: ArrayLike, n: int) -> np.ndarray:
     """Q as a C-contiguous float array whose last axis holds one configuration."""
-    try:
-        Qa = np.ascontiguousarray(np.asarray(Q, dtype=np.float64))
-    except (TypeError, ValueError) as exc:
-        raise TendonError(f"Q must be an array of joint angles: {exc}") from None
+    Qa = _ffi.real_array(Q, "Q", "array of joint angles")
     if Qa.ndim == 1 and n == 1:
         Qa = Qa.reshape(-1, 1)
     if Qa.ndim < 1 or Qa.shape[-1] != n:

@@ -126,7 +126,7 @@ def _routing_struct(pat: np.ndarray, sh: np.ndarray | None, n_radii: int) -> _ff
 
 
 def _per_radius(x: ArrayLike, count: int, name: str) -> np.ndarray:
-    a = np.asarray(x, dtype=np.float64)
+    a = _ffi.real_array(x, name, "vector")
     if a.ndim == 0:
         a = np.full(count, float(a))
     return _ffi.vector(a, name, count)
@@ -555,7 +555,7 @@ def best_radii(kinematics: KinematicsSpec | Model | Design | str | Path,
     rmax = _per_radius(r_max, n_radii, "r_max")
     hi = _ffi.vector(s_max, "s_max", m)
     lo = None if s_min is None else _ffi.vector(s_min, "s_min", m)
-    Qa = _ffi.matrix(np.atleast_2d(np.asarray(Q, dtype=float)), "Q", cols=n)
+    Qa = _ffi.matrix(np.atleast_2d(_ffi.real_array(Q, "Q", "matrix")), "Q", cols=n)
     opts = _optimize_options(seed, global_algorithm, local_algorithm, global_evaluations,
                              local_evaluations)
     callback = _progress_callback(progress)  # referenced until the call returns
