@@ -282,3 +282,65 @@ def test_complex_jacobian_and_limits_are_refused_and_exact_objects_are_numbers()
     exact = np.array([[Fraction(int(v)) for v in row] for row in A_PLANAR], dtype=object)
     assert tendon.velocity_polytope(exact, J_PLANAR, [1] * 4).v_a == \
         tendon.velocity_polytope(A_PLANAR, J_PLANAR, [1] * 4).v_a
+
+
+FAST = dict(r_min=0.5, r_max=3, global_evaluations=20, local_evaluations=10)
+
+
+def test_best_radii_configurations_in_degrees_warn_like_a_single_configuration():
+    with pytest.warns(tendon.TendonWarning, match=r"Q\[1\]\[0\] = 90 rad is more than 2\*pi: the "
+                      r"Python API takes radians") as record:
+        tendon.best_radii("paper_example2", Q=[np.radians([90, 45, 135]), [90, 45, 135]], **FAST)
+    assert record[0].filename == __file__
+
+
+def test_radians_converted_twice_are_named_against_the_designs_joint_limits():
+    q_rad = np.array([1.5707963, 0.7853982, 2.3561945])  # Example 2's q in radians
+    with pytest.warns(tendon.TendonWarning, match=r"best_radii: design 'Paper example 2[^']*': Q\[0\] = "
+                      r"1.5708 deg is outside joint_limits \[45, 135\] deg \(Q is in radians: "
+                      r"np.radians converts degrees\)"):
+        tendon.best_radii("paper_example2", Q=np.radians(q_rad), **FAST)
+    with pytest.warns(tendon.TendonWarning, match=r"isotropic_radii: design 'Paper example 2[^']*': q\[0\] "
+                      r"= 1.5708 deg is outside joint_limits"):
+        tendon.isotropic_radii("paper_example2", q=np.radians(q_rad), r_min=0.5, r_max=3, n_starts=1, max_iter=3)
+    with pytest.warns(tendon.TendonWarning, match=r"^q\[0\] = 90 rad is more than 2\*pi"):
+        tendon.isotropic_radii("paper_example2", q=[90, 45, 135], r_min=0.5, r_max=3, n_starts=1, max_iter=3)
+
+
+def test_configurations_inside_the_joint_limits_in_radians_do_not_warn():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        tendon.best_radii("paper_example2", Q=np.radians([[90, 45, 135], [60, 30, 90]]), **FAST)
+        tendon.dexterity_map(("planar", [40, 30, 20]), A_PLANAR, [1] * 4, np.radians([[30, 45, 30]]))
+    with pytest.warns(tendon.TendonWarning, match=r"Q\[0\]\[1\] = 45 rad is more than 2\*pi"):
+        tendon.dexterity_map(("planar", [40, 30, 20]), A_PLANAR, [1] * 4, [[0.5, 45, 30]])
+
+
+def test_link_lengths_in_metres_beside_radii_in_millimetres_warn(tmp_path):
+    metres = EX2.replace("lengths: [10/sqrt(2), 10, 10/sqrt(2)]",
+                         "lengths: [0.010/sqrt(2), 0.010, 0.010/sqrt(2)]")
+    with pytest.warns(tendon.TendonWarning, match=r"d.yaml: pulley radius structure_matrix\[0\]\[0\] "
+                      r"= 1.83712 \(tendon s1 at joint q1\) is larger than its link "
+                      r"kinematics.lengths\[0\] = 0.00707107: are the link lengths in metres and "
+                      r"the radii in millimetres\?") as record:
+        tendon.load_design(_design(tmp_path, metres))
+    assert len(record) == 1  # the first pulley out of scale, not all twelve
+
+
+def test_radii_in_metres_beside_link_lengths_in_millimetres_warn(tmp_path):
+    text = EX2.replace("lengths: [10/sqrt(2), 10, 10/sqrt(2)]", "lengths: [7071, 10000, 7071]")
+    with pytest.warns(tendon.TendonWarning, match=r"structure_matrix\[0\]\[0\] = 1.83712 \(tendon s1 "
+                      r"at joint q1\) is more than 1000x smaller than its link kinematics.lengths\[0\] "
+                      r"= 7071: are the radii in metres and the link lengths in millimetres\?"):
+        tendon.load_design(_design(tmp_path, text))
+
+
+def test_the_pulley_rule_at_its_edges():
+    from tendon.kinematics import pulley_scale_problem
+
+    assert pulley_scale_problem(10, 10) is None and pulley_scale_problem(-0.01, 10) is None
+    assert pulley_scale_problem(10.000001, 10).startswith("is larger than its link = 10")
+    assert pulley_scale_problem(0.0099, 10).startswith("is more than 1000x smaller")
+    assert pulley_scale_problem(0, 10) is None  # no pulley there

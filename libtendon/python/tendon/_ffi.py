@@ -431,7 +431,7 @@ def real_array(x: Any, name: str, what: str) -> np.ndarray:
                else f"; pass a {what} of real numbers")
         raise TendonError(f"{name} has {_NOT_REAL[kind]} entries: {_entry(name, raw, where)}{fix}")
     try:
-        return np.ascontiguousarray(raw, dtype=np.float64)
+        return np.asarray(raw, dtype=np.float64, order="C")  # a 0-d x stays 0-d
     except (TypeError, ValueError) as exc:
         raise TendonError(f"{name} must be a {what} of numbers: {exc}") from None
 

@@ -20,7 +20,8 @@ import numpy as np
 
 from . import display
 from .errors import Status, TendonError, warn
-from .kinematics import KinematicsSpec, first_non_positive, jacobian, joint_positions
+from .kinematics import (KinematicsSpec, first_non_positive, jacobian, joint_positions,
+                         warn_pulleys_against_links)
 from .validation import ANGLE_UNITS, Reader, did_you_mean, read_document, short
 
 TOP_KEYS = {"name", "description", "units", "kinematics", "configuration", "structure_matrix",
@@ -200,15 +201,18 @@ def _structure_matrix(r: Reader, x: Any, spec: KinematicsSpec, n: int) -> np.nda
     return A
 
 
-def _warn_outside_joint_limits(source: str, q: np.ndarray, q_min: np.ndarray, q_max: np.ndarray,
-                               unit: str) -> None:
-    """A working configuration outside the design's own joint limits is legal
-    but is rarely meant: say so, in the file's angle unit."""
-    out = np.flatnonzero((q < q_min) | (q > q_max))
+def warn_outside_joint_limits(where: str, Q: np.ndarray, q_min: np.ndarray, q_max: np.ndarray,
+                              unit: str, name: str = "configuration.q", hint: str = "") -> None:
+    """A configuration (or each row of Q) outside the design's own joint limits
+    is legal but is rarely meant, and an angle in the wrong unit (radians
+    under ``unit: deg``, or degrees in the radian API) lands there: say so, in
+    the file's angle unit."""
+    out = np.argwhere((Q < q_min) | (Q > q_max))
     if out.size:
-        i, scale = int(out[0]), 1.0 / ANGLE_UNITS[unit]
-        warn(f"{source}: configuration.q[{i}] = {q[i] * scale:g} {unit} is outside "
-             f"joint_limits [{q_min[i] * scale:g}, {q_max[i] * scale:g}] {unit}")
+        i, scale = tuple(int(k) for k in out[0]), 1.0 / ANGLE_UNITS[unit]
+        j = i[-1]
+        warn(f"{where}: {name}{''.join(f'[{k}]' for k in i)} = {Q[i] * scale:g} {unit} is outside "
+             f"joint_limits [{q_min[j] * scale:g}, {q_max[j] * scale:g}] {unit}{hint}")
 
 
 def parse_design(data: Any, source: str = "<design>") -> Design:
@@ -223,13 +227,14 @@ def parse_design(data: Any, source: str = "<design>") -> Design:
                   TOP_KEYS - {"kinematics", "configuration", "structure_matrix", "limits"})
     spec, n = _kinematics(r, d["kinematics"])
     A = _structure_matrix(r, d["structure_matrix"], spec, n)
+    warn_pulleys_against_links(source, A, spec)
     m = A.shape[0]
     q = r.angles(d["configuration"], "configuration", n)
     s_max, s_min = _limits(r, d["limits"], m)
     independent = _independent(r, d["independent"], n, m) if "independent" in d else None
     q_min, q_max = _joint_limits(r, d["joint_limits"], n) if "joint_limits" in d else (None, None)
     if q_min is not None:
-        _warn_outside_joint_limits(source, q, q_min, q_max, d["configuration"]["unit"])
+        warn_outside_joint_limits(source, q, q_min, q_max, d["configuration"]["unit"])
 
     t_max, t_min, t_unit = (_tension_limits(r, d["tension_limits"], m) if "tension_limits" in d
                             else (None, None, None))

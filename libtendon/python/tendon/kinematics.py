@@ -41,13 +41,50 @@ def _check_positive(lengths: np.ndarray, kind: str) -> None:
                           f"link has a positive length (check the design's kinematics)")
 
 
-def _warn_degrees(q: np.ndarray) -> None:
-    """Angles above 2*pi in the radian API are almost always degrees by mistake."""
-    big = np.flatnonzero(np.isfinite(q) & (np.abs(q) > 2 * math.pi))
+def warn_degrees(q: np.ndarray, name: str = "q") -> None:
+    """Angles above 2*pi in the radian API are almost always degrees by
+    mistake: one configuration q or many (Q, one per row)."""
+    big = np.argwhere(np.isfinite(q) & (np.abs(q) > 2 * math.pi))
     if big.size:
-        i = int(big[0])
-        warn(f"q[{i}] = {q[i]:g} rad is more than 2*pi: the Python API takes radians "
-             f"(np.radians(...) converts degrees; in a design file, give the angles' unit: deg)")
+        i = tuple(int(k) for k in big[0])
+        warn(f"{name}{''.join(f'[{k}]' for k in i)} = {q[i]:g} rad is more than 2*pi: the Python "
+             f"API takes radians (np.radians(...) converts degrees; in a design file, give the "
+             f"angles' unit: deg)")
+
+
+#: A pulley this many times smaller than its link is a unit mix-up, not a design.
+PULLEY_RATIO_MAX = 1000.0
+
+
+def pulley_scale_problem(radius: float, length: float, link: str = "its link") -> str | None:
+    """What is wrong with a pulley of ``radius`` on a link of ``length`` (the
+    one rule for structure matrices and radius bounds), or None. A radius
+    above its link's length, or 1000x below it, is almost always metres beside
+    millimetres: the design still computes, with forces off by 1000x."""
+    r, L = abs(radius), abs(length)
+    if r == 0 or L == 0 or not (np.isfinite(r) and np.isfinite(L)):
+        return None
+    if r > L:
+        return (f"is larger than {link} = {L:g}: are the link lengths in metres and the radii "
+                f"in millimetres? give both in one length unit")
+    if r * PULLEY_RATIO_MAX < L:
+        return (f"is more than {PULLEY_RATIO_MAX:g}x smaller than {link} = {L:g}: are the radii "
+                f"in metres and the link lengths in millimetres? give both in one length unit")
+    return None
+
+
+def warn_pulleys_against_links(where: str, A: np.ndarray, spec: KinematicsSpec) -> None:
+    """Each pulley radius |A[i][j]| against link j of a planar or finger3 chain
+    (the link joint j turns); the first one out of scale is named."""
+    if spec[0] not in ("planar", "finger3"):
+        return  # a DH table's or a MuJoCo model's links have no one length per joint
+    lengths = np.asarray(spec[1], dtype=float)
+    for i, j in np.argwhere(A != 0):
+        problem = pulley_scale_problem(A[i, j], lengths[j], f"its link kinematics.lengths[{j}]")
+        if problem:
+            warn(f"{where}: pulley radius structure_matrix[{i}][{j}] = {A[i, j]:g} (tendon s{i + 1} "
+                 f"at joint q{j + 1}) {problem}")
+            return
 
 
 class Model:
@@ -80,7 +117,7 @@ class Model:
 
     def _q(self, q: ArrayLike) -> np.ndarray:
         qa = _ffi.vector(q, "q (joint angles, rad)", self.n)
-        _warn_degrees(qa)
+        warn_degrees(qa)
         return qa
 
     def jacobian(self, q: ArrayLike) -> np.ndarray:

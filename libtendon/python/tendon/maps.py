@@ -29,7 +29,7 @@ from numpy.typing import ArrayLike
 
 from . import _ffi, display
 from .errors import TendonError
-from .kinematics import KinematicsSpec, Model
+from .kinematics import KinematicsSpec, Model, warn_degrees
 
 
 @dataclass(frozen=True)
@@ -115,6 +115,7 @@ _MEASURES = (*_VELOCITY_MEASURES, "f_a")
 def _configurations(Q: ArrayLike, n: int) -> np.ndarray:
     """Q as a C-contiguous float array whose last axis holds one configuration."""
     Qa = _ffi.real_array(Q, "Q", "array of joint angles")
+    warn_degrees(Qa, "Q")
     if Qa.ndim == 1 and n == 1:
         Qa = Qa.reshape(-1, 1)
     if Qa.ndim < 1 or Qa.shape[-1] != n:

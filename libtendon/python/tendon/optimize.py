@@ -38,9 +38,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _ffi, display
-from .design_file import Design, as_design
+from .design_file import Design, as_design, warn_outside_joint_limits
 from .errors import Status, TendonError
-from .kinematics import KinematicsSpec, Model
+from .kinematics import KinematicsSpec, Model, warn_degrees
 
 _OBJECTIVES = {"nominal": 0, "min-max": 1}
 _GLOBAL = {"DIRECT_L": 0, "CRS2": 1, "ISRES": 2}
@@ -177,6 +177,7 @@ def _jacobian_source(J: ArrayLike | None, kinematics: KinematicsSpec | Model | N
     if kinematics is not None:
         model = _model(kinematics)
         qv = _ffi.vector(q, "q (joint angles, rad)", model.n)
+        warn_degrees(qv)
         if model.n != n:
             raise TendonError(f"kinematics has {model.n} joints but pattern has {n} columns")
         return model, None, qv
@@ -267,6 +268,19 @@ def isotropic_radii(J: ArrayLike | Design | str | Path | None, pattern: ArrayLik
         iterations=res.iterations, message=res.message.decode(errors="replace"))
 
 
+def check_configurations(what: str, Q: np.ndarray, d: Design | None, name: str,
+                         degrees: bool = True) -> None:
+    """Configurations given in radians: degrees by mistake (above 2*pi), or,
+    beside a design with joint limits, outside them (a unit mix-up either way:
+    radians read under a file's ``unit: deg`` land near 0)."""
+    if np.any(np.abs(Q) > 2 * np.pi):  # one warning for one mistake: the degrees one
+        if degrees:
+            warn_degrees(Q, name)
+    elif d is not None and d.q_min is not None:
+        warn_outside_joint_limits(f"{what}: design {d.name!r}", Q, d.q_min, d.q_max, d.angle_unit,
+                                  name, f" ({name} is in radians: np.radians converts degrees)")
+
+
 def _isotropic_source(J: Any, pattern: Any, kinematics: Any, q: Any, r_min: Any,
                       r_max: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
     """(J, pattern, kinematics, q, r_min, r_max) of :func:`isotropic_radii`,
@@ -276,6 +290,9 @@ def _isotropic_source(J: Any, pattern: Any, kinematics: Any, q: Any, r_min: Any,
     _, (pattern, r_min, r_max), d = _from_design(J, "isotropic_radii", dict(
         pattern=pattern, r_min=r_min, r_max=r_max), 3)
     if kinematics is None and d.kinematics[0] in ("planar", "finger3", "dh"):
+        if q is not None:
+            qv = _ffi.vector(q, "q (joint angles, rad)", len(d.q))
+            check_configurations("isotropic_radii", qv, d, "q", degrees=False)  # _jacobian_source does
         kinematics, q, J = d.kinematics, d.q if q is None else q, None
     elif kinematics is None:
         J = d.J
@@ -544,7 +561,8 @@ def best_radii(kinematics: KinematicsSpec | Model | Design | str | Path,
         Pattern columns != n joints, bad bounds, limits, Q or names;
         ``isotropic_at`` not a row of Q; every configuration singular; an NLopt failure.
     """
-    kinematics, (pattern, r_min, r_max, s_max, Q, s_min), _ = _from_design(kinematics, "best_radii", dict(
+    given_Q = Q
+    kinematics, (pattern, r_min, r_max, s_max, Q, s_min), d = _from_design(kinematics, "best_radii", dict(
         pattern=pattern, r_min=r_min, r_max=r_max, s_max=s_max, Q=Q, s_min=s_min), 5)
     model = _model(kinematics)
     pat, sh, n_radii = _routing(pattern, share)
@@ -556,6 +574,8 @@ def best_radii(kinematics: KinematicsSpec | Model | Design | str | Path,
     hi = _ffi.vector(s_max, "s_max", m)
     lo = None if s_min is None else _ffi.vector(s_min, "s_min", m)
     Qa = _ffi.matrix(np.atleast_2d(_ffi.real_array(Q, "Q", "matrix")), "Q", cols=n)
+    if given_Q is not None:
+        check_configurations("best_radii", Qa if np.ndim(given_Q) > 1 else Qa[0], d, "Q")
     opts = _optimize_options(seed, global_algorithm, local_algorithm, global_evaluations,
                              local_evaluations)
     callback = _progress_callback(progress)  # referenced until the call returns
