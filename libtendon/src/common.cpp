@@ -1,6 +1,9 @@
 // Status strings, version, settings, and the input checks of common.hpp.
 #include "common.hpp"
 
+#include <algorithm>
+#include <climits>
+
 #include "version.h"
 
 #include <cstdarg>
@@ -133,22 +136,79 @@ int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {
     return r;
 }
 
+Equilibration equilibrate(const CMap &A) {
+    const int m = int(A.rows()), n = int(A.cols());
+    Equilibration q{std::vector<int>(m, 0), std::vector<int>(n, 0), Mat()};
+    Eigen::MatrixXi E(m, n);
+    int lo = INT_MAX, hi = INT_MIN;
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < n; ++j) {
+            E(i, j) = A(i, j) != 0.0 ? exponent_of(A(i, j)) : INT_MIN;
+            if (A(i, j) != 0.0) lo = std::min(lo, E(i, j)), hi = std::max(hi, E(i, j));
+        }
+    if (hi == INT_MIN || hi - lo <= 8) {
+        std::fill(q.row.begin(), q.row.end(), hi == INT_MIN ? 0 : -hi);
+        q.scaled = scaled_by_power_of_two(A, pow2_exponent(A));
+        return q;
+    }
+    // Each sweep halves every row's and column's log2 distance from 1; the
+    // exponents span at most 2200, so 64 sweeps are far more than enough.
+    auto sweep = [&](bool rows) {
+        bool moved = false;
+        for (int a = 0; a < (rows ? m : n); ++a) {
+            int top = INT_MIN;
+            for (int b = 0; b < (rows ? n : m); ++b) {
+                const int i = rows ? a : b, j = rows ? b : a;
+                if (E(i, j) != INT_MIN) top = std::max(top, E(i, j) + q.row[i] + q.col[j]);
+            }
+            if (top == INT_MIN || top / 2 == 0) continue;
+            (rows ? q.row[a] : q.col[a]) -= top / 2;
+            moved = true;
+        }
+        return moved;
+    };
+    for (int it = 0; it < 64; ++it)
+        if (!(sweep(true) | sweep(false))) break;
+    q.scaled.resize(m, n);
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < n; ++j) q.scaled(i, j) = std::ldexp(A(i, j), q.row[i] + q.col[j]);
+    return q;
+}
+
 int structure_rank(const CMap &A, double rank_tol) {
     // Singular values relative to the largest: a rank-revealing QR can pass a
     // cond 2e13 A that the SVD calls rank-deficient at rank_tol 1e-13, and
     // the polytope then finds no basis well enough conditioned for a vertex.
-    // Scaled by a power of two (exact) first: entries of 1e300 overflow the
-    // Householder norms and 1e-300 underflow them.
-    return numerical_rank(scaled_by_power_of_two(A, pow2_exponent(A)), rank_tol);
+    // Equilibrated by powers of two (exact) first: entries of 1e300 overflow
+    // the Householder norms and 1e-300 underflow them.
+    return numerical_rank(equilibrate(A).scaled, rank_tol);
 }
 
 void require_rank(const CMap &A, double rank_tol) {
+    // The velocity, force and ellipsoid computations work on A over one power
+    // of two, so they need full rank there, not only once rows and columns
+    // are rescaled (a column of 1e308 beside entries of 1 has rank n, but on
+    // one scale the other columns sit below rank_tol and the ellipsoid is flat).
+    const int n = int(A.cols());
+    if (numerical_rank(scaled_by_power_of_two(A, pow2_exponent(A)), rank_tol) >= n) return;
     const int r = structure_rank(A, rank_tol);
-    if (r < A.cols())
+    if (r < n)
         fail(TENDON_E_RANK_DEFICIENT,
              format("structure matrix A (%dx%d) has rank %d < n = %d: some joint motions leave every "
                     "tendon still",
-                    int(A.rows()), int(A.cols()), r, int(A.cols())));
+                    int(A.rows()), n, r, n));
+    int big = 0, small = -1;
+    for (int e = 0; e < A.size(); ++e) {
+        const double a = std::abs(A.data()[e]);
+        if (a > std::abs(A.data()[big])) big = e;
+        if (a > 0.0 && (small < 0 || a < std::abs(A.data()[small]))) small = e;
+    }
+    fail(TENDON_E_RANK_DEFICIENT,
+         format("structure matrix A (%dx%d) has rank %d only with its rows and columns rescaled: "
+                "A[%d][%d] = %g and A[%d][%d] = %g are too far apart for rank_tol = %g on one scale; "
+                "give A in units that keep its radii comparable",
+                int(A.rows()), n, n, big / n, big % n, A.data()[big], small / n, small % n,
+                A.data()[small], rank_tol));
 }
 
 bool next_combination(std::vector<int> &idx, int n) {

@@ -44,8 +44,12 @@ void require_finite(const double *x, int count, const char *name, int cols = 0);
 void require_task_dim(int d, int n);
 // Checks limits and returns (lo, hi) with lo = -hi when s_min is NULL.
 void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &hi);
-// The rank of a structure matrix: the one rule of structure_report and of
-// every entry point that needs rank(A) = n (require_rank).
+// The rank of a structure matrix, as structure_report gives it: the rank of A
+// equilibrated (see Equilibration), invariant under scaling rows and
+// columns, so a column of 1e308 beside entries of 1 does not hide the other
+// columns below rank_tol. require_rank, for the entry points that need
+// rank(A) = n, also needs it on one common scale, and names the entries
+// too far apart when only the rescaled A has it.
 int structure_rank(const CMap &A, double rank_tol);
 void require_rank(const CMap &A, double rank_tol);
 
@@ -64,6 +68,20 @@ int pow2_exponent(const Eigen::Ref<const RowMat> &M);
 
 // M times 2^-e for every entry (see Pow2).
 Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e);
+
+// Powers of two for A's rows and columns such that scaled = diag(2^row) A
+// diag(2^col) has each nonzero row's and column's largest |entry| within a
+// factor 4 of 1 (Ruiz's equilibration, on exponents: exact, no overflow; an
+// entry negligible beside its row and column may round into the denormals).
+// Rank and the existence of t > 0 with A^T t = 0 are the same for scaled
+// (t = diag(2^row) t'). An A whose entries span at most 2^8 keeps one common
+// power of two (row all equal, col 0): rescaling rows and columns by less
+// moves no verdict and would change rounding of every ordinary design.
+struct Equilibration {
+    std::vector<int> row, col;
+    Mat scaled;
+};
+Equilibration equilibrate(const CMap &A);
 
 // Numerical rank by singular values relative to the largest one.
 int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol);

@@ -7,6 +7,27 @@
 
 namespace tendon {
 
+namespace {
+
+// A with each column scaled by a power of two to a largest |entry| in [1, 2):
+// {t : A^T t = 0} is unchanged (scaling column j scales equation j), so the
+// tension vector found is A's own. Rows are left as they are: scaling them
+// scales the tensions, and a tendon whose tension is 2^-500 of the others'
+// would come back from a scaled null vector as rounding error.
+Mat columns_equilibrated(const CMap &A, const Equilibration &eq) {
+    const bool uniform = std::all_of(eq.col.begin(), eq.col.end(), [](int c) { return c == 0; }) &&
+                         std::all_of(eq.row.begin(), eq.row.end(), [&](int r) { return r == eq.row[0]; });
+    if (uniform) return eq.scaled;  // entries within 2^8: one power of two, as for every design
+    Mat M(A.rows(), A.cols());
+    for (int j = 0; j < A.cols(); ++j) {
+        const int e = pow2_exponent(A.col(j).transpose());
+        for (int i = 0; i < A.rows(); ++i) M(i, j) = std::ldexp(A(i, j), -e);
+    }
+    return M;
+}
+
+}  // namespace
+
 // Largest-margin strictly positive vector in the left null space of A.
 //
 // With N an orthonormal basis of {t : A^T t = 0} (k = m - rank columns), solve
@@ -19,19 +40,18 @@ namespace tendon {
 TensionResult positive_tension(const CMap &A, const tendon_settings &st) {
     const int m = int(A.rows());
     TensionResult res;
-    // On A scaled by a power of two to unit size: the singular values of an A
-    // near the double range overflow to inf (JacobiSVD scales them back), the
-    // rank test then passes nothing and the whole space looks like the null
-    // space. JacobiSVD divides by max|A| itself, so for an A in range the
-    // scaling changes no bit of U.
-    Eigen::JacobiSVD<Mat> svd(scaled_by_power_of_two(A, pow2_exponent(A)), Eigen::ComputeFullU);
-    const Vec &sv = svd.singularValues();
-    int r = 0;
-    if (sv.size() && sv[0] > 0.0)
-        for (int i = 0; i < sv.size(); ++i)
-            if (sv[i] > st.rank_tol * sv[0]) ++r;
+    // The rank is structure_rank's (A equilibrated by rows and columns): the
+    // singular values of an A near the double range overflow to inf, and a
+    // column of 1e308 beside entries of 1 puts the other columns below
+    // rank_tol times sigma_max, so neither A nor A over one power of two
+    // gives it. The null space is taken from A with its columns equilibrated
+    // (see columns_equilibrated); for an A in range that is A over one power
+    // of two, which changes no bit of U.
+    const Equilibration eq = equilibrate(A);
+    const int r = numerical_rank(eq.scaled, st.rank_tol);
     const int k = m - r;
     if (k == 0) return res;
+    Eigen::JacobiSVD<Mat> svd(columns_equilibrated(A, eq), Eigen::ComputeFullU);
     const Mat N = svd.matrixU().rightCols(k);
     const Vec ones_N = N.transpose() * Vec::Ones(m);  // normalisation row 1^T N
     if (binomial(m, k) > st.max_combinations)

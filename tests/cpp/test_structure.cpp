@@ -15,6 +15,43 @@ tendon_structure_report analyze(const std::vector<double> &A, int m, int n, std:
     return r;
 }
 
+// Rank over the rationals of a matrix of doubles (each one exactly f 2^e),
+// computed modulo the prime 2^61 - 1: free of floating-point scaling. A lower
+// rank modulo p than over Q needs p to divide every maximal minor.
+int exact_rank(const std::vector<double> &A, int m, int n) {
+    using u64 = unsigned long long;
+    const u64 p = (1ull << 61) - 1;
+    auto mul = [&](u64 a, u64 b) { return u64((unsigned __int128)a * b % p); };
+    auto pow = [&](u64 a, u64 k) {
+        u64 r = 1;
+        for (; k; k >>= 1, a = mul(a, a))
+            if (k & 1) r = mul(r, a);
+        return r;
+    };
+    std::vector<u64> M(A.size());
+    for (size_t i = 0; i < A.size(); ++i) {
+        int e = 0;
+        const double f = std::frexp(std::fabs(A[i]), &e);  // |A| = f 2^e, f 2^53 an integer
+        const u64 two_e = e >= 53 ? pow(2, u64(e - 53)) : pow(pow(2, u64(53 - e)), p - 2);
+        const u64 v = mul(u64(std::ldexp(f, 53)) % p, two_e);
+        M[i] = A[i] < 0 && v ? p - v : v;
+    }
+    int rank = 0;
+    for (int j = 0; j < n && rank < m; ++j) {
+        int piv = rank;
+        while (piv < m && M[piv * n + j] == 0) ++piv;
+        if (piv == m) continue;
+        for (int c = 0; c < n; ++c) std::swap(M[piv * n + c], M[rank * n + c]);
+        const u64 inv = pow(M[rank * n + j], p - 2);
+        for (int i = rank + 1; i < m; ++i) {
+            const u64 g = mul(M[i * n + j], inv);
+            for (int c = 0; c < n; ++c) M[i * n + c] = (M[i * n + c] + p - mul(g, M[rank * n + c])) % p;
+        }
+        ++rank;
+    }
+    return rank;
+}
+
 TEST(Structure, Example2TensionIsAllOnes) {
     std::vector<double> t;
     auto r = analyze(paper::A_k, 4, 3, &t);
@@ -145,8 +182,8 @@ TEST(Structure, VerdictIsScaleFreeToTheEndsOfTheDoubleRange) {
 // Three rows with -1.37e308 in column 1 (corpus/structure/regress_tension_of_A_near_double_range):
 // the singular values of the unscaled A overflow to inf, every one then fell
 // below rank_tol times inf, and the whole space passed as A's left null space
-// with t = (1, ..., 1), whose A^T t is -inf. Column 1 dominates every other
-// entry by 1e306: rank 1, and no strictly positive t can cancel it (t3 + t7 +
+// with t = (1, ..., 1), whose A^T t is -inf. Its rank over the rationals is 5
+// (big is an integer); no strictly positive t can cancel column 1 (t3 + t7 +
 // t8 would have to be 0).
 TEST(Structure, NoTensionVectorWhenOneColumnDominatesNearTheDoubleRange) {
     const double big = -1.3676467248311552e+308;
@@ -156,8 +193,62 @@ TEST(Structure, NoTensionVectorWhenOneColumnDominatesNearTheDoubleRange) {
                                    15, big, -32, -16, -8.125,   25.625, big, -47.875, -32, -24.125};
     std::vector<double> t;
     auto r = analyze(A, 8, 5, &t);
-    EXPECT_EQ(r.rank, 1);
+    EXPECT_EQ(r.rank, exact_rank(A, 8, 5));
     EXPECT_FALSE(r.has_tension_vector);
     EXPECT_FALSE(r.controllable);
     for (double ti : t) EXPECT_EQ(ti, 0.0);
+}
+
+// Rank and the tension vector do not change when a column (one joint's
+// pulley radii) or a row (one tendon's) is multiplied by a power of two, even
+// one that puts the entries 300 orders of magnitude apart: relative to
+// sigma_max = 1e308 the other singular values are 1e-308, far below rank_tol,
+// and A read as rank 1.
+TEST(Structure, RankAndTensionSurviveAColumnOrRowOf1e308) {
+    const int m = 4, n = 3;
+    for (int scaled_col : {0, 2}) {
+        std::vector<double> A = paper::A_k, t;
+        for (int i = 0; i < m; ++i) A[i * n + scaled_col] = std::ldexp(A[i * n + scaled_col], 1020);
+        auto r = analyze(A, m, n, &t);
+        EXPECT_EQ(r.rank, 3) << "column " << scaled_col;
+        EXPECT_TRUE(r.controllable) << "column " << scaled_col << ": " << r.reason_text;
+        for (double ti : t) EXPECT_NEAR(ti, 1.0, 1e-12);  // column scaling keeps A^T t = 0
+    }
+    std::vector<double> A = paper::A_k, t;
+    for (int j = 0; j < n; ++j) A[j] = std::ldexp(A[j], 1000);
+    EXPECT_EQ(analyze(A, m, n, &t).rank, 3);
+    // The matrix: columns 2 and 3 give t2 = t1 - t4, t3 = t1 - 2 t4,
+    // then column 1 reads 2e308 t4 + t4 = 0, so t4 = 0: rank 3, no t > 0.
+    const std::vector<double> B = {1e308, -1, 0, 0, 1, -1, -1e308, 0, 1, 1, 1, 1};
+    auto r = analyze(B, m, n, &t);
+    EXPECT_EQ(exact_rank(B, m, n), 3);
+    EXPECT_EQ(r.rank, 3);
+    EXPECT_FALSE(r.has_tension_vector);
+    EXPECT_TRUE(r.reasons & TENDON_REASON_NO_POSITIVE_TENSION);
+    EXPECT_FALSE(r.reasons & TENDON_REASON_RANK_DEFICIENT) << r.reason_text;
+}
+
+// The velocity and force entry points compute on A over one power of two:
+// there the 1e308 column leaves the others below rank_tol, so they refuse it
+// and name the two entries too far apart, where the structure analysis (on
+// the rescaled A) says rank 3. A truly rank-deficient A keeps its message.
+TEST(Structure, EntryPointsNameEntriesTooFarApartForOneScale) {
+    const std::vector<double> B = {1e308, -1, 0, 0, 1, -1, -1e308, 0, 1, 1, 1, 1};
+    const std::vector<double> J = {1, 0, 0, 0, 1, 0, 0, 0, 1}, s_max = {1, 1, 1, 1};
+    double v_a = -1;
+    int flat = -1;
+    tendon_error e{};
+    EXPECT_EQ(tendon_dexterous_velocity(4, 3, B.data(), 3, J.data(), nullptr, s_max.data(), nullptr,
+                                        &v_a, &flat, &e),
+              TENDON_E_RANK_DEFICIENT);
+    EXPECT_STREQ(e.message,
+                 "structure matrix A (4x3) has rank 3 only with its rows and columns rescaled: "
+                 "A[0][0] = 1e+308 and A[0][1] = -1 are too far apart for rank_tol = 1e-13 on one "
+                 "scale; give A in units that keep its radii comparable");
+    const std::vector<double> R = {1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0};  // rank 1
+    EXPECT_EQ(tendon_dexterous_velocity(4, 3, R.data(), 3, J.data(), nullptr, s_max.data(), nullptr,
+                                        &v_a, &flat, &e),
+              TENDON_E_RANK_DEFICIENT);
+    EXPECT_STREQ(e.message, "structure matrix A (4x3) has rank 1 < n = 3: some joint motions leave "
+                            "every tendon still");
 }

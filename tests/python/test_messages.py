@@ -296,7 +296,7 @@ def test_best_radii_configurations_in_degrees_warn_like_a_single_configuration()
 
 def test_radians_converted_twice_are_named_against_the_designs_joint_limits():
     q_rad = np.array([1.5707963, 0.7853982, 2.3561945])  # Example 2's q in radians
-    with pytest.warns(tendon.TendonWarning, match=r"best_radii: design 'Paper example 2[^']*': Q\[0\] = "
+    with pytest.warns(tendon.TendonWarning, match=r"best_radii: design 'Paper example 2[^']*': Q\[0\]\[0\] = "
                       r"1.5708 deg is outside joint_limits \[45, 135\] deg \(Q is in radians: "
                       r"np.radians converts degrees\)"):
         tendon.best_radii("paper_example2", Q=np.radians(q_rad), **FAST)
@@ -344,3 +344,39 @@ def test_the_pulley_rule_at_its_edges():
     assert pulley_scale_problem(10.000001, 10).startswith("is larger than its link = 10")
     assert pulley_scale_problem(0.0099, 10).startswith("is more than 1000x smaller")
     assert pulley_scale_problem(0, 10) is None  # no pulley there
+
+
+def _rank_over_the_rationals(A) -> int:
+    """Gaussian elimination in exact fractions: every double is a rational."""
+    from fractions import Fraction
+
+    M = [[Fraction(float(v)) for v in row] for row in A]
+    rank = 0
+    for j in range(len(M[0])):
+        pivot = next((i for i in range(rank, len(M)) if M[i][j] != 0), None)
+        if pivot is None:
+            continue
+        M[rank], M[pivot] = M[pivot], M[rank]
+        for i in range(rank + 1, len(M)):
+            f = M[i][j] / M[rank][j]
+            M[i] = [a - f * b for a, b in zip(M[i], M[rank])]
+        rank += 1
+    return rank
+
+
+def test_a_structure_matrix_spanning_300_orders_has_its_true_rank():
+    A = np.array([[1e308, -1, 0], [0, 1, -1], [-1e308, 0, 1], [1, 1, 1]])
+    rep = tendon.structure_report(A)
+    assert rep.rank == _rank_over_the_rationals(A) == 3
+    assert not any("rank(A)" in reason for reason in rep.reasons)
+    assert rep.tension_vector is None  # column 1: 1e308 (t1 - t3) + t4 = 0 forces t4 = 0
+    B = A_PLANAR.copy()
+    B[:, 0] *= 2.0 ** 1000  # one joint's radii 1e301 times the others'
+    rep = tendon.structure_report(B)
+    assert rep.rank == _rank_over_the_rationals(B) == 3 and rep.controllable
+    t = tendon.structure_report(A_PLANAR).tension_vector
+    np.testing.assert_allclose(rep.tension_vector, t, rtol=1e-12)  # columns scale, t does not
+    e = raised(tendon.dexterous_velocity, A, J_PLANAR, [1] * 4)
+    assert e.code == Status.RANK_DEFICIENT
+    assert "has rank 3 only with its rows and columns rescaled: A[0][0] = 1e+308 and A[0][1] = -1 " \
+           "are too far apart" in str(e)

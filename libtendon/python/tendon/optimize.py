@@ -281,6 +281,14 @@ def check_configurations(what: str, Q: np.ndarray, d: Design | None, name: str,
                                   name, f" ({name} is in radians: np.radians converts degrees)")
 
 
+def _radii_configurations(Q: ArrayLike, n: int, d: Design | None) -> np.ndarray:
+    """best_radii's Q (k x n, radians) checked as a single configuration is;
+    against the joint limits of ``d`` when the caller gave Q beside it."""
+    Qa = _ffi.matrix(np.atleast_2d(_ffi.real_array(Q, "Q", "matrix")), "Q", cols=n)
+    check_configurations("best_radii", Qa, d, "Q")
+    return Qa
+
+
 def _isotropic_source(J: Any, pattern: Any, kinematics: Any, q: Any, r_min: Any,
                       r_max: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
     """(J, pattern, kinematics, q, r_min, r_max) of :func:`isotropic_radii`,
@@ -573,9 +581,7 @@ def best_radii(kinematics: KinematicsSpec | Model | Design | str | Path,
     rmax = _per_radius(r_max, n_radii, "r_max")
     hi = _ffi.vector(s_max, "s_max", m)
     lo = None if s_min is None else _ffi.vector(s_min, "s_min", m)
-    Qa = _ffi.matrix(np.atleast_2d(_ffi.real_array(Q, "Q", "matrix")), "Q", cols=n)
-    if given_Q is not None:
-        check_configurations("best_radii", Qa if np.ndim(given_Q) > 1 else Qa[0], d, "Q")
+    Qa = _radii_configurations(Q, n, d if given_Q is not None else None)
     opts = _optimize_options(seed, global_algorithm, local_algorithm, global_evaluations,
                              local_evaluations)
     callback = _progress_callback(progress)  # referenced until the call returns
