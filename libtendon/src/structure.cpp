@@ -2,6 +2,8 @@
 // control with open-end tendons, and the tendon-velocity coordination relation.
 #include "structure.hpp"
 
+#include "support.hpp"
+
 #include <algorithm>
 #include <sstream>
 
@@ -24,6 +26,33 @@ Mat columns_equilibrated(const CMap &A, const Equilibration &eq) {
         for (int i = 0; i < A.rows(); ++i) M(i, j) = std::ldexp(A(i, j), -e);
     }
     return M;
+}
+
+// The largest-margin t when its vertices are too many to enumerate, by the
+// simplex of the velocity polytopes (support.hpp) in (y, tau):
+//   max tau  s.t.  0 <= N_i y - tau <= m + 1,  -m <= 1^T N y <= 1,  -1 <= tau <= 1,
+// a bounded polytope containing 0 whose upper bounds never bind at tau > 0
+// (there t = N y >= tau > 0 sums to 1, so every t_i <= 1). The verdict thus
+// needs no enumeration; among ties it returns one optimal vertex, not their mean.
+Vec tension_by_simplex(const Mat &N, const Vec &ones_N, const tendon_settings &st, double &tau) {
+    const int m = int(N.rows()), k = int(N.cols());
+    RowMat R = RowMat::Zero(m + 2, k + 1);
+    Vec lo(m + 2), hi(m + 2);
+    R.topLeftCorner(m, k) = N;
+    R.col(k).head(m).setConstant(-1.0);
+    lo.head(m).setZero();
+    hi.head(m).setConstant(m + 1.0);
+    R.row(m).head(k) = ones_N.transpose();
+    lo[m] = -m;
+    hi[m] = 1.0;
+    R(m + 1, k) = 1.0;
+    lo[m + 1] = -1.0;
+    hi[m + 1] = 1.0;
+    SupportOracle lp(CMap(R.data(), m + 2, k + 1), lo, hi, st.rank_tol);
+    Vec c = Vec::Zero(k + 1), sol(k + 1);
+    c[k] = 1.0;
+    tau = lp.maximise(c.data(), sol.data());
+    return N * sol.head(k);
 }
 
 }  // namespace
@@ -54,9 +83,16 @@ TensionResult positive_tension(const CMap &A, const tendon_settings &st) {
     Eigen::JacobiSVD<Mat> svd(columns_equilibrated(A, eq), Eigen::ComputeFullU);
     const Mat N = svd.matrixU().rightCols(k);
     const Vec ones_N = N.transpose() * Vec::Ones(m);  // normalisation row 1^T N
-    if (binomial(m, k) > st.max_combinations)
-        fail(TENDON_E_TOO_LARGE, format("tension search over C(%d,%d) subsets exceeds "
-                                        "settings.max_combinations = %g", m, k, st.max_combinations));
+    const double tol = st.vertex_tol / m;
+    if (binomial(m, k) > st.max_combinations) {
+        double tau = 0.0;
+        const Vec x = tension_by_simplex(N, ones_N, st, tau);
+        if (!(tau > tol) || !(x.minCoeff() > tol)) return res;
+        res.exists = true;
+        res.margin = m * x.minCoeff() / x.sum();
+        res.t = x / x.minCoeff();
+        return res;
+    }
 
     std::vector<int> idx(k);
     for (int i = 0; i < k; ++i) idx[i] = i;
@@ -66,7 +102,6 @@ TensionResult positive_tension(const CMap &A, const tendon_settings &st) {
     double best = -1.0;
     Vec sum = Vec::Zero(m);
     int count = 0;
-    const double tol = st.vertex_tol / m;
     do {
         for (int a = 0; a < k; ++a) {
             K.row(a).head(k) = N.row(idx[a]);

@@ -21,7 +21,8 @@ tendon_structure_report analyze(const std::vector<double> &A, int m, int n, std:
 int exact_rank(const std::vector<double> &A, int m, int n) {
     using u64 = unsigned long long;
     const u64 p = (1ull << 61) - 1;
-    auto mul = [&](u64 a, u64 b) { return u64((unsigned __int128)a * b % p); };
+    __extension__ typedef unsigned __int128 u128;  // exact 61 x 61-bit products
+    auto mul = [&](u64 a, u64 b) { return u64(u128(a) * b % p); };
     auto pow = [&](u64 a, u64 k) {
         u64 r = 1;
         for (; k; k >>= 1, a = mul(a, a))
@@ -251,4 +252,58 @@ TEST(Structure, EntryPointsNameEntriesTooFarApartForOneScale) {
               TENDON_E_RANK_DEFICIENT);
     EXPECT_STREQ(e.message, "structure matrix A (4x3) has rank 1 < n = 3: some joint motions leave "
                             "every tendon still");
+}
+
+// Past settings.max_combinations the largest-margin tension vector comes
+// from the simplex instead of enumerating vertices: on the paper's A (and on
+// a 3-tendon Example 1) it equals the enumerated one, and a 40-tendon,
+// 8-joint A with a known positive null vector (C(40,32) = 7.7e7 subsets) gets
+// a verdict instead of TENDON_E_TOO_LARGE.
+TEST(Structure, TensionVectorBySimplexWhenTooManyToEnumerate) {
+    tendon_settings few{};
+    tendon_settings_default(&few);
+    few.max_combinations = 1;
+    for (const auto &[A, m, n] : {std::tuple{paper::A_k, 4, 3}, std::tuple{paper::A_k2, 3, 2}}) {
+        std::vector<double> t_enum(m), t_lp(m);
+        tendon_structure_report r_enum{}, r_lp{};
+        tendon_error e{};
+        ASSERT_EQ(tendon_structure_analyze(m, n, A.data(), nullptr, t_enum.data(), &r_enum, &e), TENDON_OK);
+        ASSERT_EQ(tendon_structure_analyze(m, n, A.data(), &few, t_lp.data(), &r_lp, &e), TENDON_OK)
+            << e.message;
+        EXPECT_TRUE(r_lp.has_tension_vector);
+        EXPECT_NEAR(r_lp.tension_margin, r_enum.tension_margin, 1e-12);
+        for (int i = 0; i < m; ++i) EXPECT_NEAR(t_lp[i], t_enum[i], 1e-9);
+    }
+    const int m = 40, n = 8;
+    std::vector<double> A(m * n), t0(m), t(m);
+    unsigned long long seed = 12345;
+    auto uniform = [&] { return double((seed = seed * 6364136223846793005ull + 1442695040888963407ull) >> 11) * 0x1p-53; };
+    for (double &ti : t0) ti = 0.5 + 1.5 * uniform();
+    for (double &a : A) a = 2.0 * uniform() - 1.0;
+    double tt = 0.0;
+    for (double ti : t0) tt += ti * ti;
+    for (int j = 0; j < n; ++j) {  // A <- A - t0 (t0^T A) / (t0^T t0): A^T t0 = 0
+        double s = 0.0;
+        for (int i = 0; i < m; ++i) s += t0[i] * A[i * n + j];
+        for (int i = 0; i < m; ++i) A[i * n + j] -= t0[i] * s / tt;
+    }
+    tendon_structure_report r{};
+    tendon_error e{};
+    ASSERT_EQ(tendon_structure_analyze(m, n, A.data(), nullptr, t.data(), &r, &e), TENDON_OK) << e.message;
+    EXPECT_EQ(r.rank, n);
+    EXPECT_TRUE(r.has_tension_vector);
+    for (int j = 0; j < n; ++j) {
+        double s = 0.0, size = 0.0;
+        for (int i = 0; i < m; ++i) s += A[i * n + j] * t[i], size += std::abs(A[i * n + j] * t[i]);
+        EXPECT_LE(std::abs(s), 1e-12 * size) << "column " << j;
+    }
+    EXPECT_NEAR(*std::min_element(t.begin(), t.end()), 1.0, 1e-12);
+    // t0 has margin min/mean >= 0.5/2: the largest margin is at least t0's.
+    double mean0 = 0.0;
+    for (double ti : t0) mean0 += ti / m;
+    EXPECT_GE(r.tension_margin, *std::min_element(t0.begin(), t0.end()) / mean0 - 1e-9);
+    for (int i = 0; i < m; ++i) A[i * n + 3] = std::abs(A[i * n + 3]) + 0.1;  // joint q4 one-way
+    ASSERT_EQ(tendon_structure_analyze(m, n, A.data(), nullptr, t.data(), &r, &e), TENDON_OK) << e.message;
+    EXPECT_FALSE(r.has_tension_vector);
+    EXPECT_NE(std::string(r.reason_text).find("joint q4"), std::string::npos) << r.reason_text;
 }

@@ -380,3 +380,39 @@ def test_a_structure_matrix_spanning_300_orders_has_its_true_rank():
     assert e.code == Status.RANK_DEFICIENT
     assert "has rank 3 only with its rows and columns rescaled: A[0][0] = 1e+308 and A[0][1] = -1 " \
            "are too far apart" in str(e)
+
+
+def _many_tendon_design(tmp_path, m: int = 40, n: int = 8):
+    """A planar 8-joint finger with 40 tendons and a known t0 > 0 in A's left null space."""
+    rng = np.random.default_rng(7)
+    t0 = rng.uniform(0.5, 2.0, m)
+    A0 = rng.uniform(-1, 1, (m, n))
+    A = A0 - np.outer(t0, t0 @ A0) / (t0 @ t0)
+    lines = [f"kinematics: {{model: planar, lengths: [{', '.join(['10'] * n)}]}}",
+             f"configuration: {{unit: deg, q: [{', '.join(['20'] * n)}]}}",
+             "structure_matrix:"] + [f"  - [{', '.join(repr(float(v)) for v in row)}]" for row in A] + \
+            [f"limits: {{s_max: [{', '.join(['1'] * m)}]}}"]
+    path = tmp_path / "many.yaml"
+    path.write_text("\n".join(lines) + "\n")
+    return path, A, t0
+
+
+@pytest.mark.filterwarnings("ignore:.*pulley radius")  # random radii beside links of 10
+def test_analyze_of_40_tendons_gives_its_verdict_and_skips_only_what_enumerates(tmp_path):
+    path, A, t0 = _many_tendon_design(tmp_path)
+    r = tendon.analyze(path)
+    s = r["structure"]
+    assert s["rank"] == 8 and s["controllable"]
+    t = np.array(s["tension_vector"])
+    assert np.abs(A.T @ t).max() <= 1e-12 * np.abs(A).max() * t.sum() and t.min() == pytest.approx(1)
+    assert s["tension_margin"] >= t0.min() / t0.mean() - 1e-9  # the largest margin, >= t0's
+    v = tendon.velocity_polytope(A, tendon.load_design(path).J, [1] * 40)
+    assert r["velocity_polytope"]["v_a"] == pytest.approx(v.v_a, rel=1e-12)
+    skipped = r["skipped_parts"]
+    assert "coordination" in skipped and "C(40,8)" in skipped["coordination"]
+    assert skipped["coordination"].startswith("skipped: ") and "max_combinations" in skipped["coordination"]
+    from tendon.analysis import format_text
+
+    text = format_text(r)
+    assert "Coordination relation (eq. 5) skipped: " in text and "v_a (eq. 17)" in text
+    assert "Tendon-velocity polytope S_s (figure 4) skipped: " in text

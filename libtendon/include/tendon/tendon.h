@@ -126,7 +126,10 @@ typedef struct tendon_structure_report {
  * tension (optional, m doubles): the positive null-space tension vector of
  * largest margin, scaled so its smallest entry is 1; all zeros when none exists.
  * The vector maximises min(t) subject to A^T t = 0, sum(t) = 1, solved exactly
- * by enumerating the vertices of that linear programme (right for any m).
+ * by enumerating the vertices of that linear programme (right for any m; ties
+ * give their mean), or, when they number more than settings.max_combinations,
+ * by the simplex (one optimal vertex): never TENDON_E_TOO_LARGE. The rank is
+ * that of A with rows and columns scaled by powers of two (exact).
  */
 TENDON_API int tendon_structure_analyze(int m, int n, const double *A,
                                         const tendon_settings *settings,

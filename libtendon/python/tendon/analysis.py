@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
@@ -12,7 +12,7 @@ from pathlib import Path
 
 from .design_file import Design, as_design
 from .ellipsoid import isotropy, velocity_ellipsoid
-from .errors import TendonError
+from .errors import Status, TendonError
 from .force import ForcePolytope, force_polytope
 from .kinematics import tip_position
 from .polytope import Polytope, tendon_polytope, velocity_polytope
@@ -65,15 +65,35 @@ def polytope_dict(P: Polytope) -> dict[str, Any]:
     }
 
 
+def _unless_too_large(out: dict[str, Any], key: str, compute: Callable[[], Any]) -> None:
+    """out[key] = compute(), or, when that part enumerates more than
+    settings.max_combinations, a note in out["skipped_parts"][key] instead:
+    one part out of reach does not take the rest of the analysis with it."""
+    try:
+        out[key] = compute()
+    except TendonError as exc:
+        if exc.code != Status.TOO_LARGE:
+            raise
+        out.setdefault("skipped_parts", {})[key] = f"skipped: {exc}"
+
+
 def _velocity_and_force(design: Design, J: np.ndarray) -> dict[str, Any]:
     """The entries of :func:`analyze` that need rank A = n: B, the ellipsoid,
     isotropy, S_s, S_v and, with tension limits, the force polytope."""
     out: dict[str, Any] = {}
-    B = coordination(design.A, design.independent)
+
+    def relation() -> dict[str, Any]:
+        B = coordination(design.A, design.independent)
+        return {"independent": list(B.independent), "dependent": list(B.dependent),
+                "B": np.asarray(B).tolist()}
+
+    def tendon_space() -> dict[str, Any]:
+        Ss = tendon_polytope(design.A, design.s_max, design.s_min, design.independent)
+        return dict(polytope_dict(Ss), independent=list(Ss.independent))
+
+    _unless_too_large(out, "coordination", relation)
     ell = velocity_ellipsoid(design.A, J)
     iso = isotropy(design.A, J)
-    out["coordination"] = {"independent": list(B.independent), "dependent": list(B.dependent),
-                           "B": np.asarray(B).tolist()}
     out["ellipsoid"] = {"radii": ell.radii.tolist(), "axes": ell.axes.tolist(),
                         "volume": ell.volume, "condition": _num(ell.condition), "rank": ell.rank}
     out["isotropy"] = {"isotropic": iso.isotropic, "c": iso.c, "residual": iso.residual,
@@ -81,13 +101,13 @@ def _velocity_and_force(design: Design, J: np.ndarray) -> dict[str, Any]:
     if design.s_max is None:  # a MuJoCo model without a speed limit for every tendon
         out["polytopes_skipped"] = "no tendon speed limits s_max: no S_s, S_v or v_a"
     else:
-        Ss = tendon_polytope(design.A, design.s_max, design.s_min, design.independent)
-        Sv = velocity_polytope(design.A, J, design.s_max, design.s_min)
-        out["tendon_polytope"] = dict(polytope_dict(Ss), independent=list(Ss.independent))
-        out["velocity_polytope"] = polytope_dict(Sv)
+        _unless_too_large(out, "tendon_polytope", tendon_space)
+        _unless_too_large(out, "velocity_polytope", lambda: polytope_dict(
+            velocity_polytope(design.A, J, design.s_max, design.s_min)))
     if design.has_tension_limits:
-        F = force_polytope(design.A, J, design.t_max, design.t_min)
-        out["force"] = force_dict(F, design.tension_unit, design.t_max, design.t_min)
+        _unless_too_large(out, "force", lambda: force_dict(
+            force_polytope(design.A, J, design.t_max, design.t_min), design.tension_unit,
+            design.t_max, design.t_min))
     return out
 
 
@@ -118,15 +138,16 @@ def analyze(design: Design | str | Path) -> dict[str, Any]:
         ``origin`` ('interior'|'boundary'|'exterior'), ``n_vertices``,
         ``n_facets``, ``bounded``, ``empty``, ``unit`` (the tension unit), and
         ``t_min``, ``t_max``, ``flat``, ``vertices``, ``tensions``, ``facets``
-        (infinities as the strings "inf"/"-inf"). Indices are 0-based.
+        (infinities as the strings "inf"/"-inf"). Indices are 0-based. Parts
+        that would enumerate over ``settings.max_combinations`` (B, S_s, F):
+        left out, each noted in ``skipped_parts`` (key -> "skipped: <why>").
 
     Raises
     ------
     TendonError
         Not a design, an unknown name or a missing file (the message lists the
         shipped designs); a bad design file (as :func:`load_design`); a
-        computation the design's numbers do not allow, e.g. its
-        ``independent`` tendons are singular, or a polytope is too large.
+        computation the design's numbers do not allow (singular ``independent``).
 
     Warns
     -----
@@ -206,11 +227,7 @@ def format_text(r: dict[str, Any]) -> str:
     if "skipped" in r:
         lines += ["", f"  {r['skipped']}"]
         return "\n".join(lines)
-    c = r["coordination"]
-    lines += ["", f"Coordination relation (eq. 5), independent tendons {_labels('s', c['independent'])}"]
-    for k, row in zip(c["dependent"], c["B"]):
-        terms = " ".join(f"{b:+.4f}*s{i + 1}" for b, i in zip(row, c["independent"]))
-        lines.append(f"  s{k + 1} = {terms}")
+    lines += _coordination_lines(r)
     e, iso = r["ellipsoid"], r["isotropy"]
     cond = e["condition"] if isinstance(e["condition"], str) else f"{e['condition']:.4f}"
     lines += ["", "Velocity manipulability ellipsoid (eq. 8), per unit tendon-speed norm",
@@ -221,25 +238,46 @@ def format_text(r: dict[str, Any]) -> str:
     lines += _velocity_lines(r, speed)
     if "force" in r:
         lines += _force_lines(r["force"])
+    elif "force" in r.get("skipped_parts", {}):
+        lines += ["", f"Force polytope F {r['skipped_parts']['force']}"]
     return "\n".join(lines)
+
+
+def _coordination_lines(r: dict[str, Any]) -> list[str]:
+    """The coordination section of format_text, or why it was skipped."""
+    if "coordination" not in r:
+        return ["", f"Coordination relation (eq. 5) {r['skipped_parts']['coordination']}"]
+    c = r["coordination"]
+    lines = ["", f"Coordination relation (eq. 5), independent tendons {_labels('s', c['independent'])}"]
+    for k, row in zip(c["dependent"], c["B"]):
+        terms = " ".join(f"{b:+.4f}*s{i + 1}" for b, i in zip(row, c["independent"]))
+        lines.append(f"  s{k + 1} = {terms}")
+    return lines
 
 
 def _velocity_lines(r: dict[str, Any], speed: str) -> list[str]:
     """The polytope section of format_text: S_s and S_v with their vertices,
     v_a and v_max, or why there are none."""
-    if "velocity_polytope" not in r:
+    if "polytopes_skipped" in r:
         return ["", f"  {r['polytopes_skipped']}"]
     lines: list[str] = []
+    skipped = r.get("skipped_parts", {})
     # Vertex labels as in the review report: t1.. for S_s, p1.. for S_v.
-    for title, key, label in (("Tendon-velocity polytope S_s (figure 4), coordinates "
-                               f"({_labels('s', r['tendon_polytope']['independent'])})",
+    coordinates = ("" if "tendon_polytope" not in r else
+                   f", coordinates ({_labels('s', r['tendon_polytope']['independent'])})")
+    for title, key, label in ((f"Tendon-velocity polytope S_s (figure 4){coordinates}",
                                "tendon_polytope", "t"),
                               ("Fingertip velocity polytope S_v (figure 6)", "velocity_polytope", "p")):
+        if key in skipped:
+            lines += ["", f"{title} {skipped[key]}"]
+            continue
         P = r[key]
         lines += ["", f"{title}: {len(P['vertices'])} vertices, {len(P['facets'])} facets"
                   + (" - FLAT (singular configuration)" if P["flat"] else "")]
         for i, v in enumerate(P["vertices"]):
             lines.append(f"  {label + str(i + 1):<4s}{_fmt_vec(v)}")
+    if "velocity_polytope" not in r:
+        return lines
     v = r["velocity_polytope"]
     lines += ["", f"Dexterous manipulating velocity v_a (eq. 17) = {v['v_a']:.6f} {speed}",
               f"Largest fingertip speed v_max            = {v['v_max']:.6f} {speed}"]
