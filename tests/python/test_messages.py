@@ -416,3 +416,32 @@ def test_analyze_of_40_tendons_gives_its_verdict_and_skips_only_what_enumerates(
     text = format_text(r)
     assert "Coordination relation (eq. 5) skipped: " in text and "v_a (eq. 17)" in text
     assert "Tendon-velocity polytope S_s (figure 4) skipped: " in text
+
+
+def test_max_combinations_is_settable_from_python_and_the_command_line(capsys):
+    from tendon.cli import main
+
+    with tendon.max_combinations(1):
+        r = tendon.analyze("paper_example2")
+        with pytest.raises(tendon.TendonError) as info:
+            tendon.tendon_polytope(A2, [2, 2, 2, 4])
+    assert info.value.code == Status.TOO_LARGE and "max_combinations = 1" in str(info.value)
+    assert r["structure"]["controllable"]  # the verdict never needs the enumeration
+    assert set(r["skipped_parts"]) == {"tendon_polytope", "force"}
+    assert r["skipped_parts"]["tendon_polytope"] == ("skipped: vertex enumeration over C(4,3)*2^3 "
+                                                     "bases exceeds settings.max_combinations = 1")
+    full = tendon.analyze("paper_example2")  # the cap ends with the block
+    assert "skipped_parts" not in full
+    for key in ("v_a", "v_max"):  # S_v by support queries under the cap, by enumeration without
+        assert r["velocity_polytope"][key] == pytest.approx(full["velocity_polytope"][key], rel=1e-12)
+    assert main(["analyze", "paper_example2", "--json", "--max-combinations", "1"]) == 0
+    import json
+
+    assert set(json.loads(capsys.readouterr().out)["skipped_parts"]) == {"tendon_polytope", "force"}
+    with pytest.raises(SystemExit):
+        main(["analyze", "paper_example2", "--max-combinations", "0"])
+    assert "--max-combinations: 0 must be a finite number > 0" in capsys.readouterr().err
+    for bad in (0, -1, float("nan"), True, "2e7"):
+        with pytest.raises(tendon.TendonError, match="must be a finite number > 0"):
+            with tendon.max_combinations(bad):
+                pass

@@ -14,6 +14,7 @@ the MuJoCo importer (and, when called, the optional ``mujoco`` package),
 """
 
 from . import _ffi
+from ._ffi import max_combinations
 from .analysis import analyze
 from .design_file import Design, builtin_designs, load_design
 from .optimize import (
@@ -75,7 +76,7 @@ def build_info() -> dict[str, str]:
 
 
 __all__ = [
-    "TendonError", "TendonWarning",
+    "TendonError", "TendonWarning", "max_combinations",
     "StructureReport", "structure_report", "CoordinationMatrix", "coordination",
     "Model", "planar_jacobian", "finger3_jacobian", "dh_jacobian", "jacobian", "tip_position",
     "joint_positions",

@@ -7,11 +7,13 @@ arrays made by `matrix()` / `vector()`.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import ctypes as C
 import numbers
 import os
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
 import numpy as np
 
@@ -266,7 +268,9 @@ MODEL_PLANAR, MODEL_FINGER3, MODEL_DH = 1, 2, 3
 E_BUFFER_TOO_SMALL = -108
 
 _ERR = C.POINTER(Error)
-_SET = C.c_void_p  # const tendon_settings* (None = defaults)
+class _SET(C.c_void_p):
+    """const tendon_settings* (None = defaults): its own type, so the
+    position of each function's settings is found from SIGNATURES."""
 
 # name: (restype, argtypes). The single declaration of the C API's signatures.
 SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
@@ -373,9 +377,68 @@ def status_string(code: int) -> str:
 _FUNCS: dict[str, Any] = {name: getattr(lib, name) for name in SIGNATURES}
 
 
+#: Where each function takes its const tendon_settings* (None: the defaults).
+_SETTINGS_AT = {name: args.index(_SET) for name, (_, args) in SIGNATURES.items() if _SET in args}
+_MAX_COMBINATIONS: contextvars.ContextVar[float | None] = contextvars.ContextVar(
+    "max_combinations", default=None)
+
+
+@contextlib.contextmanager
+def max_combinations(cap: float) -> Iterator[None]:
+    """Within the ``with`` block (this thread or task only), every call that
+    takes the library's default settings enumerates at most ``cap`` subsets
+    (``settings.max_combinations``, default 2e7) before it answers
+    ``TOO_LARGE``; :func:`tendon.analyze` then leaves that part out with a note.
+
+    Parameters
+    ----------
+    cap : float
+        The largest number of subsets (bases, corners, tendon choices) one
+        enumeration may visit; finite and > 0.
+
+    Returns
+    -------
+    contextmanager
+        For a ``with`` statement; the cap ends with the block.
+
+    Raises
+    ------
+    TendonError
+        ``cap`` is not a finite number > 0.
+
+    Examples
+    --------
+    >>> import tendon
+    >>> with tendon.max_combinations(1):
+    ...     sorted(tendon.analyze("paper_example2")["skipped_parts"])
+    ['force', 'tendon_polytope']
+    """
+    if isinstance(cap, bool) or not isinstance(cap, numbers.Real) or not (0 < cap < float("inf")):
+        raise TendonError(f"max_combinations = {cap!r} must be a finite number > 0 (a count of "
+                          f"subsets; the default is 2e7)")
+    token = _MAX_COMBINATIONS.set(float(cap))
+    try:
+        yield
+    finally:
+        _MAX_COMBINATIONS.reset(token)
+
+
+def _with_settings(name: str, args: tuple) -> tuple:
+    """args with the default settings replaced by ones holding the cap of
+    max_combinations, when one is in force."""
+    cap, at = _MAX_COMBINATIONS.get(), _SETTINGS_AT.get(name)
+    if cap is None or at is None or args[at] is not None:
+        return args
+    st = Settings()
+    lib.tendon_settings_default(C.byref(st))
+    st.max_combinations = cap
+    return args[:at] + (C.byref(st),) + args[at + 1:]
+
+
 def call(name: str, *args: Any) -> int:
     """Call a C function whose last argument is tendon_error*; raise on failure
     (except a buffer-too-small status, returned for the caller to retry)."""
+    args = _with_settings(name, args)
     err = Error()
     rc = _FUNCS[name](*args, C.byref(err))
     if rc != 0 and rc != E_BUFFER_TOO_SMALL:

@@ -1,6 +1,6 @@
 """The `tendon` command line.
 
-    tendon analyze DESIGN [--json]
+    tendon analyze DESIGN [--json] [--max-combinations N]
     tendon report {paper,review,nightly} ...   (see tendon report --help)
     tendon sweep SWEEP_FILE --out DIR [--workers N | --scheduler ADDRESS] [--resume]
     tendon design isotropic|best-config|best-radii DESIGN [options] [--json]
@@ -28,11 +28,13 @@ COMMAND_MODULES: tuple[str, ...] = ("tendon.reporting.command", "tendon.optimize
 
 
 def _analyze(args: argparse.Namespace) -> int:
+    from ._ffi import max_combinations
     from .analysis import analyze, format_text
 
     design = load_design(resolve_design(args.design))
     try:
-        result = analyze(design)
+        with max_combinations(args.max_combinations):
+            result = analyze(design)
     except TendonError as exc:
         # The library names the quantity; say which design it came from.
         raise TendonError(f"{design.source}: {exc}", exc.code, exc.status) from None
@@ -46,6 +48,16 @@ def _analyze(args: argparse.Namespace) -> int:
     return 0
 
 
+def _subset_count(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (0 < value < float("inf")):
+        raise argparse.ArgumentTypeError(f"{text} must be a finite number > 0 (a count of subsets)")
+    return value
+
+
 def _designs(args: argparse.Namespace) -> int:
     for name, path in sorted(builtin_designs().items()):
         print(f"{name:24s} {path}")
@@ -56,6 +68,9 @@ def _register_core(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("analyze", help="print the whole analysis of a design file")
     p.add_argument("design", help="design file (YAML or JSON) or shipped design name")
     p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.add_argument("--max-combinations", type=_subset_count, default=2e7, metavar="N",
+                   help="enumerate at most N subsets per part (default 2e7); a part that "
+                        "needs more is left out with a note")
     p.set_defaults(func=_analyze)
     p = sub.add_parser("designs", help="list the designs shipped with the package")
     p.set_defaults(func=_designs)
