@@ -2,10 +2,60 @@
 // control with open-end tendons, and the tendon-velocity coordination relation.
 #include "structure.hpp"
 
+#include "support.hpp"
+
 #include <algorithm>
 #include <sstream>
 
 namespace tendon {
+
+namespace {
+
+// A with each column scaled by a power of two to a largest |entry| in [1, 2):
+// {t : A^T t = 0} is unchanged (scaling column j scales equation j), so the
+// tension vector found is A's own. Rows are left as they are: scaling them
+// scales the tensions, and a tendon whose tension is 2^-500 of the others'
+// would come back from a scaled null vector as rounding error.
+Mat columns_equilibrated(const CMap &A, const Equilibration &eq) {
+    const bool uniform = std::all_of(eq.col.begin(), eq.col.end(), [](int c) { return c == 0; }) &&
+                         std::all_of(eq.row.begin(), eq.row.end(), [&](int r) { return r == eq.row[0]; });
+    if (uniform) return eq.scaled;  // entries within 2^8: one power of two, as for every design
+    Mat M(A.rows(), A.cols());
+    for (int j = 0; j < A.cols(); ++j) {
+        const int e = pow2_exponent(A.col(j).transpose());
+        for (int i = 0; i < A.rows(); ++i) M(i, j) = std::ldexp(A(i, j), -e);
+    }
+    return M;
+}
+
+// The largest-margin t when its vertices are too many to enumerate, by the
+// simplex of the velocity polytopes (support.hpp) in (y, tau):
+//   max tau  s.t.  0 <= N_i y - tau <= m + 1,  -m <= 1^T N y <= 1,  -1 <= tau <= 1,
+// a bounded polytope containing 0 whose upper bounds never bind at tau > 0
+// (there t = N y >= tau > 0 sums to 1, so every t_i <= 1). The verdict thus
+// needs no enumeration; among ties it returns one optimal vertex, not their mean.
+Vec tension_by_simplex(const Mat &N, const Vec &ones_N, const tendon_settings &st, double &tau) {
+    const int m = int(N.rows()), k = int(N.cols());
+    RowMat R = RowMat::Zero(m + 2, k + 1);
+    Vec lo(m + 2), hi(m + 2);
+    R.topLeftCorner(m, k) = N;
+    R.col(k).head(m).setConstant(-1.0);
+    lo.head(m).setZero();
+    hi.head(m).setConstant(m + 1.0);
+    R.row(m).head(k) = ones_N.transpose();
+    lo[m] = -m;
+    hi[m] = 1.0;
+    R(m + 1, k) = 1.0;
+    lo[m + 1] = -1.0;
+    hi[m + 1] = 1.0;
+    SupportOracle lp(CMap(R.data(), m + 2, k + 1), lo, hi, st.rank_tol);
+    Vec c = Vec::Zero(k + 1), sol(k + 1);
+    c[k] = 1.0;
+    tau = lp.maximise(c.data(), sol.data());
+    return N * sol.head(k);
+}
+
+}  // namespace
 
 // Largest-margin strictly positive vector in the left null space of A.
 //
@@ -19,24 +69,30 @@ namespace tendon {
 TensionResult positive_tension(const CMap &A, const tendon_settings &st) {
     const int m = int(A.rows());
     TensionResult res;
-    // On A scaled by a power of two to unit size: the singular values of an A
-    // near the double range overflow to inf (JacobiSVD scales them back), the
-    // rank test then passes nothing and the whole space looks like the null
-    // space. JacobiSVD divides by max|A| itself, so for an A in range the
-    // scaling changes no bit of U.
-    Eigen::JacobiSVD<Mat> svd(scaled_by_power_of_two(A, pow2_exponent(A)), Eigen::ComputeFullU);
-    const Vec &sv = svd.singularValues();
-    int r = 0;
-    if (sv.size() && sv[0] > 0.0)
-        for (int i = 0; i < sv.size(); ++i)
-            if (sv[i] > st.rank_tol * sv[0]) ++r;
+    // The rank is structure_rank's (A equilibrated by rows and columns): the
+    // singular values of an A near the double range overflow to inf, and a
+    // column of 1e308 beside entries of 1 puts the other columns below
+    // rank_tol times sigma_max, so neither A nor A over one power of two
+    // gives it. The null space is taken from A with its columns equilibrated
+    // (see columns_equilibrated); for an A in range that is A over one power
+    // of two, which changes no bit of U.
+    const Equilibration eq = equilibrate(A);
+    const int r = numerical_rank(eq.scaled, st.rank_tol);
     const int k = m - r;
     if (k == 0) return res;
+    Eigen::JacobiSVD<Mat> svd(columns_equilibrated(A, eq), Eigen::ComputeFullU);
     const Mat N = svd.matrixU().rightCols(k);
     const Vec ones_N = N.transpose() * Vec::Ones(m);  // normalisation row 1^T N
-    if (binomial(m, k) > st.max_combinations)
-        fail(TENDON_E_TOO_LARGE, format("tension search over C(%d,%d) subsets exceeds "
-                                        "settings.max_combinations = %g", m, k, st.max_combinations));
+    const double tol = st.vertex_tol / m;
+    if (binomial(m, k) > st.max_combinations) {
+        double tau = 0.0;
+        const Vec x = tension_by_simplex(N, ones_N, st, tau);
+        if (!(tau > tol) || !(x.minCoeff() > tol)) return res;
+        res.exists = true;
+        res.margin = m * x.minCoeff() / x.sum();
+        res.t = x / x.minCoeff();
+        return res;
+    }
 
     std::vector<int> idx(k);
     for (int i = 0; i < k; ++i) idx[i] = i;
@@ -46,7 +102,6 @@ TensionResult positive_tension(const CMap &A, const tendon_settings &st) {
     double best = -1.0;
     Vec sum = Vec::Zero(m);
     int count = 0;
-    const double tol = st.vertex_tol / m;
     do {
         for (int a = 0; a < k; ++a) {
             K.row(a).head(k) = N.row(idx[a]);

@@ -7,10 +7,13 @@ arrays made by `matrix()` / `vector()`.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import ctypes as C
+import numbers
 import os
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
 import numpy as np
 
@@ -265,7 +268,9 @@ MODEL_PLANAR, MODEL_FINGER3, MODEL_DH = 1, 2, 3
 E_BUFFER_TOO_SMALL = -108
 
 _ERR = C.POINTER(Error)
-_SET = C.c_void_p  # const tendon_settings* (None = defaults)
+class _SET(C.c_void_p):
+    """const tendon_settings* (None = defaults): its own type, so the
+    position of each function's settings is found from SIGNATURES."""
 
 # name: (restype, argtypes). The single declaration of the C API's signatures.
 SIGNATURES: dict[str, tuple[Any, list[Any]]] = {
@@ -372,9 +377,68 @@ def status_string(code: int) -> str:
 _FUNCS: dict[str, Any] = {name: getattr(lib, name) for name in SIGNATURES}
 
 
+#: Where each function takes its const tendon_settings* (None: the defaults).
+_SETTINGS_AT = {name: args.index(_SET) for name, (_, args) in SIGNATURES.items() if _SET in args}
+_MAX_COMBINATIONS: contextvars.ContextVar[float | None] = contextvars.ContextVar(
+    "max_combinations", default=None)
+
+
+@contextlib.contextmanager
+def max_combinations(cap: float) -> Iterator[None]:
+    """Within the ``with`` block (this thread or task only), every call that
+    takes the library's default settings enumerates at most ``cap`` subsets
+    (``settings.max_combinations``, default 2e7) before it answers
+    ``TOO_LARGE``; :func:`tendon.analyze` then leaves that part out with a note.
+
+    Parameters
+    ----------
+    cap : float
+        The largest number of subsets (bases, corners, tendon choices) one
+        enumeration may visit; finite and > 0.
+
+    Returns
+    -------
+    contextmanager
+        For a ``with`` statement; the cap ends with the block.
+
+    Raises
+    ------
+    TendonError
+        ``cap`` is not a finite number > 0.
+
+    Examples
+    --------
+    >>> import tendon
+    >>> with tendon.max_combinations(1):
+    ...     sorted(tendon.analyze("paper_example2")["skipped_parts"])
+    ['force', 'tendon_polytope']
+    """
+    if isinstance(cap, bool) or not isinstance(cap, numbers.Real) or not (0 < cap < float("inf")):
+        raise TendonError(f"max_combinations = {cap!r} must be a finite number > 0 (a count of "
+                          f"subsets; the default is 2e7)")
+    token = _MAX_COMBINATIONS.set(float(cap))
+    try:
+        yield
+    finally:
+        _MAX_COMBINATIONS.reset(token)
+
+
+def _with_settings(name: str, args: tuple) -> tuple:
+    """args with the default settings replaced by ones holding the cap of
+    max_combinations, when one is in force."""
+    cap, at = _MAX_COMBINATIONS.get(), _SETTINGS_AT.get(name)
+    if cap is None or at is None or args[at] is not None:
+        return args
+    st = Settings()
+    lib.tendon_settings_default(C.byref(st))
+    st.max_combinations = cap
+    return args[:at] + (C.byref(st),) + args[at + 1:]
+
+
 def call(name: str, *args: Any) -> int:
     """Call a C function whose last argument is tendon_error*; raise on failure
     (except a buffer-too-small status, returned for the caller to retry)."""
+    args = _with_settings(name, args)
     err = Error()
     rc = _FUNCS[name](*args, C.byref(err))
     if rc != 0 and rc != E_BUFFER_TOO_SMALL:
@@ -395,12 +459,49 @@ def call_sized(name: str, make: Callable[[int, int, int], Any], first: tuple[int
     return buf
 
 
+_NOT_REAL = {"c": "complex", "b": "boolean", "U": "text", "S": "text", "V": "structured",
+             "M": "date", "m": "time-interval"}
+
+
+def _entry(name: str, raw: np.ndarray, where: np.ndarray) -> str:
+    """'A[1][2] = (1+2j)': the first entry where `where` holds (else the first)."""
+    hits = np.argwhere(where) if where.any() else np.argwhere(np.ones(raw.shape, bool))
+    index = tuple(int(i) for i in hits[0]) if hits.size else ()
+    value = raw[index]
+    value = value.item() if isinstance(value, np.generic) else value
+    return f"{name}{''.join(f'[{i}]' for i in index)} = {value!r}"
+
+
+def real_array(x: Any, name: str, what: str) -> np.ndarray:
+    """x as a C-contiguous float64 array, or TendonError naming `name`. Complex,
+    boolean and text arrays are refused rather than cast: numpy drops an
+    imaginary part with at most a ComplexWarning and reads True as 1.0 and
+    '2' as 2.0, none of which is a structure matrix, Jacobian or limit."""
+    try:
+        raw = np.asarray(x)
+    except (TypeError, ValueError) as exc:
+        raise TendonError(f"{name} must be a {what} of numbers: {exc}") from None
+    kind = raw.dtype.kind
+    if kind == "O":
+        bad = np.vectorize(lambda v: isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real),
+                           otypes=[bool])(raw) if raw.size else np.zeros(raw.shape, bool)
+        if bad.any():
+            raise TendonError(f"{name} has entries that are not real numbers: {_entry(name, raw, bad)}; "
+                              f"pass a {what} of real numbers")
+    elif kind in _NOT_REAL:
+        where = raw.imag != 0 if kind == "c" else np.zeros(raw.shape, bool)
+        fix = ("; pass the real part (np.real) if the imaginary parts are rounding" if kind == "c"
+               else f"; pass a {what} of real numbers")
+        raise TendonError(f"{name} has {_NOT_REAL[kind]} entries: {_entry(name, raw, where)}{fix}")
+    try:
+        return np.asarray(raw, dtype=np.float64, order="C")  # a 0-d x stays 0-d
+    except (TypeError, ValueError) as exc:
+        raise TendonError(f"{name} must be a {what} of numbers: {exc}") from None
+
+
 def matrix(x: Any, name: str, cols: int | None = None, columns: str = "one per joint") -> np.ndarray:
     """A C-contiguous float64 2-D array, or TendonError naming `name`."""
-    try:
-        a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
-    except (TypeError, ValueError) as exc:
-        raise TendonError(f"{name} must be a matrix of numbers: {exc}") from None
+    a = real_array(x, name, "matrix")
     if a.ndim != 2:
         raise TendonError(f"{name} must be a 2-D matrix, got an array of shape {a.shape}", Status.DIMENSION)
     if a.size == 0:
@@ -431,10 +532,7 @@ def structure_and_jacobian(A: Any, J: Any) -> tuple[np.ndarray, np.ndarray]:
 
 def vector(x: Any, name: str, length: int | None = None) -> np.ndarray:
     """A C-contiguous float64 1-D array, or TendonError naming `name`."""
-    try:
-        a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
-    except (TypeError, ValueError) as exc:
-        raise TendonError(f"{name} must be a vector of numbers: {exc}") from None
+    a = real_array(x, name, "vector")
     if a.ndim == 0:
         a = a.reshape(1)
     if a.ndim != 1:

@@ -26,22 +26,65 @@ KinematicsSpec = Tuple[str, Union[Sequence[float], Sequence[Sequence[float]], np
 _MODELS = {"planar": _ffi.MODEL_PLANAR, "finger3": _ffi.MODEL_FINGER3, "dh": _ffi.MODEL_DH}
 
 
-def _warn_non_positive(lengths: np.ndarray, kind: str) -> None:
-    """A zero or negative link length is a valid number but never a real finger."""
+def first_non_positive(lengths: np.ndarray) -> int | None:
+    """The index of the first zero or negative link length, or None. A link
+    of length <= 0 is a valid number but never a real finger: its Jacobian
+    and every measure built on it would describe no mechanism."""
     bad = np.flatnonzero(~(lengths > 0))
-    if bad.size:
-        i = int(bad[0])
-        warn(f"{kind} link length lengths[{i}] = {lengths[i]:g} is not positive: a real link "
-             f"has a length > 0 (check the design's kinematics)")
+    return int(bad[0]) if bad.size else None
 
 
-def _warn_degrees(q: np.ndarray) -> None:
-    """Angles above 2*pi in the radian API are almost always degrees by mistake."""
-    big = np.flatnonzero(np.isfinite(q) & (np.abs(q) > 2 * math.pi))
+def _check_positive(lengths: np.ndarray, kind: str) -> None:
+    i = first_non_positive(lengths)
+    if i is not None:
+        raise TendonError(f"{kind} link length lengths[{i}] = {lengths[i]:g} must be > 0: a real "
+                          f"link has a positive length (check the design's kinematics)")
+
+
+def warn_degrees(q: np.ndarray, name: str = "q") -> None:
+    """Angles above 2*pi in the radian API are almost always degrees by
+    mistake: one configuration q or many (Q, one per row)."""
+    big = np.argwhere(np.isfinite(q) & (np.abs(q) > 2 * math.pi))
     if big.size:
-        i = int(big[0])
-        warn(f"q[{i}] = {q[i]:g} rad is more than 2*pi: the Python API takes radians "
-             f"(np.radians(...) converts degrees; in a design file, give the angles' unit: deg)")
+        i = tuple(int(k) for k in big[0])
+        warn(f"{name}{''.join(f'[{k}]' for k in i)} = {q[i]:g} rad is more than 2*pi: the Python "
+             f"API takes radians (np.radians(...) converts degrees; in a design file, give the "
+             f"angles' unit: deg)")
+
+
+#: A pulley this many times smaller than its link is a unit mix-up, not a design.
+PULLEY_RATIO_MAX = 1000.0
+
+
+def pulley_scale_problem(radius: float, length: float, link: str = "its link") -> str | None:
+    """What is wrong with a pulley of ``radius`` on a link of ``length`` (the
+    one rule for structure matrices and radius bounds), or None. A radius
+    above its link's length, or 1000x below it, is almost always metres beside
+    millimetres: the design still computes, with forces off by 1000x."""
+    r, L = abs(radius), abs(length)
+    if r == 0 or L == 0 or not (np.isfinite(r) and np.isfinite(L)):
+        return None
+    if r > L:
+        return (f"is larger than {link} = {L:g}: are the link lengths in metres and the radii "
+                f"in millimetres? give both in one length unit")
+    if r * PULLEY_RATIO_MAX < L:
+        return (f"is more than {PULLEY_RATIO_MAX:g}x smaller than {link} = {L:g}: are the radii "
+                f"in metres and the link lengths in millimetres? give both in one length unit")
+    return None
+
+
+def warn_pulleys_against_links(where: str, A: np.ndarray, spec: KinematicsSpec) -> None:
+    """Each pulley radius |A[i][j]| against link j of a planar or finger3 chain
+    (the link joint j turns); the first one out of scale is named."""
+    if spec[0] not in ("planar", "finger3"):
+        return  # a DH table's or a MuJoCo model's links have no one length per joint
+    lengths = np.asarray(spec[1], dtype=float)
+    for i, j in np.argwhere(A != 0):
+        problem = pulley_scale_problem(A[i, j], lengths[j], f"its link kinematics.lengths[{j}]")
+        if problem:
+            warn(f"{where}: pulley radius structure_matrix[{i}][{j}] = {A[i, j]:g} (tendon s{i + 1} "
+                 f"at joint q{j + 1}) {problem}")
+            return
 
 
 class Model:
@@ -65,7 +108,7 @@ class Model:
         else:
             self.params = _ffi.vector(params, "link lengths")
             n = self.params.shape[0]
-            _warn_non_positive(self.params, kind)
+            _check_positive(self.params, kind)
         self.n = n
         self.c = _ffi.Kinematics(_MODELS[kind], n, self.params.ctypes.data)
         d = C.c_int()
@@ -74,7 +117,7 @@ class Model:
 
     def _q(self, q: ArrayLike) -> np.ndarray:
         qa = _ffi.vector(q, "q (joint angles, rad)", self.n)
-        _warn_degrees(qa)
+        warn_degrees(qa)
         return qa
 
     def jacobian(self, q: ArrayLike) -> np.ndarray:
@@ -123,8 +166,8 @@ def planar_jacobian(lengths: ArrayLike, q: ArrayLike) -> np.ndarray:
     Warns
     -----
     TendonWarning
-        A link length <= 0, or an angle of magnitude above :math:`2\pi`
-        (degrees passed for radians).
+        An angle of magnitude above :math:`2\pi` (degrees passed for
+        radians). A link length <= 0 raises TendonError.
 
     Examples
     --------
@@ -167,8 +210,8 @@ def finger3_jacobian(lengths: ArrayLike, q: ArrayLike) -> np.ndarray:
     Warns
     -----
     TendonWarning
-        A link length <= 0, or an angle of magnitude above :math:`2\pi`
-        (degrees passed for radians).
+        An angle of magnitude above :math:`2\pi` (degrees passed for
+        radians). A link length <= 0 raises TendonError.
 
     Examples
     --------
@@ -253,8 +296,8 @@ def tip_position(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     Warns
     -----
     TendonWarning
-        A planar or finger3 link length <= 0, or an angle of magnitude above
-        :math:`2\pi` (degrees passed for radians).
+        An angle of magnitude above :math:`2\pi` (degrees passed for
+        radians). A planar or finger3 link length <= 0 raises TendonError.
 
     Examples
     --------
@@ -339,8 +382,8 @@ def jacobian(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     Warns
     -----
     TendonWarning
-        A planar or finger3 link length <= 0, or an angle of magnitude above
-        :math:`2\pi` (degrees passed for radians).
+        An angle of magnitude above :math:`2\pi` (degrees passed for
+        radians). A planar or finger3 link length <= 0 raises TendonError.
 
     Examples
     --------
