@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The C library as a package, installed as a user would: a plain build (no
-# tests, no benchmarks) configured with the default prefix, then
-# `cmake --install --prefix DIR` into a fresh directory; a separate project
+# The C library as a package, installed as a user would: a Release build
+# configured with the default prefix, then `cmake --install --prefix DIR` into
+# a fresh directory (and a plain configuration checked to build no tests or
+# benchmarks); a separate project
 # built against it with find_package(tendon CONFIG) and with pkg-config, and
 # both programs run. The prefix is then moved, and the pkg-config consumer
 # built again from the moved copy: the installed files must not name the
@@ -13,13 +14,19 @@ trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
 expected="12 vertices, 8 facets, v_a = 7.698004, v_max = 16.329932"
 
-echo "package: plain build and install into a fresh prefix"
-cmake -S . -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$work/build" -j2 >/dev/null
-if find "$work/build" -name 'tendon_tests' -o -name 'bench_*' -type f | grep -q .; then
-  echo "package: a plain build compiled the tests or benchmarks" >&2; exit 1
+# A plain configuration must not build the tests or benchmarks (configured
+# only: its targets are listed, nothing is compiled).
+cmake -S . -B "$work/plain" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+if ninja -C "$work/plain" -t targets all | grep -qE '^(tests/)?(tendon_tests|bench_[a-z_]*):'; then
+  echo "package: a plain configuration builds the tests or benchmarks" >&2; exit 1
 fi
-cmake --install "$work/build" --prefix "$prefix" >/dev/null
+# PACKAGE_BUILD: an existing Release tree to install from (make test-package
+# passes the tree of make test-cpp: the same library, compiled once); without
+# it, the plain tree is built.
+tree=${PACKAGE_BUILD:-$work/plain}
+echo "package: install from $tree into a fresh prefix"
+cmake --build "$tree" --target tendon -j2 >/dev/null
+cmake --install "$tree" --prefix "$prefix" >/dev/null
 for f in include/tendon/tendon.h lib/cmake/tendon/tendonConfig.cmake \
          lib/cmake/tendon/tendonConfigVersion.cmake lib/pkgconfig/tendon.pc; do
   [ -f "$prefix/$f" ] || { echo "package: $f was not installed" >&2; exit 1; }
