@@ -27,8 +27,8 @@ from tendon.reporting import tables as T
 
 F.setup()
 ds = [load(x) for x in designs]
-rows = [C.summary(d, T.design_name(d.source)) for d in ds]
-top = C.best(rows)
+rows = [C.summary(d, label) for d, label in zip(ds, C.labels([d.source for d in ds]))]
+tops = C.best_by_space(rows)
 
 # %%
 T.md(f"""# Design comparison
@@ -36,15 +36,16 @@ T.md(f"""# Design comparison
 {len(ds)} designs, each analysed at its working configuration by one `tendon.analyze` call:
 structure (section 2 of the paper), velocity ellipsoid and isotropy (section 3), fingertip
 velocity polytope S_v and its dexterous manipulating velocity v_a (section 4). Speeds are in
-each design's own unit (column header of Figure 1).
+each design's own unit (the axis of Figure 1, the unit column of the ranking).
 
-<div class='verdict{'' if top else ' bad'}'><b>{'Largest v_a among the controllable designs: ' + top.name + f' (v_a = {top.v_a:.4g} {top.speed_unit})' if top else 'None of the designs is controllable'}</b></div>""")
+<div class='verdict{'' if tops else ' bad'}'><b>{C.headline(tops) if tops else 'None of the designs is controllable'}</b></div>""")
 
 # %%
-T.table(["design", "name in the file", "configuration q [deg]"],
-        [[r.name, d.name, ", ".join(f"{x:.1f}" for x in np.degrees(d.q))]
-         for r, d in zip(rows, ds)], caption="Table 1. The designs (named by their files), their "
-                                             "names and working configurations.", css="wrap")
+T.table(["design", "name in the file", "file", "configuration q [deg]"],
+        [[r.name, d.name, d.source if T.design_name(d.source) == d.source else "shipped with tendon",
+          ", ".join(f"{q:.1f}" for q in np.degrees(d.q))] for r, d in zip(rows, ds)],
+        caption="Table 1. The designs, named in this report by their file's stem, the names "
+                "their files give them, the files and the working configurations.", css="wrap files")
 
 # %%
 T.table(["design"] + [h for h, _ in C.STRUCTURE_COLUMNS], C.table_rows(rows, C.STRUCTURE_COLUMNS),
@@ -67,7 +68,9 @@ T.table(["design"] + [h for h, _ in C.VELOCITY_COLUMNS], C.table_rows(rows, C.VE
                 "c: the isotropy constant, of eq. 10 (c²AᵀA = JᵀJ) when d = n and of the sphere "
                 "criterion J(AᵀA)⁻¹Jᵀ = c²I when d < n; when not isotropic, the least-squares fit "
                 "(d = n) or c² = tr(J(AᵀA)⁻¹Jᵀ)/d (d < n). A dash: not defined for that design "
-                "(rank A < n).", css="wrap")
+                "(rank A < n). A planar finger's v_a and v_max are speeds in its plane (d = 2, "
+                "Table 2), a spatial finger's in 3-D: compare them within one task dimension only.",
+        css="wrap")
 
 # %%
 force = C.force_rows(rows)
@@ -86,18 +89,17 @@ out
 
 # %%
 F.show(C.speeds_figure(rows), "v_a and v_max of each design at its working configuration, on a "
-       "log scale; hatched: a design whose structure cannot control the finger.", "Figure 1")
+       "linear scale, each bar labelled with its value; one panel per task space (planar fingers "
+       "move the tip in 2-D, the others in 3-D: their speeds are not compared on one axis); "
+       "hatched: a design whose structure cannot control the finger.", "Figure 1")
 
 # %%
-ranked = C.ranking(rows)
-T.table(["rank", "design", "v_a", "speed unit", "verdict"],
-        [[k + 1 if r.controllable else "–", r.name, "–" if r.v_a is None else f"{r.v_a:.4f}",
-          r.speed_unit, "controllable" if r.controllable else "not controllable"]
-         for k, r in enumerate(ranked)],
-        caption=f"Table {5 if force else 4}. Ranking by the criterion v_a, the dexterous manipulating velocity (the "
-                "fingertip speed reachable in every direction), largest first; designs that are not "
-                "controllable are not ranked. v_a in different units is not comparable: check "
-                "the unit column.", css="wrap")
+T.table(["rank", "design", "task space", "v_a", "speed unit", "verdict"], C.ranking_rows(rows),
+        caption=f"Table {5 if force else 4}. Ranking by the criterion v_a, the dexterous manipulating "
+                "velocity (the fingertip speed reachable in every direction), largest first, within "
+                "each task space: a planar finger's v_a is a speed in its plane, a spatial finger's "
+                "one in 3-D, so the two are ranked apart, never against each other (nor speeds in "
+                "different units). Designs that are not controllable are not ranked.", css="wrap")
 
 # %%
 fig, shared = C.sv_figure(ds, rows)

@@ -216,3 +216,64 @@ def test_compare_report_gains_the_force_table_when_analyze_gives_a_force_entry(t
     assert cells[:2] == ["paper_example1_k1", "–"]
     assert cells[len(C.FORCE_COLUMNS) + 1:] == ["finger4", "1.9092 N", "2.7000 N", "0.5", "yes", "bounded",
                                                 "8", "6"]
+
+
+def test_designs_are_named_by_their_file_stem_and_told_apart_when_stems_repeat():
+    assert C.labels(["/a/b/finger.yaml", "/a/c/finger.yaml", "/x/planar3r_6t.yaml"]) == \
+        ["b/finger", "c/finger", "planar3r_6t"]
+    assert C.wrap_name("planar_3r_six_tendons_antagonistic", 14) == "planar_3r_six_\ntendons_\nantagonistic"
+    assert C.wrap_name("finger4", 14) == "finger4"
+
+
+def _planar_and_spatial_rows():
+    names = ("paper_example1_k1", "finger4", "paper_example1_k2", "paper_example2")
+    ds = [load_design(n) for n in names]
+    return ds, [C.summary(d, n) for d, n in zip(ds, names)]
+
+
+def test_planar_and_spatial_v_a_are_ranked_apart():
+    ds, rows = _planar_and_spatial_rows()
+    va = {r.name: scipy_velocity_polytope(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max,
+                                          d.s_min)[1] for d, r in zip(ds, rows)}
+    table = C.ranking_rows(rows)
+    for space, names in (("tip in 2-D (planar)", ("paper_example1_k1", "paper_example1_k2")),
+                         ("tip in 3-D (spatial)", ("finger4", "paper_example2"))):
+        ranked = [r for r in table if r[2] == space]
+        assert [r[1] for r in ranked] == sorted(names, key=lambda n: -va[n])  # by scipy's v_a
+        assert [r[0] for r in ranked] == [1, 2]
+    tops = C.best_by_space(rows)
+    assert [k for k, _ in tops] == ["tip in 2-D (planar)", "tip in 3-D (spatial)"]
+    assert "not ranked against each other" in C.headline(tops)
+
+
+def _overlap(a, b) -> bool:
+    return a.x0 < b.x1 and b.x0 < a.x1 and a.y0 < b.y1 and b.y0 < a.y1
+
+
+def test_speed_bars_are_linear_per_task_space_with_labels_apart_and_the_legend_clear():
+    ds, rows = _planar_and_spatial_rows()
+    rows[0] = dataclasses.replace(rows[0], name="planar_3r_six_tendons_antagonistic")
+    fig = C.speeds_figure(rows)
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    axes = fig.axes
+    assert len(axes) == 2 and all(ax.get_yscale() == "linear" for ax in axes)
+    for ax, group in zip(axes, (rows[0::2], rows[1::2])):
+        heights = sorted(p.get_height() for p in ax.patches)
+        assert heights == pytest.approx(sorted([s.v_a for s in group] + [s.v_max for s in group]))
+        ticks = [t.get_window_extent(r) for t in ax.get_xticklabels()]
+        assert not any(_overlap(a, b) for a, b in zip(ticks, ticks[1:]))
+    legend = fig.legends[0].get_window_extent(r)
+    bars = [p.get_window_extent(r) for ax in axes for p in ax.patches]
+    assert not any(_overlap(legend, b) for b in bars)
+    assert not any(_overlap(legend, ax.get_window_extent(r)) for ax in axes)
+    C.plt.close(fig)
+
+
+def test_a_wrapped_note_has_no_word_alone_on_a_line():
+    note = ("The designs do not share one task space (kinematics family, d, unit): each panel "
+            "overlays only the designs of its task space.")
+    lines = F.balanced_wrap(note, 6.8).split("\n")
+    assert " ".join(lines) == note and len(lines) == 2
+    assert max(map(len, lines)) - min(map(len, lines)) <= 12  # about equal, not 110 + 1 word
+    assert F.balanced_wrap("short", 6.8) == "short"

@@ -3,7 +3,9 @@ several designs side by side, from one :func:`tendon.analyze` call each."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
@@ -12,7 +14,7 @@ from ..analysis import analyze
 from ..kinematics import jacobian
 from ..polytope import Polytope, velocity_polytope
 from . import views
-from .figures import COLORS, STYLES, VaMap, circle_2d, polygon_2d, plt, va_map
+from .figures import COLORS, STYLES, VaMap, balanced_wrap, circle_2d, polygon_2d, plt, va_map
 
 
 @dataclass(frozen=True)
@@ -115,12 +117,65 @@ def table_rows(summaries: Sequence[Summary], columns: Sequence[tuple[str, str]] 
     return [[s.name] + [_fmt(getattr(s, attr), attr) for _, attr in columns] for s in summaries]
 
 
+def labels(sources: Sequence[str]) -> list[str]:
+    """Each design's short name in the tables and figures: its file's stem (a
+    shipped design's name), with the parent folder in front where two files
+    share a stem. Not the free-text ``name:`` of the file (Table 1 lists it),
+    which may be a sentence long and would not fit a map title or a bar."""
+    stems = [Path(x).stem for x in sources]
+    return [f"{Path(x).parent.name}/{t}" if stems.count(t) > 1 else t for x, t in zip(sources, stems)]
+
+
+def wrap_name(name: str, width: int) -> str:
+    """``name`` on lines of at most ``width`` characters where it can break:
+    after a space, an underscore, a slash or a hyphen (a file stem has no
+    spaces); a longer piece keeps its own line."""
+    lines = [""]
+    for piece in re.split(r"(?<=[ _/-])", name):
+        if lines[-1] and len(lines[-1]) + len(piece) > width:
+            lines.append("")
+        lines[-1] += piece
+    return "\n".join(x.strip() for x in lines)
+
+
+def space(s: Summary) -> tuple[int, str]:
+    """What two designs' v_a must share to be ranked together: the task
+    dimension d (a speed in the plane is no measure of one in space) and the
+    speed unit."""
+    return s.d, s.speed_unit
+
+
+def space_label(key: tuple[int, str]) -> str:
+    """"tip in 2-D (planar)" or "tip in 3-D (spatial)" of a :func:`space`."""
+    return f"tip in {key[0]}-D ({'planar' if key[0] == 2 else 'spatial'})"
+
+
+def _spaces(summaries: Sequence[Summary]) -> list[tuple[int, str]]:
+    """The :func:`space` of the designs in order of first appearance."""
+    return list(dict.fromkeys(space(s) for s in summaries))
+
+
 def ranking(summaries: Sequence[Summary]) -> list[Summary]:
-    """The designs by v_a, largest first; the uncontrollable ones last (in
-    their given order), whatever their v_a."""
+    """The designs by v_a, largest first, within each task space (:func:`space`,
+    in order of first appearance); the uncontrollable ones last (in their given
+    order), whatever their v_a."""
+    order = _spaces(summaries)
     ok = sorted((s for s in summaries if s.controllable and s.v_a is not None),
-                key=lambda s: -s.v_a)
+                key=lambda s: (order.index(space(s)), -s.v_a))
     return ok + [s for s in summaries if s not in ok]
+
+
+def ranking_rows(summaries: Sequence[Summary]) -> list[list[Any]]:
+    """The ranking table: rank within the design's task space (a dash when not
+    controllable), name, task space, v_a, unit, verdict."""
+    rows, seen = [], {}
+    for s in ranking(summaries):
+        ok = s.controllable and s.v_a is not None
+        seen[space(s)] = seen.get(space(s), 0) + ok
+        rows.append([seen[space(s)] if ok else "–", s.name, space_label(space(s)),
+                     "–" if s.v_a is None else f"{s.v_a:.4f}", s.speed_unit,
+                     "controllable" if s.controllable else "not controllable"])
+    return rows
 
 
 def best(summaries: Sequence[Summary], attr: str = "v_a") -> Summary | None:
@@ -129,25 +184,59 @@ def best(summaries: Sequence[Summary], attr: str = "v_a") -> Summary | None:
     return max(ok, key=lambda s: getattr(s, attr)) if ok else None
 
 
-def speeds_figure(summaries: Sequence[Summary]) -> plt.Figure:
-    """v_a and v_max of each design as bars (each in its design's speed unit);
-    an uncontrollable design's bars are hatched."""
-    k = len(summaries)
-    fig, ax = plt.subplots(figsize=(min(7.5, 2.2 + 1.1 * k), 2.8))
-    x = np.arange(k)
-    for off, attr, color, label in ((-0.2, "v_a", COLORS[0], "v_a"),
-                                    (0.2, "v_max", COLORS[1], "v_max")):
-        vals = [getattr(s, attr) or 0.0 for s in summaries]
-        bars = ax.bar(x + off, vals, 0.38, color=color, label=label)
+def best_by_space(summaries: Sequence[Summary]) -> list[tuple[str, Summary]]:
+    """(task space label, the controllable design of largest v_a in it) for
+    each task space that has one."""
+    found = [(space_label(k), best([s for s in summaries if space(s) == k])) for k in _spaces(summaries)]
+    return [(k, b) for k, b in found if b is not None]
+
+
+def headline(tops: Sequence[tuple[str, Summary]]) -> str:
+    """The report's first verdict from :func:`best_by_space`: the design of
+    largest v_a, per task space when the designs move their tips in several."""
+    def one(s: Summary) -> str:
+        return f"{s.name} (v_a = {s.v_a:.4g} {s.speed_unit})"
+
+    if len(tops) == 1:
+        return "Largest v_a among the controllable designs: " + one(tops[0][1])
+    return ("Largest v_a among the controllable designs, per task space (not ranked against each "
+            "other): " + "; ".join(f"{k}: {one(s)}" for k, s in tops))
+
+
+def _speed_bars(ax: plt.Axes, summaries: Sequence[Summary]) -> None:
+    """v_a and v_max bars of designs of one task space on a linear scale, each
+    bar labelled with its value (so a short bar still reads); an
+    uncontrollable design's bars are hatched."""
+    x = np.arange(len(summaries))
+    for off, attr, color in ((-0.2, "v_a", COLORS[0]), (0.2, "v_max", COLORS[1])):
+        vals = [getattr(s, attr) for s in summaries]
+        bars = ax.bar(x + off, [v or 0.0 for v in vals], 0.38, color=color, label=attr)
         for b, s in zip(bars, summaries):
             if not s.controllable:
                 b.set_hatch("//")
                 b.set_alpha(0.5)
-    ax.set_xticks(x, [f"{s.name}\n[{s.speed_unit}]" for s in summaries], fontsize=7,
-                  rotation=20 if k > 3 else 0, ha="right" if k > 3 else "center")
-    ax.set_yscale("log")
-    ax.set_ylabel("speed (log scale)")
-    ax.legend()
+        ax.bar_label(bars, ["–" if v is None else f"{v:.4g}" for v in vals], fontsize=6.5, padding=1)
+    ax.set_xticks(x, [wrap_name(s.name, 14) for s in summaries], fontsize=7)
+    ax.set_xlim(-0.6, len(summaries) - 0.4)
+    ax.margins(y=0.12)  # room for the value labels above the tallest bar
+    ax.grid(axis="x", visible=False)
+
+
+def speeds_figure(summaries: Sequence[Summary]) -> plt.Figure:
+    """v_a and v_max of each design as bars on a linear scale, one panel per
+    task space (:func:`space`: planar and spatial speeds, or speeds in other
+    units, share no axis); one legend above the panels, clear of the bars."""
+    groups = [[s for s in summaries if space(s) == k] for k in _spaces(summaries)]
+    k = len(summaries)
+    fig, axes = plt.subplots(1, len(groups), figsize=(min(7.2, 1.6 + 1.15 * k + 0.6 * len(groups)), 2.9),
+                             squeeze=False, layout="constrained",
+                             gridspec_kw={"width_ratios": [len(g) for g in groups]})
+    for ax, g in zip(axes[0], groups):
+        _speed_bars(ax, g)
+        ax.set_title(space_label(space(g[0])), fontsize=8)
+        ax.set_ylabel(f"speed [{g[0].speed_unit}]")
+    fig.legend(*axes[0][0].get_legend_handles_labels(), loc="outside upper center", ncol=2,
+               frameon=False)
     return fig
 
 
@@ -299,7 +388,7 @@ def sv_figure(designs: Sequence[Any], summaries: Sequence[Summary],
         fig.legend(handles=handles, loc="outside lower center", ncol=1, frameon=False, fontsize=8)
     notes = _sv_notes(groups, summaries, polys)
     if notes:
-        fig.suptitle(notes, fontsize=8, wrap=True)
+        fig.suptitle(balanced_wrap(notes, fig.get_figwidth()), fontsize=8)
     return fig, shared
 
 
@@ -336,7 +425,7 @@ def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> p
         ax.plot(*np.degrees([M.best_q[i], M.best_q[j]]), "*", ms=11, mfc="#E69F00", mec="k",
                 mew=0.8, clip_on=False, zorder=7)
         ax.plot(*np.degrees([M.q_work[i], M.q_work[j]]), "o", ms=6, mfc="w", mec="k")
-        ax.set_title(s.name if len(s.name) <= 24 else "…" + s.name[-23:], fontsize=8)
+        ax.set_title(wrap_name(s.name, 24), fontsize=8)
         ax.set_xlabel(f"$q_{i + 1}$ [deg]")
         ax.set_ylabel(f"$q_{j + 1}$ [deg]")
         ax.grid(False)
@@ -348,5 +437,6 @@ def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> p
     return fig
 
 
-__all__ = ["Summary", "summary", "COLUMNS", "FORCE_COLUMNS", "force_rows", "STRUCTURE_COLUMNS", "VELOCITY_COLUMNS", "table_rows", "ranking", "best", "speeds_figure",
+__all__ = ["Summary", "summary", "COLUMNS", "FORCE_COLUMNS", "force_rows", "STRUCTURE_COLUMNS", "VELOCITY_COLUMNS", "table_rows", "labels", "wrap_name", "space", "space_label", "ranking",
+           "ranking_rows", "best", "best_by_space", "headline", "speeds_figure",
            "task_space", "velocity_polytopes", "sv_figure", "sv_scale_notes", "SMALL_SV", "compare_map", "maps_figure"]

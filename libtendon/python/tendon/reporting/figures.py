@@ -15,6 +15,7 @@ from __future__ import annotations
 import io
 import itertools
 import re
+import textwrap
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
@@ -41,6 +42,20 @@ def setup() -> None:
         "svg.fonttype": "path", "axes.grid": True, "grid.alpha": 0.3,
         "axes.prop_cycle": matplotlib.cycler(color=COLORS),
     })
+
+
+def balanced_wrap(text: str, width_in: float, pt: float = 8.0) -> str:
+    """``text`` on as few lines as fit ``width_in`` inches at ``pt`` points,
+    the lines of about equal length: matplotlib's own wrap fills each line to
+    the edge and can leave one word alone on the last."""
+    per_line = max(10, int(width_in * 72 / (0.6 * pt)))  # DejaVu Sans: about 0.6 em a character
+    lines = 1
+    while True:
+        for width in range(-(-len(text) // lines), per_line + 1):
+            wrapped = textwrap.wrap(text, width, break_long_words=False)
+            if len(wrapped) <= lines:
+                return "\n".join(wrapped)
+        lines += 1
 
 
 _figure_counter = itertools.count(1)
@@ -366,7 +381,7 @@ def optimum_against_map(opt: object, M: VaMap) -> OptimumAgainstMap:
     return OptimumAgainstMap(gain, 100 * gain / M.best_va, verdict)
 
 
-__all__ = ["setup", "show", "show_row", "label_velocity_plane", "ellipse_points", "ellipse_figure",
+__all__ = ["setup", "balanced_wrap", "show", "show_row", "label_velocity_plane", "ellipse_points", "ellipse_figure",
            "facet_polygons", "facet_edges", "facet_array",
            "label_positions", "polygon_2d", "circle_2d", "axes3d", "polytope_3d", "equal_3d",
            "sphere_3d", "VaMap", "va_map", "va_map_figure", "joint_ranges", "GridBest", "grid_search",

@@ -103,10 +103,12 @@ def table(header: Sequence[str], rows: Iterable[Sequence[object]], caption: str 
           css: str = "", row_classes: Sequence[str] | None = None,
           groups: Sequence[tuple[str, int]] | None = None) -> HTML:
     """An HTML table; cells are escaped unless they are already HTML
-    (wrap them in :class:`Raw`). ``groups`` adds a first header row of
+    (wrap them in :class:`Raw`); an underscore is a place a line may break
+    (``<wbr>``), so a long design name wraps there in a narrow column rather
+    than widen the table past the page. ``groups`` adds a first header row of
     (title, number of columns spanned)."""
     def cell(c: object, tag: str) -> str:
-        text = c.html if isinstance(c, Raw) else html.escape(str(c))
+        text = c.html if isinstance(c, Raw) else html.escape(str(c)).replace("_", "_<wbr>")
         return f"<{tag}>{text}</{tag}>"
 
     out = [f'<table class="tendon-table {css}">']
