@@ -73,13 +73,16 @@ out
 
 # %%
 # The heading, its paragraph and the trend figure in one block, so a page break cannot part them.
+trend = runs + [H.current(result)] if history else []
 history_text = (f"{len(runs)} earlier run{'s' if len(runs) != 1 else ''} recorded in the history file; this "
-                "run is appended to it once the report is written. A render stage slower than "
-                f"{H.SLOW_FACTOR:g} × the median of the last {H.RECENT} runs is warned about on the "
-                "command line (<code>--fail-slow</code> makes it exit 1)." if runs else
-                "No history yet: run with <code>--history FILE</code> to record each night and to see "
+                "run, the last point of Figure 1, is appended to it once the report is written (its "
+                "render times are measured then, so the render-stage panel ends one run before). A "
+                f"render stage slower than {H.SLOW_FACTOR:g} × the median of the last {H.RECENT} runs "
+                "is warned about on the command line (<code>--fail-slow</code> makes it exit 1)."
+                if history else
+                "No history: run with <code>--history FILE</code> to record each night and to see "
                 "the trends here.")
 T.keep_together("<h2>History</h2>", f"<p>{history_text}</p>",
-                F.show(H.trend_figure(runs), f"Failed checks, render-stage times and each design's v_a "
-                       f"(relative to its first recorded value) over the {len(runs)} recorded runs.",
-                       label="Figure 1").data if runs else "")
+                F.show(H.trend_figure(trend), f"Failed checks, render-stage times and each design's v_a "
+                       f"(relative to its first recorded value) over the {len(trend)} run{'s' if len(trend) != 1 else ''}, this one "
+                       "included.", label="Figure 1").data if trend else "")

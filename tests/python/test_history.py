@@ -6,6 +6,9 @@ import json
 import re
 import xml.etree.ElementTree as ET
 
+import matplotlib.pyplot as plt
+import numpy as np
+
 from tendon.reporting import golden as G
 from tendon.reporting import history as H
 
@@ -56,7 +59,7 @@ def test_two_nightly_runs_with_history_give_two_lines_and_a_trend_figure(tmp_pat
     args = ["report", "nightly", "--no-pdf", "--history", str(hist), "-p", "suite=[finger4]",
             "-p", "design_tools=false"]
     first = tendon_cli(*args, "--out", str(tmp_path / "a"))
-    assert "failed checks, render-stage times" not in (tmp_path / "a/nightly.html").read_text()
+    assert "over the 1 run, this one included" in (tmp_path / "a/nightly.html").read_text()
     second = tendon_cli(*args, "--out", str(tmp_path / "b"))
     runs = H.read(hist)
     assert len(hist.read_text().splitlines()) == 2 and len(runs) == 2
@@ -66,7 +69,7 @@ def test_two_nightly_runs_with_history_give_two_lines_and_a_trend_figure(tmp_pat
         assert r["design_seconds"]["finger4"] > 0 and r["checks"]["finger4 v_a"]["passed"]
         assert len(r["checks"]) == r["checked"]
     html = (tmp_path / "b/nightly.html").read_text()
-    assert "1 earlier run recorded" in html and "render-stage times" in html
+    assert "1 earlier run recorded" in html and "over the 2 runs, this one included" in html
     assert html.count("<svg") >= 1
     # heading, paragraph and trend figure in one block that a page break cannot part
     block = re.search(r'<div class="keep-together"><h2>History</h2>(.*?)</figure></div>', html, re.S)
@@ -93,3 +96,20 @@ def test_perturbed_golden_exits_1_and_the_junit_failure_names_design_and_quantit
     assert ", tolerance 1e-09" in text
     assert len(list(root.iter("testcase"))) == json.loads(
         (tmp_path / "out/nightly.json").read_text())["checked"]
+
+
+def test_trend_draws_this_run_counts_failures_from_zero_and_keeps_the_legend_off_the_points():
+    runs = [{"failed": 0, "seconds": {"execute": 5.0, "html": 1.0, "pdf": 4.0},
+             "values": {"finger4": {"v_a": 158.0}}} for _ in range(2)]
+    now = {"failed": 0, "values": {"finger4": {"v_a": 158.0}}}  # as H.current gives it
+    fig = H.trend_figure(runs + [now])
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    failed, stages, va = fig.axes[:3]
+    assert [len(line.get_xdata()) for line in failed.lines + va.lines] == [3, 3]
+    assert failed.get_ylim()[0] == 0 and all(float(t).is_integer() for t in failed.get_yticks())
+    box = stages.get_legend().get_window_extent(r)
+    for line in stages.lines:  # no drawn point under the legend
+        for x, y in stages.transData.transform(np.column_stack([line.get_xdata(), line.get_ydata()])):
+            assert not (np.isfinite(y) and box.x0 <= x <= box.x1 and box.y0 <= y <= box.y1)
+    plt.close(fig)

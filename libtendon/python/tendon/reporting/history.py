@@ -72,13 +72,9 @@ def append(path: str | Path, record: dict[str, Any]) -> None:
             raise
 
 
-def record(result: Any, seconds: dict[str, float], commit: str | None,
-           now: datetime | None = None) -> dict[str, Any]:
-    """The history line of one nightly run: ``result`` is the
-    :class:`~tendon.reporting.golden.Nightly` comparison, ``seconds`` the
-    render stages' times. Each design is analysed once more here, timed:
-    ``design_seconds`` holds those times, ``values`` the tracked scalars and
-    ``checks`` every checked quantity with its computed value and difference."""
+def _tracked(result: Any) -> tuple[dict[str, dict[str, float]], dict[str, float]]:
+    """(the :data:`TRACKED` scalars of each design of the suite, the seconds
+    each design's analysis took)."""
     from .golden import quantities
 
     values, design_seconds = {}, {}
@@ -87,6 +83,24 @@ def record(result: Any, seconds: dict[str, float], commit: str | None,
         q = quantities(name)
         design_seconds[name] = round(time.perf_counter() - t0, 4)
         values[name] = {k: q[k] for k in TRACKED if isinstance(q.get(k), (int, float))}
+    return values, design_seconds
+
+
+def current(result: Any) -> dict[str, Any]:
+    """This run as the trend figure draws it before its history line exists:
+    its failed checks and tracked values (the render stages' seconds are
+    measured only once the report is written, so it has none)."""
+    return {"failed": len(result.failed), "values": _tracked(result)[0]}
+
+
+def record(result: Any, seconds: dict[str, float], commit: str | None,
+           now: datetime | None = None) -> dict[str, Any]:
+    """The history line of one nightly run: ``result`` is the
+    :class:`~tendon.reporting.golden.Nightly` comparison, ``seconds`` the
+    render stages' times. Each design is analysed once more here, timed:
+    ``design_seconds`` holds those times, ``values`` the tracked scalars and
+    ``checks`` every checked quantity with its computed value and difference."""
+    values, design_seconds = _tracked(result)
     checks = {f"{c.design} {c.quantity}": {"computed": c.computed, "passed": c.passed,
                                            "difference": float(min(c.difference, 1e300))}
               for c in result.checks}
@@ -156,9 +170,11 @@ def write_junit(path: str | Path, checks: Sequence[Any]) -> Path:
 
 
 def trend_figure(runs: Sequence[dict[str, Any]]) -> Any:
-    """Three panels over the recorded runs: failed checks, the render stages'
-    seconds, and v_a of each design relative to its first recorded value."""
+    """Three panels over the runs (the last one may be :func:`current`):
+    failed checks, the render stages' seconds, and v_a of each design
+    relative to its first recorded value."""
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
 
     from .figures import COLORS, STYLES
 
@@ -166,7 +182,10 @@ def trend_figure(runs: Sequence[dict[str, Any]]) -> Any:
     # The page's width (7 in), so the 8 pt legends print at 8 pt; the designs'
     # legend goes below the panels, where it has room for long names.
     fig, axes = plt.subplots(1, 3, figsize=(7.0, 3.1), layout="constrained")
-    axes[0].plot(x, [r.get("failed", 0) for r in runs], "o-", color=COLORS[1])
+    failed = [r.get("failed", 0) for r in runs]
+    axes[0].plot(x, failed, "o-", color=COLORS[1], clip_on=False)  # points on 0 stay whole
+    axes[0].set_ylim(0, max(1, max(failed)) * 1.1)
+    axes[0].yaxis.set_major_locator(MaxNLocator(integer=True))  # a count: 0, 1, 2, ...
     axes[0].set(title="failed checks", xlabel="run", ylabel="checks")
     stages = sorted({s for r in runs for s in r.get("seconds", {})})
     for i, s in enumerate(stages):
@@ -174,7 +193,10 @@ def trend_figure(runs: Sequence[dict[str, Any]]) -> Any:
                      ls=STYLES[i % 4], color=COLORS[i % len(COLORS)], label=s)
     axes[1].set(title="render stages", xlabel="run", ylabel="seconds")
     if stages:
-        axes[1].legend(fontsize=8)
+        top = max(t for r in runs for t in r.get("seconds", {}).values())
+        axes[1].set_ylim(0, 1.5 * top)  # the top third holds the legend, above every point
+        axes[1].legend(loc="upper center", ncol=len(stages), fontsize=7, handlelength=1.5,
+                       columnspacing=0.8, borderaxespad=0.2, frameon=False)
     designs = sorted({d for r in runs for d in r.get("values", {})})
     for i, d in enumerate(designs):
         series = [r.get("values", {}).get(d, {}).get("v_a") for r in runs]
@@ -187,8 +209,9 @@ def trend_figure(runs: Sequence[dict[str, Any]]) -> Any:
                    ncol=min(3, len(designs)), fontsize=8, frameon=False)
     for ax in axes:
         ax.set_xticks(x if len(x) <= 12 else x[:: max(1, len(x) // 10)])
+        ax.set_xlim(0.5, len(x) + 0.5)
     return fig
 
 
-__all__ = ["SLOW_FACTOR", "RECENT", "read", "append", "record", "Slow", "slow_stages",
+__all__ = ["SLOW_FACTOR", "RECENT", "read", "append", "record", "Slow", "slow_stages", "current",
            "junit_xml", "write_junit", "trend_figure"]
