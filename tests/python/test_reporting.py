@@ -20,6 +20,8 @@ from tendon.reporting import paper_examples as PE
 from tendon.reporting import paper_results as PR
 from tendon.reporting import tables as T
 
+from test_review_shapes import PLANAR_3R
+
 ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = ROOT / "reports" / "golden" / "nightly.json"
 
@@ -305,7 +307,29 @@ def test_joint_labels_merge_coincident_joints():
     from tendon.reporting import drawing
 
     pts = np.array([[0, 0, 0], [0.5, 0, 0], [40, 0, 0], [60, 0, 0.0]])
-    assert [t for _, t in drawing.joint_labels(pts)] == ["q1, q2", "q3"]
+    labels = drawing.joint_labels(pts)
+    assert [t for _, t in labels] == ["q1, q2", "q3"]
+    assert labels[0][0].tolist() == [0.5, 0, 0]  # at q2, so its text starts past both circles
+
+
+def test_planar_finger_labels_stay_inside_the_frame(tmp_path):
+    import matplotlib.pyplot as plt
+
+    from tendon.plotting import plot_finger
+
+    f = tmp_path / "planar3r.yaml"
+    f.write_text(PLANAR_3R)
+    ax = plot_finger(design(f))
+    ax.figure.canvas.draw()
+    r = ax.figure.canvas.get_renderer()
+    frame = ax.get_window_extent(r)
+    texts = [t for t in ax.texts if t.get_text()]
+    assert [t.get_text() for t in texts][-1] == "tip"
+    for t in texts:
+        box = t.get_window_extent(r)
+        assert frame.x0 <= box.x0 and box.x1 <= frame.x1 and frame.y0 <= box.y0 and box.y1 <= frame.y1, \
+            t.get_text()
+    plt.close(ax.figure)
 
 
 def test_routing_paths_follow_the_rows_of_A():

@@ -251,12 +251,13 @@ def ellipsoid_3d(ax: plt.Axes, E: Ellipsoid, alpha: float) -> None:
 def joint_labels(pts: np.ndarray, close: float = 0.05) -> list[tuple[np.ndarray, str]]:
     """Label positions of the joints (all rows of ``pts`` but the tip):
     joints closer than ``close`` x the finger's extent share one label
-    ("q1, q2"), so a short offset link does not print labels over each other."""
+    ("q1, q2") placed at the last of them, so a short offset link does not
+    print labels over each other nor its text over the next joint's circle."""
     span = float(np.ptp(pts, axis=0).max()) or 1.0
     out: list[tuple[np.ndarray, list[str]]] = []
     for j, p in enumerate(pts[:-1]):
         if out and np.linalg.norm(p - out[-1][0]) <= close * span:
-            out[-1][1].append(f"q{j + 1}")
+            out[-1] = (p, out[-1][1] + [f"q{j + 1}"])
         else:
             out.append((p, [f"q{j + 1}"]))
     return [(p, ", ".join(names)) for p, names in out]
@@ -272,6 +273,7 @@ def _finger_2d(ax: plt.Axes, pts: np.ndarray) -> None:
     ax.annotate("tip", tuple(pts[-1]), xytext=(6, 4), textcoords="offset points", fontsize=8)
     ax.axhline(0, color="0.6", lw=0.8, ls=":")
     ax.plot([-0.08 * span, 0.08 * span], [0, 0], color="k", lw=4)  # the palm / ground
+    ax.margins(0.15)  # room inside the frame for the labels offset from the tip and joints
     ax.set_aspect("equal", adjustable="datalim")
 
 

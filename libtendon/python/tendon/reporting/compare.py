@@ -424,7 +424,8 @@ def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> p
                            vmin=0, vmax=vmax, rasterized=True)
         ax.plot(*np.degrees([M.best_q[i], M.best_q[j]]), "*", ms=11, mfc="#E69F00", mec="k",
                 mew=0.8, clip_on=False, zorder=7)
-        ax.plot(*np.degrees([M.q_work[i], M.q_work[j]]), "o", ms=6, mfc="w", mec="k")
+        ax.plot(*np.degrees([M.q_work[i], M.q_work[j]]), "o", ms=6, mfc="w", mec="k", clip_on=False,
+                zorder=6)
         ax.set_title(wrap_name(s.name, 24), fontsize=8)
         ax.set_xlabel(f"$q_{i + 1}$ [deg]")
         ax.set_ylabel(f"$q_{j + 1}$ [deg]")

@@ -242,7 +242,7 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
         ax.plot(np.degrees(gi[a]), np.degrees(gj[b]), "*", ms=11, mfc="#E69F00", mec="k",
                 mew=0.8, zorder=7, clip_on=False, label="best in slice (value above the panel)")
         ax.plot(np.degrees(M.q_work[i]), np.degrees(M.q_work[j]), "o", ms=6, mfc="w", mec="k",
-                label=f"{work_label}: {M.work_va:.3f}")
+                clip_on=False, zorder=6, label=f"{work_label}: {M.work_va:.3f}")
         if optimum is not None:
             held = [h for h in range(len(M.q_work)) if h not in (i, j)]
             projected |= not all(abs(optimum.q[h] - M.q_work[h]) < 1e-9 for h in held)
