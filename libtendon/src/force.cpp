@@ -26,8 +26,10 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <climits>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace tendon {
 
@@ -347,6 +349,53 @@ bool basis_ok(const Small &B, const Eigen::PartialPivLU<Small> &lu, double rank_
     return std::isfinite(cond) && 1.0 / cond > rank_tol;
 }
 
+// The vertices found so far, keyed by their first row value (G x)_0: a new
+// point x duplicates a stored y when max |G (y - x)| <= tol, and only a y
+// whose key is within tol of x's, plus the rounding of both keys (a few eps
+// times |G_0| |x| and |G_0| |y|), can. The stored vertices are grouped by the
+// binary exponent of |G_0| |y|, so each group's window is narrow and the
+// test runs on the few vertices in the windows instead of on every stored
+// one (a pass over all of them per basis is quadratic in the vertex count:
+// seconds for limits of 1e300 beside 14). The verdict is the exhaustive test's.
+class NearbyVertices {
+public:
+    NearbyVertices(const RowMat &G, double tol) : G_(G), g0_(G.row(0).cwiseAbs().transpose()), tol_(tol) {}
+
+    bool has_duplicate(const std::vector<Vec> &verts, const Vec &x, double key) const {
+        auto dup = [&](int v) { return (G_ * (verts[v] - x)).cwiseAbs().maxCoeff() <= tol_; };
+        const double rounding = 8.0 * double(G_.cols() + 1) * DBL_EPSILON;
+        const double ax = g0_.dot(x.cwiseAbs());
+        if (!std::isfinite(key) || !std::isfinite(ax)) {  // no usable key: every stored vertex
+            for (int v = 0; v < int(verts.size()); ++v)
+                if (dup(v)) return true;
+            return false;
+        }
+        for (const auto &[e, group] : groups_) {
+            const double slack = tol_ + rounding * (ax + std::ldexp(1.0, e + 1));
+            for (auto it = group.lower_bound(key - slack); it != group.end() && it->first <= key + slack; ++it)
+                if (dup(it->second)) return true;
+        }
+        return std::any_of(unkeyed_.begin(), unkeyed_.end(), dup);
+    }
+
+    void add(std::vector<Vec> &verts, const Vec &x, double key) {
+        const int v = int(verts.size());
+        verts.push_back(x);
+        const double ay = g0_.dot(x.cwiseAbs());
+        if (std::isfinite(key) && std::isfinite(ay))
+            groups_[ay > 0.0 ? std::ilogb(ay) : INT_MIN / 2].emplace(key, v);
+        else
+            unkeyed_.push_back(v);
+    }
+
+private:
+    const RowMat &G_;
+    Vec g0_;
+    double tol_;
+    std::map<int, std::multimap<double, int>> groups_;  // exponent of |G_0| |y| -> key -> vertex
+    std::vector<int> unkeyed_;
+};
+
 // Basic feasible solutions of d tight rows; tol is absolute in the units of
 // b (torques, as the rows of N are unit).
 void enumerate_vertices(const RowMat &G, const Vec &b, double tol, const tendon_settings &st,
@@ -360,6 +409,7 @@ void enumerate_vertices(const RowMat &G, const Vec &b, double tol, const tendon_
     std::vector<int> idx(r);
     for (int a = 0; a < r; ++a) idx[a] = a;
     std::vector<Vec> verts;
+    NearbyVertices nearby(G, tol);
     Small B(r, r);
     SmallVec rhs(r);
     do {
@@ -373,10 +423,7 @@ void enumerate_vertices(const RowMat &G, const Vec &b, double tol, const tendon_
         if (!x.allFinite()) fail(TENDON_E_NUMERICAL, "a force polytope vertex exceeds the double range");
         const Vec gx = G * x;
         if (((gx - b).array() > tol).any()) continue;
-        bool dup = false;
-        for (const Vec &y : verts)
-            if ((G * (y - x)).cwiseAbs().maxCoeff() <= tol) dup = true;
-        if (!dup) verts.push_back(x);
+        if (!nearby.has_duplicate(verts, x, gx[0])) nearby.add(verts, x, gx[0]);
     } while (next_combination(idx, K));
     P.V.resize(verts.size(), r);
     for (size_t v = 0; v < verts.size(); ++v) P.V.row(v) = verts[v].transpose();
