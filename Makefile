@@ -40,10 +40,11 @@ test-python: setup
 
 test: test-cpp test-python
 
-# The installed C package: a plain build installed into a fresh prefix, and a
-# separate project built against it with find_package and with pkg-config.
-test-package:
-	@bash tests/package/run.sh
+# The installed C package: the library of $(BUILD) (the tree of test-cpp)
+# installed into a fresh prefix, and a separate project built against it with
+# find_package and with pkg-config; a plain configuration builds no tests.
+test-package: $(BUILD)/build.ninja
+	@PACKAGE_BUILD=$(BUILD) bash tests/package/run.sh
 
 # No function over 80 lines in the library's C++ and Python (lizard measures both).
 lint: setup
@@ -104,12 +105,14 @@ test-asan: setup
 	  $(ASAN_BUILD)/tests/tendon_tests --gtest_brief=1
 
 # The same suite (the Release build of test-cpp) under valgrind memcheck; any
-# error or definite/indirect leak fails.
+# error or definite/indirect leak fails. VALGRIND_TESTS narrows it (a
+# GoogleTest filter): CI runs the maps, whose SSE2 lanes only this build has.
+VALGRIND_TESTS ?= *
 test-valgrind: setup $(BUILD)/build.ninja
 	@cmake --build $(BUILD) --target tendon_tests >/dev/null
 	@valgrind --quiet --error-exitcode=1 --leak-check=full \
 	  --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect \
-	  $(BUILD)/tests/tendon_tests --gtest_brief=1
+	  $(BUILD)/tests/tendon_tests --gtest_brief=1 --gtest_filter='$(VALGRIND_TESTS)'
 
 # Bounded libFuzzer run of every target (clang; build-fuzz/), FUZZ_SECONDS each.
 FUZZ_SECONDS ?= 45
