@@ -175,13 +175,45 @@ Equilibration equilibrate(const CMap &A) {
     return q;
 }
 
+// A with each column scaled by a power of two to a largest |entry| in [1, 2):
+// {t : A^T t = 0} is unchanged (scaling column j scales equation j), so the
+// tension vector found is A's own. Rows are left as they are: scaling them
+// scales the tensions, and a tendon whose tension is 2^-500 of the others'
+// would come back from a scaled null vector as rounding error.
+namespace {
+// Whether equilibrate kept one power of two for all of A (entries within 2^8).
+bool one_power_of_two(const Equilibration &eq) {
+    return std::all_of(eq.col.begin(), eq.col.end(), [](int c) { return c == 0; }) &&
+           std::all_of(eq.row.begin(), eq.row.end(), [&](int r) { return r == eq.row[0]; });
+}
+}  // namespace
+
+Mat columns_equilibrated(const CMap &A, const Equilibration &eq) {
+    if (one_power_of_two(eq)) return eq.scaled;  // as for every design
+    Mat M(A.rows(), A.cols());
+    for (int j = 0; j < A.cols(); ++j) {
+        const int e = pow2_exponent(A.col(j).transpose());
+        for (int i = 0; i < A.rows(); ++i) M(i, j) = std::ldexp(A(i, j), -e);
+    }
+    return M;
+}
+
 int structure_rank(const CMap &A, double rank_tol) {
     // Singular values relative to the largest: a rank-revealing QR can pass a
     // cond 2e13 A that the SVD calls rank-deficient at rank_tol 1e-13, and
     // the polytope then finds no basis well enough conditioned for a vertex.
     // Equilibrated by powers of two (exact) first: entries of 1e300 overflow
     // the Householder norms and 1e-300 underflow them.
-    return numerical_rank(equilibrate(A).scaled, rank_tol);
+    // The larger of the ranks of A equilibrated by rows and columns and by
+    // columns alone: row equilibration can round an entry negligible beside
+    // its row and column into the denormals and lose rank, column scaling
+    // alone cannot see rows of very different sizes; each estimate is at most
+    // the rank (up to rank_tol), so the larger is kept. Entries within 2^8:
+    // both are A over one power of two.
+    const Equilibration eq = equilibrate(A);
+    const int r = numerical_rank(eq.scaled, rank_tol);
+    if (one_power_of_two(eq)) return r;
+    return std::max(r, numerical_rank(columns_equilibrated(A, eq), rank_tol));
 }
 
 void require_rank(const CMap &A, double rank_tol) {

@@ -82,6 +82,9 @@ struct Equilibration {
     Mat scaled;
 };
 Equilibration equilibrate(const CMap &A);
+// A with each column scaled by a power of two (A's own null space of A^T,
+// see the definition); A over one power of two when equilibrate kept one.
+Mat columns_equilibrated(const CMap &A, const Equilibration &eq);
 
 // Numerical rank by singular values relative to the largest one.
 int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol);

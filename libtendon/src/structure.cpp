@@ -11,23 +11,6 @@ namespace tendon {
 
 namespace {
 
-// A with each column scaled by a power of two to a largest |entry| in [1, 2):
-// {t : A^T t = 0} is unchanged (scaling column j scales equation j), so the
-// tension vector found is A's own. Rows are left as they are: scaling them
-// scales the tensions, and a tendon whose tension is 2^-500 of the others'
-// would come back from a scaled null vector as rounding error.
-Mat columns_equilibrated(const CMap &A, const Equilibration &eq) {
-    const bool uniform = std::all_of(eq.col.begin(), eq.col.end(), [](int c) { return c == 0; }) &&
-                         std::all_of(eq.row.begin(), eq.row.end(), [&](int r) { return r == eq.row[0]; });
-    if (uniform) return eq.scaled;  // entries within 2^8: one power of two, as for every design
-    Mat M(A.rows(), A.cols());
-    for (int j = 0; j < A.cols(); ++j) {
-        const int e = pow2_exponent(A.col(j).transpose());
-        for (int i = 0; i < A.rows(); ++i) M(i, j) = std::ldexp(A(i, j), -e);
-    }
-    return M;
-}
-
 // The largest-margin t when its vertices are too many to enumerate, by the
 // simplex of the velocity polytopes (support.hpp) in (y, tau):
 //   max tau  s.t.  0 <= N_i y - tau <= m + 1,  -m <= 1^T N y <= 1,  -1 <= tau <= 1,
@@ -76,11 +59,17 @@ TensionResult positive_tension(const CMap &A, const tendon_settings &st) {
     // gives it. The null space is taken from A with its columns equilibrated
     // (see columns_equilibrated); for an A in range that is A over one power
     // of two, which changes no bit of U.
-    const Equilibration eq = equilibrate(A);
-    const int r = numerical_rank(eq.scaled, st.rank_tol);
+    // The null space's dimension k is that of the matrix whose U is taken: a
+    // rank of another scaling (row equilibration can round entries into the
+    // denormals and lose rank) would take a direction that is not null.
+    Eigen::JacobiSVD<Mat> svd(columns_equilibrated(A, equilibrate(A)), Eigen::ComputeFullU);
+    const Vec &sv = svd.singularValues();
+    int r = 0;
+    if (sv.size() && sv[0] > 0.0)
+        for (int i = 0; i < sv.size(); ++i)
+            if (sv[i] > st.rank_tol * sv[0]) ++r;
     const int k = m - r;
     if (k == 0) return res;
-    Eigen::JacobiSVD<Mat> svd(columns_equilibrated(A, eq), Eigen::ComputeFullU);
     const Mat N = svd.matrixU().rightCols(k);
     const Vec ones_N = N.transpose() * Vec::Ones(m);  // normalisation row 1^T N
     const double tol = st.vertex_tol / m;
