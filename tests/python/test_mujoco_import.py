@@ -85,7 +85,7 @@ def test_review_of_the_imported_spatial_example2(imported):
 
 
 def test_review_of_the_imported_index_finger(imported):
-    html = (imported / "reports" / "review-index.html").read_text()
+    html = (imported / "reports" / "review-index.html").read_text().replace("<wbr>", "").replace("<wbr/>", "")  # break hints in names
     assert "Table 2b." in html and "sign change: RI_tendon at mcp_flexion" in html
     assert "233 of 625" in html
 

@@ -107,7 +107,7 @@ def test_example2_closed_form_rows_agree_and_a_wrong_value_is_marked():
             "shortest vertex": 27 * sqrt(3) / 20, "capacity margin (every facet)": 27 * sqrt(2) / 20}
     assert {r.quantity: r.closed_form for r in rows} == want
     assert all(r.agrees for r in rows)
-    html = FC.closed_form_table(rows, "N").data
+    html = FC.closed_form_table(rows, "N").data.replace("<wbr>", "").replace("<wbr/>", "")  # break hints after underscores
     assert html.count('class="badge pass"') == 6 and "1.9091883092" in html and "f_a: 27√2/20 N" in html
     # The same rows for other limits (t in [0, 10]): F grows, the table says so.
     other = FC.example2_closed_form(FC.force_side(design("paper_example2"), t_max=[10.0] * 4))
