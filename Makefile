@@ -2,7 +2,7 @@
 # (Debian packages, .venv, libtendon built into it), so on a fresh Debian 12
 # machine `make report` and `make test` are all there is to type.
 .PHONY: setup report review nightly test test-cpp test-python bench bench-map bench-design bench-sweep bench-kernels clean \
-        test-asan test-valgrind fuzz fuzz-ci test-hardening test-package lint
+        test-asan test-valgrind fuzz fuzz-ci test-hardening test-package lint equivalence
 
 BUILD ?= build
 PY := .venv/bin/python
@@ -115,5 +115,11 @@ fuzz-ci: setup
 
 test-hardening: test-asan test-valgrind fuzz
 
+# Bit-identical outputs of the C API against another commit: make equivalence
+# BASE=main (1e5 random cases and the fuzz corpus; a few minutes, not in CI).
+BASE ?= main
+equivalence:
+	@bash tests/equivalence/run.sh $(BASE)
+
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz reports/out
+	rm -rf $(BUILD) $(ASAN_BUILD) build-fuzz build-equivalence reports/out
