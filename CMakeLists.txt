@@ -23,6 +23,9 @@ configure_file(libtendon/src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/
 
 add_library(tendon SHARED
   libtendon/src/common.cpp
+  libtendon/src/rank.cpp
+  libtendon/src/inputs.cpp
+  libtendon/src/hpolytope.cpp
   libtendon/src/build_info.cpp
   libtendon/src/structure.cpp
   libtendon/src/kinematics.cpp

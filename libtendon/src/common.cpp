@@ -59,31 +59,6 @@ void require_finite(const double *x, int count, const char *name, int cols) {
     }
 }
 
-void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &hi) {
-    require_ptr(s_max, "s_max");
-    require_finite(s_max, m, "s_max");
-    if (s_min) require_finite(s_min, m, "s_min");
-    lo.resize(m);
-    hi.resize(m);
-    for (int i = 0; i < m; ++i) {
-        hi[i] = s_max[i];
-        lo[i] = s_min ? s_min[i] : -s_max[i];
-        // Without s_min the only limit given is s_max: name it, not the s_min
-        // the caller never wrote.
-        if (!s_min && !(hi[i] > 0.0))
-            fail(TENDON_E_LIMITS,
-                 format("tendon speed limit s_max[%d] = %g must be > 0 (no s_min given: the limits "
-                        "are [-s_max, s_max])",
-                        i, hi[i]));
-        if (!(lo[i] < hi[i]))
-            fail(TENDON_E_LIMITS,
-                 format("tendon speed limit s_min[%d] = %g must be < s_max[%d] = %g", i, lo[i], i, hi[i]));
-        // Standing still is always allowed: the limit interval contains 0.
-        if (lo[i] > 0.0 || hi[i] < 0.0)
-            fail(TENDON_E_LIMITS,
-                 format("tendon speed limits [%g, %g] of tendon %d must contain 0", lo[i], hi[i], i));
-    }
-}
 
 namespace {
 template <int N>
@@ -121,34 +96,6 @@ int pow2_exponent(const Eigen::Ref<const RowMat> &M) {
 
 Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e) {
     return M.unaryExpr(Pow2(-e));
-}
-
-int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol) {
-    if (M.size() == 0) return 0;
-    const Vec s = singular_values(M);
-    if (s.size() == 0 || !(s[0] > 0.0)) return 0;
-    int r = 0;
-    for (int i = 0; i < s.size(); ++i)
-        if (s[i] > rank_tol * s[0]) ++r;
-    return r;
-}
-
-int structure_rank(const CMap &A, double rank_tol) {
-    // Singular values relative to the largest: a rank-revealing QR can pass a
-    // cond 2e13 A that the SVD calls rank-deficient at rank_tol 1e-13, and
-    // the polytope then finds no basis well enough conditioned for a vertex.
-    // Scaled by a power of two (exact) first: entries of 1e300 overflow the
-    // Householder norms and 1e-300 underflow them.
-    return numerical_rank(scaled_by_power_of_two(A, pow2_exponent(A)), rank_tol);
-}
-
-void require_rank(const CMap &A, double rank_tol) {
-    const int r = structure_rank(A, rank_tol);
-    if (r < A.cols())
-        fail(TENDON_E_RANK_DEFICIENT,
-             format("structure matrix A (%dx%d) has rank %d < n = %d: some joint motions leave every "
-                    "tendon still",
-                    int(A.rows()), int(A.cols()), r, int(A.cols())));
 }
 
 bool next_combination(std::vector<int> &idx, int n) {

@@ -6,7 +6,7 @@
 
 #include "tendon/tendon.h"
 
-#include "dense.hpp"
+#include "pow2.hpp"
 
 #include <Eigen/Dense>
 
@@ -42,12 +42,6 @@ void require_ptr(const void *p, const char *name);
 void require_dims(int m, int n);  // m >= n + 1 >= 2 is NOT required here, only m,n >= 1
 void require_finite(const double *x, int count, const char *name, int cols = 0);
 void require_task_dim(int d, int n);
-// Checks limits and returns (lo, hi) with lo = -hi when s_min is NULL.
-void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &hi);
-// The rank of a structure matrix: the one rule of structure_report and of
-// every entry point that needs rank(A) = n (require_rank).
-int structure_rank(const CMap &A, double rank_tol);
-void require_rank(const CMap &A, double rank_tol);
 
 tendon_settings settings_or_default(const tendon_settings *s);
 
@@ -64,9 +58,6 @@ int pow2_exponent(const Eigen::Ref<const RowMat> &M);
 
 // M times 2^-e for every entry (see Pow2).
 Mat scaled_by_power_of_two(const Eigen::Ref<const Mat> &M, int e);
-
-// Numerical rank by singular values relative to the largest one.
-int numerical_rank(const Eigen::Ref<const Mat> &M, double rank_tol);
 
 // Advances idx (k sorted indices in 0..n-1) to the next k-subset in
 // lexicographic order; returns false after the last one.

@@ -2,7 +2,8 @@
 // c^2 A^T A = J^T J (eq. 10).
 #include "ellipsoid.hpp"
 
-#include "dense.hpp"
+#include "small_svd.hpp"
+#include "rank.hpp"
 #include "lanes.hpp"
 
 namespace tendon {
@@ -103,7 +104,7 @@ bool square_isotropy(const EllipsoidDesign &D, const V *Js, int n, V &c, V &resi
 // The fingers of the maps (d <= 3, n <= 8) on raw row-major arrays; DD,
 // NN > 0 fix d and n at compile time (unrolled loops), 0 takes them at run
 // time. A wide M^T is brought to a square triangular factor by Givens
-// rotations; the singular values come from small_singular_values (dense.hpp)
+// rotations; the singular values come from small_singular_values (small_svd.hpp)
 // and the Jacobi SVD only where that declines or the full result needs the
 // axes.
 template <int DD, int NN>
@@ -260,7 +261,7 @@ struct Kernel {
     // T in M^T = Q T (Householder QR), a square SVD without preconditioning:
     // M = V_T S (Q U_T)^T, so M's left singular vectors are T's right ones.
     // (Here n > 8, or d > 3.) For d <= 3 the singular values come without
-    // iteration (small_singular_values, dense.hpp) and the volume from
+    // iteration (small_singular_values, small_svd.hpp) and the volume from
     // |det T|; the Jacobi SVD decides where that declines and gives the axes.
     static void ellipsoid(const MatDN &M, int k, const tendon_settings &st, EllipsoidMeasures &out,
                           EllipsoidResult *full) {
@@ -454,14 +455,6 @@ tendon_isotropy_result isotropy(const CMap &A, const CMap &J, const tendon_setti
     return tendon_isotropy_result{e.isotropic, e.c, e.residual};
 }
 
-void check_A_J(int m, int n, const double *A, int d, const double *J) {
-    require_dims(m, n);
-    require_ptr(A, "A");
-    require_ptr(J, "J");
-    require_task_dim(d, n);
-    require_finite(A, m * n, "A", n);
-    require_finite(J, d * n, "J", n);
-}
 
 }  // namespace tendon
 

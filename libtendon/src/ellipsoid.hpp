@@ -2,6 +2,7 @@
 #pragma once
 
 #include "common.hpp"
+#include "inputs.hpp"
 
 #include <limits>
 
@@ -45,7 +46,5 @@ void ellipsoid_measures_pair(const EllipsoidDesign &D, const CMap &J0, const CMa
 // A must have rank n (checked by the caller).
 EllipsoidResult velocity_ellipsoid(const CMap &A, const CMap &J, const tendon_settings &st);
 tendon_isotropy_result isotropy(const CMap &A, const CMap &J, const tendon_settings &st);
-// Shape and finiteness checks of an (A, J) pair.
-void check_A_J(int m, int n, const double *A, int d, const double *J);
 
 }  // namespace tendon

@@ -22,6 +22,7 @@
 
 #include "buckets.hpp"
 #include "ellipsoid.hpp"
+#include "rank.hpp"
 #include "polytope.hpp"
 
 #include <algorithm>
@@ -665,8 +666,8 @@ int jacobian_rank(const CMap &J, const tendon_settings &st) {
 }
 
 void finish(ForcePolytope &F) {
-    F.max_force = 0.0;
-    for (int v = 0; v < F.vertices.rows(); ++v) F.max_force = std::max(F.max_force, F.vertices.row(v).stableNorm());
+    F.max_norm = 0.0;
+    for (int v = 0; v < F.vertices.rows(); ++v) F.max_norm = std::max(F.max_norm, F.vertices.row(v).stableNorm());
     if (F.empty) {
         F.bounded = true;
         F.origin = TENDON_ORIGIN_EXTERIOR;
@@ -680,7 +681,7 @@ void finish(ForcePolytope &F) {
     } else if (F.bounded) {
         F.capacity_margin = F.offsets.size() ? F.offsets.minCoeff() : 0.0;
     }
-    if (!F.bounded) F.max_force = kInf;
+    if (!F.bounded) F.max_norm = kInf;
 }
 
 // Facet f of F from row k of Z: normal J N_k^T / |.|, offset b_k / |.|.
@@ -844,7 +845,7 @@ void scale_back(const UnitScaled &u, const Vec &lo, const Vec &hi, ForcePolytope
         for (int i = 0; i < F.tensions.cols(); ++i)
             F.tensions(v, i) = std::clamp(tension(F.tensions(v, i)), lo[i], hi[i]);
     F.inscribed_radius = force_in_units(F.inscribed_radius, up);
-    F.max_force = force_measure_in_units(F.max_force, up);
+    F.max_norm = force_measure_in_units(F.max_norm, up);
     F.capacity_margin = force_in_units(F.capacity_margin, up);
 }
 
@@ -929,94 +930,6 @@ double dexterous_force(const CMap &A, const CMap &J, const Vec &lo, const Vec &h
 
 }  // namespace tendon
 
-namespace tendon {
-
-// Tension limits: t_min NULL = 0; 0 <= t_min < t_max, finite.
-void read_tension_limits(int m, const double *t_min, const double *t_max, Vec &lo, Vec &hi) {
-    require_ptr(t_max, "t_max");
-    require_finite(t_max, m, "t_max");
-    if (t_min) require_finite(t_min, m, "t_min");
-    lo.resize(m);
-    hi.resize(m);
-    for (int i = 0; i < m; ++i) {
-        lo[i] = t_min ? t_min[i] : 0.0;
-        hi[i] = t_max[i];
-        if (lo[i] < 0.0)
-            fail(TENDON_E_LIMITS,
-                 format("tension limit t_min[%d] = %g must be >= 0 (tendons only pull)", i, lo[i]));
-        if (!(lo[i] < hi[i]))
-            fail(TENDON_E_LIMITS,
-                 format("tension limit t_min[%d] = %g must be < t_max[%d] = %g", i, lo[i], i, hi[i]));
-    }
-}
-
-namespace {
-
-void write_force_counts(const ForcePolytope &F, int m, tendon_force_set *out) {
-    int inc = 0;
-    for (const auto &f : F.facets) inc += int(f.size());
-    out->dim = F.dim;
-    out->n_vertices = int(F.vertices.rows());
-    out->n_facets = int(F.facets.size());
-    out->n_incidences = inc;
-    out->affine_dim = F.affine_dim;
-    out->flat = F.flat;
-    out->bounded = F.bounded;
-    out->empty = F.empty;
-    out->origin = F.origin;
-    out->capacity_margin = F.capacity_margin;
-    out->inscribed_radius = F.inscribed_radius;
-    out->max_force = F.max_force;
-    if (out->cap_vertices < out->n_vertices || out->cap_facets < out->n_facets ||
-        out->cap_incidences < inc)
-        fail(TENDON_E_BUFFER_TOO_SMALL,
-             format("force polytope needs %d vertices, %d facets, %d incidences; capacities are %d, "
-                    "%d, %d",
-                    out->n_vertices, out->n_facets, inc, out->cap_vertices, out->cap_facets,
-                    out->cap_incidences));
-    if (out->n_vertices) {
-        require_ptr(out->vertices, "force_polytope.vertices");
-        require_ptr(out->tensions, "force_polytope.tensions");
-        MMap(out->vertices, out->n_vertices, F.dim) = F.vertices;
-        MMap(out->tensions, out->n_vertices, m) = F.tensions;
-    }
-}
-
-void write_force(const ForcePolytope &F, int m, tendon_force_set *out) {
-    write_force_counts(F, m, out);
-    if (out->n_facets) {
-        require_ptr(out->normals, "force_polytope.normals");
-        require_ptr(out->offsets, "force_polytope.offsets");
-        require_ptr(out->facet_vertices, "force_polytope.facet_vertices");
-    }
-    require_ptr(out->facet_start, "force_polytope.facet_start");
-    int pos = 0;
-    for (int f = 0; f < out->n_facets; ++f) {
-        for (int k = 0; k < F.dim; ++k) out->normals[f * F.dim + k] = F.normals(f, k);
-        out->offsets[f] = F.offsets[f];
-        out->facet_start[f] = pos;
-        for (int v : F.facets[f]) out->facet_vertices[pos++] = v;
-    }
-    out->facet_start[out->n_facets] = pos;
-}
-
-// The checks both polytope entry points run: A, J, settings, tension limits,
-// rank of A; then body(A, J, lo, hi, settings).
-template <class F>
-void with_checked_inputs(int m, int n, const double *A, int d, const double *J, const double *t_min,
-                         const double *t_max, const tendon_settings *settings, F &&body) {
-    check_A_J(m, n, A, d, J);
-    const tendon_settings st = settings_or_default(settings);
-    Vec lo, hi;
-    read_tension_limits(m, t_min, t_max, lo, hi);
-    CMap Am(A, m, n), Jm(J, d, n);
-    require_rank(Am, st.rank_tol);
-    body(Am, Jm, lo, hi, st);
-}
-
-}  // namespace
-}  // namespace tendon
-
 using namespace tendon;
 
 extern "C" {
@@ -1027,11 +940,9 @@ TENDON_API int tendon_force_polytope(int m, int n, const double *A, int d, const
                                      tendon_error *err) {
     return guard(err, [&] {
         require_ptr(out, "out");
-        with_checked_inputs(m, n, A, d, J, t_min, t_max, settings,
-                            [&](const CMap &Am, const CMap &Jm, const Vec &lo, const Vec &hi,
-                                const tendon_settings &st) {
-                                write_force(force_polytope(Am, Jm, lo, hi, st), m, out);
-                            });
+        checked_inputs(
+            m, n, A, d, J, Limits::tension, t_min, t_max, settings, [] {},
+            [&](const CheckedInputs &in) { write_polytope(force_polytope(in.A, in.J, in.lo, in.hi, in.st), m, out); });
     });
 }
 
@@ -1041,11 +952,9 @@ TENDON_API int tendon_dexterous_force(int m, int n, const double *A, int d, cons
                                       tendon_error *err) {
     return guard(err, [&] {
         require_ptr(f_a, "f_a");
-        with_checked_inputs(m, n, A, d, J, t_min, t_max, settings,
-                            [&](const CMap &Am, const CMap &Jm, const Vec &lo, const Vec &hi,
-                                const tendon_settings &st) {
-                                *f_a = dexterous_force(Am, Jm, lo, hi, st, origin);
-                            });
+        checked_inputs(
+            m, n, A, d, J, Limits::tension, t_min, t_max, settings, [] {},
+            [&](const CheckedInputs &in) { *f_a = dexterous_force(in.A, in.J, in.lo, in.hi, in.st, origin); });
     });
 }
 

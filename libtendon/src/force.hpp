@@ -3,6 +3,8 @@
 #pragma once
 
 #include "common.hpp"
+#include "hpolytope.hpp"
+#include "inputs.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -24,18 +26,6 @@ struct ZonoH {
     int rows() const { return int(b.size()); }
 };
 
-struct ForcePolytope {
-    int dim = 0, affine_dim = 0;
-    bool flat = false, bounded = true, empty = false;
-    int origin = 0;                         // TENDON_ORIGIN_*
-    RowMat vertices;                        // k x d
-    RowMat tensions;                        // k x m, A^T t = J^T f, lo <= t <= hi
-    RowMat normals;                         // f x d, outward unit normals
-    Vec offsets;                            // f, signed
-    std::vector<std::vector<int>> facets;   // vertex indices per facet
-    double inscribed_radius = 0.0, max_force = 0.0, capacity_margin = 0.0;
-};
-
 // A: m x n of rank n (checked by the caller), J: d x n, 0 <= lo < hi.
 ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                              const tendon_settings &st);
@@ -51,9 +41,6 @@ struct ForceDesign {
     ZonoH Z;
 };
 ForceDesign force_design(const CMap &A, const Vec &lo, const Vec &hi, const tendon_settings &st);
-// Tension limits of the C API: t_min NULL = 0; 0 <= t_min < t_max, finite
-// (TENDON_E_LIMITS naming the index otherwise).
-void read_tension_limits(int m, const double *t_min, const double *t_max, Vec &lo, Vec &hi);
 // Doubles of scratch dexterous_force_at needs for a d x n J.
 int force_design_work_size(const ForceDesign &D, int d, int n);
 // dexterous_force at one J with D built once: the same operations, so the

@@ -13,7 +13,9 @@
 #include "redundant.hpp"
 
 #include "buckets.hpp"
-#include "dense.hpp"
+#include "norms.hpp"
+#include "small_lu.hpp"
+#include "rank.hpp"
 #include "ellipsoid.hpp"
 #include "hull.hpp"
 #include "structure.hpp"
@@ -101,12 +103,7 @@ void collect_facets(Polytope &P, const Halfspaces &hs, double tol, double rel_to
 // Euclidean norm of row v, scaled by its largest entry: vertices of ~1e200
 // (huge J) are finite but their plain norm overflows to v_max = inf.
 double row_norm(const RowMat &V, int v) {
-    double big = 0.0;
-    for (int c = 0; c < V.cols(); ++c) big = std::max(big, std::abs(V(v, c)));
-    if (!(big > 0.0)) return 0.0;
-    double sum = 0.0;
-    for (int c = 0; c < V.cols(); ++c) sum += (V(v, c) / big) * (V(v, c) / big);
-    return big * std::sqrt(sum);
+    return scaled_norm(int(V.cols()), [&](int c) { return V(v, c); });
 }
 
 // Vertices and facet offsets times 2^e (exact unless they leave the range).
@@ -126,7 +123,7 @@ void finish_measures(Polytope &P) {
         vmin = std::min(vmin, r);
         vmax = std::max(vmax, r);
     }
-    P.max_speed = vmax;
+    P.max_norm = vmax;
     if (P.flat || P.offsets.size() == 0) {
         P.inscribed_radius = 0.0;
     } else {
@@ -209,11 +206,10 @@ UnitRows unit_rows(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
         // overflows to inf for entries above ~1e154 (the row would become 0
         // and its limits 0, a false constraint) and underflows to 0 for
         // denormal rows (silently dropping a real constraint).
-        const double big = M.row(i).cwiseAbs().maxCoeff();
+        const auto row = [&](int c) { return M(i, c); };
+        const double big = max_abs(n, row);
         if (!(big > 0.0)) continue;
-        double rho = 0.0;  // in [1, sqrt(n)]
-        for (int c = 0; c < n; ++c) rho += (M(i, c) / big) * (M(i, c) / big);
-        rho = std::sqrt(rho);
+        const double rho = norm_over(n, big, row);  // in [1, sqrt(n)]
         for (int c = 0; c < n; ++c) R.U(kept, c) = M(i, c) / big / rho;
         const int e = std::ilogb(big);
         const int ex = std::ilogb(std::max(std::abs(lo[i]), std::abs(hi[i])));  // > 0: positive width
@@ -692,21 +688,7 @@ bool square_velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const
     }
 }
 
-// The number of singular values of svd above rank_tol times the largest.
-int rank_of(const Eigen::JacobiSVD<Mat> &svd, double rank_tol) {
-    const Vec &sv = svd.singularValues();
-    int r = 0;
-    for (int i = 0; i < sv.size(); ++i)
-        if (sv[0] > 0.0 && sv[i] > rank_tol * sv[0]) ++r;
-    return r;
-}
-
 }  // namespace
-
-int jacobian_rank(const CMap &J, double rank_tol) {
-    Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU);
-    return rank_of(svd, rank_tol);
-}
 
 namespace {
 
@@ -852,7 +834,7 @@ void require_closed_form_agrees(const CMap &A, const CMap &J, const Vec &lo, con
                                 const tendon_settings &st, const Polytope &P) {
     bool flat = false;
     const double va = dexterous_velocity(A, J, lo, hi, st, &flat);
-    if (flat || std::abs(va - P.inscribed_radius) <= st.vertex_tol * P.max_speed) return;
+    if (flat || std::abs(va - P.inscribed_radius) <= st.vertex_tol * P.max_norm) return;
     fail(TENDON_E_NUMERICAL,
          format("S_v cannot be resolved to settings.vertex_tol: its hull from J times P's vertices "
                 "has v_a = %.6g, the closed form %.6g; A and J are too ill-conditioned together "
@@ -916,40 +898,6 @@ double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec
                                      st.rank_tol, work.data(), flat);
 }
 
-void write_polytope(const Polytope &P, tendon_polytope *out) {
-    int inc = 0;
-    for (const auto &f : P.facets) inc += int(f.size());
-    out->dim = P.dim;
-    out->n_vertices = int(P.vertices.rows());
-    out->n_facets = int(P.facets.size());
-    out->n_incidences = inc;
-    out->affine_dim = P.affine_dim;
-    out->flat = P.flat;
-    out->inscribed_radius = P.inscribed_radius;
-    out->max_speed = P.max_speed;
-    if (out->cap_vertices < out->n_vertices || out->cap_facets < out->n_facets ||
-        out->cap_incidences < inc)
-        fail(TENDON_E_BUFFER_TOO_SMALL,
-             format("polytope needs %d vertices, %d facets, %d incidences; capacities are %d, %d, %d",
-                    out->n_vertices, out->n_facets, inc, out->cap_vertices, out->cap_facets,
-                    out->cap_incidences));
-    if (out->n_vertices) require_ptr(out->vertices, "polytope.vertices");
-    if (out->n_facets) {
-        require_ptr(out->normals, "polytope.normals");
-        require_ptr(out->offsets, "polytope.offsets");
-        require_ptr(out->facet_vertices, "polytope.facet_vertices");
-    }
-    require_ptr(out->facet_start, "polytope.facet_start");
-    if (out->n_vertices) MMap(out->vertices, out->n_vertices, P.dim) = P.vertices;
-    int pos = 0;
-    for (int f = 0; f < out->n_facets; ++f) {
-        for (int k = 0; k < P.dim; ++k) out->normals[f * P.dim + k] = P.normals(f, k);
-        out->offsets[f] = P.offsets[f];
-        out->facet_start[f] = pos;
-        for (int v : P.facets[f]) out->facet_vertices[pos++] = v;
-    }
-    out->facet_start[out->n_facets] = pos;
-}
 
 }  // namespace tendon
 
@@ -962,19 +910,15 @@ TENDON_API int tendon_tendon_polytope(int m, int n, const double *A, const doubl
                                       const tendon_settings *settings, int *independent_out,
                                       tendon_polytope *out, tendon_error *err) {
     return guard(err, [&] {
-        require_dims(m, n);
-        require_ptr(A, "A");
-        require_ptr(out, "out");
-        require_finite(A, m * n, "A", n);
-        const tendon_settings st = settings_or_default(settings);
-        Vec lo, hi;
-        read_limits(m, s_min, s_max, lo, hi);
-        CMap Am(A, m, n);
-        require_rank(Am, st.rank_tol);
-        std::vector<int> used;
-        const Polytope P = tendon_space_polytope(Am, lo, hi, independent, st, used);
-        if (independent_out) std::copy(used.begin(), used.end(), independent_out);
-        write_polytope(P, out);
+        checked_inputs(
+            m, n, A, kNoJacobian, nullptr, Limits::speed, s_min, s_max, settings,
+            [&] { require_ptr(out, "out"); },
+            [&](const CheckedInputs &in) {
+                std::vector<int> used;
+                const Polytope P = tendon_space_polytope(in.A, in.lo, in.hi, independent, in.st, used);
+                if (independent_out) std::copy(used.begin(), used.end(), independent_out);
+                write_polytope(P, out);
+            });
     });
 }
 
@@ -983,14 +927,9 @@ TENDON_API int tendon_velocity_polytope(int m, int n, const double *A, int d, co
                                         const tendon_settings *settings, tendon_polytope *out,
                                         tendon_error *err) {
     return guard(err, [&] {
-        check_A_J(m, n, A, d, J);
-        require_ptr(out, "out");
-        const tendon_settings st = settings_or_default(settings);
-        Vec lo, hi;
-        read_limits(m, s_min, s_max, lo, hi);
-        CMap Am(A, m, n), Jm(J, d, n);
-        require_rank(Am, st.rank_tol);
-        write_polytope(velocity_polytope(Am, Jm, lo, hi, st), out);
+        checked_inputs(
+            m, n, A, d, J, Limits::speed, s_min, s_max, settings, [&] { require_ptr(out, "out"); },
+            [&](const CheckedInputs &in) { write_polytope(velocity_polytope(in.A, in.J, in.lo, in.hi, in.st), out); });
     });
 }
 
@@ -999,16 +938,13 @@ TENDON_API int tendon_dexterous_velocity(int m, int n, const double *A, int d, c
                                          const tendon_settings *settings, double *v_a, int *flat,
                                          tendon_error *err) {
     return guard(err, [&] {
-        check_A_J(m, n, A, d, J);
-        require_ptr(v_a, "v_a");
-        const tendon_settings st = settings_or_default(settings);
-        Vec lo, hi;
-        read_limits(m, s_min, s_max, lo, hi);
-        CMap Am(A, m, n), Jm(J, d, n);
-        require_rank(Am, st.rank_tol);
-        bool f = false;
-        *v_a = dexterous_velocity(Am, Jm, lo, hi, st, &f);
-        if (flat) *flat = f;
+        checked_inputs(
+            m, n, A, d, J, Limits::speed, s_min, s_max, settings, [&] { require_ptr(v_a, "v_a"); },
+            [&](const CheckedInputs &in) {
+                bool f = false;
+                *v_a = dexterous_velocity(in.A, in.J, in.lo, in.hi, in.st, &f);
+                if (flat) *flat = f;
+            });
     });
 }
 

@@ -2,18 +2,11 @@
 #pragma once
 
 #include "common.hpp"
+#include "hpolytope.hpp"
+#include "inputs.hpp"
+#include "rank.hpp"
 
 namespace tendon {
-
-struct Polytope {
-    int dim = 0, affine_dim = 0;
-    bool flat = false;
-    RowMat vertices;                        // k x dim
-    RowMat normals;                         // f x dim, outward unit normals
-    Vec offsets;                            // f
-    std::vector<std::vector<int>> facets;   // vertex indices per facet
-    double inscribed_radius = 0.0, max_speed = 0.0;
-};
 
 // { x : lo_i 2^k_i <= (M x)_i <= hi_i 2^k_i }, M of full column rank, 0 in
 // [lo, hi]. (k, one exponent per row or null for none, lets callers pass a
@@ -28,9 +21,6 @@ Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Ve
 // 12, and enumerating the vertices of P = { q : lo <= A q <= hi } (C(m, n)
 // 2^n bases over A's non-zero rows) is beyond the crossover or the cap.
 bool support_path(const CMap &A, int d, const tendon_settings &st);
-// The rank of J by singular values relative to the largest (> rank_tol):
-// the singularity rule of every d < n path.
-int jacobian_rank(const CMap &J, double rank_tol);
 // v_a without vertices; *flat set when S_v is flat.
 double dexterous_velocity(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                           const tendon_settings &st, bool *flat);

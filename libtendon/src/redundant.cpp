@@ -12,6 +12,8 @@
 #include "redundant.hpp"
 
 #include "polytope.hpp"
+#include "norms.hpp"
+#include "rank.hpp"
 #include "support.hpp"
 
 #include <algorithm>
@@ -42,16 +44,11 @@ double candidate_count(int kept, int n, int d) {
 // Unit row i of A (its direction), or false for a zero row.
 bool unit_row(const CMap &A, int i, double *out) {
     const int n = int(A.cols());
-    double big = 0.0;
-    for (int j = 0; j < n; ++j) big = std::max(big, std::abs(A(i, j)));
+    const auto row = [&](int j) { return A(i, j); };
+    const double big = max_abs(n, row);
     if (!(big > 0.0)) return false;
-    double s = 0.0;
-    for (int j = 0; j < n; ++j) {
-        out[j] = A(i, j) / big;
-        s += out[j] * out[j];
-    }
-    s = std::sqrt(s);
-    for (int j = 0; j < n; ++j) out[j] /= s;
+    const double s = norm_over(n, big, row);
+    for (int j = 0; j < n; ++j) out[j] = A(i, j) / big / s;
     return true;
 }
 

@@ -2,6 +2,8 @@
 // control with open-end tendons, and the tendon-velocity coordination relation.
 #include "structure.hpp"
 
+#include "rank.hpp"
+
 #include <algorithm>
 #include <sstream>
 

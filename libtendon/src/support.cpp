@@ -9,7 +9,8 @@
 // returns a point near a face).
 #include "support.hpp"
 
-#include "dense.hpp"
+#include "norms.hpp"
+#include "small_lu.hpp"
 #include "hull.hpp"
 #include "triangle_hull.hpp"
 
@@ -44,11 +45,10 @@ SupportOracle::SupportOracle(const CMap &A, const Vec &lo, const Vec &hi, double
     for (int i = 0; i < A.rows(); ++i) {
         // Unit rows (scaled by the largest entry first: no overflow), so that
         // the pivot and feasibility thresholds are distances.
-        const double big = A.row(i).cwiseAbs().maxCoeff();
+        const auto row = [&](int j) { return A(i, j); };
+        const double big = max_abs(n, row);
         if (!(big > 0.0)) continue;  // a zero row constrains nothing
-        double rho = 0.0;
-        for (int j = 0; j < n; ++j) rho += (A(i, j) / big) * (A(i, j) / big);
-        rho = std::sqrt(rho);
+        const double rho = norm_over(n, big, row);
         for (int j = 0; j < n; ++j) U_.push_back(A(i, j) / big / rho);
         lo_.push_back(lo[i] / big / rho);
         hi_.push_back(hi[i] / big / rho);

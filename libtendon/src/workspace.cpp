@@ -12,7 +12,8 @@
 // Pair (lanes.hpp) through the same templates the single calls run on double.
 #include "workspace.hpp"
 
-#include "dense.hpp"
+#include "small_lu.hpp"
+#include "rank.hpp"
 #include "ellipsoid.hpp"
 #include "force.hpp"
 #include "kinematics.hpp"

@@ -14,7 +14,7 @@ inline int square_va_work_size(int n) { return 3 * n * n + n; }
 // A is m x n row-major, lo/hi the m speed limits. J counts as singular (S_v
 // flat, *flat = true, v_a = 0) when its 1-norm reciprocal condition number
 // 1 / (||J||_1 ||J^-1||_1) is not above rank_tol (square_jacobian_singular,
-// dense.hpp). J and the rows of A of
+// rank.hpp). J and the rows of A of
 // extreme magnitude are rescaled by powers of two (slow path only), so v_a is
 // right from 1e-300 to 1e300. work: square_va_work_size(n)
 // doubles. No checks, no allocation: the caller validated everything.

@@ -10,7 +10,7 @@ target_link_libraries(bench_map PRIVATE tendon::tendon tendon_warnings)
 # Hand-written kernels against CLP, GLPK, qhull and Eigen (make bench-kernels):
 # built only where CLP and GLPK are installed (TENDON_SETUP_BENCH=1 setup.sh
 # installs them; the library, its tests and CI do not use them). It links the
-# library's own objects, to reach SupportOracle, point_hull and dense.hpp.
+# library's own objects, to reach SupportOracle, point_hull and small_lu.hpp.
 pkg_check_modules(CLP IMPORTED_TARGET clp)
 find_path(GLPK_INCLUDE_DIR glpk.h)
 find_library(GLPK_LIBRARY glpk)

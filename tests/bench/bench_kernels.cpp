@@ -4,13 +4,13 @@
 //         primal simplex on the same sequence of support queries;
 //   hull  point_hull's subset enumeration against its qhull path, k points
 //         in 2-D and 3-D;
-//   lu    dense.hpp's LU against Eigen's PartialPivLU, fixed-capacity and
+//   lu    small_lu.hpp's LU against Eigen's PartialPivLU, fixed-capacity and
 //         fixed-size, n = 2..7.
 // Each section prints one line per size: best-of-5 times and the agreement.
 // Usage: bench_kernels [lp|hull|lu]... (all three by default); with
 // TENDON_LP_DUMP=DIR the lp section also writes its cases there for
 // bench_lp_highs.py (HiGHS through highspy on the same query sequences).
-#include "dense.hpp"
+#include "small_lu.hpp"
 #include "polytope.hpp"
 #include "support.hpp"
 
@@ -280,8 +280,8 @@ void lu_row(int reps, std::mt19937 &g) {
 void bench_lu() {
     std::printf("lu: ns per matrix, factor + one solve | with the condition test (ours: exact 1-norm; Eigen: rcond "
                 "estimate), best of 5\n");
-    std::printf("%3s %10s %10s %10s %8s %8s | %10s %10s %10s %8s %8s\n", "n", "dense.hpp", "Eigen cap16",
-                "Eigen fixed", "cap/ours", "fix/ours", "dense.hpp", "Eigen cap16", "Eigen fixed", "cap/ours",
+    std::printf("%3s %10s %10s %10s %8s %8s | %10s %10s %10s %8s %8s\n", "n", "small_lu", "Eigen cap16",
+                "Eigen fixed", "cap/ours", "fix/ours", "small_lu", "Eigen cap16", "Eigen fixed", "cap/ours",
                 "fix/ours");
     std::mt19937 g(7);
     lu_row<2>(2000, g);
