@@ -350,7 +350,7 @@ bool basis_ok(const Small &B, const Eigen::PartialPivLU<Small> &lu, double rank_
 
 // Basic feasible solutions of d tight rows; tol is absolute in the units of
 // b (torques, as the rows of N are unit).
-void enumerate_vertices(const RowMat &G, const Vec &b, double tol, const tendon_settings &st,
+void enumerate_basic_solutions(const RowMat &G, const Vec &b, double tol, const tendon_settings &st,
                         HPoly &P) {
     const int K = int(G.rows()), r = int(G.cols());
     if (K < r) fail(TENDON_E_NUMERICAL, format("force polytope: %d facet rows cannot bound R^%d", K, r));
@@ -462,7 +462,7 @@ HPoly hpolytope(const RowMat &G, const Vec &b, double tol, const tendon_settings
     std::vector<int> rows;
     if (polar_route(G, b, tol, st, rows) && polar_slice(G, b, rows, st, P)) return P;
     P = HPoly();
-    enumerate_vertices(G, b, tol, st, P);
+    enumerate_basic_solutions(G, b, tol, st, P);
     const int nv = int(P.V.rows()), r = int(G.cols());
     if (nv == 0) {
         P.empty = true;
@@ -656,7 +656,7 @@ OriginInfo origin_info(const ZonoH &Z, const CMap &J, const tendon_settings &st,
 
 // The velocity side's singularity test: square J by its 1-norm condition
 // number, otherwise by singular values. Returns the rank to use.
-int jacobian_rank(const CMap &J, const tendon_settings &st) {
+int force_jacobian_rank(const CMap &J, const tendon_settings &st) {
     const int d = int(J.rows()), n = int(J.cols());
     if (d != n) return numerical_rank(Mat(J), st.rank_tol);
     const Small Js = J;
@@ -852,7 +852,7 @@ void scale_back(const UnitScaled &u, const Vec &lo, const Vec &hi, ForcePolytope
 ForcePolytope unit_force_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                                   const tendon_settings &st) {
     const int d = int(J.rows());
-    const int r = jacobian_rank(J, st);
+    const int r = force_jacobian_rank(J, st);
     // Refused before Z's C(m, n-1) subsets are spent on a request the
     // corner enumeration cannot answer.
     if (r == d && d == int(A.cols())) {

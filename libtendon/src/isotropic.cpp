@@ -23,6 +23,7 @@
 
 #include "ellipsoid.hpp"
 #include "kinematics.hpp"
+#include "rank.hpp"
 #include "structure.hpp"
 
 #include <IpIpoptApplication.hpp>
@@ -392,7 +393,7 @@ Candidate verify(const Problem &p, const Vec &x, double residual_tol, const tend
     return c;
 }
 
-tendon_isotropic_options read_options(const tendon_isotropic_options *options) {
+tendon_isotropic_options read_isotropic_options(const tendon_isotropic_options *options) {
     tendon_isotropic_options opt;
     tendon_isotropic_options_default(&opt);
     if (options) opt = *options;
@@ -651,7 +652,7 @@ void write_message(tendon_isotropic_result *r, const Candidate &out, bool feasib
     }
 }
 
-void write_result(tendon_isotropic_result *r, const Search &search, const Problem &p,
+void write_isotropic_result(tendon_isotropic_result *r, const Search &search, const Problem &p,
                   const tendon_isotropic_options &opt) {
     const bool feasible = search.best.feasible;
     const Candidate &out = feasible ? search.best : search.closest;
@@ -722,13 +723,13 @@ TENDON_API int tendon_isotropic_radii(const tendon_isotropic_problem *problem,
     return guard(err, [&] {
         require_ptr(problem, "problem");
         require_ptr(result, "result");
-        const tendon_isotropic_options opt = read_options(options);
+        const tendon_isotropic_options opt = read_isotropic_options(options);
         const tendon_settings st = settings_or_default(nullptr);
         const Problem p = read_problem(*problem, opt);
         Search search;
         for (int s = 0; s < opt.n_starts; ++s) run_start(p, opt, st, s, &search);
         if (search.ok_solves == 0) fail(TENDON_E_OPTIMIZER, search.last_error);
-        write_result(result, search, p, opt);
+        write_isotropic_result(result, search, p, opt);
         write_outputs(search.best.feasible ? search.best : search.closest, p, A_out, radii_out, lengths_out,
                       tension_out);
     });

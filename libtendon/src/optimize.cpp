@@ -11,6 +11,7 @@
 #include "routing.hpp"
 #include "ellipsoid.hpp"
 #include "kinematics.hpp"
+#include "rank.hpp"
 #include "polytope.hpp"
 #include "structure.hpp"
 #include "workspace.hpp"
@@ -228,7 +229,7 @@ OptResult maximise(Objective &obj, const std::vector<double> &lo, const std::vec
     return out;
 }
 
-void write_result(tendon_optimum *r, const OptResult &o, const tendon_optimize_options &opt,
+void write_optimum(tendon_optimum *r, const OptResult &o, const tendon_optimize_options &opt,
                   bool constrained) {
     r->evaluations = o.evaluations;
     r->global_evaluations = o.global_evaluations;
@@ -242,7 +243,7 @@ void write_result(tendon_optimum *r, const OptResult &o, const tendon_optimize_o
                   short_name(la));
 }
 
-tendon_optimize_options read_options(const tendon_optimize_options *options) {
+tendon_optimize_options read_optimize_options(const tendon_optimize_options *options) {
     tendon_optimize_options opt;
     tendon_optimize_options_default(&opt);
     if (options) opt = *options;
@@ -551,7 +552,7 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
         read_limits(m, s_min, s_max, lo, hi);
         std::vector<double> ql, qh;
         read_box(n, q_min, q_max, "q_min", "q_max", ql, qh);
-        const tendon_optimize_options opt = read_options(options);
+        const tendon_optimize_options opt = read_optimize_options(options);
         VaEvaluator va(kin, m, lo, hi, st);
         Objective obj;
         obj.f = [&](const double *q) { return va(A, q); };
@@ -559,7 +560,7 @@ TENDON_API int tendon_best_configuration(const tendon_kinematics *kin, int m, co
         // NLopt's local polish can end one ulp outside the box (q = -3.8750000000000004
         // for q_min = -3.875): the answer is inside it, always.
         for (int j = 0; j < n; ++j) q_out[j] = std::min(std::max(o.x[j], ql[j]), qh[j]);
-        write_result(result, o, opt, false);
+        write_optimum(result, o, opt, false);
         // Re-evaluate at the returned point: the reported v_a is exactly v_a(q_out).
         result->v_a = va(A, q_out);
         std::snprintf(result->message, sizeof result->message,
@@ -592,7 +593,7 @@ TENDON_API int tendon_best_radii(const tendon_best_radii_problem *problem,
         require_ptr(problem, "problem");
         const tendon_settings st = settings_or_default(nullptr);
         const RadiiProblem p = read_radii_problem(*problem, radii_out, result);
-        const tendon_optimize_options opt = read_options(options);
+        const tendon_optimize_options opt = read_optimize_options(options);
         RadiiDesign d(p, st);
         d.exclude_singular();
         const bool constrained = p.isotropic_at >= 0;
@@ -602,7 +603,7 @@ TENDON_API int tendon_best_radii(const tendon_best_radii_problem *problem,
         std::copy(best, best + p.P, radii_out);
         p.R.build(radii_out, d.A.data());
         if (A_out) std::copy(d.A.data(), d.A.data() + p.m * p.n, A_out);
-        write_result(result, o, opt, constrained);
+        write_optimum(result, o, opt, constrained);
         write_radii_result(result, d, radii_out, o);
     });
 }
