@@ -18,12 +18,23 @@ void check_A(int m, int n, const double *A) {
     require_finite(A, m * n, "A", n);
 }
 
-void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &hi) {
-    require_ptr(s_max, "s_max");
-    require_finite(s_max, m, "s_max");
-    if (s_min) require_finite(s_min, m, "s_min");
+namespace {
+
+// The checks both kinds of limits start with: upper given, both finite;
+// lo and hi sized m.
+void require_limit_arrays(int m, const double *lower, const char *lower_name, const double *upper,
+                          const char *upper_name, Vec &lo, Vec &hi) {
+    require_ptr(upper, upper_name);
+    require_finite(upper, m, upper_name);
+    if (lower) require_finite(lower, m, lower_name);
     lo.resize(m);
     hi.resize(m);
+}
+
+}  // namespace
+
+void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &hi) {
+    require_limit_arrays(m, s_min, "s_min", s_max, "s_max", lo, hi);
     for (int i = 0; i < m; ++i) {
         hi[i] = s_max[i];
         lo[i] = s_min ? s_min[i] : -s_max[i];
@@ -45,11 +56,7 @@ void read_limits(int m, const double *s_min, const double *s_max, Vec &lo, Vec &
 }
 
 void read_tension_limits(int m, const double *t_min, const double *t_max, Vec &lo, Vec &hi) {
-    require_ptr(t_max, "t_max");
-    require_finite(t_max, m, "t_max");
-    if (t_min) require_finite(t_min, m, "t_min");
-    lo.resize(m);
-    hi.resize(m);
+    require_limit_arrays(m, t_min, "t_min", t_max, "t_max", lo, hi);
     for (int i = 0; i < m; ++i) {
         lo[i] = t_min ? t_min[i] : 0.0;
         hi[i] = t_max[i];

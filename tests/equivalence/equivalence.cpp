@@ -226,6 +226,18 @@ Case corpus_case(const std::vector<uint8_t> &bytes) {
     return c;
 }
 
+// The V- and H-representation of a polytope result (tendon_polytope or
+// tendon_force_set), with m tensions per vertex for the force set.
+template <class P>
+void digest_faces(Digest &D, const P &p, const double *tensions, int m) {
+    D.ds("vertices", p.vertices, (long long)p.n_vertices * p.dim);
+    if (tensions) D.ds("tensions", tensions, (long long)p.n_vertices * m);
+    D.ds("normals", p.normals, (long long)p.n_facets * p.dim);
+    D.ds("offsets", p.offsets, p.n_facets);
+    D.is("facet_start", p.facet_start, p.n_facets + 1);
+    D.is("facet_vertices", p.facet_vertices, p.n_incidences);
+}
+
 // The polytope calls: the caller's capacity first, then (on
 // TENDON_E_BUFFER_TOO_SMALL) exactly the counts asked for.
 template <class F>
@@ -245,11 +257,7 @@ void digest_polytope(Digest &D, const char *name, int dim, int first_cap, F &&ca
             D.i("flat", p.flat);
             D.d("inscribed_radius", p.inscribed_radius);
             D.d("max_speed", p.max_speed);
-            D.ds("vertices", p.vertices, (long long)p.n_vertices * p.dim);
-            D.ds("normals", p.normals, (long long)p.n_facets * p.dim);
-            D.ds("offsets", p.offsets, p.n_facets);
-            D.is("facet_start", p.facet_start, p.n_facets + 1);
-            D.is("facet_vertices", p.facet_vertices, p.n_incidences);
+            digest_faces(D, p, nullptr, 0);
         });
 }
 
@@ -291,12 +299,7 @@ void force_polytope(Digest &D, const Case &c) {
     if (rc != TENDON_OK) return;
     const tendon_force_set &p = buf.p;
     digest_force_set(D, p);
-    D.ds("vertices", p.vertices, (long long)p.n_vertices * p.dim);
-    D.ds("tensions", p.tensions, (long long)p.n_vertices * c.m);
-    D.ds("normals", p.normals, (long long)p.n_facets * p.dim);
-    D.ds("offsets", p.offsets, p.n_facets);
-    D.is("facet_start", p.facet_start, p.n_facets + 1);
-    D.is("facet_vertices", p.facet_vertices, p.n_incidences);
+    digest_faces(D, p, p.tensions, c.m);
 }
 
 void velocity_calls(Digest &D, const Case &c) {
@@ -338,15 +341,18 @@ void ellipsoid_calls(Digest &D, const Case &c) {
     std::vector<double> radii(size_t(c.d), -7.0), axes(dd, -7.0), shape(dd, -7.0);
     tendon_ellipsoid_summary s{-7, -7.0, -7.0};
     tendon_error err{};
+    const auto ellipsoid = [&] {  // the outputs both ellipsoid calls write
+        D.ds("radii", radii.data(), c.d);
+        D.ds("axes", axes.data(), (long long)dd);
+        D.ds("shape", shape.data(), (long long)dd);
+        D.i("rank", s.rank);
+        D.d("volume", s.volume);
+        D.d("condition", s.condition);
+    };
     int rc = tendon_velocity_ellipsoid(c.m, c.n, c.A.data(), c.d, c.J.data(), &c.st, radii.data(), axes.data(),
                                        shape.data(), &s, &err);
     D.status("tendon_velocity_ellipsoid", rc, err);
-    D.ds("radii", radii.data(), c.d);
-    D.ds("axes", axes.data(), (long long)dd);
-    D.ds("shape", shape.data(), (long long)dd);
-    D.i("rank", s.rank);
-    D.d("volume", s.volume);
-    D.d("condition", s.condition);
+    ellipsoid();
     tendon_isotropy_result iso{-7, -7.0, -7.0};
     rc = tendon_isotropy(c.m, c.n, c.A.data(), c.d, c.J.data(), &c.st, &iso, &err);
     D.status("tendon_isotropy", rc, err);
@@ -357,12 +363,7 @@ void ellipsoid_calls(Digest &D, const Case &c) {
     rc = tendon_force_ellipsoid(c.m, c.n, c.A.data(), c.d, c.J.data(), c.weights_null ? nullptr : c.weights.data(),
                                 &c.st, radii.data(), axes.data(), shape.data(), &s, &err);
     D.status("tendon_force_ellipsoid", rc, err);
-    D.ds("radii", radii.data(), c.d);
-    D.ds("axes", axes.data(), (long long)dd);
-    D.ds("shape", shape.data(), (long long)dd);
-    D.i("rank", s.rank);
-    D.d("volume", s.volume);
-    D.d("condition", s.condition);
+    ellipsoid();
 }
 
 void structure_calls(Digest &D, const Case &c) {
