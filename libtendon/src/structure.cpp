@@ -2,6 +2,7 @@
 // control with open-end tendons, and the tendon-velocity coordination relation.
 #include "structure.hpp"
 
+#include "rank.hpp"
 #include "support.hpp"
 
 #include <algorithm>
