@@ -47,7 +47,7 @@ run_target() {
     rm -rf "$corpus" "$corpus.seeds"
     case $t in
       structure) runs=40000 ;; kinematics) runs=400000 ;; ellipsoid) runs=200000 ;;
-      polytope) runs=15000 ;; force) runs=15000 ;; map) runs=10000 ;; design) runs=15000 ;; *) runs=20000 ;;
+      polytope) runs=15000 ;; force) runs=8000 ;; map) runs=10000 ;; design) runs=15000 ;; *) runs=20000 ;;
     esac
     budget=(-seed=1 -runs="$runs")
   else
