@@ -13,7 +13,7 @@
 
 # %% tags=["parameters"]
 designs: list = ["paper_example2", "finger4"]  # design files (paths) or shipped design names
-map_points: int = 21  # grid points per joint axis of each v_a map
+map_points: int = 21  # grid points per joint axis of each v_a map (>= 2)
 map_span_deg: float = 60.0  # without joint limits: map q_work +- this many degrees
 
 # %%

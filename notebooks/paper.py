@@ -27,7 +27,7 @@ example1_k2: str = "paper_example1_k2"  # same finger with structure A_k2
 example2: str = "paper_example2"  # design of Example 2 (figures 4-6)
 printed_values: str = "reports/reference/paper_examples.json"  # values printed in the paper
 tolerance: float = 1e-3  # largest accepted |computed - printed| per coordinate
-circle_points: int = 721  # samples of the unit circle in figure 3
+circle_points: int = 721  # samples of the unit circle in figure 3 (>= 3)
 seed: int = 0  # seed of the design tools' multi-start / stochastic phases (section 6)
 radius_bounds: list = [0.5, 5.0]  # pulley radius bounds of the isotropic set of section 6 [mm]
 tight_bounds: list = [0.5, 0.6]  # radius bounds too tight for isotropy (section 6) [mm]

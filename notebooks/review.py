@@ -13,7 +13,7 @@
 
 # %% tags=["parameters"]
 design: str = "paper_example2"  # design file (path) or shipped design name
-map_points: int = 31  # grid points per joint axis of the v_a map
+map_points: int = 31  # grid points per joint axis of the v_a map (>= 2)
 map_span_deg: float = 60.0  # without joint limits: map q_work +- this many degrees
 seed: int = 0  # seed of the optimiser's multi-start/stochastic phases (reported)
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -229,7 +230,30 @@ def _parameters(name: str, root: Path, src: Path, parameters: dict[str, Any] | N
     if unknown:
         raise ReportError(f"{name}: unknown parameter {unknown[0]!r} "
                           f"(parameters: {', '.join(sorted(known))})")
-    return params, known
+    return {k: _checked_number(name, k, v, known[k]) for k, v in params.items()}, known
+
+
+def _checked_number(name: str, key: str, value: Any, declared: str) -> Any:
+    """A parameter declared ``int``, ``float`` or ``bool`` in the parameters
+    cell must be one (text such as YAML's ``1e-3`` is read as a number), and
+    at least the minimum its comment states ("(>= 2)"), so that a bad value is
+    refused before anything runs, not deep in a cell."""
+    kind = declared.split("=", 1)[0].strip()
+    if kind not in ("int", "float", "bool"):
+        return value
+    comment = declared.split("#", 1)[1].strip() if "#" in declared else ""
+    if isinstance(value, str) and kind != "bool":
+        with contextlib.suppress(ValueError):
+            value = int(value) if kind == "int" else float(value)
+    number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if (kind == "bool" and not isinstance(value, bool)) or (kind == "float" and not number) or \
+            (kind == "int" and not (number and isinstance(value, int))):
+        raise ReportError(f"{name}: parameter {key!r} must be {'an' if kind == 'int' else 'a'} {kind} "
+                          f"({comment}), got {value!r}")
+    low = re.search(r"\(>= *(-?[0-9.]+)\)", comment)
+    if low and value < float(low.group(1)):
+        raise ReportError(f"{name}: parameter {key!r} = {value!r} must be >= {low.group(1)} ({comment})")
+    return value
 
 
 def _source_notebook(name: str, src: Path, dest: Path, root: Path, known: dict[str, str],
