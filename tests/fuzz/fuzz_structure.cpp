@@ -83,23 +83,30 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         }
         check_no_nan(B.data(), static_cast<size_t>(m > n ? (m - n) * n : 0), "B");
         // s_dep = B s_ind: row dep_out[k] of A equals B[k] * A_I (relative).
+        // Summed in long double (a 15-bit exponent on the x86-64 and AArch64
+        // targets): B is finite, but B[k][a] * A_I[a][j] need not be when
+        // A_I is nearly singular and A_D near the double range.
+        static_assert(std::numeric_limits<long double>::max_exponent >= 2 * std::numeric_limits<double>::max_exponent,
+                      "the residual check needs a long double that holds products of doubles");
+        using L = long double;
         if (all_finite(B.data(), static_cast<size_t>(m > n ? (m - n) * n : 0)))
             for (int k = 0; k < m - n; ++k) {
                 // Norm-wise residual bound: |B_k| |A_I| + |A_D row| (a backward-
                 // stable B leaves entry-wise errors of eps times these norms).
-                double bnorm = 0.0, anorm = 0.0, dnorm = 0.0;
-                for (int a = 0; a < n; ++a) bnorm += std::abs(B[static_cast<size_t>(k) * n + a]);
+                L bnorm = 0.0, anorm = 0.0, dnorm = 0.0;
+                for (int a = 0; a < n; ++a) bnorm += std::abs(L(B[static_cast<size_t>(k) * n + a]));
                 for (int a = 0; a < n; ++a)
-                    for (int j = 0; j < n; ++j) anorm = std::max(anorm, std::abs(A[static_cast<size_t>(ind_out[a]) * n + j]));
-                for (int j = 0; j < n; ++j) dnorm = std::max(dnorm, std::abs(A[static_cast<size_t>(dep_out[k]) * n + j]));
+                    for (int j = 0; j < n; ++j) anorm = std::max(anorm, std::abs(L(A[static_cast<size_t>(ind_out[a]) * n + j])));
+                for (int j = 0; j < n; ++j) dnorm = std::max(dnorm, std::abs(L(A[static_cast<size_t>(dep_out[k]) * n + j])));
                 // (+ underflow: B = A_D / A_I may be below the double range)
-                const double mag = bnorm * anorm + dnorm + 1e3 * 2.2250738585072014e-308 * anorm;
+                const L mag = bnorm * anorm + dnorm + 1e3L * 2.2250738585072014e-308L * anorm;
                 for (int j = 0; j < n; ++j) {
-                    double s = 0.0;
+                    L s = 0.0;
                     for (int a = 0; a < n; ++a)
-                        s += B[static_cast<size_t>(k) * n + a] * A[static_cast<size_t>(ind_out[a]) * n + j];
-                    FUZZ_CHECK(std::abs(s - A[static_cast<size_t>(dep_out[k]) * n + j]) <= 1e-6 * mag + 1e-300,
-                               "B A_I != A_D at (%d,%d): %.17g vs %.17g", k, j, s, A[static_cast<size_t>(dep_out[k]) * n + j]);
+                        s += L(B[static_cast<size_t>(k) * n + a]) * L(A[static_cast<size_t>(ind_out[a]) * n + j]);
+                    const L d = A[static_cast<size_t>(dep_out[k]) * n + j];
+                    FUZZ_CHECK(std::abs(s - d) <= 1e-6L * mag + 1e-300L,
+                               "B A_I != A_D at (%d,%d): %.17Lg vs %.17Lg", k, j, s, d);
                 }
             }
     }
