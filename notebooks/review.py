@@ -21,6 +21,7 @@ seed: int = 0  # seed of the optimiser's multi-start/stochastic phases (reported
 import numpy as np
 
 import tendon
+from tendon.optimize import joints_at_limits, rotation_held
 from tendon.reporting import design as load
 from tendon.reporting import drawing as D
 from tendon.reporting import figures as F
@@ -277,6 +278,8 @@ if full_rank:
     lo, hi = vmap.ranges
     try:
         opt = tendon.best_configuration(d.kinematics, d.A, d.s_max, lo, hi, s_min=d.s_min, seed=seed)
+        opt = rotation_held(opt, d.kinematics, d.q)
+        limits_hit = [f"q{j + 1} at its {side} limit" for j, side in joints_at_limits(opt.q, lo, hi)]
     except tendon.TendonError as exc:
         opt_error = str(exc)
     if n == 3:  # a full grid is cheap for 3 joints (the map shows slices only)
@@ -284,8 +287,15 @@ if full_rank:
     rng = ", ".join(f"q{j + 1} ∈ [{a:.0f}°, {b:.0f}°]" for j, (a, b) in enumerate(zip(np.degrees(lo), np.degrees(hi))))
     what = ("over the joint limits of the design file" if vmap.from_limits
             else f"over the working configuration ± {map_span_deg:g}° (the design file has no joint limits)")
+    still = tendon.rotation_only_joints(d.kinematics)
+    turns = ", ".join(f"q{j + 1}" for j in still)
     kind = ("a full grid" if n == 2 else
-            "slices through the working configuration, one per pair of adjacent joints (the other joints held at q_work)")
+            "slices through the working configuration, one per pair of adjacent joints"
+            + (f" other than {turns}" if still else "") + " (the other joints held at q_work)")
+    if still:
+        kind += (f". {turns} turns the whole finger: S_v turns with it and v<sub>a</sub> is the same for every "
+                 f"{turns}, so " + ("the map is constant along it" if n == 2 else "no slice varies it")
+                 + " and the optimum is shown at the working configuration's " + turns)
     deg = lambda q: "(" + ", ".join(f"{x:.1f}°" for x in np.degrees(q)) + ")"  # noqa: E731
     if opt is not None:
         vs = F.optimum_against_map(opt, vmap)
@@ -295,6 +305,9 @@ if full_rank:
                     "above": f"{vs.gain:.3g} {u} ({vs.percent:.2f} %) above the best sampled point.",
                     "below": f"{-vs.gain:.3g} {u} BELOW the best sampled point (the optimiser missed it)."
                     }[vs.verdict])
+        if limits_hit:
+            found += (f" The optimum has {' and '.join(limits_hit)}: v<sub>a</sub> may grow beyond "
+                      f"{'that limit' if len(limits_hit) == 1 else 'those limits'}.")
     else:
         found = f"**Optimum:** the optimiser failed — {opt_error}"
     out = T.md(f"""## 5. v<sub>a</sub> over the configurations
@@ -313,7 +326,8 @@ if full_rank:
             [f"best point of the map ({'grid' if n == 2 else 'slices'}, {map_points} per axis)",
              deg(vmap.best_q), f"{vmap.best_va:.6f}", str(vmap.evaluations)]]
     if grid is not None:
-        rows.append([f"best point of the full grid ({grid.points}³)", deg(grid.q), f"{grid.v_a:.6f}",
+        rows.append([f"best point of the full grid ({grid.points} per joint"
+                     + (f", {turns} held" if still else "") + ")", deg(grid.q), f"{grid.v_a:.6f}",
                      str(grid.evaluations)])
     if opt is not None:
         rows.append([f"optimiser: {opt.algorithm}, seed {opt.seed}", deg(opt.q), f"{opt.v_a:.6f}",
@@ -334,8 +348,8 @@ if full_rank:
     opt_text = ("" if opt is None else
                 f" Diamond: the optimum found by NLopt ({opt.algorithm}, seed {opt.seed}, "
                 f"{opt.evaluations} evaluations)"
-                + ("." if n == 2 else ", projected into a slice whose held joints differ from its own "
-                   "(need not lie on a bright cell)."))
+                + (", projected into a slice whose held joints differ from its own "
+                   "(need not lie on a bright cell)." if F.optimum_projected(vmap, opt) else "."))
     out = F.show(F.va_map_figure(vmap, u, optimum=opt),
                  "Dexterous manipulating velocity v_a over joint angles (heat map"
                  + ("" if n == 2 else "s: slices through the working configuration") + "). Star: best "

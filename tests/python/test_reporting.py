@@ -326,7 +326,7 @@ def test_check_table_marks_the_failed_rows():
 def test_optimum_against_map_and_map_evaluations():
     d = design("paper_example2")
     M = F.va_map(d, points=5)
-    assert M.evaluations == 2 * 25  # two slices of 5 x 5
+    assert M.evaluations == 25  # one slice of 5 x 5: (q2, q3), q1 only turns the finger
     for v_a, verdict in ((M.best_va, "equal"), (M.best_va + 0.5, "above"), (M.best_va - 0.5, "below")):
         r = F.optimum_against_map(SimpleNamespace(v_a=v_a), M)
         assert r.verdict == verdict and r.gain == pytest.approx(v_a - M.best_va, abs=1e-15)

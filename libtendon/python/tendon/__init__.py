@@ -34,6 +34,7 @@ from .kinematics import (
     jacobian,
     joint_positions,
     planar_jacobian,
+    rotation_only_joints,
     tip_position,
 )
 from .force import (
@@ -79,6 +80,7 @@ __all__ = [
     "TendonError", "TendonWarning", "max_combinations",
     "StructureReport", "structure_report", "CoordinationMatrix", "coordination",
     "Model", "planar_jacobian", "finger3_jacobian", "dh_jacobian", "jacobian", "tip_position",
+    "rotation_only_joints",
     "joint_positions",
     "Ellipsoid", "velocity_ellipsoid", "Isotropy", "isotropy",
     "Polytope", "tendon_polytope", "velocity_polytope", "dexterous_velocity",

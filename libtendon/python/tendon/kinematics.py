@@ -397,6 +397,38 @@ def jacobian(kinematics: KinematicsSpec, q: ArrayLike) -> np.ndarray:
     return posture_model.jacobian(q) if posture_model is not None else Model(kinematics).jacobian(q)
 
 
+def rotation_only_joints(kinematics: KinematicsSpec) -> tuple[int, ...]:
+    r"""The joints that only turn the whole finger: no measure depends on them.
+
+    In every constant-A model the first joint turns the whole chain about a
+    base axis (z for ``"planar"``, the abduction axis for ``"finger3"``,
+    :math:`z_0` for ``"dh"``), so :math:`J(q) = R(q_1)\,J(0, q_2, \dots)`
+    with R a rotation: S_v, F and the ellipsoid turn with :math:`q_1` and
+    v_a, v_max, f_a, the semi-axes and isotropy stay the same. A map over
+    :math:`q_1` is constant along it and a best configuration leaves it
+    arbitrary. A MuJoCo finger's moment arms change with every joint, so
+    none of its joints is listed.
+
+    Parameters
+    ----------
+    kinematics : (model, parameters)
+        As for :func:`jacobian`.
+
+    Returns
+    -------
+    tuple of int
+        0-based joint indices: ``(0,)`` for the constant-A models, ``()``
+        for ``("mujoco", finger)``.
+
+    Examples
+    --------
+    >>> import tendon
+    >>> tendon.rotation_only_joints(("planar", [40, 30, 20]))
+    (0,)
+    """
+    return () if _posture_model(kinematics) is not None else (0,)
+
+
 def _posture_model(kinematics: KinematicsSpec) -> object | None:
     """The evaluator of a ``("mujoco", MujocoFinger)`` spec (its own jacobian(q)
     and tip(q)), else None."""

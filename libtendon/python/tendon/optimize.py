@@ -30,7 +30,7 @@ these functions may be called from several Python threads.
 from __future__ import annotations
 
 import ctypes as C
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
@@ -40,7 +40,7 @@ from numpy.typing import ArrayLike
 from . import _ffi, display
 from .design_file import Design, as_design, warn_outside_joint_limits
 from .errors import Status, TendonError
-from .kinematics import KinematicsSpec, Model, warn_degrees
+from .kinematics import KinematicsSpec, Model, rotation_only_joints, warn_degrees
 
 _OBJECTIVES = {"nominal": 0, "min-max": 1}
 _GLOBAL = {"DIRECT_L": 0, "CRS2": 1, "ISRES": 2}
@@ -383,7 +383,10 @@ def best_configuration(kinematics: KinematicsSpec | Model | Design | str | Path,
     of :func:`dexterous_velocity` at :math:`J(q)`.
 
     NLopt's global derivative-free search, then a local polish kept only if it
-    improves. d < n (a redundant finger) is supported.
+    improves. d < n (a redundant finger) is supported. In the constant-A models
+    v_a does not depend on the first joint (:func:`rotation_only_joints`), so
+    ``q[0]`` is wherever the search stopped; :func:`rotation_held` puts it at a
+    working configuration's value.
 
     Parameters
     ----------
@@ -463,6 +466,31 @@ def _best_configuration(model: Model, A: ArrayLike, s_max: ArrayLike, q_min: Arr
         algorithm=f"{r.global_algorithm.decode()} + {r.local_algorithm.decode()}",
         global_status=r.global_status, local_status=r.local_status, seed=r.seed,
         message=r.message.decode(errors="replace"))
+
+
+def rotation_held(best: BestConfiguration, kinematics: KinematicsSpec,
+                  q_work: ArrayLike) -> BestConfiguration:
+    """``best`` with each joint that only turns the whole finger
+    (:func:`tendon.rotation_only_joints`) at its value in ``q_work``: v_a is the
+    same for every value of such a joint, so where the search stopped along it
+    says nothing; the working configuration's value does. The message says so."""
+    still = rotation_only_joints(kinematics)
+    if not still:
+        return best
+    q = np.array(best.q, dtype=float)
+    q[list(still)] = np.asarray(q_work, dtype=float)[list(still)]
+    names = ", ".join(f"q{j + 1}" for j in still)
+    return replace(best, q=q, message=f"{best.message}; {names} turns the whole finger (v_a is the "
+                   f"same for every {names}): shown at the working configuration's value")
+
+
+def joints_at_limits(q: ArrayLike, q_min: ArrayLike, q_max: ArrayLike,
+                     tol: float = 1e-3) -> list[tuple[int, str]]:
+    """(joint, "lower" | "upper") for each joint of ``q`` within ``tol`` [rad]
+    of its limit: the best v_a may lie beyond that limit."""
+    q, lo, hi = (np.asarray(x, dtype=float) for x in (q, q_min, q_max))
+    return [(j, "lower" if q[j] - lo[j] <= tol else "upper") for j in range(len(q))
+            if q[j] - lo[j] <= tol or hi[j] - q[j] <= tol]
 
 
 @dataclass(frozen=True)

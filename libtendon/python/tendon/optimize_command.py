@@ -91,7 +91,9 @@ def _emit(result: dict[str, Any], as_json: bool) -> None:
         print(json.dumps(result, indent=2))
         return
     for key, value in result.items():
-        if isinstance(value, list):
+        if isinstance(value, list) and all(isinstance(v, str) for v in value):
+            value = "; ".join(value) if value else "none"
+        elif isinstance(value, list):
             value = np.array2string(np.asarray(value), precision=6, separator=", ")
         print(f"{key:18s} {value}")
 
@@ -131,7 +133,7 @@ def _limits(d) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _best_config(args: argparse.Namespace) -> int:
-    from .optimize import best_configuration
+    from .optimize import best_configuration, joints_at_limits, rotation_held
 
     d = _load(args.design, radii_free=False)
     lo, hi = _limits(d)
@@ -140,9 +142,13 @@ def _best_config(args: argparse.Namespace) -> int:
     b = best_configuration(d.kinematics, d.A, d.s_max, lo, hi, s_min=d.s_min, seed=args.seed,
                            global_algorithm=args.global_algorithm, local_algorithm=args.local)
     _progress(f"done in {time.perf_counter() - t0:.3f} s ({b.evaluations} evaluations)")
+    b = rotation_held(b, d.kinematics, d.q)
+    at_limit = [f"q{j + 1} at its {side} limit ({np.degrees((lo if side == 'lower' else hi)[j]):g} deg): "
+                f"v_a may grow beyond it" for j, side in joints_at_limits(b.q, lo, hi)]
     _emit({"design": d.name, "q_deg": np.degrees(b.q).tolist(), "q_rad": b.q.tolist(),
            "v_a": b.v_a, "speed_unit": d.speed_unit, "evaluations": b.evaluations,
-           "algorithm": b.algorithm, "seed": b.seed, "message": b.message}, args.json)
+           "algorithm": b.algorithm, "seed": b.seed, "message": b.message,
+           "at_limits": at_limit}, args.json)
     return 0
 
 

@@ -14,7 +14,8 @@ from ..analysis import analyze
 from ..kinematics import jacobian
 from ..polytope import Polytope, velocity_polytope
 from . import views
-from .figures import COLORS, STYLES, VaMap, balanced_wrap, circle_2d, polygon_2d, plt, va_map
+from .figures import (COLORS, STYLES, VaMap, balanced_wrap, best_cell, circle_2d, polygon_2d, plt,
+                      va_map)
 
 
 @dataclass(frozen=True)
@@ -399,11 +400,11 @@ def compare_map(design: Any, points: int = 21, span_deg: float = 60.0) -> VaMap:
     M = va_map(design, points=points, span_deg=span_deg)
     k = int(np.argmax([np.ptp(Z) for Z in M.values]))
     Z, (gi, gj), (i, j) = M.values[k], M.grids[k], M.pairs[k]
-    a, b = np.unravel_index(np.argmax(Z), Z.shape)
+    a, b = best_cell(Z, gi, gj, M.q_work[i], M.q_work[j], i in M.still, j in M.still)
     best_q = np.array(M.q_work, dtype=float)
     best_q[i], best_q[j] = gi[a], gj[b]
     return VaMap([(i, j)], [(gi, gj)], [Z], M.q_work, best_q, float(Z[a, b]), M.work_va,
-                 M.ranges, M.from_limits)
+                 M.ranges, M.from_limits, M.still)
 
 
 def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> plt.Figure:

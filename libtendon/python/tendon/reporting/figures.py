@@ -25,6 +25,7 @@ import numpy as np
 from IPython.display import HTML
 
 from ..ellipsoid import Ellipsoid
+from ..kinematics import rotation_only_joints
 from ..plotting import (COLORS, STYLES, axes3d, circle_2d, ellipse_points, ellipsoid_3d, equal_3d,
                         facet_array, facet_edges, facet_polygons, label_positions,
                         label_velocity_plane, map_panel, plot_ellipsoid, plot_polytope, polygon_2d,
@@ -124,8 +125,8 @@ def ellipse_figure(items: Sequence[tuple[str, Ellipsoid]], unit: str) -> plt.Fig
 @dataclass
 class VaMap:
     """v_a sampled over configuration grids. For 2 joints one full grid; for
-    3+ joints one slice per adjacent joint pair through the working
-    configuration (the other joints held there)."""
+    3+ joints one slice per adjacent pair of the joints v_a depends on,
+    through the working configuration (the other joints held there)."""
 
     pairs: list[tuple[int, int]]  #: joint indices (0-based) of each slice
     grids: list[tuple[np.ndarray, np.ndarray]]  #: joint values [rad] along each axis
@@ -136,6 +137,7 @@ class VaMap:
     work_va: float
     ranges: tuple[np.ndarray, np.ndarray]  #: lower/upper joint value sampled [rad]
     from_limits: bool  #: ranges are the design's joint limits
+    still: tuple[int, ...] = ()  #: joints v_a does not depend on (:func:`tendon.rotation_only_joints`)
 
     @property
     def evaluations(self) -> int:
@@ -152,16 +154,16 @@ def va_map(design: object, points: int = 41, span_deg: float = 60.0,
     Each grid (or slice) is one call of the batch API :func:`tendon.dexterity_map`
     (equal to per-configuration :func:`tendon.dexterous_velocity` calls);
     ``evaluate(q) -> v_a`` replaces it by a plain loop. ``pairs`` chooses the
-    slices (default: the full grid for 2 joints, else each adjacent pair).
+    slices (default :func:`default_pairs`: the full grid for 2 joints, else
+    each adjacent pair of the joints v_a depends on).
     """
     from ..maps import dexterity_map
 
     q0 = np.asarray(design.q, dtype=float)
     n = len(q0)
     lo, hi, from_limits = joint_ranges(design, span_deg)
-    if pairs is None:
-        pairs = [(0, 1)] if n == 2 else [(i, i + 1) for i in range(n - 1)]
-    pairs = [tuple(p) for p in pairs]
+    still = rotation_only_joints(design.kinematics)
+    pairs = default_pairs(n, still) if pairs is None else [tuple(p) for p in pairs]
     grids, values = [], []
     best_va, best_q = -np.inf, q0.copy()
     for i, j in pairs:
@@ -174,7 +176,7 @@ def va_map(design: object, points: int = 41, span_deg: float = 60.0,
                               threads=threads, measures=("v_a",)).v_a
         else:
             Z = np.array([[evaluate(q) for q in row] for row in Q])
-        a, b = np.unravel_index(np.argmax(Z), Z.shape)  # first maximum, row-major
+        a, b = best_cell(Z, gi, gj, q0[i], q0[j], i in still, j in still)
         if Z[a, b] > best_va:
             best_va, best_q = Z[a, b], Q[a, b].copy()
         grids.append((gi, gj))
@@ -183,7 +185,29 @@ def va_map(design: object, points: int = 41, span_deg: float = 60.0,
                           s_min=design.s_min, measures=("v_a",)).v_a[0]
             if evaluate is None else evaluate(q0))
     return VaMap(pairs, grids, values, q0, best_q, float(best_va), float(work),
-                 (lo, hi), from_limits)
+                 (lo, hi), from_limits, still)
+
+
+def default_pairs(n: int, still: Sequence[int]) -> list[tuple[int, int]]:
+    """The slices a map draws: each adjacent pair of the joints a measure
+    depends on (``still``: :func:`tendon.rotation_only_joints`, held at the
+    working configuration), or the full grid of a 2-joint finger."""
+    moving = [j for j in range(n) if j not in still]
+    if n == 2 or len(moving) < 2:
+        return [(0, 1)]
+    return [(moving[k], moving[k + 1]) for k in range(len(moving) - 1)]
+
+
+def best_cell(Z: np.ndarray, gi: np.ndarray, gj: np.ndarray, qi: float, qj: float,
+              i_still: bool, j_still: bool) -> tuple[int, int]:
+    """The first maximum of Z (row-major); along an axis no measure depends
+    on, the one at the working configuration's value, not an arbitrary one
+    of the equal values rounding picks."""
+    rows = [int(np.argmin(np.abs(gi - qi)))] if i_still else range(Z.shape[0])
+    cols = [int(np.argmin(np.abs(gj - qj)))] if j_still else range(Z.shape[1])
+    sub = Z[np.ix_(list(rows), list(cols))]
+    a, b = np.unravel_index(np.argmax(sub), sub.shape)
+    return list(rows)[a], list(cols)[b]
 
 
 def joint_ranges(design: object, span_deg: float = 60.0) -> tuple[np.ndarray, np.ndarray, bool]:
@@ -207,15 +231,32 @@ class GridBest:
 
 
 def grid_search(design: object, lo: np.ndarray, hi: np.ndarray, points: int) -> GridBest:
-    """The best v_a on a full ``points``^n grid over [lo, hi] (one batch call)."""
+    """The best v_a on a full grid over [lo, hi] (one batch call): ``points``
+    per joint v_a depends on, the others (:func:`tendon.rotation_only_joints`)
+    held at the working configuration."""
     from ..maps import dexterity_map
 
-    axes = [np.linspace(a, b, points) for a, b in zip(lo, hi)]
+    still = rotation_only_joints(design.kinematics)
+    axes = [np.array([design.q[j]], float) if j in still else np.linspace(a, b, points)
+            for j, (a, b) in enumerate(zip(lo, hi))]
     Q = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(lo))
     Z = dexterity_map(design.kinematics, design.A, design.s_max, Q, s_min=design.s_min,
                       measures=("v_a",)).v_a
     k = int(np.argmax(Z))
     return GridBest(Q[k].copy(), float(Z[k]), points, len(Q))
+
+
+def optimum_projected(M: VaMap, optimum: object) -> bool:
+    """Whether the optimum lies off some slice of M (a joint the slice holds at
+    the working configuration has another value there): the map then shows
+    its projection, which need not lie on a bright cell."""
+    return any(abs(optimum.q[h] - M.q_work[h]) >= 1e-9 for i, j in M.pairs
+               for h in range(len(M.q_work)) if h not in (i, j))
+
+
+#: The optimiser's optimum on a map: an open diamond, drawn around the star
+#: of the best sampled point when the two coincide.
+OPTIMUM_MARKER = dict(marker="D", ms=13, mfc="none", mec="#CC79A7", mew=2.0)
 
 
 def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
@@ -235,27 +276,29 @@ def va_map_figure(M: VaMap, unit: str, optimum: object | None = None,
     vmax = max(float(np.max(Z)) for Z in M.values)
     if optimum is not None:
         vmax = max(vmax, float(optimum.v_a))
-    im, projected = None, False
+    im = None
+    projected = optimum is not None and optimum_projected(M, optimum)
     for ax, (i, j), (gi, gj), Z in zip(axes[0], M.pairs, M.grids, M.values):
         im = map_panel(ax, gi, gj, Z, i, j, vmax)
-        a, b = np.unravel_index(np.argmax(Z), Z.shape)
+        a, b = best_cell(Z, gi, gj, M.q_work[i], M.q_work[j], i in M.still, j in M.still)
         ax.plot(np.degrees(gi[a]), np.degrees(gj[b]), "*", ms=11, mfc="#E69F00", mec="k",
-                mew=0.8, zorder=7, clip_on=False, label="best in slice (value above the panel)")
+                mew=0.8, zorder=8, clip_on=False, label="best in slice (value above the panel)")
         ax.plot(np.degrees(M.q_work[i]), np.degrees(M.q_work[j]), "o", ms=6, mfc="w", mec="k",
                 clip_on=False, zorder=6, label=f"{work_label}: {M.work_va:.3f}")
         if optimum is not None:
-            held = [h for h in range(len(M.q_work)) if h not in (i, j)]
-            projected |= not all(abs(optimum.q[h] - M.q_work[h]) < 1e-9 for h in held)
-            ax.plot(np.degrees(optimum.q[i]), np.degrees(optimum.q[j]), "D", ms=11, mfc="#CC79A7",
-                    mec="k", mew=0.8, clip_on=False, zorder=6)
+            # An open diamond around the star: the optimum often lies on the best
+            # sampled cell, and a filled one would hide the star.
+            ax.plot(np.degrees(optimum.q[i]), np.degrees(optimum.q[j]), **OPTIMUM_MARKER,
+                    clip_on=False, zorder=7)
         # The only per-panel value goes above the panel, the markers into one legend
         # line below the figure: three legend lines under each panel would make the
-        # figure too tall to fit below its section's text.
-        ax.set_title(f"best in slice: {Z[a, b]:.3f}", fontsize=8)
+        # figure too tall to fit below its section's text. The title clears a marker
+        # on the top edge (ms 13: 6.5 pt).
+        ax.set_title(f"best in slice: {Z[a, b]:.3f}", fontsize=8, pad=8)
     handles, labels = axes[0][0].get_legend_handles_labels()
     if optimum is not None:
         from matplotlib.lines import Line2D
-        handles.append(Line2D([], [], ls="", marker="D", ms=9, mfc="#CC79A7", mec="k", mew=0.8))
+        handles.append(Line2D([], [], ls="", **{**OPTIMUM_MARKER, "ms": 9}))
         name = optimum_label or ("optimum (projected)" if projected else "optimum")
         labels.append(f"{name}: {optimum.v_a:.3f}")
     fig.legend(handles, labels, loc="outside lower center", ncol=len(labels), frameon=False,
@@ -384,7 +427,7 @@ def optimum_against_map(opt: object, M: VaMap) -> OptimumAgainstMap:
 __all__ = ["setup", "balanced_wrap", "show", "show_row", "label_velocity_plane", "ellipse_points", "ellipse_figure",
            "facet_polygons", "facet_edges", "facet_array",
            "label_positions", "polygon_2d", "circle_2d", "axes3d", "polytope_3d", "equal_3d",
-           "sphere_3d", "VaMap", "va_map", "va_map_figure", "joint_ranges", "GridBest", "grid_search",
+           "sphere_3d", "VaMap", "va_map", "va_map_figure", "optimum_projected", "default_pairs", "best_cell", "joint_ranges", "GridBest", "grid_search",
            "velocity_labels", "ellipsoid_3d", "ellipsoid_figure_3d", "ellipsoid_in_polytope_figure",
            "velocity_polytopes_figure_3d", "velocity_polygons_figure",
            "velocity_polytopes_figure_planar", "readable_labels", "projected", "silhouette",

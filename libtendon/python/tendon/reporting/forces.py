@@ -12,10 +12,11 @@ import numpy as np
 from IPython.display import HTML
 
 from ..force import ForcePolytope, force_polytope
+from ..kinematics import rotation_only_joints
 from ..polytope import Polytope, velocity_polytope
 from . import tables as T
 from . import views
-from .figures import (COLORS, VaMap, axes3d, circle_2d, equal_3d, label_velocity_plane, polygon_2d,
+from .figures import (COLORS, VaMap, axes3d, best_cell, circle_2d, equal_3d, label_velocity_plane, polygon_2d,
                       polytope_3d, sphere_3d, velocity_labels)
 
 
@@ -240,6 +241,7 @@ def fa_map(design: object, vmap: VaMap, threads: int = 1) -> VaMap:
     from ..maps import dexterity_map
 
     n = len(vmap.q_work)
+    still = rotation_only_joints(design.kinematics)
     values, best, best_q = [], -np.inf, vmap.q_work.copy()
     for (i, j), (gi, gj) in zip(vmap.pairs, vmap.grids):
         Q = np.broadcast_to(vmap.q_work, (len(gi), len(gj), n)).copy()
@@ -247,14 +249,14 @@ def fa_map(design: object, vmap: VaMap, threads: int = 1) -> VaMap:
         Q[:, :, j] = gj[None, :]
         Z = dexterity_map(design.kinematics, design.A, design.s_max, Q, threads=threads,
                           measures=("f_a",), t_max=design.t_max, t_min=design.t_min).f_a
-        a, b = np.unravel_index(np.argmax(Z), Z.shape)
+        a, b = best_cell(Z, gi, gj, vmap.q_work[i], vmap.q_work[j], i in still, j in still)
         if Z[a, b] > best:
             best, best_q = float(Z[a, b]), Q[a, b].copy()
         values.append(Z)
     work = dexterity_map(design.kinematics, design.A, design.s_max, vmap.q_work[None, :],
                          measures=("f_a",), t_max=design.t_max, t_min=design.t_min).f_a[0]
     return VaMap(list(vmap.pairs), list(vmap.grids), values, vmap.q_work.copy(), best_q, best,
-                 float(work), vmap.ranges, vmap.from_limits)
+                 float(work), vmap.ranges, vmap.from_limits, still)
 
 
 @dataclass(frozen=True)
