@@ -12,6 +12,7 @@ import numpy as np
 from tendon.reporting import golden as G
 from tendon.reporting import history as H
 
+from test_print_overflow import wider_than_their_box
 from test_reports import ROOT, figures_wider_than_the_page, tendon_cli
 
 
@@ -76,6 +77,8 @@ def test_two_nightly_runs_with_history_give_two_lines_and_a_trend_figure(tmp_pat
     assert block and "1 earlier run recorded" in block.group(1) and "<svg" in block.group(1)
     assert figures_wider_than_the_page(html) == []
     assert first.returncode == second.returncode == 0
+    # as printed: no box whose content is wider than it (a scrollbar or a cut table on paper)
+    assert wider_than_their_box(tmp_path / "b/nightly.html", tmp_path) == []
 
 
 def test_perturbed_golden_exits_1_and_the_junit_failure_names_design_and_quantity(tmp_path):

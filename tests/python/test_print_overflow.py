@@ -93,7 +93,7 @@ joint_limits: {unit: deg, lower: [0, 0, 0], upper: [90, 100, 80]}
 @pytest.fixture(scope="module")
 def rendered(tmp_path_factory):
     """compare (a planar 3R with 2n = 6 tendons and one with n + 1 = 4, both named
-    by long file paths, finger4, Example 1) and the reviews of finger4 and the 3R."""
+    by long file paths, finger4, Example 1) and the reviews of finger4 and both 3Rs."""
     out = tmp_path_factory.mktemp("overflow")
     deep = out / "a folder with a long name" / "of designs to compare"
     deep.mkdir(parents=True)
@@ -105,11 +105,13 @@ def rendered(tmp_path_factory):
                "--out", str(out), "--no-pdf", "-p", "map_points=5")
     tendon_cli("report", "review", "finger4", "--out", str(out), "--no-pdf", "-p", "map_points=5")
     tendon_cli("report", "review", str(six), "--out", str(out), "--no-pdf", "-p", "map_points=5")
+    tendon_cli("report", "review", str(four), "--out", str(out), "--no-pdf", "-p", "map_points=5")
     return out
 
 
 @needs_chromium
 @pytest.mark.parametrize("page", ["compare", "review-finger4",
-                                  "review-planar_3r_six_tendons_antagonistic"])
+                                  "review-planar_3r_six_tendons_antagonistic",
+                                  "review-planar_3r_four_tendons"])
 def test_no_printed_box_is_wider_than_its_content_allows(rendered, tmp_path, page):
     assert wider_than_their_box(rendered / f"{page}.html", tmp_path) == []
