@@ -313,8 +313,12 @@ def test_example2_facet_distances(ref):
 # ---------------------------------------------------------------- tables and maps
 
 def test_speed_limits_text():
-    assert T.speed_limits(None, [2, 4.5]) == "-2 ≤ ṡ1 ≤ 2, -4.5 ≤ ṡ2 ≤ 4.5"
-    assert T.speed_limits([-1, 0], [2, 3]) == "-1 ≤ ṡ1 ≤ 2, 0 ≤ ṡ2 ≤ 3"
+    nb, minus = "\u00a0", "\u2212"
+    text = T.speed_limits(None, [2, 4.5])
+    assert text.replace(nb, " ").replace(minus, "-") == "-2 ≤ ṡ1 ≤ 2, -4.5 ≤ ṡ2 ≤ 4.5"
+    assert T.speed_limits([-1, 0], [2, 3]).replace(nb, " ").replace(minus, "-") == "-1 ≤ ṡ1 ≤ 2, 0 ≤ ṡ2 ≤ 3"
+    # a line can end only between two inequalities: the one breakable space follows each comma
+    assert [part.count(" ") for part in text.split(", ")] == [0, 0] and text.count(" ") == 1
 
 
 def test_check_table_marks_the_failed_rows():

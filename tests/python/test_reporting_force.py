@@ -30,7 +30,7 @@ def test_example2_force_side_is_the_closed_form():
     assert (len(side.F.vertices), len(side.F.offsets)) == (14, 12)
     assert side.F.f_a == pytest.approx(27 * sqrt(2) / 20, rel=1e-12)
     assert side.F.f_max == pytest.approx(2.7, rel=1e-12)
-    assert FC.tension_limits_text(side).startswith("1 ≤ t1 ≤ 10, 1 ≤ t2 ≤ 10")
+    assert FC.tension_limits_text(side).replace("\u00a0", " ").startswith("1 ≤ t1 ≤ 10, 1 ≤ t2 ≤ 10")
     summary = FC.force_summary_table(side).data
     assert "1.909188 N" in summary and "interior" in summary and "14 vertices, 12 facets" in summary
 

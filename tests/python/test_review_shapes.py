@@ -245,3 +245,38 @@ def test_planar_figure_without_S_s_when_it_has_more_than_three_dimensions(tmp_pa
     assert len(fig.axes) == 1 and f"$v_a$ = {va:.4g}" in fig.axes[0].get_title()
     assert not _overlapping_texts(fig)
     F.plt.close(fig)
+
+
+#: The cube S_s of an antagonistic 3R (2n = 6 tendons): its ticks run to both ends of each axis.
+SIX_TENDONS_A = [[5, 0, 0], [-5, 0, 0], [4, 4, 0], [-4, -4, 0], [3, 3, 3], [-3, -3, -3]]
+
+
+@pytest.mark.parametrize("name", ["cube", "finger4", "paper_example2"])
+def test_3d_tick_labels_of_two_axes_never_meet_at_the_front_corner(name):
+    """In axes3d's view the x axis ends where the y axis starts: no x tick in the
+    last fifth of x and no y tick in the first fifth of y (mplot3d draws every
+    tick of the locator, also those a little beyond the limits), and each axis
+    keeps at least two ticks."""
+    if name == "cube":
+        P = tendon.tendon_polytope(SIX_TENDONS_A, [10] * 6)
+    else:
+        d = load_design(name)
+        P = tendon.velocity_polytope(d.A, tendon.jacobian(d.kinematics, d.q), d.s_max, d.s_min)
+    fig = F.plt.figure(figsize=(3.0, 3.0))
+    ax = F.axes3d(fig, 111, ["x", "y", "z"], "P")
+    F.polytope_3d(ax, P, F.COLORS[0])
+    fig.canvas.draw()
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    xt, yt = ax.xaxis.get_majorticklocs(), ax.yaxis.get_majorticklocs()
+    assert len(xt) >= 2 and len(yt) >= 2
+    assert max(xt) < x1 - 0.2 * (x1 - x0) and min(yt) > y0 + 0.2 * (y1 - y0)
+    F.plt.close(fig)
+
+
+def test_planar_S_v_title_gives_v_a_with_its_unit():
+    Ss = tendon.tendon_polytope(SIX_TENDONS_A, [10] * 6)
+    J = tendon.planar_jacobian([40, 30, 20], np.radians([30, 45, 30]))
+    Sv = tendon.velocity_polytope(SIX_TENDONS_A, J, [10] * 6)
+    fig = F.velocity_polytopes_figure_planar(Ss, Sv, "mm/s", None, [f"p{i + 1}" for i in range(len(Sv.vertices))])
+    assert fig.axes[1].get_title().endswith(f"$v_a$ = {Sv.v_a:.4g} mm/s")
+    F.plt.close(fig)

@@ -222,6 +222,19 @@ def equal_3d(ax: plt.Axes, pts: np.ndarray, pad: float = 0.08) -> None:
     ax.set_ylim(c[1] - r, c[1] + r)
     ax.set_zlim(c[2] - r, c[2] + r)
     ax.set_box_aspect((1, 1, 1))
+    clear_front_corner(ax)
+
+
+def clear_front_corner(ax: plt.Axes) -> None:
+    """Ticks of the current limits, without the last x and the first y tick
+    when they sit at the axes' ends: in :func:`axes3d`'s view the x axis ends
+    where the y axis starts, and the two labels would print over each other
+    (a locator's pruning acts on its ticks beyond the limits, not on these)."""
+    for axis, lim, drop in ((ax.xaxis, ax.get_xlim(), -1), (ax.yaxis, ax.get_ylim(), 0)):
+        ticks = [t for t in matplotlib.ticker.MaxNLocator(4).tick_values(*lim) if lim[0] <= t <= lim[1]]
+        if len(ticks) > 2 and abs(ticks[drop] - lim[drop]) < 0.2 * (lim[1] - lim[0]):
+            ticks.pop(drop)
+        axis.set_ticks(ticks)
 
 
 def sphere_3d(ax: plt.Axes, radius: float, color: str = "#D55E00", alpha: float = 0.35,

@@ -353,7 +353,7 @@ def velocity_polytopes_figure_3d(Ss: Polytope | None, Sv: Polytope, unit: str,
         plot_polytope(Ss, a1, vertex_labels=ss_labels, ball=False)
         views.attach(fig, _tendon_view(Ss, unit, ss_labels))
     a2 = axes3d(fig, 122 if Ss is not None else 111, velocity_labels(unit),
-                f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:{va_format}}")
+                f"fingertip velocities $S_v$\nball $v_a$ = {Sv.v_a:{va_format}} {unit}")
     plot_polytope(Sv, a2, vertex_labels=sv_labels)
     views.attach(fig, views.polytope_view(Sv, "fingertip velocities S_v", views.velocity_axes(unit),
                                           "p", unit, COLORS[2], "v_a", sv_labels))
@@ -378,7 +378,7 @@ def velocity_polygons_figure(Ss: Polytope, Sv: Polytope, unit: str) -> plt.Figur
     a1.set_title("tendon velocities $S_s$")
     plot_polytope(Sv, a2)
     label_velocity_plane(a2, unit)
-    a2.set_title(f"fingertip velocities $S_v$, circle $v_a$ = {Sv.v_a:.4f}")
+    a2.set_title(f"fingertip velocities $S_v$\ncircle $v_a$ = {Sv.v_a:.4f} {unit}")
     fig.tight_layout()
     return fig
 
@@ -403,7 +403,7 @@ def velocity_polytopes_figure_planar(Ss: Polytope | None, Sv: Polytope, unit: st
     label_velocity_plane(a2, unit)
     # v_a in the title, as in the 3-D figure: a legend below a flat polygon's short
     # axes would sit on the x label.
-    a2.set_title(f"fingertip velocities $S_v$, circle $v_a$ = {Sv.v_a:.4g}")
+    a2.set_title(f"fingertip velocities $S_v$\ncircle $v_a$ = {Sv.v_a:.4g} {unit}")
     fig.subplots_adjust(left=0.02 if three else 0.16, right=0.98, bottom=0.12, top=0.92)
     return fig
 

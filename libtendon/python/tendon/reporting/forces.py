@@ -72,8 +72,9 @@ def force_side(design: object, t_max: np.ndarray | None = None, t_min: np.ndarra
 
 
 def tension_limits_text(side: ForceSide) -> str:
-    """"lo ≤ t1 ≤ hi, ..." of each tendon, in the tension unit."""
-    return ", ".join(f"{a:g} ≤ t{i + 1} ≤ {b:g}" for i, (a, b) in enumerate(zip(side.t_min, side.t_max)))
+    """"lo ≤ t1 ≤ hi, ..." of each tendon (:func:`.tables.limits_text`), in
+    the tension unit."""
+    return T.limits_text(side.t_min, side.t_max, "t")
 
 
 def force_names(dim: int) -> list[str]:
@@ -130,7 +131,7 @@ def force_figure(side: ForceSide) -> plt.Figure:
                     vertex_labels=[f"f{i + 1}" for i in range(len(F.vertices))])
         equal_3d(a1, F.vertices)
     a2 = axes3d(fig, 122, velocity_labels(side.speed_unit),
-                f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:.4g}")
+                f"fingertip velocities $S_v$, ball $v_a$ = {Sv.v_a:.4g} {side.speed_unit}")
     sphere_3d(a2, Sv.v_a)
     polytope_3d(a2, Sv, COLORS[2], alpha=0.12)
     if side.drawable:

@@ -66,11 +66,20 @@ def design_name(source: str) -> str:
     return p.stem if "site-packages" in p.parts or "designs" in p.parts else source
 
 
+def limits_text(lo: Sequence[float], hi: Sequence[float], symbol: str) -> str:
+    """"lo ≤ symbol1 ≤ hi, ..." per tendon. Within one inequality the spaces
+    do not break (U+00A0) and the minus is U+2212, after which a line does not
+    break: a line ends only between two inequalities."""
+    nb = "\u00a0"
+    return ", ".join(f"{float(a):g}{nb}≤{nb}{symbol}{i + 1}{nb}≤{nb}{float(b):g}".replace("-", "\u2212")
+                     for i, (a, b) in enumerate(zip(lo, hi)))
+
+
 def speed_limits(s_min: Sequence[float] | None, s_max: Sequence[float]) -> str:
-    """"lo ≤ ṡ1 ≤ hi, ..." of each tendon; without ``s_min`` the limits are
-    symmetric, -s_max ≤ ṡi ≤ s_max."""
-    lo = [-float(x) for x in s_max] if s_min is None else [float(x) for x in s_min]
-    return ", ".join(f"{a:g} ≤ ṡ{i + 1} ≤ {b:g}" for i, (a, b) in enumerate(zip(lo, s_max)))
+    """:func:`limits_text` of the tendon speeds ṡi; without ``s_min`` the
+    limits are symmetric, -s_max ≤ ṡi ≤ s_max."""
+    lo = [-float(x) for x in s_max] if s_min is None else s_min
+    return limits_text(lo, s_max, "ṡ")
 
 
 def isotropy_criterion(d: int, n: int) -> str:
