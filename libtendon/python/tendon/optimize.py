@@ -493,6 +493,17 @@ def joints_at_limits(q: ArrayLike, q_min: ArrayLike, q_max: ArrayLike,
             if q[j] - lo[j] <= tol or hi[j] - q[j] <= tol]
 
 
+def radii_at_bounds(radii: ArrayLike, r_min: float, r_max: float,
+                    rel: float = 1e-6) -> tuple[list[int], list[int]]:
+    """(indices at r_min, indices at r_max) of ``radii``, within ``rel`` of the
+    bound: v_a scales as 1/r and f_a as r, so a search for v_a alone ends with
+    radii at r_min."""
+    r = np.asarray(radii, dtype=float)
+    low = [int(k) for k in np.flatnonzero(r <= r_min * (1 + rel))]
+    high = [int(k) for k in np.flatnonzero(r >= r_max * (1 - rel))]
+    return low, high
+
+
 @dataclass(frozen=True)
 class BestRadii:
     """Result of :func:`best_radii`."""

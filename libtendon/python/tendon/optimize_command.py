@@ -18,6 +18,7 @@ import argparse
 import json
 import sys
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -122,7 +123,9 @@ def _isotropic(args: argparse.Namespace) -> int:
            "radii": r.radii.tolist(), "c": r.c, "residual": r.residual,
            "tension_vector": r.tension_vector.tolist(), "tension_margin": r.tension_margin,
            "seed": r.seed, "n_starts": r.n_starts, "solver_status": r.solver_status_name,
-           "seconds": round(time.perf_counter() - t0, 3)}, args.json)
+           "seconds": round(time.perf_counter() - t0, 3),
+           "radii_at_bounds": _at_bounds(r.radii, lo, hi),
+           "written": _write(args, d, r.feasible, A=r.A, note=f"isotropic radii: {r.message}")}, args.json)
     return 0 if r.feasible else 1
 
 
@@ -148,8 +151,48 @@ def _best_config(args: argparse.Namespace) -> int:
     _emit({"design": d.name, "q_deg": np.degrees(b.q).tolist(), "q_rad": b.q.tolist(),
            "v_a": b.v_a, "speed_unit": d.speed_unit, "evaluations": b.evaluations,
            "algorithm": b.algorithm, "seed": b.seed, "message": b.message,
-           "at_limits": at_limit}, args.json)
+           "at_limits": at_limit,
+           "written": _write(args, d, True, q=b.q, note=f"best configuration: {b.message}")}, args.json)
     return 0
+
+
+def _writable(command):
+    """The command, refused before any work when --write names an existing
+    file without --force."""
+    def run(args: argparse.Namespace) -> int:
+        if args.write and Path(args.write).exists() and not args.force:
+            raise TendonError(f"{args.write} exists; pass --force to overwrite it")
+        return command(args)
+    return run
+
+
+def _write(args: argparse.Namespace, d, found: bool, note: str, **answer) -> str | None:
+    """--write FILE: the design with the answer (A or q) at full precision;
+    nothing is written when there is no answer (an infeasible search)."""
+    if not args.write:
+        return None
+    if not found:
+        _progress(f"note: {args.write} not written: no answer to write")
+        return None
+    from .design_writer import write_design
+
+    write_design(d, args.write, note=note, force=args.force, **answer)
+    return str(args.write)
+
+
+def _at_bounds(radii: np.ndarray, lo: float, hi: float) -> list[str]:
+    """What the radii at a bound say: v_a grows as the radii shrink (v_a ~ 1/r,
+    f_a ~ r), so a radius at r_min is one the search wanted smaller."""
+    from .optimize import radii_at_bounds
+
+    low, high = radii_at_bounds(radii, lo, hi)
+    said = []
+    if low:
+        said.append(f"{len(low)} of {len(radii)} radii at r_min = {lo:g} (v_a grows as radii shrink, "
+                    f"f_a falls: bound them with --r-min)")
+    if high:
+        said.append(f"{len(high)} of {len(radii)} radii at r_max = {hi:g}")
+    return said
 
 
 class _Ticker:
@@ -195,7 +238,8 @@ def _best_radii(args: argparse.Namespace) -> int:
            "failed_evaluations": r.failed_evaluations,
            "tension_margin": r.tension_margin, "isotropy_residual": r.isotropy_residual,
            "evaluations": r.evaluations, "algorithm": r.algorithm, "seed": r.seed,
-           "message": r.message}, args.json)
+           "message": r.message, "radii_at_bounds": _at_bounds(r.radii, lo, hi),
+           "written": _write(args, d, r.feasible, A=r.A, note=f"best radii: {r.message}")}, args.json)
     return 0 if r.feasible else 1
 
 
@@ -207,6 +251,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         q.add_argument("design", help="design file (YAML or JSON) or shipped design name")
         q.add_argument("--seed", type=int, default=0, help="seed (default 0)")
         q.add_argument("--json", action="store_true", help="machine-readable output")
+        q.add_argument("--write", metavar="FILE",
+                       help="write the design with the answer (full precision) to FILE")
+        q.add_argument("--force", action="store_true", help="with --write: overwrite FILE")
         if radii:
             q.add_argument("--r-min", type=float,
                            help="smallest radius (default half the smallest |A_ij|)")
@@ -222,14 +269,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--objective", choices=["nominal", "min-max"], default="nominal",
                    help="closest to the design's radii (default) or smallest largest radius")
     q.add_argument("--starts", type=int, default=8, help="Ipopt starts (default 8)")
-    q.set_defaults(func=_isotropic)
+    q.set_defaults(func=_writable(_isotropic))
 
     q = dsub.add_parser("best-config", help="configuration of largest v_a within the joint limits")
     common(q, radii=False)
     q.add_argument("--global", dest="global_algorithm", choices=["DIRECT_L", "CRS2", "ISRES"],
                    default="DIRECT_L")
     q.add_argument("--local", choices=["SBPLX", "NELDERMEAD", "BOBYQA", "none"], default="SBPLX")
-    q.set_defaults(func=_best_config)
+    q.set_defaults(func=_writable(_best_config))
 
     q = dsub.add_parser("best-radii", help="radii of largest v_a at the configuration or a region")
     common(q, radii=True)
@@ -240,4 +287,4 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "configuration only)")
     q.add_argument("--isotropic", action="store_true",
                    help="keep the finger isotropic at its working configuration")
-    q.set_defaults(func=_best_radii)
+    q.set_defaults(func=_writable(_best_radii))
