@@ -30,10 +30,15 @@ add_library(tendon SHARED
   libtendon/src/structure.cpp
   libtendon/src/kinematics.cpp
   libtendon/src/ellipsoid.cpp
+  libtendon/src/box_polytope.cpp
+  libtendon/src/point_hull.cpp
   libtendon/src/polytope.cpp
   libtendon/src/support.cpp
   libtendon/src/hull.cpp
   libtendon/src/triangle_hull.cpp
+  libtendon/src/zonotope.cpp
+  libtendon/src/force_slice.cpp
+  libtendon/src/tensions.cpp
   libtendon/src/force.cpp
   libtendon/src/redundant.cpp
   libtendon/src/workspace.cpp

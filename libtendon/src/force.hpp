@@ -5,26 +5,12 @@
 #include "common.hpp"
 #include "hpolytope.hpp"
 #include "inputs.hpp"
+#include "zonotope.hpp"
 
 #include <algorithm>
 #include <vector>
 
 namespace tendon {
-
-// Zonotope Z = A^T [lo, hi] as { tau : N tau <= b }, unit rows, in pairs
-// (nu, -nu).
-struct ZonoH {
-    RowMat N;
-    std::vector<double> b;
-    double scale = 0.0;  // sum_i |a_i| max(|lo_i|, |hi_i|): the torque scale
-    void add(const double *nu, int n, double h) {
-        const int k = int(b.size());
-        if (k == N.rows()) N.conservativeResize(std::max(8, 2 * k), n);
-        for (int c = 0; c < n; ++c) N(k, c) = nu[c];
-        b.push_back(h);
-    }
-    int rows() const { return int(b.size()); }
-};
 
 // A: m x n of rank n (checked by the caller), J: d x n, 0 <= lo < hi.
 ForcePolytope force_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,

@@ -1,6 +1,13 @@
-// The one facet writer of hpolytope.hpp: tendon_polytope and tendon_force_set
-// hold the same V- and H-representation fields.
+// The one facet writer of hpolytope.hpp (tendon_polytope and tendon_force_set
+// hold the same V- and H-representation fields), and the steps box_polytope
+// and point_hull share.
 #include "hpolytope.hpp"
+
+#include "norms.hpp"
+#include "pow2.hpp"
+#include "rank.hpp"
+
+#include <limits>
 
 namespace tendon {
 
@@ -76,6 +83,82 @@ void write_polytope(const ForcePolytope &F, int m, tendon_force_set *out) {
     require_facet_storage(out, "force_polytope");
     if (out->n_vertices) MMap(out->tensions, out->n_vertices, m) = F.tensions;
     write_faces(F, out);
+}
+
+std::string lattice_problem(const Polytope &P) {
+    const int dim = P.dim, nv = int(P.vertices.rows()), nf = int(P.facets.size());
+    if (nv < dim + 1 || nf < dim + 1) return format("%d vertices, %d facets", nv, nf);
+    for (const auto &f : P.facets)
+        if (int(f.size()) < dim) return format("a facet through %d vertices", int(f.size()));
+    return "";
+}
+
+void collect_facets(Polytope &P, const Halfspaces &hs, double tol, double rel_tol) {
+    const int dim = P.dim, nv = int(P.vertices.rows());
+    std::vector<std::vector<int>> seen;
+    std::vector<int> chosen, tight;
+    std::vector<double> D;
+    tight.reserve(nv);
+    for (int h = 0; h < int(hs.offsets.size()); ++h) {
+        tight.clear();
+        for (int v = 0; v < nv; ++v) {
+            double dot = 0.0;
+            for (int c = 0; c < dim; ++c) dot += P.vertices(v, c) * hs.normals(h, c);
+            if (std::abs(dot - hs.offsets[h]) <= tol) tight.push_back(v);
+        }
+        if (int(tight.size()) < dim) continue;
+        if (affine_rank(P.vertices.data(), dim, tight.data(), int(tight.size()), rel_tol, D) != dim - 1)
+            continue;
+        if (std::find(seen.begin(), seen.end(), tight) != seen.end()) continue;
+        seen.push_back(tight);
+        chosen.push_back(h);
+    }
+    P.normals.resize(chosen.size(), dim);
+    P.offsets.resize(chosen.size());
+    for (size_t f = 0; f < chosen.size(); ++f) {
+        P.normals.row(f) = hs.normals.row(chosen[f]);
+        P.offsets[f] = hs.offsets[chosen[f]];
+    }
+    P.facets = std::move(seen);
+}
+
+namespace {
+
+// Euclidean norm of row v, scaled by its largest entry: vertices of ~1e200
+// (huge J) are finite but their plain norm overflows to v_max = inf.
+double row_norm(const RowMat &V, int v) {
+    return scaled_norm(int(V.cols()), [&](int c) { return V(v, c); });
+}
+
+}  // namespace
+
+void unscale(Polytope &P, int e) {
+    if (e == 0) return;
+    const Pow2 scale(e);
+    P.vertices = P.vertices.unaryExpr(scale);
+    P.offsets = P.offsets.unaryExpr(scale);
+    if (!P.vertices.allFinite())
+        fail(TENDON_E_NUMERICAL, "a polytope vertex exceeds the double range");
+}
+
+void finish_measures(Polytope &P) {
+    double vmin = std::numeric_limits<double>::infinity(), vmax = 0.0;
+    for (int v = 0; v < P.vertices.rows(); ++v) {
+        const double r = row_norm(P.vertices, v);
+        vmin = std::min(vmin, r);
+        vmax = std::max(vmax, r);
+    }
+    P.max_norm = vmax;
+    if (P.flat || P.offsets.size() == 0) {
+        P.inscribed_radius = 0.0;
+    } else {
+        // The origin lies inside (0 is within every speed limit), so every
+        // offset is >= 0; tolerance noise below zero is clipped. The ball
+        // cannot reach past a vertex either: with the origin itself a vertex
+        // (lower limits 0), rounding would leave v_a = 1.1e-16 instead of 0.
+        P.inscribed_radius = std::max(0.0, P.offsets.minCoeff());
+        if (P.vertices.rows()) P.inscribed_radius = std::min(P.inscribed_radius, vmin);
+    }
 }
 
 }  // namespace tendon

@@ -8,13 +8,6 @@
 
 namespace tendon {
 
-// { x : lo_i 2^k_i <= (M x)_i <= hi_i 2^k_i }, M of full column rank, 0 in
-// [lo, hi]. (k, one exponent per row or null for none, lets callers pass a
-// row-scaled M without over- or underflowing it.)
-Polytope box_polytope(const Eigen::Ref<const Mat> &M, const Vec &lo, const Vec &hi,
-                      const tendon_settings &st, const int *k = nullptr);
-// Convex hull of full-dimensional points (rows).
-Polytope point_hull(const RowMat &W, const tendon_settings &st);
 Polytope velocity_polytope(const CMap &A, const CMap &J, const Vec &lo, const Vec &hi,
                            const tendon_settings &st);
 // Whether S_v (task dimension d) is built from support queries: d <= 3, n <=

@@ -11,6 +11,7 @@
 // they can only give upper bounds, never a wrong minimum.
 #include "redundant.hpp"
 
+#include "box_polytope.hpp"
 #include "polytope.hpp"
 #include "norms.hpp"
 #include "rank.hpp"

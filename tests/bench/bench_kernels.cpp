@@ -11,6 +11,7 @@
 // TENDON_LP_DUMP=DIR the lp section also writes its cases there for
 // bench_lp_highs.py (HiGHS through highspy on the same query sequences).
 #include "small_lu.hpp"
+#include "point_hull.hpp"
 #include "polytope.hpp"
 #include "support.hpp"
 
