@@ -106,13 +106,17 @@ OriginInfo origin_info(const ZonoH &Z, const CMap &J, const tendon_settings &st,
 }
 
 // The velocity side's singularity test: square J by its 1-norm condition
-// number, otherwise by singular values. Returns the rank to use.
+// number (square_jacobian_singular), otherwise by singular values. Returns
+// the rank to use.
 int force_jacobian_rank(const CMap &J, const tendon_settings &st) {
     const int d = int(J.rows()), n = int(J.cols());
     if (d != n) return numerical_rank(Mat(J), st.rank_tol);
     const Small Js = J;
     const Eigen::PartialPivLU<Small> lu(Js);
-    if (basis_ok(Js, lu, st.rank_tol)) return d;
+    const Small inv = lu.inverse();
+    // The test passes over a NaN column sum, and Eigen's inverse of an exactly
+    // singular J is NaN: that J is singular too.
+    if (inv.allFinite() && !square_jacobian_singular(d, Js.data(), inv.data(), st.rank_tol)) return d;
     return std::min(numerical_rank(Mat(J), st.rank_tol), d - 1);
 }
 

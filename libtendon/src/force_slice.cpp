@@ -3,6 +3,7 @@
 #include "force_slice.hpp"
 
 #include "point_hull.hpp"
+#include "small_matrix.hpp"
 #include "zonotope.hpp"
 
 #include <algorithm>
@@ -30,16 +31,13 @@ int affine_rank_of(const RowMat &V, const std::vector<int> &idx, const RowMat &G
     return int(lu.rank());
 }
 
-}  // namespace
-
+// 1 / (|B|_1 |B^-1|_1) > rank_tol for the r x r basis B.
 bool basis_ok(const Small &B, const Eigen::PartialPivLU<Small> &lu, double rank_tol) {
     const Small inv = lu.inverse();
     const double cond = B.cwiseAbs().colwise().sum().maxCoeff() *
                         inv.cwiseAbs().colwise().sum().maxCoeff();
     return std::isfinite(cond) && 1.0 / cond > rank_tol;
 }
-
-namespace {
 
 // The vertices found so far, keyed by their first row value (G x)_0: a new
 // point x duplicates a stored y when max |G (y - x)| <= tol, and only a y

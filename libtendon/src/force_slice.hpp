@@ -7,7 +7,6 @@
 #pragma once
 
 #include "common.hpp"
-#include "small_matrix.hpp"
 
 #include <vector>
 
@@ -21,9 +20,6 @@ struct HPoly {
     bool empty = false, flat = false;
     int affine_dim = 0;
 };
-
-// 1 / (|B|_1 |B^-1|_1) > rank_tol for the r x r basis B.
-bool basis_ok(const Small &B, const Eigen::PartialPivLU<Small> &lu, double rank_tol);
 
 // { x : G x <= b }: empty (affine_dim -1), flat (affine_dim < r, no facets)
 // or full-dimensional with its facets; tol is absolute in the units of b.

@@ -50,7 +50,7 @@ int jacobian_rank(const CMap &J, double rank_tol);
 int rank_of(const Eigen::JacobiSVD<Mat> &svd, double rank_tol);
 
 // The singularity test for a square Jacobian, the one the closed-form v_a,
-// the maps and the velocity polytope all apply: J (n x n, row-major, J_inv
+// the maps, the velocity polytope and the force polytope all apply: J (n x n, row-major, J_inv
 // its computed inverse) is singular when its 1-norm condition number
 // |J|_1 |J^-1|_1 reaches 1 / rank_tol. Written without a division, so an
 // inf in J_inv fails it; a NaN column sum is passed over by the max, so the
