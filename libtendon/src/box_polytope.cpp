@@ -207,18 +207,40 @@ void mark_if_flat(Polytope &P, double vertex_tol) {
     }
 }
 
+// Whether the vertices lie between two planes of one unit row no farther
+// apart than tol, the facet test's tightness tolerance: every vertex is then
+// tight on both, neither side can be a facet (the tight set spans all n
+// dimensions), and the polytope is flat at that resolution. mark_if_flat's
+// affine rank, by pivots, can put such a slab just above vertex_tol: without
+// this test a slab of half-width 7e-10 beside extents of 10 would lose its two
+// closest facets and report the next ones' distance as v_a.
+bool within_slab_of_a_row(const Polytope &P, const UnitRows &R, double tol) {
+    for (int i = 0; i < R.kept; ++i) {
+        const Vec u = P.vertices * R.U.row(i).transpose();
+        if (u.maxCoeff() - u.minCoeff() <= tol) return true;
+    }
+    return false;
+}
+
 // The facets of a full-dimensional box polytope: both sides of every row are
-// the candidates.
+// the candidates. A polytope within a slab of one row (within_slab_of_a_row)
+// is marked flat instead.
 void box_facets(Polytope &P, const UnitRows &R, double tol_floor, double vertex_tol) {
     const int n = P.dim;
+    const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
+    const double tol = std::max(tol_floor, vertex_tol * size);
+    if (within_slab_of_a_row(P, R, tol)) {
+        P.flat = true;
+        P.affine_dim = n - 1;
+        return;
+    }
     Halfspaces hs{RowMat(2 * R.kept, n), {}};
     hs.offsets.reserve(2 * R.kept);
     for (int i = 0; i < R.kept; ++i) {
         hs.add(R.U.row(i).data(), n, R.hi[i], 1.0);
         hs.add(R.U.row(i).data(), n, R.lo[i], -1.0);
     }
-    const double size = P.vertices.size() ? P.vertices.cwiseAbs().maxCoeff() : 0.0;
-    collect_facets(P, hs, std::max(tol_floor, vertex_tol * size), vertex_tol);
+    collect_facets(P, hs, tol, vertex_tol);
 }
 
 }  // namespace

@@ -93,6 +93,33 @@ TEST(VelocityPolytope, SingularConfigurationIsFlat) {
     EXPECT_EQ(flat, 1);
 }
 
+// S_v of a nearly singular square J (cond 1.6e12) is a slab: row 2 of A J^-1
+// confines it to |v . u| <= 7.1266065287751690e-10 (the true v_a: A J^-1 in
+// rational arithmetic, then min over rows of min(hi, -lo) / |row|) while it
+// extends over about 10 in the other directions. Thinner than vertex_tol
+// times its size, it is flat; it must never report a v_a above the true one.
+TEST(VelocityPolytope, SlabThinnerThanItsResolutionIsFlat) {
+    const double A[24] = {17.75, 17.75, -15.75, 0, 17.5, 17.75, 17.75, 19.75,
+                          31.75, 31.750000000403226, 31.749999999593602, -16,
+                          31.750000000374648, 31.750000000200028, -19.500000000122853, 31.750000000403226,
+                          63.500000000749296, 63.500000000400057, -39.000000000245706, 63.500000000806452,
+                          31.750000000403226, 31.750000000403226, 31.75, 31.750000000403226};
+    const double J[16] = {31.750000000403226, 31.750000000403226, -14.250000000101176, 17.75,
+                          31.750000000403226, 31.7500000000508, -15.5, -15.5,
+                          -15.5, -15.5, -15.5, -15.5,
+                          31.750000000403226, 31.750000000403226, 31.750000000403226, 15.749999999799975};
+    const double smin[6] = {-0.5, -2.5, -0.5, -1.5, -1, -0.5}, smax[6] = {0.5, 2.5, 2.5, 2.5, 0.5, 1};
+    const double true_va = 7.1266065287751690e-10;
+    PolyBuf b;
+    ASSERT_EQ(tendon_velocity_polytope(6, 4, A, 4, J, smin, smax, nullptr, &b.p, nullptr), TENDON_OK);
+    EXPECT_TRUE(b.p.flat);
+    EXPECT_LE(b.p.inscribed_radius, true_va * (1 + 1e-6));
+    double va = -1;
+    ASSERT_EQ(tendon_dexterous_velocity(6, 4, A, 4, J, smin, smax, nullptr, &va, nullptr, nullptr),
+              TENDON_OK);
+    EXPECT_NEAR(va, true_va, 1e-6 * true_va);
+}
+
 TEST(VelocityPolytope, OneWayTendonPutsOriginOnAFacet) {
     auto J = ex2_J();
     const double smin[4] = {0, -2, -2, -4}, smax[4] = {2, 2, 2, 4};
