@@ -113,10 +113,11 @@ F.show(fig, "Fingertip velocity polytopes S_v of the designs at their working co
 
 # %%
 maps = [C.compare_map(d, map_points, map_span_deg) if r.rank == r.n else None for d, r in zip(ds, rows)]
-F.show(C.maps_figure(maps, rows), "v_a over the configurations of each design, on one colour "
-       "scale (0 to the largest v_a of all the maps): the full grid of a 2-joint finger, else "
-       "the slice through the working configuration over the adjacent joint pair along which "
-       f"v_a varies most; {map_points} points per axis over the joint limits (or q_work ± "
+F.show(C.maps_figure(maps, rows), "v_a over the configurations of each design, one colour scale "
+       "per task space (0 to the largest v_a of its maps; a planar and a spatial v_a are not one "
+       "measure): the full grid of a 2-joint finger, else the slice through the working "
+       "configuration over the adjacent pair of the joints v_a depends on (q1 only turns the "
+       f"finger) along which v_a varies most; {map_points} points per axis over the joint limits (or q_work ± "
        f"{map_span_deg:g}° without them). Star: best point of the map; circle: the working "
        "configuration.", "Figure 3")
 

@@ -129,7 +129,7 @@ def test_task_spaces_are_shared_by_same_model_and_dimension_only():
     C.plt.close(fig)
 
 
-def test_maps_share_one_colour_scale_and_one_colour_bar():
+def test_maps_share_one_colour_scale_and_bar_per_task_space():
     ds = [load_design(n) for n in ("paper_example2", "finger4", "paper_example1_k2")]
     rows = [C.summary(d) for d in ds]
     maps = [C.compare_map(d, points=7) for d in ds]
@@ -146,10 +146,16 @@ def test_maps_share_one_colour_scale_and_one_colour_bar():
         assert M.values[0][3, 5] == pytest.approx(tendon.dexterous_velocity(d.A, J, d.s_max, d.s_min),
                                                   rel=1e-9, abs=1e-12)
     fig = C.maps_figure(maps, rows)
-    meshes = [c for ax in fig.axes[:3] for c in ax.collections if isinstance(c, QuadMesh)]
-    top = max(float(np.max(M.values[0])) for M in maps)
-    assert len(meshes) == 3 and all(m.norm.vmin == 0 and m.norm.vmax == top for m in meshes)
-    assert len(fig.axes) == 4  # three maps and one colour bar
+    shown = [ax for ax in fig.axes if ax.get_visible()]
+    panels = [ax for ax in shown if ax.get_label() != "<colorbar>"]
+    mesh = {ax.get_title(): c for ax in panels for c in ax.collections if isinstance(c, QuadMesh)}
+    assert len(mesh) == 3
+    spatial = max(float(np.max(M.values[0])) for M in maps[:2])  # Example 2 and finger4: 3-D
+    for r, M in zip(rows, maps):
+        m = next(c for t, c in mesh.items() if t.replace("\n", " ") == r.name)
+        assert m.norm.vmin == 0 and m.norm.vmax == (spatial if r.d == 3 else float(np.max(M.values[0])))
+    bars = [ax for ax in shown if ax.get_label() == "<colorbar>"]
+    assert sorted(b.get_ylabel().split(", ")[1] for b in bars) == ["tip in 2-D (planar)", "tip in 3-D (spatial)"]
     C.plt.close(fig)
 
 

@@ -395,8 +395,9 @@ def sv_figure(designs: Sequence[Any], summaries: Sequence[Summary],
 
 def compare_map(design: Any, points: int = 21, span_deg: float = 60.0) -> VaMap:
     """The v_a map of one design for the comparison: its full grid for 2
-    joints, else the slice (adjacent joint pair through the working
-    configuration) over which v_a varies most."""
+    joints, else the slice of :func:`.figures.va_map` (an adjacent pair of
+    the joints v_a depends on, through the working configuration) over which
+    v_a varies most."""
     M = va_map(design, points=points, span_deg=span_deg)
     k = int(np.argmax([np.ptp(Z) for Z in M.values]))
     Z, (gi, gj), (i, j) = M.values[k], M.grids[k], M.pairs[k]
@@ -408,18 +409,29 @@ def compare_map(design: Any, points: int = 21, span_deg: float = 60.0) -> VaMap:
 
 
 def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> plt.Figure:
-    """The designs' v_a maps side by side (three a row) on one colour scale
-    (0 to the largest v_a of all), with one colour bar; star: best point,
-    circle: working configuration."""
+    """The designs' v_a maps, three a row, one block of rows per task space
+    (:func:`space`: a planar and a spatial v_a are not the same measure), each
+    block on its own colour scale (0 to its largest v_a) with its colour bar;
+    star: best point, circle: working configuration."""
     items = [(M, s) for M, s in zip(maps, summaries) if M is not None]
-    k = len(items)
-    cols = min(3, k)
-    rows = -(-k // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(2.1 * cols + 0.7, 2.5 * rows + 0.2), squeeze=False,
-                             layout="constrained")
-    vmax = max(float(np.max(M.values[0])) for M, _ in items) or 1.0
+    groups = [[(M, s) for M, s in items if space(s) == key] for key in _spaces([s for _, s in items])]
+    cols = min(3, max(len(g) for g in groups))
+    blocks = [-(-len(g) // cols) for g in groups]
+    fig, axes = plt.subplots(sum(blocks), cols, figsize=(2.1 * cols + 0.9, 2.5 * sum(blocks) + 0.2),
+                             squeeze=False, layout="constrained")
+    row = 0
+    for group, nrows in zip(groups, blocks):
+        block = axes[row:row + nrows].ravel()
+        row += nrows
+        _maps_block(fig, block, group)
+    return fig
+
+
+def _maps_block(fig: plt.Figure, block: np.ndarray, group: Sequence[tuple[VaMap, Summary]]) -> None:
+    """The maps of one task space on its axes ``block``, one colour scale and bar."""
+    vmax = max(float(np.max(M.values[0])) for M, _ in group) or 1.0
     im = None
-    for ax, (M, s) in zip(axes.ravel(), items):
+    for ax, (M, s) in zip(block, group):
         (i, j), (gi, gj), Z = M.pairs[0], M.grids[0], M.values[0]
         im = ax.pcolormesh(np.degrees(gi), np.degrees(gj), Z.T, shading="nearest", cmap="viridis",
                            vmin=0, vmax=vmax, rasterized=True)
@@ -431,12 +443,11 @@ def maps_figure(maps: Sequence[VaMap | None], summaries: Sequence[Summary]) -> p
         ax.set_xlabel(f"$q_{i + 1}$ [deg]")
         ax.set_ylabel(f"$q_{j + 1}$ [deg]")
         ax.grid(False)
-    for ax in axes.ravel()[k:]:
+    for ax in block[len(group):]:
         ax.set_visible(False)
-    units = {s.speed_unit for _, s in items}
-    cb = fig.colorbar(im, ax=axes.ravel().tolist(), shrink=0.9, pad=0.02)
-    cb.set_label(f"$v_a$ [{units.pop()}]" if len(units) == 1 else "$v_a$ [each design's speed unit]")
-    return fig
+    key = space(group[0][1])
+    cb = fig.colorbar(im, ax=list(block), shrink=0.9, pad=0.02)
+    cb.set_label(f"$v_a$ [{key[1]}], {space_label(key)}", fontsize=8)
 
 
 __all__ = ["Summary", "summary", "COLUMNS", "FORCE_COLUMNS", "force_rows", "STRUCTURE_COLUMNS", "VELOCITY_COLUMNS", "table_rows", "labels", "wrap_name", "space", "space_label", "ranking",
