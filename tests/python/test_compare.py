@@ -74,7 +74,7 @@ def test_compare_report_lists_each_reason_and_draws_S_v_and_the_maps(compared):
     text = dict(captions)
     # finger3, dh and planar fingers: no common task space, and the figure says so
     assert "do not all share one" in text["Figure 2"]
-    assert "on one colour scale" in text["Figure 3"]
+    assert "one colour scale per task space" in text["Figure 3"]
     assert figures_wider_than_the_page(html) == []
 
 
