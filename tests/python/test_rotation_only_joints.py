@@ -92,3 +92,30 @@ def test_joints_at_limits_and_a_mujoco_finger_has_none_to_hold():
     assert rotation_held(best, ("mujoco", object()), [0.5, 0.5]) is best
     held = rotation_held(best, ("planar", [1, 1]), [0.5, 0.5])
     assert held.q.tolist() == [0.5, 0.2] and "q1 turns the whole finger" in held.message
+
+
+def test_map_markers_at_a_panel_edge_are_whole_and_clear_of_the_title():
+    """The optimum on the top edge of finger4's first slice (as best-config finds
+    it): the star and the open diamond around it are drawn whole (not clipped
+    by the panel) and below the panel's title, and the star shows inside the
+    diamond (the diamond is not filled)."""
+    d = load_design("finger4")
+    M = F.va_map(d, points=9)
+    i, j = M.pairs[0]
+    (gi, gj), q = M.grids[0], np.array(M.q_work, float)
+    q[i], q[j] = gi[4], gj[-1]  # on the top edge of the first panel
+    opt = BestConfiguration(q, float(M.best_va), 1, 1, "x", 1, 1, 0, "m")
+    fig = F.va_map_figure(M, "mm/s", optimum=opt)
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    ax = fig.axes[0]
+    marks = [ln for ln in ax.lines if ln.get_marker() in ("*", "D")]
+    assert len(marks) == 2 and not any(ln.get_clip_on() for ln in marks)
+    diamond = next(ln for ln in marks if ln.get_marker() == "D")
+    assert diamond.get_markerfacecolor() == "none"
+    title = ax.title.get_window_extent(r)
+    for ln in marks:
+        x, y = ax.transData.transform(ln.get_xydata()[0])
+        half = ln.get_markersize() / 2 * fig.dpi / 72 + ln.get_markeredgewidth() * fig.dpi / 72
+        assert y + half <= title.y0, "a marker on the top edge reaches into the title"
+    F.plt.close(fig)
