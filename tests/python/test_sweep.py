@@ -479,3 +479,31 @@ def test_grid_from_joint_limits_and_cli_error(tmp_path, capsys):
     assert cli_main(["sweep", str(bad), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "key 'rank.by'" in err
+
+
+def test_singular_configurations_are_left_out_of_the_worst_case_and_counted():
+    """A grid through the straight finger (q2 = 0 and 180 deg: J singular, v_a = 0
+    for every radius) no longer gives va_min = 0 for every design: va_min and
+    va_mean are over the regular configurations (singularity by numpy's rank of
+    J, v_a by per-configuration calls), singular_configurations counts the rest."""
+    data = {**SMALL, "grid": {"unit": "deg", "lower": [-30, 0], "upper": [90, 180], "steps": [5, 9]},
+            "compute": {}, "rank": {"by": "va_min", "top": 3}}
+    cols = columns(tendon.sweep(data, workers=0))
+    base = load_design(resolve_design("paper_example1_k1"))
+    model = tendon.Model(base.kinematics)
+    Q = list(itertools.product(np.radians(np.linspace(-30, 90, 5)), np.radians(np.linspace(0, 180, 9))))
+    Js = [model.jacobian(q) for q in Q]
+    regular = np.array([np.linalg.matrix_rank(J, tol=1e-9 * np.abs(J).max()) == 2 for J in Js])
+    assert regular.sum() == 5 * 7  # q2 = 0 and q2 = 180 deg are singular
+    for k, (r00, r1, s1) in enumerate(itertools.product([1.8, 4 / S3], np.linspace(1.5, 2.5, 3), [1.0, 2.0])):
+        A = base.A.copy()
+        A[0, 0] = r00
+        A[1, 1], A[2, 1] = r1, -r1
+        s = base.s_max.copy()
+        s[1] = s1
+        va = np.array([tendon.dexterous_velocity(A, J, s) for J in Js])
+        assert np.all(va[~regular] == 0)
+        assert cols["singular_configurations"][k] == 10
+        assert cols["va_min"][k] == pytest.approx(va[regular].min(), rel=1e-12) and cols["va_min"][k] > 0
+        assert cols["va_mean"][k] == pytest.approx(va[regular].mean(), rel=1e-12)
+        assert cols["va_max"][k] == pytest.approx(va.max(), rel=1e-12)

@@ -162,7 +162,9 @@ def sweep(sweep: str | os.PathLike | dict[str, Any] | SweepSpec,
         pandas is missing). Columns: ``design``, ``block``, the varied
         parameters (named by target), ``error`` (empty, or the failed design
         and why), ``controllable``, ``tension_margin``,
-        ``va_min``/``va_mean``/``va_max`` over the grid, ``q_va_max[j]`` [rad],
+        ``va_min``/``va_mean`` over the grid's configurations where J is
+        regular, ``singular_configurations`` (those left out), ``va_max``
+        over the whole grid, ``q_va_max[j]`` [rad],
         ``share_above`` (with a threshold), ``va_work``, ``condition_work``,
         ``isotropy_residual``, ``c`` (at the working configuration) and, with
         ``best_configuration``, ``va_best``, ``best_evaluations``, ``q_best[j]``.

@@ -51,17 +51,34 @@ def _grid_chunk(spec: SweepSpec, start: int) -> np.ndarray:
     return Q
 
 
+def _singular(model: Model, A: np.ndarray, s_max, s_min, Q: np.ndarray, va: np.ndarray) -> np.ndarray:
+    """Which configurations of Q have a singular J: S_v is flat there and v_a
+    is 0 whatever the design's radii. Only the rows with v_a = 0 can be, so
+    only they are asked for the ellipsoid's condition number (inf when flat)."""
+    singular = np.zeros(len(Q), dtype=bool)
+    zero = np.flatnonzero(va == 0.0)
+    if zero.size:
+        cond = dexterity_map(model, A, s_max, Q[zero], s_min=s_min, threads=1,
+                             measures=("condition",)).condition
+        singular[zero] = ~np.isfinite(cond)
+    return singular
+
+
 def _grid_measures(spec: SweepSpec, model: Model, A: np.ndarray, limits: tuple,
                    row: dict[str, Any]) -> None:
-    """The columns over the configuration grid: v_a's minimum, mean, maximum
-    (and where), the share above the threshold, and with tension limits f_a's
-    minimum and mean. ``limits`` is (s_max, s_min, t_max, t_min) of the design."""
+    """The columns over the configuration grid: v_a's minimum and mean over
+    the configurations where J is regular (a singular J gives v_a = 0 for
+    every design, which would make every worst case 0), their number left out
+    (``singular_configurations``), v_a's maximum (and where), the share of the
+    whole grid above the threshold, and with tension limits f_a's minimum and
+    mean over the same configurations. ``limits`` is (s_max, s_min, t_max,
+    t_min) of the design."""
     k = spec.grid.size
     s_max, s_min, t_max, t_min = limits
     force = t_max is not None
     extra = {"measures": ("v_a", "f_a"), "t_max": t_max, "t_min": t_min} \
         if force else {"measures": ("v_a",)}
-    va_min, va_max, total, above, arg = math.inf, -math.inf, 0.0, 0, 0
+    va_min, va_max, total, above, arg, singular = math.inf, -math.inf, 0.0, 0, 0, 0
     fa_min, fa_total = math.inf, 0.0
     for start in range(0, k, CHUNK):
         Q = _grid_chunk(spec, start)
@@ -70,20 +87,26 @@ def _grid_measures(spec: SweepSpec, model: Model, A: np.ndarray, limits: tuple,
         i = int(np.argmax(va))
         if va[i] > va_max:
             va_max, arg = float(va[i]), start + i
-        va_min = min(va_min, float(va.min()))
-        total += float(va.sum())
         if spec.threshold is not None:
             above += int(np.count_nonzero(va > spec.threshold))
-        if force:
-            fa_min, fa_total = min(fa_min, float(M.f_a.min())), fa_total + float(M.f_a.sum())
-    row["va_min"], row["va_mean"], row["va_max"] = va_min, total / k, va_max
+        regular = ~_singular(model, A, s_max, s_min, Q, va)
+        singular += int(np.count_nonzero(~regular))
+        if regular.any():
+            va_min = min(va_min, float(va[regular].min()))
+            total += float(va[regular].sum())
+            if force:
+                fa = M.f_a[regular]
+                fa_min, fa_total = min(fa_min, float(fa.min())), fa_total + float(fa.sum())
+    kept = k - singular
+    row["va_min"], row["va_mean"], row["va_max"] = (va_min, total / kept, va_max) if kept else (0.0, 0.0, va_max)
+    row["singular_configurations"] = singular
     q_arg = spec.grid.points(arg, arg + 1)[0]
     for j in range(model.n):
         row[f"q_va_max[{j}]"] = float(q_arg[j])
     if spec.threshold is not None:
         row["share_above"] = above / k
     if force:
-        row["fa_min"], row["fa_mean"] = fa_min, fa_total / k
+        row["fa_min"], row["fa_mean"] = (fa_min, fa_total / kept) if kept else (0.0, 0.0)
 
 
 def evaluate_design(spec: SweepSpec, design: int) -> dict[str, Any]:

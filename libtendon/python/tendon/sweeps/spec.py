@@ -503,7 +503,7 @@ def result_columns(threshold: float | None, best: bool, n: int, force: bool = Fa
     """Names of the result columns (parameter columns excluded); ``force``:
     the base design has tension limits (f_a columns)."""
     cols = ["design", "block", "error", "controllable", "tension_margin",
-            "va_min", "va_mean", "va_max"]
+            "va_min", "va_mean", "va_max", "singular_configurations"]
     cols += [f"q_va_max[{j}]" for j in range(n)]
     if threshold is not None:
         cols.append("share_above")
