@@ -122,9 +122,12 @@ double to_common_scale(UnitRows &R, int el) {
     for (int i = 0; i < R.kept; ++i) {
         const double l = std::ldexp(R.lo[i], R.E[i] - el), h = std::ldexp(R.hi[i], R.E[i] - el);
         // Limits more than the double range apart from the others (2^2000):
-        // this row cannot be represented on the common scale.
-        if (!(std::isfinite(l) && std::isfinite(h)) || (R.lo[i] != 0.0 && l == 0.0) ||
-            (R.hi[i] != 0.0 && h == 0.0))
+        // this row cannot be represented on the common scale, exactly. A
+        // limit rounded into the subnormals keeps a few bits only, and the
+        // vertices it fixes move by that much (9 % for a limit of 7.3e-304
+        // beside a row of 8.3e-309 and a limit of 0.5).
+        if (!(std::isfinite(l) && std::isfinite(h)) || std::ldexp(l, el - R.E[i]) != R.lo[i] ||
+            std::ldexp(h, el - R.E[i]) != R.hi[i])
             fail(TENDON_E_NUMERICAL,
                  format("constraint %d: its speed limits, in joint/task units, differ from the others' by "
                         "more than the double range",

@@ -120,6 +120,20 @@ TEST(VelocityPolytope, SlabThinnerThanItsResolutionIsFlat) {
     EXPECT_NEAR(va, true_va, 1e-6 * true_va);
 }
 
+// One-way limits of 7.3e-304 and 0.5 beside a row of 8.3e-309: on one scale
+// the small limit would keep a few bits only (a vertex 9 % beyond a facet),
+// so the polytope is refused, naming the constraint.
+TEST(VelocityPolytope, LimitThatOneScaleWouldRoundIsRefused) {
+    const double A[6] = {-15.875, 8.6582075204501796e-304, -16, -16, 0, 8.3494911425617911e-309};
+    const double J[4] = {0, -6.125, -16, -15.625};
+    const double smin[3] = {0, 0, 0}, smax[3] = {7.291122012766011e-304, 0.5, 0.5};
+    PolyBuf b;
+    tendon_error err{};
+    EXPECT_EQ(tendon_velocity_polytope(3, 2, A, 2, J, smin, smax, nullptr, &b.p, &err), TENDON_E_NUMERICAL);
+    EXPECT_NE(std::strstr(err.message, "constraint 0: its speed limits"), nullptr) << err.message;
+    EXPECT_NE(std::strstr(err.message, "more than the double range"), nullptr) << err.message;
+}
+
 TEST(VelocityPolytope, OneWayTendonPutsOriginOnAFacet) {
     auto J = ex2_J();
     const double smin[4] = {0, -2, -2, -4}, smax[4] = {2, 2, 2, 4};
