@@ -48,8 +48,12 @@ Equilibration equilibrate(const CMap &A) {
         }
         return moved;
     };
-    for (int it = 0; it < 64; ++it)
-        if (!(sweep(true) | sweep(false))) break;
+    // Rows, then columns, every time (both sweeps run, in this order).
+    for (int it = 0; it < 64; ++it) {
+        const bool rows_moved = sweep(true);
+        const bool cols_moved = sweep(false);
+        if (!rows_moved && !cols_moved) break;
+    }
     q.scaled.resize(m, n);
     for (int i = 0; i < m; ++i)
         for (int j = 0; j < n; ++j) q.scaled(i, j) = std::ldexp(A(i, j), q.row[i] + q.col[j]);
