@@ -68,7 +68,7 @@ public:
         return std::any_of(unkeyed_.begin(), unkeyed_.end(), dup);
     }
 
-    void add(std::vector<Vec> &verts, const Vec &x, double key) {
+    void store(std::vector<Vec> &verts, const Vec &x, double key) {
         const int v = int(verts.size());
         verts.push_back(x);
         const double ay = g0_.dot(x.cwiseAbs());
@@ -113,7 +113,7 @@ void enumerate_basic_solutions(const RowMat &G, const Vec &b, double tol, const 
         if (!x.allFinite()) fail(TENDON_E_NUMERICAL, "a force polytope vertex exceeds the double range");
         const Vec gx = G * x;
         if (((gx - b).array() > tol).any()) continue;
-        if (!nearby.has_duplicate(verts, x, gx[0])) nearby.add(verts, x, gx[0]);
+        if (!nearby.has_duplicate(verts, x, gx[0])) nearby.store(verts, x, gx[0]);
     } while (next_combination(idx, K));
     P.V.resize(verts.size(), r);
     for (size_t v = 0; v < verts.size(); ++v) P.V.row(v) = verts[v].transpose();

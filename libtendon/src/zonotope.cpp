@@ -92,7 +92,7 @@ class NormalIndex {
         return buckets_.any(nu, near);
     }
     // Row k (the first of a new pair) of Z.
-    void add(const ZonoH &Z, int k) {
+    void index_row(const ZonoH &Z, int k) {
         if (Z.rows() > 2 * kLinearScan && buckets_.empty())
             for (int j = 0; j < k; j += 2) buckets_.insert(&Z.N(j, 0), j);
         if (!buckets_.empty()) buckets_.insert(&Z.N(k, 0), k);
@@ -200,7 +200,7 @@ ZonoH zonotope_facets(const CMap &A, const Vec &lo, const Vec &hi, const tendon_
         if (!hyperplane_normal(U, idx.data(), n, st.rank_tol, nu.data())) continue;
         if (seen.seen(Z, nu.data())) continue;
         add_facet_pair(A, lo, hi, nu.data(), Z);
-        seen.add(Z, Z.rows() - 2);
+        seen.index_row(Z, Z.rows() - 2);
     } while (next_combination(idx, q));
     // A bounded full-dimensional zonotope in R^n has at least 2n facets; fewer
     // means near-dependent generators fell below rank_tol in every subset.
